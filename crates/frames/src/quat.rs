@@ -1,0 +1,583 @@
+//! Quaternions: the lecture's algebra, and rotations as unit quaternions.
+
+use core::ops::{Add, Mul, Neg, Sub};
+
+use crate::{Error, Matrix3, Matrix4, Point, Real, Vector};
+
+/// A quaternion `a = (q₀, q) = q₀ + q₁i + q₂j + q₃k`.
+///
+/// The scalar part is `w` (the lecture's `q₀`) and the vector part is `(x, y, z)`. The fields
+/// are stored `x, y, z, w`, the layout shaders and glam use.
+///
+/// All of the lecture's algebra works for any quaternion: sum, Hamilton product, conjugate,
+/// magnitude and inverse (`a⁻¹ = a*/|a|²`). Unit quaternions are rotations:
+/// [`from_axis_angle`](Self::from_axis_angle) builds `r = (cos θ/2, sin θ/2 v)` and
+/// [`rotate_vector`](Self::rotate_vector) computes `r p r⁻¹`. `q` and `−q` are the same rotation.
+///
+/// Use the aliases [`Quat`] (`f32`) and [`DQuat`] (`f64`).
+///
+/// ```
+/// use frames::{Quat, Vec3};
+/// use approx::assert_abs_diff_eq;
+/// let r = Quat::from_axis_angle(Vec3::Z, std::f32::consts::FRAC_PI_2).unwrap();
+/// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6); // counter-clockwise about z
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct Quaternion<T> {
+    /// Vector part, i.
+    pub x: T,
+    /// Vector part, j.
+    pub y: T,
+    /// Vector part, k.
+    pub z: T,
+    /// Scalar part (`q₀`).
+    pub w: T,
+}
+
+/// An `f32` quaternion; see [`Quaternion`].
+///
+/// ```
+/// assert_eq!(frames::Quat::IDENTITY.w, 1.0);
+/// ```
+pub type Quat = Quaternion<f32>;
+
+/// An `f64` quaternion; see [`Quaternion`].
+///
+/// ```
+/// assert_eq!(frames::DQuat::IDENTITY.length(), 1.0);
+/// ```
+pub type DQuat = Quaternion<f64>;
+
+impl<T: Real> Quaternion<T> {
+    /// The identity rotation `(1, 0)`.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// assert_eq!(Quat::IDENTITY * Vec3::X, Vec3::X);
+    /// ```
+    pub const IDENTITY: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO, w: T::ONE };
+
+    /// From the scalar part `w` and the vector part `(x, y, z)`.
+    ///
+    /// ```
+    /// let q = frames::Quat::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!((q.w, q.x, q.y, q.z), (1.0, 2.0, 3.0, 4.0));
+    /// ```
+    #[inline]
+    pub const fn new(w: T, x: T, y: T, z: T) -> Self {
+        Self { x, y, z, w }
+    }
+
+    /// From the scalar part and the vector part, `(q₀, q)` as the lecture writes it.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// assert_eq!(Quat::from_scalar_vector(1.0, Vec3::new(2.0, 3.0, 4.0)), Quat::new(1.0, 2.0, 3.0, 4.0));
+    /// ```
+    #[inline]
+    pub fn from_scalar_vector<S>(s: T, v: Vector<T, S>) -> Self {
+        Self::new(s, v.x, v.y, v.z)
+    }
+
+    /// The scalar part `q₀`.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::new(1.0, 2.0, 3.0, 4.0).scalar(), 1.0);
+    /// ```
+    #[inline]
+    pub fn scalar(self) -> T {
+        self.w
+    }
+
+    /// The vector part `q`.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::new(1.0, 2.0, 3.0, 4.0).vector(), frames::Vec3::new(2.0, 3.0, 4.0));
+    /// ```
+    #[inline]
+    pub fn vector(self) -> Vector<T> {
+        Vector::new(self.x, self.y, self.z)
+    }
+
+    /// The pure quaternion `(0, p)` of a vector, as the lecture embeds points.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// assert_eq!(Quat::pure(Vec3::new(1.0, 2.0, 3.0)), Quat::new(0.0, 1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    pub fn pure<S>(p: Vector<T, S>) -> Self {
+        Self::new(T::ZERO, p.x, p.y, p.z)
+    }
+
+    /// The four components as `[w, x, y, z]`.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::IDENTITY.to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    #[inline]
+    pub fn to_wxyz(self) -> [T; 4] {
+        [self.w, self.x, self.y, self.z]
+    }
+
+    /// The 4-D dot product `q₀p₀ + q·p`.
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// assert_eq!(Quat::new(1.0, 2.0, 3.0, 4.0).dot(Quat::new(1.0, 1.0, 1.0, 1.0)), 10.0);
+    /// ```
+    #[inline]
+    pub fn dot(self, o: Self) -> T {
+        self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// The conjugate `(q₀, −q)`.
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// assert_eq!(Quat::new(1.0, 2.0, 3.0, 4.0).conjugate(), Quat::new(1.0, -2.0, -3.0, -4.0));
+    /// ```
+    #[inline]
+    pub fn conjugate(self) -> Self {
+        Self::new(self.w, -self.x, -self.y, -self.z)
+    }
+
+    /// `|a|² = q₀² + q·q`.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::new(1.0, 2.0, 3.0, 4.0).length_squared(), 30.0);
+    /// ```
+    #[inline]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// The magnitude `|a| = √(q₀² + q·q)`.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::new(1.0, 1.0, 1.0, 1.0).length(), 2.0);
+    /// ```
+    #[inline]
+    pub fn length(self) -> T {
+        self.length_squared().sqrt()
+    }
+
+    /// The inverse `a⁻¹ = (q₀, −q) / |a|²`, for any non-zero quaternion.
+    ///
+    /// The lecture writes `1/|a|`; that is right only for unit quaternions (where it does not
+    /// matter). A zero quaternion is [`Error::ZeroQuaternion`].
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// let a = Quat::new(1.0, 1.0, 1.0, 1.0);
+    /// assert_eq!(a * a.inverse().unwrap(), Quat::IDENTITY);
+    /// assert!(Quat::new(0.0, 0.0, 0.0, 0.0).inverse().is_err());
+    /// ```
+    #[inline]
+    pub fn inverse(self) -> Result<Self, Error> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let n2 = self.length_squared();
+        if n2 == T::ZERO {
+            return Err(Error::ZeroQuaternion);
+        }
+        if !n2.is_finite() || !(T::ONE / n2).is_finite() {
+            // |a|² overflows or underflows: scale first, a⁻¹ = (a/s)⁻¹ / s.
+            let s = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
+            return Ok((self * (T::ONE / s)).inverse()? * (T::ONE / s));
+        }
+        Ok(self.conjugate() * (T::ONE / n2))
+    }
+
+    /// The unit quaternion in the same direction, or [`Error::ZeroQuaternion`].
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// assert_eq!(Quat::new(2.0, 0.0, 0.0, 0.0).normalize(), Ok(Quat::IDENTITY));
+    /// ```
+    #[inline]
+    pub fn normalize(self) -> Result<Self, Error> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let n = self.length();
+        if n == T::ZERO {
+            return Err(Error::ZeroQuaternion);
+        }
+        if !n.is_finite() || n.to_f64() < 1e-150 {
+            let s = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
+            let q = self * (T::ONE / s);
+            return Ok(q * (T::ONE / q.length()));
+        }
+        Ok(self * (T::ONE / n))
+    }
+
+    /// True if no component is infinite or NaN.
+    ///
+    /// ```
+    /// assert!(frames::Quat::IDENTITY.is_finite());
+    /// ```
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.w.is_finite() && self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+
+    /// The rotation by `angle` radians about `axis` (right-hand rule): `(cos θ/2, sin θ/2 v)`
+    /// with `v = axis/|axis|`.
+    ///
+    /// The axis need not be unit length; a zero axis is [`Error::ZeroAxis`].
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// let r = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 2.0), 1.0).unwrap();
+    /// assert_eq!(r, Quat::new(0.5f32.cos(), 0.0, 0.0, 0.5f32.sin()));
+    /// ```
+    #[inline]
+    pub fn from_axis_angle<S>(axis: Vector<T, S>, angle: T) -> Result<Self, Error> {
+        if !angle.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let v = crate::axis::unit_axis(axis)?;
+        let (s, c) = (angle * T::HALF).sin_cos();
+        Ok(Self::new(c, v.x * s, v.y * s, v.z * s))
+    }
+
+    /// The rotation's axis (unit) and angle in `[0, π]`; the identity gives `(X, 0)`.
+    ///
+    /// Uses `atan2`, so small and near-π angles stay accurate. `q` need not be unit.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let (axis, angle) = Quat::from_axis_angle(-Vec3::Y, 0.5).unwrap().to_axis_angle();
+    /// assert_abs_diff_eq!(axis, -Vec3::Y, epsilon = 1e-6);
+    /// assert_abs_diff_eq!(angle, 0.5, epsilon = 1e-6);
+    /// ```
+    pub fn to_axis_angle(self) -> (Vector<T>, T) {
+        let q = if self.w < T::ZERO { -self } else { self };
+        let v = q.vector();
+        let s = v.length();
+        if s == T::ZERO {
+            return (Vector::new(T::ONE, T::ZERO, T::ZERO), T::ZERO);
+        }
+        (v / s, T::TWO * s.atan2(q.w))
+    }
+
+    /// The rotation about x by `angle` radians.
+    ///
+    /// ```
+    /// use frames::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Quat::from_rotation_x(0.3).to_mat3(), Mat3::from_rotation_x(0.3), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_rotation_x(angle: T) -> Self {
+        let (s, c) = (angle * T::HALF).sin_cos();
+        Self::new(c, s, T::ZERO, T::ZERO)
+    }
+
+    /// The rotation about y by `angle` radians.
+    ///
+    /// ```
+    /// use frames::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Quat::from_rotation_y(0.3).to_mat3(), Mat3::from_rotation_y(0.3), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_rotation_y(angle: T) -> Self {
+        let (s, c) = (angle * T::HALF).sin_cos();
+        Self::new(c, T::ZERO, s, T::ZERO)
+    }
+
+    /// The rotation about z by `angle` radians.
+    ///
+    /// ```
+    /// use frames::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Quat::from_rotation_z(0.3).to_mat3(), Mat3::from_rotation_z(0.3), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_rotation_z(angle: T) -> Self {
+        let (s, c) = (angle * T::HALF).sin_cos();
+        Self::new(c, T::ZERO, T::ZERO, s)
+    }
+
+    /// Rotates `v` by this unit quaternion: the vector part of `q (0, v) q⁻¹`.
+    ///
+    /// Evaluated as `v + 2w (u × v) + 2 u × (u × v)` (`u` the vector part), which equals the
+    /// sandwich product for unit `q` at a third of its cost. For a quaternion that is not unit,
+    /// use [`sandwich`](Self::sandwich) or normalise first.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Quat::from_axis_angle(Vec3::X, std::f32::consts::FRAC_PI_2).unwrap();
+    /// assert_abs_diff_eq!(r.rotate_vector(Vec3::Y), Vec3::Z, epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn rotate_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
+        let u = Vector::<T, S>::new_in(self.x, self.y, self.z);
+        let t = u.cross(v) * T::TWO;
+        v + t * self.w + u.cross(t)
+    }
+
+    /// Rotates the point `p` about the origin (the lecture's `p' = r p r⁻¹` on points).
+    ///
+    /// ```
+    /// use frames::{Point3, Quat, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f32::consts::PI).unwrap();
+    /// assert_abs_diff_eq!(r.rotate_point(Point3::new(1.0, 0.0, 5.0)), Point3::new(-1.0, 0.0, 5.0), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn rotate_point<S>(self, p: Point<T, S>) -> Point<T, S> {
+        Point::from_vector(self.rotate_vector(p.to_vector()))
+    }
+
+    /// The sandwich product `q (0, p) q⁻¹`, computed literally with two Hamilton products.
+    ///
+    /// It rotates `p` for any non-zero `q` (the length cancels). This is the lecture's
+    /// construction; note that the lecture writes `r⁻¹ p r`, which rotates by `−θ`.
+    ///
+    /// ```
+    /// use frames::{Quat, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Quat::from_axis_angle(Vec3::Z, 0.5).unwrap() * 3.0; // not unit
+    /// assert_abs_diff_eq!(r.sandwich(Vec3::X).unwrap(), Vec3::new(0.5f32.cos(), 0.5f32.sin(), 0.0), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn sandwich<S>(self, p: Vector<T, S>) -> Result<Vector<T, S>, Error> {
+        let r = self * Self::pure(p) * self.inverse()?;
+        Ok(Vector::new_in(r.x, r.y, r.z))
+    }
+
+    /// The rotation matrix of this unit quaternion.
+    ///
+    /// `q` must be unit length (normalise first); `q` and `−q` give the same matrix.
+    ///
+    /// ```
+    /// use frames::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// let q = Quat::from_rotation_y(2.0);
+    /// assert_abs_diff_eq!(q.to_mat3(), Mat3::from_rotation_y(2.0), epsilon = 1e-6);
+    /// assert_eq!((-q).to_mat3(), q.to_mat3());
+    /// ```
+    #[inline]
+    pub fn to_mat3(self) -> Matrix3<T> {
+        let Self { x, y, z, w } = self;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let o = T::ONE;
+        Matrix3 {
+            m: [
+                [o - (yy + zz), xy + wz, xz - wy],
+                [xy - wz, o - (xx + zz), yz + wx],
+                [xz + wy, yz - wx, o - (xx + yy)],
+            ],
+        }
+    }
+
+    /// The 4×4 rotation matrix of this unit quaternion.
+    ///
+    /// ```
+    /// use frames::{Mat4, Quat};
+    /// assert_eq!(Quat::IDENTITY.to_mat4(), Mat4::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn to_mat4(self) -> Matrix4<T> {
+        Matrix4::from_mat3(self.to_mat3())
+    }
+
+    /// The unit quaternion of a rotation matrix, accurate at every angle including 180°.
+    ///
+    /// Shepperd's method: it takes the square root of the largest of `1 + trace` and
+    /// `1 + 2mᵢᵢ − trace`, so it never divides by a small number. The result has `w ≥ 0`.
+    /// A matrix with a non-positive determinant (a reflection or a singular matrix) is
+    /// [`Error::NotRotation`]; non-finite input is [`Error::NonFinite`]. A matrix that is
+    /// close to a rotation gives a nearby unit quaternion.
+    ///
+    /// ```
+    /// use frames::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// let m = Mat3::from_rotation_x(std::f32::consts::PI); // 180°
+    /// let q = Quat::from_mat3(m).unwrap();
+    /// assert_abs_diff_eq!(q.to_mat3(), m, epsilon = 1e-6);
+    /// assert!(Quat::from_mat3(Mat3::from_diagonal(frames::Vec3::new(-1.0, 1.0, 1.0))).is_err());
+    /// ```
+    pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        if m.determinant() <= T::ZERO {
+            return Err(Error::NotRotation);
+        }
+        let a = |r: usize, c: usize| m.m[c][r];
+        let (m00, m11, m22) = (a(0, 0), a(1, 1), a(2, 2));
+        let trace = m00 + m11 + m22;
+        let one = T::ONE;
+        let quarter = T::HALF * T::HALF;
+        let q = if trace > m00 && trace > m11 && trace > m22 {
+            let s = (one + trace).sqrt() * T::TWO; // 4w
+            Self::new(s * quarter, (a(2, 1) - a(1, 2)) / s, (a(0, 2) - a(2, 0)) / s, (a(1, 0) - a(0, 1)) / s)
+        } else if m00 >= m11 && m00 >= m22 {
+            let s = (one + m00 - m11 - m22).sqrt() * T::TWO; // 4x
+            Self::new((a(2, 1) - a(1, 2)) / s, s * quarter, (a(0, 1) + a(1, 0)) / s, (a(0, 2) + a(2, 0)) / s)
+        } else if m11 >= m22 {
+            let s = (one + m11 - m00 - m22).sqrt() * T::TWO; // 4y
+            Self::new((a(0, 2) - a(2, 0)) / s, (a(0, 1) + a(1, 0)) / s, s * quarter, (a(1, 2) + a(2, 1)) / s)
+        } else {
+            let s = (one + m22 - m00 - m11).sqrt() * T::TWO; // 4z
+            Self::new((a(1, 0) - a(0, 1)) / s, (a(0, 2) + a(2, 0)) / s, (a(1, 2) + a(2, 1)) / s, s * quarter)
+        };
+        let q = if q.w < T::ZERO { -q } else { q };
+        q.normalize()
+    }
+
+    /// The unit quaternion of the rotation part (upper-left 3×3) of `m`; see
+    /// [`from_mat3`](Self::from_mat3).
+    ///
+    /// ```
+    /// use frames::{Mat4, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// let q = Quat::from_mat4(Mat4::from_rotation_z(1.0)).unwrap();
+    /// assert_abs_diff_eq!(q, Quat::from_rotation_z(1.0), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_mat4(m: Matrix4<T>) -> Result<Self, Error> {
+        Self::from_mat3(m.to_mat3())
+    }
+
+    /// Normalised linear interpolation along the shorter arc.
+    ///
+    /// Cheaper than [`slerp`](Self::slerp); same end points, non-uniform speed. Inputs should be
+    /// unit quaternions. `b` is negated when `a·b < 0`, which picks the shorter arc and keeps the
+    /// interpolated sum away from zero for unit inputs.
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// use approx::assert_abs_diff_eq;
+    /// let a = Quat::IDENTITY;
+    /// let b = Quat::from_rotation_z(1.0);
+    /// assert_abs_diff_eq!(a.nlerp(b, 0.5), Quat::from_rotation_z(0.5), epsilon = 1e-6);
+    /// ```
+    pub fn nlerp(self, b: Self, t: T) -> Self {
+        let b = if self.dot(b) < T::ZERO { -b } else { b };
+        let q = self * (T::ONE - t) + b * t;
+        q * (T::ONE / q.length())
+    }
+
+    /// Spherical linear interpolation along the shorter arc, at constant angular speed.
+    ///
+    /// Inputs should be unit quaternions; the result is normalised. The angle between the two
+    /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle, and the
+    /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc`, so nearly equal inputs need no
+    /// special case. `b` is negated when `a·b < 0` (same rotation, shorter way).
+    ///
+    /// ```
+    /// use frames::Quat;
+    /// use approx::assert_abs_diff_eq;
+    /// let a = Quat::from_rotation_x(0.0);
+    /// let b = Quat::from_rotation_x(3.0);
+    /// assert_abs_diff_eq!(a.slerp(b, 1.0 / 3.0), Quat::from_rotation_x(1.0), epsilon = 1e-6);
+    /// ```
+    pub fn slerp(self, b: Self, t: T) -> Self {
+        let b = if self.dot(b) < T::ZERO { -b } else { b };
+        let theta = T::TWO * (self - b).length().atan2((self + b).length());
+        // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ
+        let s = sinc(theta);
+        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta) / s;
+        let wb = t * sinc(t * theta) / s;
+        let q = self * wa + b * wb;
+        q * (T::ONE / q.length())
+    }
+
+    /// Converted to another precision.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::IDENTITY.cast::<f64>(), frames::DQuat::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn cast<U: Real>(self) -> Quaternion<U> {
+        let c = |v: T| U::from_f64(v.to_f64());
+        Quaternion::new(c(self.w), c(self.x), c(self.y), c(self.z))
+    }
+}
+
+/// `sin(x)/x`, accurate near 0.
+#[inline]
+fn sinc<T: Real>(x: T) -> T {
+    // Below ε^(1/4) the dropped term x⁴/120 is under ε/120: the series is exact to rounding.
+    if x.abs() < T::EPSILON.sqrt().sqrt() { T::ONE - x * x / T::from_f64(6.0) } else { x.sin() / x }
+}
+
+impl<T: Real> Default for Quaternion<T> {
+    /// The identity rotation.
+    #[inline]
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl<T: Real> Add for Quaternion<T> {
+    type Output = Self;
+    /// `a + b = (q₀ + p₀, q + p)`.
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl<T: Real> Sub for Quaternion<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl<T: Real> Neg for Quaternion<T> {
+    type Output = Self;
+    /// `−a`: as a rotation, the same as `a`.
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new(-self.w, -self.x, -self.y, -self.z)
+    }
+}
+
+impl<T: Real> Mul<T> for Quaternion<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::new(self.w * s, self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl<T: Real> Mul for Quaternion<T> {
+    type Output = Self;
+    /// The Hamilton product `ab = (q₀p₀ − q·p, q₀p + p₀q + q × p)`.
+    ///
+    /// As rotations, `(a * b)` applies `b` first, like matrices.
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        let (a, b) = (self, o);
+        Self::new(
+            a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+        )
+    }
+}
+
+impl<T: Real, S> Mul<Vector<T, S>> for Quaternion<T> {
+    type Output = Vector<T, S>;
+    /// Rotates the vector; see [`rotate_vector`](Quaternion::rotate_vector).
+    #[inline]
+    fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
+        self.rotate_vector(v)
+    }
+}
