@@ -21,6 +21,8 @@ pub enum Error {
     ZeroLength,
     /// An input was infinite or NaN.
     NonFinite,
+    /// The inputs were finite but the result (or the inverse it must carry) overflows.
+    Overflow,
     /// The three basis vectors of a basis or frame are linearly dependent.
     DependentBasis,
     /// A scale factor is zero, so the scaling has no inverse.
@@ -49,6 +51,7 @@ impl fmt::Display for Error {
             Error::ZeroAxis => "rotation axis has zero length",
             Error::ZeroLength => "vector has zero length",
             Error::NonFinite => "input is infinite or NaN",
+            Error::Overflow => "result is too large to represent",
             Error::DependentBasis => "basis vectors are linearly dependent",
             Error::ZeroScale => "scale factor is zero, so the scaling has no inverse",
             Error::InfiniteShear => "shear angle is a multiple of pi, so its cotangent is infinite",

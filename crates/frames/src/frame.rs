@@ -285,7 +285,9 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
         if !q0.is_finite() {
             return Err(Error::NonFinite);
         }
-        Ok(Self { basis: Basis::new_in(u1, u2, u3)?, origin: q0 })
+        let frame = Self { basis: Basis::new_in(u1, u2, u3)?, origin: q0 };
+        // The inverse's shift −(Mᵀ)⁻¹Q₀ must be representable too.
+        if frame.to_parent().is_finite() { Ok(frame) } else { Err(Error::Overflow) }
     }
 
     /// The standard frame between the spaces `L` and `P`.

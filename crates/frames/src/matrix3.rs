@@ -254,8 +254,15 @@ impl<T: Real> Matrix3<T> {
         if det.abs() <= bound || det == T::ZERO {
             return Err(Error::Singular);
         }
-        let inv = Self::from_rows([r0.to_array(), r1.to_array(), r2.to_array()]) * (T::ONE / det);
-        if inv.is_finite() { Ok(inv) } else { Err(Error::Singular) }
+        let adj = Self::from_rows([r0.to_array(), r1.to_array(), r2.to_array()]);
+        let r = T::ONE / det;
+        let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
+            adj * r
+        } else {
+            // 1/det over- or underflows although the inverse may not: divide instead.
+            Self { m: adj.m.map(|col| col.map(|v| v / det)) }
+        };
+        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 
     /// True if no element is infinite or NaN.

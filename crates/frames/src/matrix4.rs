@@ -354,8 +354,15 @@ impl<T: Real> Matrix4<T> {
         if c.det == T::ZERO || c.det.abs() <= bound {
             return Err(Error::Singular);
         }
-        let inv = c.adjugate(&self) * (T::ONE / c.det);
-        if inv.is_finite() { Ok(inv) } else { Err(Error::Singular) }
+        let adj = c.adjugate(&self);
+        let r = T::ONE / c.det;
+        let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
+            adj * r
+        } else {
+            // 1/det over- or underflows although the inverse may not: divide instead.
+            Self { m: adj.m.map(|col| col.map(|v| v / c.det)) }
+        };
+        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 
     /// `M p` for a point, assuming `M` is affine (the last row is ignored).

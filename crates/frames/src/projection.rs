@@ -43,7 +43,7 @@ impl<T: Real> Matrix4<T> {
             [z, z, -(f + n) / (f - n), -(two * f * n) / (f - n)],
             [z, z, -T::ONE, z],
         ]);
-        if m.is_finite() { Ok(m) } else { Err(Error::NonFinite) }
+        if m.is_finite() { Ok(m) } else { Err(Error::Overflow) }
     }
 
     /// The orthographic projection of `glOrtho(l, r, b, t, n, f)`.
@@ -74,7 +74,7 @@ impl<T: Real> Matrix4<T> {
             [z, z, -two / (f - n), -(f + n) / (f - n)],
             [z, z, z, T::ONE],
         ]);
-        if m.is_finite() { Ok(m) } else { Err(Error::NonFinite) }
+        if m.is_finite() { Ok(m) } else { Err(Error::Overflow) }
     }
 
     /// The perspective projection of `gluPerspective`, with the vertical field of view
@@ -115,7 +115,7 @@ impl<T: Real> Matrix4<T> {
             [z, z, (far + near) / dz, T::TWO * far * near / dz],
             [z, z, -T::ONE, z],
         ]);
-        if m.is_finite() { Ok(m) } else { Err(Error::NonFinite) }
+        if m.is_finite() { Ok(m) } else { Err(Error::Overflow) }
     }
 
     /// The viewing transform of `gluLookAt`: the eye at `eye` looks at `center`, with `up`
@@ -136,18 +136,22 @@ impl<T: Real> Matrix4<T> {
             return Err(Error::NonFinite);
         }
         let f = (center - eye).normalize().map_err(|_| Error::DegenerateProjection("eye equals center"))?;
-        let s = f
-            .cross(up)
-            .normalize()
-            .map_err(|_| Error::DegenerateProjection("up is zero or parallel to the view direction"))?;
+        let s = f.cross(up).normalize().map_err(|e| {
+            if e == Error::ZeroLength {
+                Error::DegenerateProjection("up is zero or parallel to the view direction")
+            } else {
+                Error::Overflow
+            }
+        })?;
         let u = s.cross(f);
         let e = eye.to_vector();
         let z = T::ZERO;
-        Ok(Self::from_rows([
+        let m = Self::from_rows([
             [s.x, s.y, s.z, -s.dot(e)],
             [u.x, u.y, u.z, -u.dot(e)],
             [-f.x, -f.y, -f.z, f.dot(e)],
             [z, z, z, T::ONE],
-        ]))
+        ]);
+        if m.is_finite() { Ok(m) } else { Err(Error::Overflow) }
     }
 }

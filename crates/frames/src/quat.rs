@@ -179,16 +179,19 @@ impl<T: Real> Quaternion<T> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
-        let n2 = self.length_squared();
-        if n2 == T::ZERO {
+        let m = self.max_abs();
+        if m == T::ZERO {
             return Err(Error::ZeroQuaternion);
         }
-        if !n2.is_finite() || !(T::ONE / n2).is_finite() {
-            // |a|² overflows or underflows: scale first, a⁻¹ = (a/s)⁻¹ / s.
-            let s = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
-            return Ok((self * (T::ONE / s)).inverse()? * (T::ONE / s));
+        let n2 = self.length_squared();
+        if n2 >= T::MIN_POSITIVE && (T::ONE / n2) >= T::MIN_POSITIVE && n2.is_finite() {
+            return Ok(self.conjugate() * (T::ONE / n2));
         }
-        Ok(self.conjugate() * (T::ONE / n2))
+        // |a|² under- or overflows: a⁻¹ = (a/m)⁻¹ / m, with |a/m| in [1, 2].
+        let s = self.div_components(m);
+        let inv = s.conjugate() * (T::ONE / s.length_squared());
+        let r = inv.div_components(m);
+        if r.is_finite() { Ok(r) } else { Err(Error::Overflow) }
     }
 
     /// The unit quaternion in the same direction, or [`Error::ZeroQuaternion`].
@@ -202,16 +205,33 @@ impl<T: Real> Quaternion<T> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
-        let n = self.length();
-        if n == T::ZERO {
+        let m = self.max_abs();
+        if m == T::ZERO {
             return Err(Error::ZeroQuaternion);
         }
-        if !n.is_finite() || n.to_f64() < 1e-150 {
-            let s = self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs());
-            let q = self * (T::ONE / s);
-            return Ok(q * (T::ONE / q.length()));
+        let n2 = self.length_squared();
+        if n2 >= T::MIN_POSITIVE && n2.is_finite() {
+            return Ok(self * (T::ONE / n2.sqrt()));
         }
-        Ok(self * (T::ONE / n))
+        // |a|² under- or overflowed: scale the largest component to 1 first.
+        let s = self.div_components(m);
+        Ok(s * (T::ONE / s.length()))
+    }
+
+    /// Each component divided by `d` (not multiplied by `1/d`, which may overflow).
+    #[inline]
+    fn div_components(self, d: T) -> Self {
+        Self::new(self.w / d, self.x / d, self.y / d, self.z / d)
+    }
+
+    /// The largest absolute component.
+    ///
+    /// ```
+    /// assert_eq!(frames::Quat::new(1.0, -3.0, 2.0, 0.0).max_abs(), 3.0);
+    /// ```
+    #[inline]
+    pub fn max_abs(self) -> T {
+        self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs())
     }
 
     /// True if no component is infinite or NaN.

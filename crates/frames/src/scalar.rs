@@ -56,6 +56,8 @@ pub trait Real:
     const FRAC_PI_2: Self;
     /// Machine epsilon: the gap between 1 and the next larger value.
     const EPSILON: Self;
+    /// The smallest positive normal value.
+    const MIN_POSITIVE: Self;
     /// Positive infinity.
     const INFINITY: Self;
     /// Not a number.
@@ -111,6 +113,7 @@ macro_rules! impl_real {
             const PI: Self = core::$t::consts::PI;
             const FRAC_PI_2: Self = core::$t::consts::FRAC_PI_2;
             const EPSILON: Self = $t::EPSILON;
+            const MIN_POSITIVE: Self = $t::MIN_POSITIVE;
             const INFINITY: Self = $t::INFINITY;
             const NAN: Self = $t::NAN;
             #[inline]

@@ -290,7 +290,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
         let a = m.to_mat3().inverse()?;
         // inverse of [A d; 0 1] is [A⁻¹ −A⁻¹d; 0 1]
         let d = -(a * m.translation());
-        Ok(Self::from_parts(m, Matrix4::from_mat3_translation(a, d)))
+        Self::from_parts(m, Matrix4::from_mat3_translation(a, d)).finite()
     }
 
     /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.
@@ -356,8 +356,11 @@ impl<T: Real, S> Affine<T, S, S> {
     /// ```
     #[inline]
     pub fn rotation_about(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
+        if !p0.is_finite() {
+            return Err(Error::NonFinite);
+        }
         let d = p0.to_vector();
-        Ok(Self::translation(d) * Self::rotation_axis(angle, axis)? * Self::translation(-d))
+        (Self::translation(d) * Self::rotation_axis(angle, axis)? * Self::translation(-d)).finite()
     }
 }
 
@@ -380,6 +383,12 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     #[inline]
     pub(crate) fn from_parts(m: Matrix4<T>, inv: Matrix4<T>) -> Self {
         Self { m, inv, spaces: PhantomData }
+    }
+
+    /// `Ok(self)` if both matrices are finite, else [`Error::Overflow`] (inputs were checked).
+    #[inline]
+    pub(crate) fn finite(self) -> Result<Self, Error> {
+        if self.is_finite() { Ok(self) } else { Err(Error::Overflow) }
     }
 
     /// The 4×4 matrix (column-major, last row `(0, 0, 0, 1)`).

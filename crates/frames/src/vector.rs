@@ -143,23 +143,17 @@ impl<T: Real, S> Vector<T, S> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
-        let len = self.length();
-        if len == T::ZERO {
+        let m = self.max_abs();
+        if m == T::ZERO {
             return Err(Error::ZeroLength);
         }
-        if !len.is_finite() {
-            // Squaring overflowed: rescale first.
-            let m = self.x.abs().max(self.y.abs()).max(self.z.abs());
-            return (self / m).normalize();
+        let ls = self.length_squared();
+        if ls >= T::MIN_POSITIVE && ls.is_finite() {
+            return Ok(self / ls.sqrt());
         }
-        let n = self / len;
-        if n.is_finite() && n.length_squared() > T::ZERO {
-            Ok(n)
-        } else {
-            // Squaring underflowed: rescale first.
-            let m = self.x.abs().max(self.y.abs()).max(self.z.abs());
-            (self / m).normalize()
-        }
+        // |v|² under- or overflowed: scale the largest coordinate to 1 first.
+        let s = self / m;
+        Ok(s / s.length())
     }
 
     /// Linear interpolation `(1 − t)·self + t·o`.
