@@ -1,6 +1,6 @@
 //! Algebraic identities, as property tests over random inputs.
 
-use approx::{assert_abs_diff_eq, relative_eq};
+use approx::relative_eq;
 use frames::axis::{AxisAlignment, rodrigues_matrix, rodrigues_rotate};
 use frames::{
     DBasis3, DFrame, DMat3, DMat4, DNormal3, DPoint3, DQuat, DTransform, DVec3, Error, EulerOrder, Mat3,
