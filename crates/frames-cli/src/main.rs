@@ -1,18 +1,29 @@
 //! The `frames` command.
 //!
-//! For now it has one subcommand, `lecture`, which works the lecture's example through the
-//! library: the model-view matrix `C = T(4,5,6) R(45°, (1,2,3)) T(−4,−5,−6)`.
+//! - `frames lecture` (the default) works the lecture's example through the library: the
+//!   model-view matrix `C = T(4,5,6) R(45°, (1,2,3)) T(−4,−5,−6)`.
+//! - `frames gl` replays a script of OpenGL matrix calls from standard input (see
+//!   [`gl_script`]).
+
+mod gl_script;
 
 use std::process::ExitCode;
 
 use frames::{DPoint3, DTransform, DVec3, Transform, Vec3, axis::AxisAlignment};
 
 const USAGE: &str = "\
-usage: frames [lecture]
+usage: frames [lecture | gl | --help]
 
   lecture   work the lecture's example: a 45° rotation about the line through the
             origin and (1, 2, 3) with the fixed point (4, 5, 6); prints C = T R T⁻¹
             in f32 and f64 and checks it three ways (the default)
+  gl        replay OpenGL matrix calls read from standard input, one per line:
+              mode modelview|projection|texture|matrix0..7|<GL enum>   identity
+              translate x y z   rotate angle x y z   scale x y z   (f32; …d for f64)
+              push   pop   mult m0..m15   load m0..m15   (column-major; multd, loadd)
+              frustum l r b t n f   ortho l r b t n f   perspective fovy aspect near far
+              lookat ex ey ez cx cy cz ux uy uz   print   error   depth   reset
+            '#' starts a comment; a bad line is reported and exits with status 2
   --help    this text
 ";
 
@@ -59,6 +70,22 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        ["gl"] => {
+            let stdin = std::io::stdin().lock();
+            let stdout = std::io::stdout().lock();
+            match gl_script::replay(stdin, stdout) {
+                Ok(Ok(())) => ExitCode::SUCCESS,
+                Ok(Err(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Ok(Err(e)) => {
+                    eprintln!("frames gl: {e}");
+                    ExitCode::FAILURE
+                }
+                Err(e) => {
+                    eprintln!("frames gl: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         ["--help" | "-h" | "help"] => {
             print!("{USAGE}");
             ExitCode::SUCCESS

@@ -75,6 +75,7 @@ mod display;
 mod error;
 mod euler;
 mod frame;
+pub mod gl;
 mod matrix3;
 mod matrix4;
 mod normal;
