@@ -48,19 +48,36 @@ static void fresh_context(void)
 
 /* ---- printing floats like Rust's `{}` ---------------------------------------------------- */
 
-/* Digits of v (> 0, finite) with n significant digits, correctly rounded: returns the
- * decimal exponent e such that v ≈ 0.d1d2…dn × 10^e. */
+/* The n leading significant digits of v (> 0, finite), rounded to nearest with ties away
+ * from zero, as Rust's shortest formatting rounds its last digit; returns the decimal
+ * exponent e such that v ≈ 0.d1d2…dn × 10^e. glibc prints the exact binary value for a
+ * large precision, so the decision is exact. */
 static int digits_of(float v, int n, char *digits)
 {
-    char buf[64];
-    snprintf(buf, sizeof buf, "%.*e", n - 1, (double)v);
+    char buf[256];
+    snprintf(buf, sizeof buf, "%.150e", (double)v);
+    char all[200];
     int k = 0;
     char *p = buf;
     for (; *p && *p != 'e'; p++)
         if (isdigit((unsigned char)*p))
-            digits[k++] = *p;
-    digits[k] = 0;
-    return atoi(p + 1) + 1;
+            all[k++] = *p;
+    all[k] = 0;
+    int e = atoi(p + 1) + 1;
+    memcpy(digits, all, n);
+    digits[n] = 0;
+    if (all[n] >= '5') {
+        int i = n - 1;
+        while (i >= 0 && digits[i] == '9')
+            digits[i--] = '0';
+        if (i < 0) {
+            digits[0] = '1';
+            e++;
+        } else {
+            digits[i]++;
+        }
+    }
+    return e;
 }
 
 static int reads_back(const char *digits, int e, float v)
@@ -105,41 +122,31 @@ static void format_f32(float v, char *out)
     if (signbit(v)) { *o++ = '-'; v = -v; }
     if (v == 0) { strcpy(o, "0"); return; }
 
+    /* The shortest n whose nearest n-digit decimal reads back; where the rounding interval
+     * is lopsided (at a power of two) the neighbour on the wide side may be the one. */
     char digits[32] = {0};
     int e = 0;
     for (int n = 1; n <= 9; n++) {
-        char best[32] = {0};
-        int best_e = 0, found = 0;
-        double best_err = 0;
         char cand[32];
         int ce = digits_of(v, n, cand);
-        char base[32];
-        strcpy(base, cand);
-        for (int d = -1; d <= 1; d++) {
-            char c[32];
-            strcpy(c, base);
-            int cexp = ce;
-            if (d != 0)
-                cexp = bump(c, ce, d);
-            if (cexp == 1000 || (int)strlen(c) != n)
-                continue;
-            if (reads_back(c, cexp, v)) {
-                char buf[64];
-                snprintf(buf, sizeof buf, "0.%se%d", c, cexp);
-                double err = fabs(strtod(buf, NULL) - (double)v);
-                if (!found || err < best_err) {
-                    strcpy(best, c);
-                    best_e = cexp;
-                    best_err = err;
-                    found = 1;
-                }
-            }
-        }
-        if (found) {
-            strcpy(digits, best);
-            e = best_e;
+        if (reads_back(cand, ce, v)) {
+            strcpy(digits, cand);
+            e = ce;
             break;
         }
+        int found = 0;
+        for (int d = -1; d <= 1 && !found; d += 2) {
+            char c[32];
+            strcpy(c, cand);
+            int cexp = bump(c, ce, d);
+            if (cexp != 1000 && (int)strlen(c) == n && reads_back(c, cexp, v)) {
+                strcpy(digits, c);
+                e = cexp;
+                found = 1;
+            }
+        }
+        if (found)
+            break;
     }
     /* Trailing zeros are not significant. */
     int n = (int)strlen(digits);

@@ -145,13 +145,14 @@ fn error_line(out: &mut String, code: u32) {
 }
 
 /// Runs one command, appending what it prints to `out`.
+///
+/// GL errors are not script errors: the context records them, and `print`/`error` show them.
 fn run(ctx: &mut Context, c: &Command, out: &mut String) {
-    // Errors are GL's: recorded in the context and printed by `print`/`error`.
-    let _ = match *c {
-        Command::Mode(m) => ctx.matrix_mode(m),
-        Command::Identity => Ok(ctx.load_identity()),
-        Command::Push => ctx.push_matrix(),
-        Command::Pop => ctx.pop_matrix(),
+    match *c {
+        Command::Mode(m) => ctx.matrix_mode(m).unwrap_or(()),
+        Command::Identity => ctx.load_identity(),
+        Command::Push => ctx.push_matrix().unwrap_or(()),
+        Command::Pop => ctx.pop_matrix().unwrap_or(()),
         Command::Print => {
             let _ = write!(out, "M {}", ctx.current_mode().name());
             for v in ctx.current_matrix() {
@@ -159,38 +160,31 @@ fn run(ctx: &mut Context, c: &Command, out: &mut String) {
             }
             out.push('\n');
             error_line(out, ctx.get_error());
-            Ok(())
         }
-        Command::Error => Ok(error_line(out, ctx.get_error())),
+        Command::Error => error_line(out, ctx.get_error()),
         Command::Depth => {
             let mode = ctx.current_mode();
-            let _ = writeln!(
-                out,
-                "D {} depth={} max={}",
-                mode.name(),
-                ctx.stack_depth(mode),
-                ctx.max_stack_depth(mode)
-            );
-            Ok(())
+            let (depth, max) = (ctx.stack_depth(mode), ctx.max_stack_depth(mode));
+            let _ = writeln!(out, "D {} depth={depth} max={max}", mode.name());
         }
-        Command::Reset => Ok(*ctx = Context::new()),
-        Command::Translate([x, y, z]) => Ok(ctx.translate(x, y, z)),
-        Command::TranslateD([x, y, z]) => Ok(ctx.translate_d(x, y, z)),
-        Command::Rotate([a, x, y, z]) => Ok(ctx.rotate(a, x, y, z)),
-        Command::RotateD([a, x, y, z]) => Ok(ctx.rotate_d(a, x, y, z)),
-        Command::Scale([x, y, z]) => Ok(ctx.scale(x, y, z)),
-        Command::ScaleD([x, y, z]) => Ok(ctx.scale_d(x, y, z)),
-        Command::Mult(ref m) => Ok(ctx.mult_matrix(m)),
-        Command::MultD(ref m) => Ok(ctx.mult_matrix_d(m)),
-        Command::Load(ref m) => Ok(ctx.load_matrix(m)),
-        Command::LoadD(ref m) => Ok(ctx.load_matrix_d(m)),
-        Command::Frustum([l, r, b, t, n, f]) => ctx.frustum(l, r, b, t, n, f),
-        Command::Ortho([l, r, b, t, n, f]) => ctx.ortho(l, r, b, t, n, f),
-        Command::Perspective([fovy, aspect, near, far]) => Ok(ctx.perspective(fovy, aspect, near, far)),
+        Command::Reset => *ctx = Context::new(),
+        Command::Translate([x, y, z]) => ctx.translate(x, y, z),
+        Command::TranslateD([x, y, z]) => ctx.translate_d(x, y, z),
+        Command::Rotate([a, x, y, z]) => ctx.rotate(a, x, y, z),
+        Command::RotateD([a, x, y, z]) => ctx.rotate_d(a, x, y, z),
+        Command::Scale([x, y, z]) => ctx.scale(x, y, z),
+        Command::ScaleD([x, y, z]) => ctx.scale_d(x, y, z),
+        Command::Mult(ref m) => ctx.mult_matrix(m),
+        Command::MultD(ref m) => ctx.mult_matrix_d(m),
+        Command::Load(ref m) => ctx.load_matrix(m),
+        Command::LoadD(ref m) => ctx.load_matrix_d(m),
+        Command::Frustum([l, r, b, t, n, f]) => ctx.frustum(l, r, b, t, n, f).unwrap_or(()),
+        Command::Ortho([l, r, b, t, n, f]) => ctx.ortho(l, r, b, t, n, f).unwrap_or(()),
+        Command::Perspective([fovy, aspect, near, far]) => ctx.perspective(fovy, aspect, near, far),
         Command::LookAt([ex, ey, ez, cx, cy, cz, ux, uy, uz]) => {
-            Ok(ctx.look_at([ex, ey, ez], [cx, cy, cz], [ux, uy, uz]))
+            ctx.look_at([ex, ey, ez], [cx, cy, cz], [ux, uy, uz])
         }
-    };
+    }
 }
 
 /// Replays a whole script, writing results as they come; stops at the first line that does

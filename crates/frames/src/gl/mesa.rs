@@ -94,6 +94,8 @@ impl GlMatrix {
     }
 
     /// `_math_matrix_translate`.
+    // `m[12] += …` would add in another order and change the bits.
+    #[allow(clippy::assign_op_pattern)]
     pub(crate) fn translate(&mut self, x: f32, y: f32, z: f32) {
         let m = &mut self.m;
         m[12] = m[0] * x + m[4] * y + m[8] * z + m[12];
@@ -513,5 +515,6 @@ fn invertible_3d_general(m: &[f32; 16]) -> bool {
         }
     }
     let det = pos + neg;
-    !(det.abs() < 1e-25)
+    // Mesa fails on `fabsf(det) < 1e-25F`, so a NaN determinant counts as invertible.
+    det.abs() >= 1e-25 || det.is_nan()
 }
