@@ -22,13 +22,19 @@ fn oracle() -> Result<PathBuf, String> {
         .get_or_init(|| {
             if let Some(p) = std::env::var_os("FRAMES_GL_ORACLE") {
                 let p = PathBuf::from(p);
-                return if p.is_file() { Ok(p) } else { Err(format!("FRAMES_GL_ORACLE={} is not a file", p.display())) };
+                return if p.is_file() {
+                    Ok(p)
+                } else {
+                    Err(format!("FRAMES_GL_ORACLE={} is not a file", p.display()))
+                };
             }
             let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gl_replay");
             let build = Command::new("bash").arg(repo_root().join("oracle/build.sh")).arg(&out).output();
             match build {
                 Ok(o) if o.status.success() => Ok(out),
-                Ok(o) => Err(format!("building the oracle failed: {}", String::from_utf8_lossy(&o.stderr).trim())),
+                Ok(o) => {
+                    Err(format!("building the oracle failed: {}", String::from_utf8_lossy(&o.stderr).trim()))
+                }
                 Err(e) => Err(format!("cannot run oracle/build.sh: {e}")),
             }
         })
@@ -40,8 +46,11 @@ fn oracle_or_skip(test: &str) -> Option<PathBuf> {
     match oracle() {
         Ok(p) => Some(p),
         Err(why) => {
-            let msg = format!("SKIPPED {test}: no Mesa oracle ({why}); install libosmesa6-dev and libglu1-mesa-dev");
-            if std::env::var_os("CI").is_some() && std::env::var_os("FRAMES_GL_ORACLE_UNAVAILABLE").is_none() {
+            let msg = format!(
+                "SKIPPED {test}: no Mesa oracle ({why}); install libosmesa6-dev and libglu1-mesa-dev"
+            );
+            if std::env::var_os("CI").is_some() && std::env::var_os("FRAMES_GL_ORACLE_UNAVAILABLE").is_none()
+            {
                 panic!("{msg} — CI must have the oracle");
             }
             eprintln!("\n*** {msg} ***\n");
@@ -65,7 +74,11 @@ fn run(program: &Path, args: &[&str], script: &str) -> (String, String, i32) {
     });
     let out = child.wait_with_output().unwrap();
     writer.join().unwrap();
-    (String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap(), out.status.code().unwrap_or(-1))
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+        out.status.code().unwrap_or(-1),
+    )
 }
 
 fn frames_gl(script: &str) -> (String, String, i32) {
@@ -92,7 +105,10 @@ fn assert_same(oracle: &Path, name: &str, script: &str) {
 
 /// Hand-written edge cases, each a script of its own.
 const EDGE_CASES: &[(&str, &str)] = &[
-    ("lecture example", "mode modelview\nidentity\ntranslate 4 5 6\nrotate 45 1 2 3\ntranslate -4 -5 -6\nprint\n"),
+    (
+        "lecture example",
+        "mode modelview\nidentity\ntranslate 4 5 6\nrotate 45 1 2 3\ntranslate -4 -5 -6\nprint\n",
+    ),
     ("spinning cube display", "identity\nrotate 30 1 0 0\nrotate 42 0 1 0\nrotate 358 0 0 1\nprint\n"),
     ("zero axis", "rotate 30 0 0 0\nprint\nrotate 0 1 0 0\nprint\n"),
     (
@@ -123,10 +139,7 @@ const EDGE_CASES: &[(&str, &str)] = &[
         "program matrices",
         "mode matrix0\nrotate 10 1 0 0\npush\npush\npush\npush\ndepth\nerror\nmode matrix7\nprint\ndepth\nmode 0x88C3\ntranslate 1 2 3\nprint\nmode matrix0\nprint\n",
     ),
-    (
-        "the first error is kept",
-        "pop\nmode 7\nfrustum 0 0 0 0 0 0\nerror\nerror\n",
-    ),
+    ("the first error is kept", "pop\nmode 7\nfrustum 0 0 0 0 0 0\nerror\nerror\n"),
     (
         "invalid frustum",
         "frustum -1 1 -1 1 0 10\nerror\nfrustum -1 1 -1 1 1 -10\nerror\nfrustum -1 1 -1 1 -1 10\nerror\nfrustum 1 1 -1 1 1 10\nerror\nfrustum -1 1 2 2 1 10\nerror\nfrustum -1 1 -1 1 5 5\nerror\nfrustum -1 1 -1 1 1 1.00000001\nprint\nfrustum 1 1.00000001 -1 1 1 10\nerror\nprint\nfrustum -1 1 -1 1 1e-50 10\nerror\n",
@@ -184,7 +197,9 @@ fn edge_cases_match_mesa() {
 #[test]
 fn script_errors_stop_both_with_status_2() {
     let Some(oracle) = oracle_or_skip("script_errors_stop_both_with_status_2") else { return };
-    for bad in ["print\nrotate 1 2\nprint\n", "print\nfrobnicate\n", "mode sideways\n", "translate 1 2 0x10\n"] {
+    for bad in
+        ["print\nrotate 1 2\nprint\n", "print\nfrobnicate\n", "mode sideways\n", "translate 1 2 0x10\n"]
+    {
         let (ours, our_err, code) = frames_gl(bad);
         let (theirs, _, their_code) = run(&oracle, &[], bad);
         assert_eq!((code, their_code), (2, 2), "{bad:?}");
@@ -218,7 +233,9 @@ impl Rng {
         match self.below(20) {
             0..=5 => format!("{}", (self.unit() * 20.0 - 10.0) as f32),
             6..=7 => format!("{}", self.below(11) as i64 - 5),
-            8 => self.pick(&["0", "-0", "1", "-1", "0.5", "2", "90", "180", "45", "30", "360", "-90"]).to_owned(),
+            8 => self
+                .pick(&["0", "-0", "1", "-1", "0.5", "2", "90", "180", "45", "30", "360", "-90"])
+                .to_owned(),
             9 => format!("{}", self.unit() * 2000.0 - 1000.0), // an f64 with 17 digits
             10 => format!("{}", ((self.unit() - 0.5) * 1e-3) as f32),
             11 => self.pick(&["0.0001", "0.00009999", "0.00010001", "1e-30", "1e-40", "1e-5"]).to_owned(),
@@ -234,7 +251,9 @@ impl Rng {
 
     fn axis(&mut self) -> String {
         match self.below(6) {
-            0 => self.pick(&["1 0 0", "0 1 0", "0 0 1", "-1 0 0", "0 -1 0", "0 0 -1", "0 0 0", "-0 0 5"]).to_owned(),
+            0 => self
+                .pick(&["1 0 0", "0 1 0", "0 0 1", "-1 0 0", "0 -1 0", "0 0 -1", "0 0 0", "-0 0 5"])
+                .to_owned(),
             1 => format!("{} 0 0", self.number()),
             2 => format!("0 {} {}", self.number(), self.pick(&["0", "-0"])),
             _ => self.numbers(3),
@@ -246,7 +265,10 @@ impl Rng {
             0 => "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".to_owned(),
             1 => {
                 let m: Vec<String> = (0..12).map(|_| self.number()).collect();
-                format!("{} {} {} 0 {} {} {} 0 {} {} {} 0 {} {} {} 1", m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11])
+                format!(
+                    "{} {} {} 0 {} {} {} 0 {} {} {} 0 {} {} {} 1",
+                    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11]
+                )
             }
             2 => {
                 // A rotation-and-shift with exact zeros in it.
@@ -272,8 +294,21 @@ impl Rng {
             19..=21 => "pop".to_owned(),
             22..=23 => {
                 let m = self.pick(&[
-                    "modelview", "modelview", "projection", "projection", "texture", "matrix0", "matrix5", "0x1701",
-                    "5888", "0x84C0", "0x84C9", "0x1703", "0", "0x88C7", "0x88C8",
+                    "modelview",
+                    "modelview",
+                    "projection",
+                    "projection",
+                    "texture",
+                    "matrix0",
+                    "matrix5",
+                    "0x1701",
+                    "5888",
+                    "0x84C0",
+                    "0x84C9",
+                    "0x1703",
+                    "0",
+                    "0x88C7",
+                    "0x88C8",
                 ]);
                 format!("mode {m}")
             }
@@ -322,7 +357,8 @@ impl Rng {
 #[test]
 fn ten_thousand_random_scripts_match_mesa() {
     let Some(oracle) = oracle_or_skip("ten_thousand_random_scripts_match_mesa") else { return };
-    let seed: u64 = std::env::var("FRAMES_GL_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x5eed_f4a3_e500_0001);
+    let seed: u64 =
+        std::env::var("FRAMES_GL_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x5eed_f4a3_e500_0001);
     let count: usize = std::env::var("FRAMES_GL_SCRIPTS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let mut rng = Rng(seed);
     let scripts: Vec<String> = (0..count).map(|_| rng.script()).collect();
