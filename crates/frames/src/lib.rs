@@ -57,6 +57,26 @@
 //! parameters — return `Result<_, `[`Error`]`>`. Plain arithmetic follows IEEE-754 (NaN in,
 //! NaN out) and every type has `is_finite`.
 //!
+//! ## OpenGL's matrix calls
+//!
+//! The [`gl`] module is the fixed-function matrix state of OpenGL 1.x — `glMatrixMode`,
+//! `glLoadIdentity`, `glTranslatef`, `glRotatef`, the stacks and the errors — computed in
+//! `f32` exactly as Mesa computes it, so the matrices agree with a real OpenGL bit for bit
+//! (degrees there, as in OpenGL). The lecture's example program, written against it:
+//!
+//! ```
+//! use frames::gl::{self, Context};
+//! let mut ctx = Context::new();
+//! ctx.matrix_mode(gl::MODELVIEW)?;
+//! ctx.load_identity();
+//! ctx.translate(4.0, 5.0, 6.0);
+//! ctx.rotate(45.0, 1.0, 2.0, 3.0);
+//! ctx.translate(-4.0, -5.0, -6.0);
+//! let c: [f32; 16] = ctx.get_matrix(gl::MatrixMode::ModelView); // glGetFloatv(GL_MODELVIEW_MATRIX)
+//! assert_eq!(c[12], 1.0690494);
+//! # Ok::<(), gl::GlError>(())
+//! ```
+//!
 //! ## Where the lecture is wrong
 //!
 //! `docs/lecture-notes.md` in the repository maps every section of the lecture to this API and
