@@ -2,6 +2,18 @@
 //! formula, and a unit quaternion. They agree (see the tests); [`Affine::rotation_axis`]
 //! uses Rodrigues.
 //!
+//! ```
+//! use frames::{axis, Quat, Vec3};
+//! use approx::assert_abs_diff_eq;
+//! let (u, theta) = (Vec3::new(1.0, 2.0, 3.0), 0.5);
+//! let lecture = axis::AxisAlignment::new(u)?.rotation(theta).to_mat3();
+//! let rodrigues = axis::rodrigues_matrix(u, theta)?;
+//! let quaternion = Quat::from_axis_angle(u, theta)?.to_mat3();
+//! assert_abs_diff_eq!(lecture, rodrigues, epsilon = 1e-6);
+//! assert_abs_diff_eq!(quaternion, rodrigues, epsilon = 1e-6);
+//! # Ok::<(), frames::Error>(())
+//! ```
+//!
 //! [`Affine::rotation_axis`]: crate::Affine::rotation_axis
 
 use crate::{Error, Matrix3, Matrix4, Real, Vector};

@@ -43,63 +43,208 @@ pub trait Real:
     + 'static
 {
     /// 0.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f32 as Real>::ZERO, 0.0);
+    /// ```
     const ZERO: Self;
     /// 1.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f64 as Real>::ONE, 1.0);
+    /// ```
     const ONE: Self;
     /// 2.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f32 as Real>::TWO, 2.0);
+    /// ```
     const TWO: Self;
     /// 0.5.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f64 as Real>::HALF, 0.5);
+    /// ```
     const HALF: Self;
     /// π.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f32 as Real>::PI, std::f32::consts::PI);
+    /// ```
     const PI: Self;
     /// π/2.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f64 as Real>::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+    /// ```
     const FRAC_PI_2: Self;
     /// Machine epsilon: the gap between 1 and the next larger value.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f32 as Real>::EPSILON, f32::EPSILON);
+    /// ```
     const EPSILON: Self;
     /// The smallest positive normal value.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f64 as Real>::MIN_POSITIVE, f64::MIN_POSITIVE);
+    /// ```
     const MIN_POSITIVE: Self;
     /// Positive infinity.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert!(!<f32 as Real>::INFINITY.is_finite());
+    /// ```
     const INFINITY: Self;
     /// Not a number.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert!(<f64 as Real>::NAN.is_nan());
+    /// ```
     const NAN: Self;
 
     /// The value nearest to `x` (for `f32`, `x as f32`).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(<f32 as Real>::from_f64(0.1), 0.1f32);
+    /// ```
     fn from_f64(x: f64) -> Self;
     /// The value widened (or kept) to `f64`.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::to_f64(0.5f32), 0.5f64);
+    /// ```
     fn to_f64(self) -> f64;
     /// Square root.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::sqrt(9.0f32), 3.0);
+    /// ```
     fn sqrt(self) -> Self;
     /// Sine (radians).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::sin(0.0f64), 0.0);
+    /// ```
     fn sin(self) -> Self;
     /// Cosine (radians).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::cos(0.0f32), 1.0);
+    /// ```
     fn cos(self) -> Self;
     /// Sine and cosine (radians).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::sin_cos(0.0f64), (0.0, 1.0));
+    /// ```
     fn sin_cos(self) -> (Self, Self);
     /// Tangent (radians).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::tan(0.0f32), 0.0);
+    /// ```
     fn tan(self) -> Self;
     /// Four-quadrant arctangent of `self / x`.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::atan2(1.0f64, 1.0), std::f64::consts::FRAC_PI_4);
+    /// ```
     fn atan2(self, x: Self) -> Self;
     /// Arcsine.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::asin(1.0f32), std::f32::consts::FRAC_PI_2);
+    /// ```
     fn asin(self) -> Self;
     /// Arccosine.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::acos(1.0f64), 0.0);
+    /// ```
     fn acos(self) -> Self;
     /// Absolute value.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::abs(-2.0f32), 2.0);
+    /// ```
     fn abs(self) -> Self;
     /// Larger of two values (a NaN loses).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::max(1.0f64, f64::NAN), 1.0);
+    /// ```
     fn max(self, other: Self) -> Self;
     /// Smaller of two values (a NaN loses).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::min(1.0f32, 2.0), 1.0);
+    /// ```
     fn min(self, other: Self) -> Self;
     /// The magnitude of `self` with the sign of `sign`.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::copysign(2.0f64, -0.0), -2.0);
+    /// ```
     fn copysign(self, sign: Self) -> Self;
     /// True unless infinite or NaN.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert!(!Real::is_finite(f32::NAN));
+    /// ```
     fn is_finite(self) -> bool;
     /// True for NaN.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert!(Real::is_nan(f64::NAN));
+    /// ```
     fn is_nan(self) -> bool;
     /// Degrees to radians.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::to_radians(180.0f64), std::f64::consts::PI);
+    /// ```
     fn to_radians(self) -> Self;
     /// Radians to degrees.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::to_degrees(std::f32::consts::PI), 180.0);
+    /// ```
     fn to_degrees(self) -> Self;
     /// `self * a + b`, rounded once.
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert_eq!(Real::mul_add(2.0f32, 3.0, 1.0), 7.0);
+    /// ```
     fn mul_add(self, a: Self, b: Self) -> Self;
 }
 

@@ -86,24 +86,64 @@ use mesa::GlMatrix;
 use crate::Mat4;
 
 /// `GL_NO_ERROR`.
+///
+/// ```
+/// assert_eq!(frames::gl::NO_ERROR, 0);
+/// ```
 pub const NO_ERROR: u32 = 0;
 /// `GL_INVALID_ENUM`.
+///
+/// ```
+/// assert_eq!(frames::gl::INVALID_ENUM, 0x0500);
+/// ```
 pub const INVALID_ENUM: u32 = 0x0500;
 /// `GL_INVALID_VALUE`.
+///
+/// ```
+/// assert_eq!(frames::gl::INVALID_VALUE, 0x0501);
+/// ```
 pub const INVALID_VALUE: u32 = 0x0501;
 /// `GL_STACK_OVERFLOW`.
+///
+/// ```
+/// assert_eq!(frames::gl::STACK_OVERFLOW, 0x0503);
+/// ```
 pub const STACK_OVERFLOW: u32 = 0x0503;
 /// `GL_STACK_UNDERFLOW`.
+///
+/// ```
+/// assert_eq!(frames::gl::STACK_UNDERFLOW, 0x0504);
+/// ```
 pub const STACK_UNDERFLOW: u32 = 0x0504;
 /// `GL_MODELVIEW`.
+///
+/// ```
+/// assert_eq!(frames::gl::MODELVIEW, 0x1700);
+/// ```
 pub const MODELVIEW: u32 = 0x1700;
 /// `GL_PROJECTION`.
+///
+/// ```
+/// assert_eq!(frames::gl::PROJECTION, 0x1701);
+/// ```
 pub const PROJECTION: u32 = 0x1701;
 /// `GL_TEXTURE`.
+///
+/// ```
+/// assert_eq!(frames::gl::TEXTURE, 0x1702);
+/// ```
 pub const TEXTURE: u32 = 0x1702;
 /// `GL_TEXTURE0`; `glMatrixMode(GL_TEXTUREi)` is accepted and ignored by Mesa.
+///
+/// ```
+/// assert_eq!(frames::gl::TEXTURE0, 0x84C0);
+/// ```
 pub const TEXTURE0: u32 = 0x84C0;
 /// `GL_MATRIX0_ARB`, the first of the eight program matrices.
+///
+/// ```
+/// assert_eq!(frames::gl::MATRIX0_ARB, 0x88C0);
+/// ```
 pub const MATRIX0_ARB: u32 = 0x88C0;
 
 /// The texture units Mesa's software drivers report (`GL_MAX_TEXTURE_COORDS`).
