@@ -1,7 +1,7 @@
 //! Surface normals: covectors that transform by the inverse transpose.
 
 use core::marker::PhantomData;
-use core::ops::{Add, Index, Mul, Neg, Sub};
+use core::ops::{Add, Mul, Neg, Sub};
 
 use crate::space::impl_phantom_traits;
 use crate::xyz::impl_xyz_common;
@@ -117,23 +117,6 @@ impl<T: Real, S> Normal<T, S> {
     #[inline]
     pub fn face_forward(self, v: Vector<T, S>) -> Self {
         if self.dot(v) < T::ZERO { -self } else { self }
-    }
-}
-
-impl<T: Real, S> Index<usize> for Normal<T, S> {
-    type Output = T;
-    /// Coordinate `i` (0 = x, 1 = y, 2 = z).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    #[inline]
-    fn index(&self, i: usize) -> &T {
-        match i {
-            0 => &self.x,
-            1 => &self.y,
-            2 => &self.z,
-            _ => panic!("normal index {i} out of range 0..3"),
-        }
     }
 }
 

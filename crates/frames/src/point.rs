@@ -1,7 +1,7 @@
 //! Points: positions, `(x, y, z, 1)` in homogeneous coordinates.
 
 use core::marker::PhantomData;
-use core::ops::{Add, AddAssign, Index, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Sub, SubAssign};
 
 use crate::space::impl_phantom_traits;
 use crate::xyz::impl_xyz_common;
@@ -227,23 +227,6 @@ impl<T: Real, S> Point<T, S> {
             return Ok(Self::new_in(h.x, h.y, h.z));
         }
         Ok(Self::new_in(h.x / h.w, h.y / h.w, h.z / h.w))
-    }
-}
-
-impl<T: Real, S> Index<usize> for Point<T, S> {
-    type Output = T;
-    /// Coordinate `i` (0 = x, 1 = y, 2 = z).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    #[inline]
-    fn index(&self, i: usize) -> &T {
-        match i {
-            0 => &self.x,
-            1 => &self.y,
-            2 => &self.z,
-            _ => panic!("point index {i} out of range 0..3"),
-        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! Vectors: directions and displacements, `(x, y, z, 0)` in homogeneous coordinates.
 
 use core::marker::PhantomData;
-use core::ops::{Add, AddAssign, Div, DivAssign, Index, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use crate::space::impl_phantom_traits;
 use crate::xyz::impl_xyz_common;
@@ -196,23 +196,6 @@ impl<T: Real, S> Vector<T, S> {
     #[inline]
     pub const fn to_homogeneous(self) -> Vector4<T> {
         Vector4::new(self.x, self.y, self.z, T::ZERO)
-    }
-}
-
-impl<T: Real, S> Index<usize> for Vector<T, S> {
-    type Output = T;
-    /// Coordinate `i` (0 = x, 1 = y, 2 = z).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    #[inline]
-    fn index(&self, i: usize) -> &T {
-        match i {
-            0 => &self.x,
-            1 => &self.y,
-            2 => &self.z,
-            _ => panic!("vector index {i} out of range 0..3"),
-        }
     }
 }
 

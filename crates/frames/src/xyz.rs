@@ -143,6 +143,23 @@ macro_rules! impl_xyz_common {
             }
         }
 
+        impl<T: Real, S> core::ops::Index<usize> for $name<T, S> {
+            type Output = T;
+            /// Coordinate `i` (0 = x, 1 = y, 2 = z).
+            ///
+            /// # Panics
+            /// If `i > 2`.
+            #[inline]
+            fn index(&self, i: usize) -> &T {
+                match i {
+                    0 => &self.x,
+                    1 => &self.y,
+                    2 => &self.z,
+                    _ => panic!(concat!($what, " index {} out of range 0..3"), i),
+                }
+            }
+        }
+
         impl<T: Real, S> Default for $name<T, S> {
             /// All coordinates zero.
             #[inline]

@@ -245,61 +245,17 @@ impl GlMatrix {
                 mask |= 1 << bit;
             }
         }
-        let zero = |i: u32| 1u32 << i;
-        let one = |i: u32| 1u32 << (i + 16);
-        let no_trx = zero(12) | zero(13) | zero(14);
-        let no_2d_scale = one(0) | one(5);
-        let identity = one(0)
-            | zero(4)
-            | zero(8)
-            | zero(12)
-            | zero(1)
-            | one(5)
-            | zero(9)
-            | zero(13)
-            | zero(2)
-            | zero(6)
-            | one(10)
-            | zero(14)
-            | zero(3)
-            | zero(7)
-            | zero(11)
-            | one(15);
-        let no_rot_2d = zero(4)
-            | zero(8)
-            | zero(1)
-            | zero(9)
-            | zero(2)
-            | zero(6)
-            | one(10)
-            | zero(14)
-            | zero(3)
-            | zero(7)
-            | zero(11)
-            | one(15);
-        let rot_2d = zero(8)
-            | zero(9)
-            | zero(2)
-            | zero(6)
-            | one(10)
-            | zero(14)
-            | zero(3)
-            | zero(7)
-            | zero(11)
-            | one(15);
-        let no_rot_3d = zero(4)
-            | zero(8)
-            | zero(1)
-            | zero(9)
-            | zero(2)
-            | zero(6)
-            | zero(3)
-            | zero(7)
-            | zero(11)
-            | one(15);
-        let rot_3d = zero(3) | zero(7) | zero(11) | one(15);
-        let perspective =
-            zero(4) | zero(12) | zero(1) | zero(13) | zero(2) | zero(6) | zero(3) | zero(7) | zero(15);
+        // Mesa's MASK_* constants: bit i set when m[i] == 0, bit i + 16 when m[i] == 1.
+        let zeros = |idx: &[u32]| idx.iter().fold(0u32, |acc, i| acc | 1 << i);
+        let ones = |idx: &[u32]| idx.iter().fold(0u32, |acc, i| acc | 1 << (i + 16));
+        let no_trx = zeros(&[12, 13, 14]);
+        let no_2d_scale = ones(&[0, 5]);
+        let identity = ones(&[0, 5, 10, 15]) | zeros(&[1, 2, 3, 4, 6, 7, 8, 9, 11, 12, 13, 14]);
+        let no_rot_2d = ones(&[10, 15]) | zeros(&[1, 2, 3, 4, 6, 7, 8, 9, 11, 14]);
+        let rot_2d = ones(&[10, 15]) | zeros(&[2, 3, 6, 7, 8, 9, 11, 14]);
+        let no_rot_3d = ones(&[15]) | zeros(&[1, 2, 3, 4, 6, 7, 8, 9, 11]);
+        let rot_3d = ones(&[15]) | zeros(&[3, 7, 11]);
+        let perspective = zeros(&[1, 2, 3, 4, 6, 7, 12, 13, 15]);
         let sq = |v: f32| v * v;
         let tol = sq(1e-6);
 
