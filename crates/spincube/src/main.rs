@@ -1,0 +1,76 @@
+//! The spinning cube of the lecture: three callbacks (display, idle, mouse) turned into a
+//! program. The left, middle and right mouse buttons choose the axis; the cube spins 2° per
+//! tick about it; the model-view matrix is set through `frames::gl` exactly as the lecture's
+//! display callback sets it.
+//!
+//! `spincube --headless …` renders offscreen (EGL, no display) to a PNG or an animated GIF.
+
+mod cube;
+mod headless;
+mod images;
+mod options;
+mod render;
+mod spin;
+mod window;
+
+use std::num::NonZeroU32;
+use std::process::ExitCode;
+
+pub use options::Options;
+
+use crate::options::Output;
+use crate::spin::Spin;
+
+fn headless(options: &Options) -> Result<(), String> {
+    let (w, h) = options.size;
+    let (nw, nh) = (NonZeroU32::new(w).ok_or("zero width")?, NonZeroU32::new(h).ok_or("zero height")?);
+    let mut offscreen = headless::Offscreen::new(nw, nh, options.background)
+        .map_err(|e| format!("cannot render offscreen: {e}"))?;
+    match &options.output {
+        Output::Png(path) => {
+            let pixels = offscreen.render(options.angles);
+            images::write_png(path, w, h, &pixels)?;
+            println!("wrote {} ({w}×{h}, angles {:?})", path.display(), options.angles);
+        }
+        Output::Gif { path, frames } => {
+            let mut spin = Spin::with(options.angles, options.axis);
+            let mut pictures = Vec::with_capacity(*frames as usize);
+            for _ in 0..*frames {
+                pictures.push(offscreen.render(spin.theta));
+                spin.tick();
+            }
+            let delay = ((100.0 / options.tps.max(1) as f64).round() as u16).max(2);
+            images::write_gif(path, w, h, &mut pictures, delay)?;
+            println!("wrote {} ({frames} frames, {w}×{h}, {delay} cs apart)", path.display());
+        }
+        Output::Raw => {
+            use std::io::Write;
+            let pixels = offscreen.render(options.angles);
+            std::io::stdout().write_all(&pixels).map_err(|e| e.to_string())?;
+        }
+        Output::Window => unreachable!("headless always has an output"),
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let options = match Options::parse(std::env::args().skip(1)) {
+        Ok(Some(o)) => o,
+        Ok(None) => {
+            print!("{}", options::USAGE);
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("spincube: {e}\n(spincube --help lists the options)");
+            return ExitCode::from(2);
+        }
+    };
+    let result = if options.headless { headless(&options) } else { window::run(options) };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("spincube: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
