@@ -3,60 +3,19 @@
 //! byte — every matrix element to the bit, every error, every depth.
 //!
 //! The oracle comes from `FRAMES_GL_ORACLE` (set by `.ci/run`, which installs Mesa and builds
-//! it); without it the test builds it with `oracle/build.sh`. Where no Mesa can be had the
+//! it); without it the test builds it with `oracle/build.sh` (see `oracle/support.rs`). Where no Mesa can be had the
 //! tests say so loudly and skip — except under CI, where that is a failure.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::OnceLock;
 
-fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// The oracle binary, or the reason there is none.
-fn oracle() -> Result<PathBuf, String> {
-    static ORACLE: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    ORACLE
-        .get_or_init(|| {
-            if let Some(p) = std::env::var_os("FRAMES_GL_ORACLE") {
-                let p = PathBuf::from(p);
-                return if p.is_file() {
-                    Ok(p)
-                } else {
-                    Err(format!("FRAMES_GL_ORACLE={} is not a file", p.display()))
-                };
-            }
-            let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gl_replay");
-            let build = Command::new("bash").arg(repo_root().join("oracle/build.sh")).arg(&out).output();
-            match build {
-                Ok(o) if o.status.success() => Ok(out),
-                Ok(o) => {
-                    Err(format!("building the oracle failed: {}", String::from_utf8_lossy(&o.stderr).trim()))
-                }
-                Err(e) => Err(format!("cannot run oracle/build.sh: {e}")),
-            }
-        })
-        .clone()
-}
+#[path = "../../../oracle/support.rs"]
+mod support;
 
 /// The oracle, or `None` after saying loudly why the test is skipped (a failure under CI).
 fn oracle_or_skip(test: &str) -> Option<PathBuf> {
-    match oracle() {
-        Ok(p) => Some(p),
-        Err(why) => {
-            let msg = format!(
-                "SKIPPED {test}: no Mesa oracle ({why}); install libosmesa6-dev and libglu1-mesa-dev"
-            );
-            if std::env::var_os("CI").is_some() && std::env::var_os("FRAMES_GL_ORACLE_UNAVAILABLE").is_none()
-            {
-                panic!("{msg} — CI must have the oracle");
-            }
-            eprintln!("\n*** {msg} ***\n");
-            None
-        }
-    }
+    support::oracles_or_skip(test).map(|o| o.gl_replay)
 }
 
 fn run(program: &Path, args: &[&str], script: &str) -> (String, String, i32) {
