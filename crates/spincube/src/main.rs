@@ -40,13 +40,34 @@ fn headless(options: &Options) -> Result<(), String> {
                 spin.tick();
             }
             let delay = ((100.0 / options.tps.max(1) as f64).round() as u16).max(2);
-            images::write_gif(path, w, h, &mut pictures, delay)?;
+            images::write_gif(path, w, h, &pictures, delay)?;
             println!("wrote {} ({frames} frames, {w}×{h}, {delay} cs apart)", path.display());
         }
         Output::Raw => {
             use std::io::Write;
-            let pixels = offscreen.render(options.angles);
-            std::io::stdout().write_all(&pixels).map_err(|e| e.to_string())?;
+            let mut stdout = std::io::stdout().lock();
+            for &theta in &options.all_angles {
+                let pixels = offscreen.render(theta);
+                stdout.write_all(&pixels).map_err(|e| e.to_string())?;
+            }
+        }
+        Output::Bench(n) => {
+            let mut spin = Spin::with(options.angles, options.axis);
+            let mut times = Vec::with_capacity(*n as usize);
+            for _ in 0..*n {
+                let start = std::time::Instant::now();
+                let pixels = offscreen.render(spin.theta);
+                std::hint::black_box(&pixels);
+                times.push(start.elapsed().as_secs_f64() * 1e3);
+                spin.tick();
+            }
+            times.sort_by(f64::total_cmp);
+            let median = times[times.len() / 2];
+            let p90 = times[times.len() * 9 / 10];
+            let mean = times.iter().sum::<f64>() / times.len() as f64;
+            println!(
+                "{n} frames at {w}×{h} (render + read back): median {median:.2} ms, mean {mean:.2} ms, 90th percentile {p90:.2} ms"
+            );
         }
         Output::Window => unreachable!("headless always has an output"),
     }

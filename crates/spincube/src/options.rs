@@ -30,7 +30,10 @@ options:
   --out FILE.png      with --headless: write one frame
   --frames N          with --headless: render N ticks ...
   --gif FILE.gif      ... and write them as an animated GIF
-  --raw               with --headless: write one frame's RGBA bytes to standard output
+  --raw               with --headless: write the frame's RGBA bytes to standard output;
+                      with --angles given several times, one frame for each, in order,
+                      rendered in the same context
+  --bench N           with --headless: render N frames and report the time per frame
   --help              this text
 ";
 
@@ -41,12 +44,15 @@ pub enum Output {
     Png(PathBuf),
     Gif { path: PathBuf, frames: u32 },
     Raw,
+    Bench(u32),
 }
 
 /// The parsed command line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
     pub angles: [f32; 3],
+    /// Every `--angles` given, in order (for `--raw`).
+    pub all_angles: Vec<[f32; 3]>,
     pub axis: usize,
     pub size: (u32, u32),
     pub background: [f32; 3],
@@ -61,6 +67,7 @@ impl Default for Options {
     fn default() -> Self {
         Self {
             angles: [0.0; 3],
+            all_angles: Vec::new(),
             axis: 2,
             size: (500, 500),
             background: [1.0; 3],
@@ -118,6 +125,7 @@ impl Options {
         let mut gif: Option<PathBuf> = None;
         let mut frames: Option<u32> = None;
         let mut raw = false;
+        let mut bench: Option<u32> = None;
         let mut args = args.into_iter();
         while let Some(arg) = args.next() {
             let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value"));
@@ -134,6 +142,7 @@ impl Options {
                         [x, y, z] if a.iter().all(|t| t.is_finite()) => [x, y, z],
                         _ => return Err(bad("--angles", &v)),
                     };
+                    o.all_angles.push(o.angles);
                 }
                 "--axis" => {
                     let v = value("--axis")?;
@@ -171,6 +180,10 @@ impl Options {
                 "--out" => out = Some(PathBuf::from(value("--out")?)),
                 "--gif" => gif = Some(PathBuf::from(value("--gif")?)),
                 "--raw" => raw = true,
+                "--bench" => {
+                    let v = value("--bench")?;
+                    bench = Some(v.parse::<u32>().ok().filter(|n| (1..=100_000).contains(n)).ok_or_else(|| bad("--bench", &v))?);
+                }
                 "--frames" => {
                     let v = value("--frames")?;
                     frames = Some(
@@ -182,6 +195,16 @@ impl Options {
                 }
                 other => return Err(format!("unknown option {other:?}")),
             }
+        }
+        if let Some(n) = bench {
+            if !o.headless || out.is_some() || gif.is_some() || frames.is_some() || raw {
+                return Err("--bench goes with --headless alone".into());
+            }
+            o.output = Output::Bench(n);
+            return Ok(Some(o));
+        }
+        if o.all_angles.is_empty() {
+            o.all_angles.push(o.angles);
         }
         o.output = match (o.headless, out, gif, frames, raw) {
             (false, None, None, None, false) => Output::Window,

@@ -74,10 +74,38 @@ fn offscreen_pixels_match_fixed_function_mesa() {
     if !renderer_works("offscreen_pixels_match_fixed_function_mesa") {
         return;
     }
+    let mut identical = 0;
     for &(size, theta) in CASES {
         let (a, b) = (ours(size, theta).unwrap(), reference(&oracle.cube_ref, size, theta, ""));
         close(&a, &b).unwrap_or_else(|e| panic!("{size:?} {theta:?}: {e}"));
+        let differing = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+        eprintln!("{size:?} {theta:?}: {differing} of {} pixels not identical", a.len() / 4);
+        identical += usize::from(differing == 0);
     }
+    eprintln!("{identical} of {} renders identical to Mesa's, pixel for pixel", CASES.len());
+}
+
+/// The lecture's display callback calls `glClear(GL_COLOR_BUFFER_BIT GL_DEPTH_BUFFER_BIT)`,
+/// which does not compile: the `|` is missing. Both buffers must be cleared — with a stale
+/// depth buffer the second frame is drawn behind the first one's cube. Two frames rendered
+/// in one context must each match Mesa's, and the second must be exactly the frame rendered
+/// alone in a fresh context.
+#[test]
+fn lecture_mistake_glclear_clears_both_buffers() {
+    let Some(oracle) = support::oracles_or_skip("lecture_mistake_glclear_clears_both_buffers") else { return };
+    if !renderer_works("lecture_mistake_glclear_clears_both_buffers") {
+        return;
+    }
+    let size = (200, 200);
+    let (first, second) = ([0.0, 0.0, 0.0], [150.0, 60.0, 10.0]);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_spincube"));
+    cmd.args(["--headless", "--raw", "--size", "200x200", "--angles", "0,0,0", "--angles", "150,60,10"]);
+    let both = rgba(cmd).unwrap();
+    let frame = (size.0 * size.1 * 4) as usize;
+    assert_eq!(both.len(), 2 * frame);
+    close(&both[..frame], &reference(&oracle.cube_ref, size, first, "")).expect("first frame");
+    close(&both[frame..], &reference(&oracle.cube_ref, size, second, "")).expect("second frame");
+    assert!(both[frame..] == ours(size, second).unwrap()[..], "the first frame left something behind");
 }
 
 #[test]

@@ -1,0 +1,171 @@
+//! The real window, under Xvfb: start the program, click the left, middle and right buttons
+//! with xdotool (XTEST events, which winit sees as real input), and check from the program's
+//! log that the axis follows and the cube spins; screenshots of the screen must change as it
+//! spins; a key press quits. And with no display at all, the program must say so in one line.
+
+#[path = "../../../oracle/support.rs"]
+mod support;
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{self, Receiver};
+use std::time::{Duration, Instant};
+
+fn have(program: &str) -> bool {
+    Command::new("sh").args(["-c", &format!("command -v {program}")]).output().is_ok_and(|o| o.status.success())
+}
+
+/// Kills the child when dropped, so a failing test leaves no Xvfb behind.
+struct Guard(Child);
+
+impl Drop for Guard {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn start_xvfb() -> Option<(Guard, String)> {
+    for n in 70..99 {
+        if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+            continue;
+        }
+        let display = format!(":{n}");
+        let child = Command::new("Xvfb")
+            .args([&display, "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .ok()?;
+        let guard = Guard(child);
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while Instant::now() < deadline {
+            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+                return Some((guard, display));
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+    None
+}
+
+fn lines_of(child: &mut Child) -> Receiver<String> {
+    let (tx, rx) = mpsc::channel();
+    let stdout = child.stdout.take().unwrap();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            if tx.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    rx
+}
+
+/// Waits for a log line satisfying `pred`; panics with what came instead.
+fn wait_for(rx: &Receiver<String>, what: &str, pred: impl Fn(&str) -> bool) -> String {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    let mut seen = Vec::new();
+    while let Some(left) = deadline.checked_duration_since(Instant::now()) {
+        match rx.recv_timeout(left) {
+            Ok(line) if pred(&line) => return line,
+            Ok(line) => seen.push(line),
+            Err(_) => break,
+        }
+    }
+    panic!("no log line {what}; the program said:\n{}", seen.join("\n"));
+}
+
+fn xdotool(display: &str, args: &[&str]) {
+    let status = Command::new("xdotool").args(args).env("DISPLAY", display).status().unwrap();
+    assert!(status.success(), "xdotool {args:?} failed");
+}
+
+fn screenshot(display: &str) -> Option<Vec<u8>> {
+    let out = Command::new("xwd").args(["-root", "-silent"]).env("DISPLAY", display).output().ok()?;
+    out.status.success().then_some(out.stdout)
+}
+
+fn theta_of(line: &str) -> [f32; 3] {
+    let v: Vec<f32> = line.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
+    [v[0], v[1], v[2]]
+}
+
+#[test]
+fn window_under_xvfb_follows_the_mouse_and_spins() {
+    let test = "window_under_xvfb_follows_the_mouse_and_spins";
+    if !have("Xvfb") || !have("xdotool") {
+        support::skip(test, "needs Xvfb and xdotool (apt-get install xvfb xdotool)");
+        return;
+    }
+    let Some((_xvfb, display)) = start_xvfb() else {
+        support::skip(test, "Xvfb did not start");
+        return;
+    };
+    let mut child = Command::new(env!("CARGO_BIN_EXE_spincube"))
+        .args(["--log", "--size", "300x300"])
+        .env("DISPLAY", &display)
+        .env_remove("WAYLAND_DISPLAY")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let rx = lines_of(&mut child);
+    let mut program = Guard(child);
+
+    let window = wait_for(&rx, "naming the window", |l| l.starts_with("window "));
+    let id = window.trim_start_matches("window ").to_owned();
+    wait_for(&rx, "about the first frame", |l| l.starts_with("first frame"));
+
+    // The lecture's mouse callback: left, middle, right select x, y, z.
+    for (button, axis) in [("1", "axis x"), ("2", "axis y"), ("3", "axis z"), ("1", "axis x")] {
+        xdotool(&display, &["mousemove", "--window", &id, "150", "150", "click", button]);
+        let line = wait_for(&rx, &format!("for button {button}"), |l| l.starts_with("button "));
+        assert!(line.contains(axis), "button {button} gave {line:?}, not {axis}");
+    }
+
+    // The idle callback: theta[0] (axis x) grows, 2° per tick.
+    let a = theta_of(&wait_for(&rx, "about ticks", |l| l.starts_with("tick ")));
+    let b = theta_of(&wait_for(&rx, "about more ticks", |l| l.starts_with("tick ")));
+    let grown = (b[0] - a[0]).rem_euclid(360.0);
+    assert!(grown > 0.0 && grown % 2.0 == 0.0, "theta went from {a:?} to {b:?}");
+
+    // What the screen shows changes as the cube spins.
+    if let (Some(s1), Some(s2)) = (screenshot(&display), {
+        std::thread::sleep(Duration::from_millis(300));
+        screenshot(&display)
+    }) {
+        assert_ne!(s1, s2, "two screenshots 0.3 s apart are the same: the cube is not spinning");
+    } else {
+        eprintln!("(no xwd: screenshots not compared)");
+    }
+
+    // A key quits: focus the window and press q.
+    xdotool(&display, &["windowfocus", "--sync", &id]);
+    xdotool(&display, &["key", "q"]);
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        if let Some(status) = program.0.try_wait().unwrap() {
+            assert!(status.success(), "spincube exited with {status}");
+            break;
+        }
+        assert!(Instant::now() < deadline, "q did not quit the program");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn without_a_display_it_says_so_and_fails() {
+    let out = Command::new(env!("CARGO_BIN_EXE_spincube"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "it exited successfully with no display");
+    assert_eq!(stderr.trim().lines().count(), 1, "more than one line: {stderr}");
+    assert!(stderr.contains("--headless"), "no hint at --headless: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
