@@ -24,7 +24,9 @@ pub fn oracles() -> Result<Oracles, String> {
     static ORACLES: OnceLock<Result<Oracles, String>> = OnceLock::new();
     ORACLES
         .get_or_init(|| {
-            if let (Some(g), Some(c)) = (std::env::var_os("FRAMES_GL_ORACLE"), std::env::var_os("FRAMES_CUBE_ORACLE")) {
+            if let (Some(g), Some(c)) =
+                (std::env::var_os("FRAMES_GL_ORACLE"), std::env::var_os("FRAMES_CUBE_ORACLE"))
+            {
                 let o = Oracles { gl_replay: g.into(), cube_ref: c.into() };
                 if o.gl_replay.is_file() && o.cube_ref.is_file() {
                     return Ok(o);
@@ -33,11 +35,17 @@ pub fn oracles() -> Result<Oracles, String> {
             }
             let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
             let o = Oracles { gl_replay: dir.join("gl_replay"), cube_ref: dir.join("cube_ref") };
-            let build =
-                Command::new("bash").arg(repo_root().join("oracle/build.sh")).arg(&o.gl_replay).arg(&o.cube_ref).output();
+            let build = Command::new("bash")
+                .arg(repo_root().join("oracle/build.sh"))
+                .arg(&o.gl_replay)
+                .arg(&o.cube_ref)
+                .output();
             match build {
                 Ok(out) if out.status.success() => Ok(o),
-                Ok(out) => Err(format!("building the oracle failed: {}", String::from_utf8_lossy(&out.stderr).trim())),
+                Ok(out) => Err(format!(
+                    "building the oracle failed: {}",
+                    String::from_utf8_lossy(&out.stderr).trim()
+                )),
                 Err(e) => Err(format!("cannot run oracle/build.sh: {e}")),
             }
         })

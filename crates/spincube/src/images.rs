@@ -33,7 +33,8 @@ fn palette() -> Vec<u8> {
 }
 
 /// 4×4 Bayer thresholds in (0, 1).
-const BAYER: [[f32; 4]; 4] = [[0.0, 8.0, 2.0, 10.0], [12.0, 4.0, 14.0, 6.0], [3.0, 11.0, 1.0, 9.0], [15.0, 7.0, 13.0, 5.0]];
+const BAYER: [[f32; 4]; 4] =
+    [[0.0, 8.0, 2.0, 10.0], [12.0, 4.0, 14.0, 6.0], [3.0, 11.0, 1.0, 9.0], [15.0, 7.0, 13.0, 5.0]];
 
 /// Palette indices for an RGBA frame, with ordered dithering: the cube's smooth colour
 /// gradients need more than 256 colours, and dithering hides the bands a palette of 256 makes.
@@ -111,7 +112,9 @@ mod tests {
                 }
                 sum as f32 / 16.0
             };
-            for (bx, by, c) in (0..8).flat_map(|bx| (0..8).flat_map(move |by| (0..3).map(move |c| (bx, by, c)))) {
+            for (bx, by, c) in
+                (0..8).flat_map(|bx| (0..8).flat_map(move |by| (0..3).map(move |c| (bx, by, c))))
+            {
                 let d = (block_mean(got, bx, by, c) - block_mean(want, bx, by, c)).abs();
                 assert!(d < 12.0, "frame {n} block ({bx}, {by}) channel {c} is off by {d}");
             }

@@ -4,6 +4,15 @@
 //! display callback sets it.
 //!
 //! `spincube --headless …` renders offscreen (EGL, no display) to a PNG or an animated GIF.
+//!
+//! The crates, and why: **winit** for the window and its events (the standard of the field;
+//! X11 and Wayland on Linux, and Windows and macOS, behind one API), **glutin** for the GL
+//! context (EGL, GLX, WGL or CGL, whichever the platform has, and EGL on a device for the
+//! surfaceless offscreen context — the same crate for both modes), and **glow** for the GL
+//! calls (thin, `unsafe`, no global state, GL 3.3 core or GLES 3 from one code path). The
+//! window and the offscreen mode share `render.rs`; only the context differs. GLUT itself is
+//! not used: its callbacks map directly onto winit's events (display → `RedrawRequested`,
+//! mouse → `MouseInput`, idle → the ticker in `about_to_wait`).
 
 mod cube;
 mod headless;

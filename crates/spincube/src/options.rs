@@ -182,7 +182,12 @@ impl Options {
                 "--raw" => raw = true,
                 "--bench" => {
                     let v = value("--bench")?;
-                    bench = Some(v.parse::<u32>().ok().filter(|n| (1..=100_000).contains(n)).ok_or_else(|| bad("--bench", &v))?);
+                    bench = Some(
+                        v.parse::<u32>()
+                            .ok()
+                            .filter(|n| (1..=100_000).contains(n))
+                            .ok_or_else(|| bad("--bench", &v))?,
+                    );
                 }
                 "--frames" => {
                     let v = value("--frames")?;

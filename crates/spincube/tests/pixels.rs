@@ -43,7 +43,10 @@ fn close(a: &[u8], b: &[u8]) -> Result<(), String> {
     if frac <= 0.002 && mean <= 0.5 {
         Ok(())
     } else {
-        Err(format!("{:.2} % of pixels differ by more than 8 levels, mean difference {mean:.2}", frac * 100.0))
+        Err(format!(
+            "{:.2} % of pixels differ by more than 8 levels, mean difference {mean:.2}",
+            frac * 100.0
+        ))
     }
 }
 
@@ -52,7 +55,10 @@ fn renderer_works(test: &str) -> bool {
     match ours((8, 8), [0.0; 3]) {
         Ok(_) => true,
         Err(e) => {
-            support::skip(test, &format!("no offscreen GL ({e}); install libegl1 libegl-mesa0 libgl1-mesa-dri"));
+            support::skip(
+                test,
+                &format!("no offscreen GL ({e}); install libegl1 libegl-mesa0 libgl1-mesa-dri"),
+            );
             false
         }
     }
@@ -92,7 +98,9 @@ fn offscreen_pixels_match_fixed_function_mesa() {
 /// alone in a fresh context.
 #[test]
 fn lecture_mistake_glclear_clears_both_buffers() {
-    let Some(oracle) = support::oracles_or_skip("lecture_mistake_glclear_clears_both_buffers") else { return };
+    let Some(oracle) = support::oracles_or_skip("lecture_mistake_glclear_clears_both_buffers") else {
+        return;
+    };
     if !renderer_works("lecture_mistake_glclear_clears_both_buffers") {
         return;
     }
