@@ -103,6 +103,7 @@ mod point;
 mod projection;
 mod quat;
 mod scalar;
+mod simd;
 pub mod space;
 mod transform;
 mod vector;

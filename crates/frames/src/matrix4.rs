@@ -112,7 +112,8 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn from_cols_array(a: [T; 16]) -> Self {
-        Self { m: core::array::from_fn(|j| core::array::from_fn(|i| a[4 * j + i])) }
+        let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15] = a;
+        Self { m: [[a0, a1, a2, a3], [a4, a5, a6, a7], [a8, a9, a10, a11], [a12, a13, a14, a15]] }
     }
 
     /// The 16 numbers in column-major order (what `glGetFloatv(GL_MODELVIEW_MATRIX)` returns).
@@ -123,7 +124,8 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn to_cols_array(self) -> [T; 16] {
-        core::array::from_fn(|k| self.m[k / 4][k % 4])
+        let [[a0, a1, a2, a3], [a4, a5, a6, a7], [a8, a9, a10, a11], [a12, a13, a14, a15]] = self.m;
+        [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15]
     }
 
     /// From columns given as arrays (`[[T; 4]; 4]`, column-major).
@@ -314,7 +316,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn transpose(self) -> Self {
-        Self { m: core::array::from_fn(|j| core::array::from_fn(|i| self.m[i][j])) }
+        Self { m: T::mat4_transpose(&self.m) }
     }
 
     /// The determinant.
@@ -374,12 +376,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn transform_point<S>(self, p: Point<T, S>) -> Point<T, S> {
-        let m = self.m;
-        Point::new_in(
-            m[0][0] * p.x + m[1][0] * p.y + m[2][0] * p.z + m[3][0],
-            m[0][1] * p.x + m[1][1] * p.y + m[2][1] * p.z + m[3][1],
-            m[0][2] * p.x + m[1][2] * p.y + m[2][2] * p.z + m[3][2],
-        )
+        Point::from_array_in(T::mat4_affine_point(&self.m, p.to_array()))
     }
 
     /// `M v` for a vector (w = 0): translation does not apply.
@@ -390,7 +387,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn transform_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
-        self.to_mat3() * v
+        Vector::from_array_in(T::mat4_linear(&self.m, v.to_array()))
     }
 
     /// `M p` followed by the division by w: the projected point.
@@ -520,7 +517,7 @@ impl<T: Real> Mul for Matrix4<T> {
     /// Matrix product: `(A * B) v = A (B v)`.
     #[inline]
     fn mul(self, b: Self) -> Self {
-        Self { m: b.m.map(|c| (self * Vector4::from_array(c)).to_array()) }
+        Self { m: T::mat4_mul(&self.m, &b.m) }
     }
 }
 
@@ -528,9 +525,7 @@ impl<T: Real> Mul<Vector4<T>> for Matrix4<T> {
     type Output = Vector4<T>;
     #[inline]
     fn mul(self, v: Vector4<T>) -> Vector4<T> {
-        let m = self.m;
-        let r = |i: usize| m[0][i] * v.x + m[1][i] * v.y + m[2][i] * v.z + m[3][i] * v.w;
-        Vector4::new(r(0), r(1), r(2), r(3))
+        Vector4::from_array(T::mat4_mul_vec4(&self.m, v.to_array()))
     }
 }
 

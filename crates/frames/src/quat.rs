@@ -202,16 +202,17 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn normalize(self) -> Result<Self, Error> {
+        let n2 = self.length_squared();
+        // The common case first: a normal, finite |q|² (NaN fails both comparisons).
+        if n2 >= T::MIN_POSITIVE && n2 < T::INFINITY {
+            return Ok(self * (T::ONE / n2.sqrt()));
+        }
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
         let m = self.max_abs();
         if m == T::ZERO {
             return Err(Error::ZeroQuaternion);
-        }
-        let n2 = self.length_squared();
-        if n2 >= T::MIN_POSITIVE && n2.is_finite() {
-            return Ok(self * (T::ONE / n2.sqrt()));
         }
         // |a|² under- or overflowed: scale the largest component to 1 first.
         let s = self.div_components(m);

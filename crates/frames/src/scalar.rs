@@ -246,11 +246,79 @@ pub trait Real:
     /// assert_eq!(Real::mul_add(2.0f32, 3.0, 1.0), 7.0);
     /// ```
     fn mul_add(self, a: Self, b: Self) -> Self;
+
+    /// `m · v` for a column-major 4×4 matrix, as `((c₀x + c₁y) + c₂z) + c₃w`. The kernels
+    /// behind [`Matrix4`](crate::Matrix4)'s products: `f32` overrides them with SSE2 on x86-64,
+    /// in the same order of operations, so the results are the same bits.
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_mul_vec4(m: &[[Self; 4]; 4], v: [Self; 4]) -> [Self; 4] {
+        let [c0, c1, c2, c3] = m;
+        let [x, y, z, w] = v;
+        [
+            c0[0] * x + c1[0] * y + c2[0] * z + c3[0] * w,
+            c0[1] * x + c1[1] * y + c2[1] * z + c3[1] * w,
+            c0[2] * x + c1[2] * y + c2[2] * z + c3[2] * w,
+            c0[3] * x + c1[3] * y + c2[3] * z + c3[3] * w,
+        ]
+    }
+
+    /// `M p` for the point `p` of an affine `M`: `((c₀x + c₁y) + c₂z) + c₃`, three rows.
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_affine_point(m: &[[Self; 4]; 4], p: [Self; 3]) -> [Self; 3] {
+        let [c0, c1, c2, c3] = m;
+        let [x, y, z] = p;
+        [
+            c0[0] * x + c1[0] * y + c2[0] * z + c3[0],
+            c0[1] * x + c1[1] * y + c2[1] * z + c3[1],
+            c0[2] * x + c1[2] * y + c2[2] * z + c3[2],
+        ]
+    }
+
+    /// `M v` for the vector `v` (w = 0): `(c₀x + c₁y) + c₂z`, three rows.
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_linear(m: &[[Self; 4]; 4], v: [Self; 3]) -> [Self; 3] {
+        let [c0, c1, c2, _] = m;
+        let [x, y, z] = v;
+        [
+            c0[0] * x + c1[0] * y + c2[0] * z,
+            c0[1] * x + c1[1] * y + c2[1] * z,
+            c0[2] * x + c1[2] * y + c2[2] * z,
+        ]
+    }
+
+    /// `a · b` for column-major 4×4 matrices; see [`Real::mat4_mul_vec4`].
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_mul(a: &[[Self; 4]; 4], b: &[[Self; 4]; 4]) -> [[Self; 4]; 4] {
+        [
+            Self::mat4_mul_vec4(a, b[0]),
+            Self::mat4_mul_vec4(a, b[1]),
+            Self::mat4_mul_vec4(a, b[2]),
+            Self::mat4_mul_vec4(a, b[3]),
+        ]
+    }
+
+    /// The transpose of a 4×4 matrix.
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_transpose(m: &[[Self; 4]; 4]) -> [[Self; 4]; 4] {
+        let [a, b, c, d] = m;
+        [
+            [a[0], b[0], c[0], d[0]],
+            [a[1], b[1], c[1], d[1]],
+            [a[2], b[2], c[2], d[2]],
+            [a[3], b[3], c[3], d[3]],
+        ]
+    }
 }
 
 macro_rules! impl_real {
-    ($t:ident) => {
+    ($t:ident $(, $kernels:ident)?) => {
         impl Real for $t {
+            $(crate::simd::$kernels!();)?
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
@@ -340,5 +408,8 @@ macro_rules! impl_real {
         }
     };
 }
+#[cfg(target_arch = "x86_64")]
+impl_real!(f32, sse2_kernels);
+#[cfg(not(target_arch = "x86_64"))]
 impl_real!(f32);
 impl_real!(f64);

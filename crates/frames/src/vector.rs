@@ -140,16 +140,17 @@ impl<T: Real, S> Vector<T, S> {
     /// ```
     #[inline]
     pub fn normalize(self) -> Result<Self, Error> {
+        let ls = self.length_squared();
+        // The common case first: a normal, finite |v|² (NaN fails both comparisons).
+        if ls >= T::MIN_POSITIVE && ls < T::INFINITY {
+            return Ok(self / ls.sqrt());
+        }
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
         let m = self.max_abs();
         if m == T::ZERO {
             return Err(Error::ZeroLength);
-        }
-        let ls = self.length_squared();
-        if ls >= T::MIN_POSITIVE && ls.is_finite() {
-            return Ok(self / ls.sqrt());
         }
         // |v|² under- or overflowed: scale the largest coordinate to 1 first.
         let s = self / m;

@@ -1,0 +1,58 @@
+//! The SIMD kernels agree with the scalar arithmetic bit for bit: same operations, same
+//! order. (On targets without the SSE2 kernels this tests the scalar code against itself.)
+
+use frames::{Mat4, Vec4};
+use proptest::prelude::*;
+
+fn scalar_mul_vec4(m: &[[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
+    core::array::from_fn(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2] + m[3][i] * v[3])
+}
+
+fn any_f32() -> impl Strategy<Value = f32> {
+    prop_oneof![8 => -1e3..1e3f32, 1 => any::<f32>(), 1 => Just(-0.0f32), 1 => Just(f32::NAN), 1 => Just(f32::INFINITY)]
+}
+
+fn bits(m: [f32; 16]) -> [u32; 16] {
+    m.map(f32::to_bits)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mat4_products_match_the_scalar_order(a in prop::array::uniform16(any_f32()), b in prop::array::uniform16(any_f32())) {
+        let (ma, mb) = (Mat4::from_cols_array(a), Mat4::from_cols_array(b));
+        let expected: [[f32; 4]; 4] = mb.m.map(|col| scalar_mul_vec4(&ma.m, col));
+        let got = (ma * mb).m;
+        // NaN payloads may differ; compare NaN-ness, and bits elsewhere (including the sign of 0).
+        for (g, e) in got.iter().flatten().zip(expected.iter().flatten()) {
+            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
+        }
+        let v = [b[0], b[5], b[10], b[15]];
+        let got = (ma * Vec4::from_array(v)).to_array();
+        let expected = scalar_mul_vec4(&ma.m, v);
+        for (g, e) in got.iter().zip(&expected) {
+            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()));
+        }
+    }
+
+    #[test]
+    fn point_and_vector_transforms_match_the_scalar_order(a in prop::array::uniform16(any_f32()), p in prop::array::uniform3(any_f32())) {
+        let m = Mat4::from_cols_array(a);
+        let c = m.m;
+        let point: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2] + c[3][i]);
+        let vector: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2]);
+        let got_p = m.transform_point(frames::Point3::from_array(p)).to_array();
+        let got_v = m.transform_vector(frames::Vec3::from_array(p)).to_array();
+        for (g, e) in got_p.iter().zip(&point).chain(got_v.iter().zip(&vector)) {
+            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
+        }
+    }
+
+    #[test]
+    fn transpose_moves_bits(a in prop::array::uniform16(any::<f32>())) {
+        let t = Mat4::from_cols_array(a).transpose().to_cols_array();
+        let expected: [f32; 16] = core::array::from_fn(|k| a[(k % 4) * 4 + k / 4]);
+        prop_assert_eq!(bits(t), bits(expected));
+    }
+}
