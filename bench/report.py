@@ -10,8 +10,8 @@ import json
 import os
 import sys
 
-CRATES = ["frames", "glam", "nalgebra", "cgmath", "ultraviolet", "euclid", "memcpy (bandwidth)"]
-COLOURS = {"frames": "#d62728", "glam": "#1f77b4", "nalgebra": "#2ca02c", "cgmath": "#9467bd",
+CRATES = ["frames", "frames, point by point", "glam", "nalgebra", "cgmath", "ultraviolet", "euclid", "memcpy (bandwidth)"]
+COLOURS = {"frames": "#d62728", "frames, point by point": "#e377c2", "glam": "#1f77b4", "nalgebra": "#2ca02c", "cgmath": "#9467bd",
            "ultraviolet": "#ff7f0e", "euclid": "#8c564b", "memcpy (bandwidth)": "#7f7f7f"}
 
 
@@ -66,7 +66,7 @@ def table(results, order):
 def svg(results, order, path):
     """Bars of time relative to glam (log scale), one row of bars per operation."""
     import math
-    crates = [c for c in CRATES if c != "memcpy (bandwidth)"]
+    crates = [c for c in CRATES if c not in ("memcpy (bandwidth)", "frames, point by point")]
     row_h, bar_h, left, width = 16 * len(crates) + 12, 14, 230, 520
     lo, hi = math.log10(0.25), math.log10(64)
     height = row_h * len(order) + 60

@@ -278,9 +278,12 @@ fn transforms(c: &mut Criterion) {
     g.finish();
 }
 
+/// Two axis–angle pairs, a vector and an interpolation parameter.
+type QuatInput = ([f32; 3], f32, [f32; 3], f32, [f32; 3], f32);
+
 fn quats(c: &mut Criterion) {
     let mut rng = Rng(3);
-    let data: Vec<([f32; 3], f32, [f32; 3], f32, [f32; 3], f32)> = inputs!(rng, INPUTS, |r: &mut Rng| (
+    let data: Vec<QuatInput> = inputs!(rng, INPUTS, |r: &mut Rng| (
         r.axis(),
         r.f() * 3.0,
         r.axis(),
@@ -475,6 +478,12 @@ fn batches(c: &mut Criterion) {
         g.throughput(Throughput::Bytes((n * 12) as u64));
         let t = frames::Transform::from_matrix(frames::Mat4::from_cols_array(m)).unwrap();
         g.bench_function("frames", |b| {
+            b.iter(|| {
+                t.transform_points(&points, &mut out);
+                black_box(&out);
+            })
+        });
+        g.bench_function("frames, point by point", |b| {
             b.iter(|| {
                 for (o, p) in out.iter_mut().zip(&points) {
                     *o = (t * frames::Point3::from_array(*p)).to_array();

@@ -474,6 +474,55 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         Normal::new_in(col(0), col(1), col(2))
     }
 
+    /// Transforms a slice of points given as `[x, y, z]` into `dst`, and returns how many were
+    /// written (the shorter of the two lengths).
+    ///
+    /// The batch path: a plain loop the compiler vectorises across points, the same arithmetic
+    /// as [`transform_point`](Self::transform_point) (so the same bits), and no allocation.
+    ///
+    /// ```
+    /// use frames::{Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
+    /// let src = [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]];
+    /// let mut dst = [[0.0; 3]; 2];
+    /// assert_eq!(t.transform_points(&src, &mut dst), 2);
+    /// assert_eq!(dst, [[1.0, 2.0, 3.0], [2.0, 3.0, 4.0]]);
+    /// ```
+    pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
+        let [c0, c1, c2, c3] = self.m.m;
+        let n = src.len().min(dst.len());
+        for (o, p) in dst[..n].iter_mut().zip(&src[..n]) {
+            let [x, y, z] = *p;
+            *o = [
+                c0[0] * x + c1[0] * y + c2[0] * z + c3[0],
+                c0[1] * x + c1[1] * y + c2[1] * z + c3[1],
+                c0[2] * x + c1[2] * y + c2[2] * z + c3[2],
+            ];
+        }
+        n
+    }
+
+    /// Transforms points given as `[x, y, z]` in place; see
+    /// [`transform_points`](Self::transform_points).
+    ///
+    /// ```
+    /// use frames::Transform;
+    /// let mut pts = [[1.0, 0.0, 0.0]];
+    /// Transform::uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
+    /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
+    /// ```
+    pub fn transform_points_in_place(&self, points: &mut [[T; 3]]) {
+        let [c0, c1, c2, c3] = self.m.m;
+        for p in points.iter_mut() {
+            let [x, y, z] = *p;
+            *p = [
+                c0[0] * x + c1[0] * y + c2[0] * z + c3[0],
+                c0[1] * x + c1[1] * y + c2[1] * z + c3[1],
+                c0[2] * x + c1[2] * y + c2[2] * z + c3[2],
+            ];
+        }
+    }
+
     /// Applies the matrix to homogeneous coordinates.
     ///
     /// ```

@@ -56,3 +56,27 @@ proptest! {
         prop_assert_eq!(bits(t), bits(expected));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+
+    /// The batch path gives the same bits as one point at a time.
+    #[test]
+    fn batch_transform_matches_single_points(pts in prop::collection::vec(prop::array::uniform3(any_f32()), 0..40),
+                                             s in 0.5..2.0f32, d in prop::array::uniform3(-10.0..10.0f32)) {
+        let t = frames::Transform::translation(frames::Vec3::from_array(d))
+            * frames::Transform::rotation_axis(0.7, frames::Vec3::new(1.0, 2.0, 3.0)).unwrap()
+            * frames::Transform::uniform_scaling(s).unwrap();
+        let mut out = vec![[0.0f32; 3]; pts.len()];
+        prop_assert_eq!(t.transform_points(&pts, &mut out), pts.len());
+        let mut in_place = pts.clone();
+        t.transform_points_in_place(&mut in_place);
+        for ((p, o), q) in pts.iter().zip(&out).zip(&in_place) {
+            let single = (t * frames::Point3::from_array(*p)).to_array();
+            for k in 0..3 {
+                prop_assert!(single[k].to_bits() == o[k].to_bits() || (single[k].is_nan() && o[k].is_nan()));
+                prop_assert!(single[k].to_bits() == q[k].to_bits() || (single[k].is_nan() && q[k].is_nan()));
+            }
+        }
+    }
+}

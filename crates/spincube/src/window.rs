@@ -103,7 +103,7 @@ impl App {
         for _ in 0..due {
             self.spin.tick();
             self.ticks += 1;
-            if self.ticks % 30 == 0 {
+            if self.ticks.is_multiple_of(30) {
                 let [a, b, c] = self.spin.theta;
                 self.log(&format!("tick {} theta {a} {b} {c}", self.ticks));
             }
