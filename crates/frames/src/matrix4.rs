@@ -347,6 +347,13 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::ZERO.inverse(), Err(Error::Singular));
     /// ```
     pub fn inverse(self) -> Result<Self, Error> {
+        T::mat4_inverse(&self.m).map(|m| Self { m })
+    }
+
+    /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
+    /// against (they agree bit for bit).
+    #[doc(hidden)]
+    pub fn inverse_scalar(self) -> Result<Self, Error> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }

@@ -301,6 +301,13 @@ pub trait Real:
         ]
     }
 
+    /// The inverse of a 4×4 matrix; see [`Matrix4::inverse`](crate::Matrix4::inverse).
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_inverse(m: &[[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
+        crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
+    }
+
     /// The transpose of a 4×4 matrix.
     #[doc(hidden)]
     #[inline]

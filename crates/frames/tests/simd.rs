@@ -80,3 +80,39 @@ proptest! {
         }
     }
 }
+
+fn matrix_entry() -> impl Strategy<Value = f32> {
+    prop_oneof![6 => -10.0..10.0f32, 1 => Just(0.0f32), 1 => Just(-0.0f32), 1 => Just(1.0f32), 1 => any::<f32>(),
+                1 => Just(f32::NAN), 1 => Just(1e-20f32), 1 => Just(1e20f32)]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 5000, ..ProptestConfig::default() })]
+
+    /// The SIMD inverse is the scalar inverse: the same errors, and the same bits.
+    #[test]
+    fn inverse_matches_the_scalar_reference(a in prop::array::uniform16(matrix_entry())) {
+        let m = Mat4::from_cols_array(a);
+        match (m.inverse(), m.inverse_scalar()) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
+            (x, y) => prop_assert_eq!(x.err(), y.err()),
+        }
+    }
+
+    /// Rank-deficient and affine matrices take the same branches too.
+    #[test]
+    fn inverse_matches_on_structured_matrices(a in prop::array::uniform12(-4i8..4), dup in 0usize..4) {
+        let mut c: [f32; 16] = core::array::from_fn(|k| if k < 12 { f32::from(a[k]) } else { [0.5, -1.0, 2.0, 1.0][k - 12] });
+        if dup > 0 {
+            // Make one column a copy of another: exactly singular.
+            for i in 0..4 {
+                c[4 * dup + i] = c[i];
+            }
+        }
+        let m = Mat4::from_cols_array(c);
+        match (m.inverse(), m.inverse_scalar()) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
+            (x, y) => prop_assert_eq!(x.err(), y.err()),
+        }
+    }
+}
