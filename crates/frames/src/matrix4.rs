@@ -327,6 +327,12 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn determinant(self) -> T {
+        T::mat4_determinant(&self.m)
+    }
+
+    /// [`determinant`](Self::determinant) without the SIMD kernel (the same bits).
+    #[doc(hidden)]
+    pub fn determinant_scalar(self) -> T {
         Cofactors::new(&self).det
     }
 
@@ -371,6 +377,40 @@ impl<T: Real> Matrix4<T> {
             // 1/det over- or underflows although the inverse may not: divide instead.
             Self { m: adj.m.map(|col| col.map(|v| v / c.det)) }
         };
+        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
+    }
+
+    /// The inverse of an affine matrix `[A d; 0 1]`, which is `[A⁻¹ −A⁻¹d; 0 1]`: a 3×3 inverse
+    /// and a product, cheaper than the general [`inverse`](Self::inverse).
+    ///
+    /// Errors: [`Error::NonFinite`] for infinite or NaN elements, [`Error::NotAffine`] unless
+    /// the last row is exactly `(0, 0, 0, 1)`, [`Error::Singular`] when `A` is singular by the
+    /// bound of [`Matrix3::inverse`], [`Error::Overflow`] when the inverse is not representable.
+    ///
+    /// ```
+    /// use frames::{Error, Mat4, Vec3};
+    /// let m = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(2.0));
+    /// let inv = m.inverse_affine().unwrap();
+    /// assert_eq!(inv * m, Mat4::IDENTITY);
+    /// assert_eq!(Mat4::perspective(1.0, 1.0, 0.1, 10.0).unwrap().inverse_affine(), Err(Error::NotAffine));
+    /// ```
+    #[inline]
+    pub fn inverse_affine(self) -> Result<Self, Error> {
+        T::mat4_affine_inverse(&self.m).map(|m| Self { m })
+    }
+
+    /// [`inverse_affine`](Self::inverse_affine) without the SIMD kernel: the reference the
+    /// kernel is tested against (they agree bit for bit).
+    #[doc(hidden)]
+    pub fn inverse_affine_scalar(self) -> Result<Self, Error> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        if !self.is_affine() {
+            return Err(Error::NotAffine);
+        }
+        let a = self.to_mat3().inverse()?;
+        let inv = Self::from_mat3_translation(a, -(a * self.translation()));
         if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 

@@ -584,13 +584,8 @@ impl<T: Real> Mul for Quaternion<T> {
     /// As rotations, `(a * b)` applies `b` first, like matrices.
     #[inline]
     fn mul(self, o: Self) -> Self {
-        let (a, b) = (self, o);
-        Self::new(
-            a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-        )
+        let [x, y, z, w] = T::quat_mul([self.x, self.y, self.z, self.w], [o.x, o.y, o.z, o.w]);
+        Self { x, y, z, w }
     }
 }
 

@@ -308,6 +308,36 @@ pub trait Real:
         crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
     }
 
+    /// The inverse of an affine 4×4 matrix; see
+    /// [`Matrix4::inverse_affine`](crate::Matrix4::inverse_affine).
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_affine_inverse(m: &[[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
+        crate::Matrix4 { m: *m }.inverse_affine_scalar().map(|x| x.m)
+    }
+
+    /// The determinant of a 4×4 matrix, by the cofactors of [`Real::mat4_inverse`].
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_determinant(m: &[[Self; 4]; 4]) -> Self {
+        crate::Matrix4 { m: *m }.determinant_scalar()
+    }
+
+    /// The Hamilton product of quaternions stored `[x, y, z, w]`, each component summed as
+    /// `((a_w·b_i ± a_x·b_j) ± a_y·b_k) ± a_z·b_l`.
+    #[doc(hidden)]
+    #[inline]
+    fn quat_mul(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
+        let [ax, ay, az, aw] = a;
+        let [bx, by, bz, bw] = b;
+        [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ]
+    }
+
     /// The transpose of a 4×4 matrix.
     #[doc(hidden)]
     #[inline]

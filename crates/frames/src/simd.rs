@@ -83,6 +83,27 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
+        fn mat4_affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::affine_inverse(m) }
+        }
+
+        #[inline]
+        fn mat4_determinant(m: &[[f32; 4]; 4]) -> f32 {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe {
+                let (s, c) = crate::simd::minors(&crate::simd::rows(&crate::simd::load(m)));
+                s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0]
+            }
+        }
+
+        #[inline]
+        fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::quat_mul(a, b) }
+        }
+
+        #[inline]
         fn mat4_transpose(m: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
             use core::arch::x86_64::*;
             // SAFETY: as above.
@@ -144,37 +165,47 @@ unsafe fn all_finite(v: &[core::arch::x86_64::__m128; 4]) -> bool {
     }
 }
 
-/// `Matrix4::inverse_scalar` for `f32` with SSE2, operation for operation: the same 2×2
-/// minors, determinant, singularity bound and adjugate sums, lane by lane, so the same bits.
-/// Signs are applied to the inputs (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even
-/// the sign of a zero agrees.
+/// The four columns of a column-major matrix.
 #[cfg(target_arch = "x86_64")]
-#[inline]
-pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    use crate::Error;
+#[inline(always)]
+pub(crate) unsafe fn load(m: &[[f32; 4]; 4]) -> [core::arch::x86_64::__m128; 4] {
     use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    // SAFETY: SSE2 is part of x86-64; unaligned loads of [f32; 4].
     unsafe {
-        let col = [
+        [
             _mm_loadu_ps(m[0].as_ptr()),
             _mm_loadu_ps(m[1].as_ptr()),
             _mm_loadu_ps(m[2].as_ptr()),
             _mm_loadu_ps(m[3].as_ptr()),
-        ];
-        if !all_finite(&col) {
-            return Err(Error::NonFinite);
-        }
-        // Rows: row[i] = (a_i0, a_i1, a_i2, a_i3).
+        ]
+    }
+}
+
+/// The 4×4 transpose of four registers.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn rows(col: &[core::arch::x86_64::__m128; 4]) -> [core::arch::x86_64::__m128; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
         let t0 = _mm_unpacklo_ps(col[0], col[1]);
         let t1 = _mm_unpacklo_ps(col[2], col[3]);
         let t2 = _mm_unpackhi_ps(col[0], col[1]);
         let t3 = _mm_unpackhi_ps(col[2], col[3]);
-        let row =
-            [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)];
+        [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)]
+    }
+}
 
-        // The six 2×2 minors of rows (0, 1) and of rows (2, 3), as the scalar code forms them:
-        // [p0q1 − q0p1, p0q2 − q0p2, p0q3 − q0p3, p1q2 − q1p2] and [p1q3 − q1p3, p2q3 − q2p3].
-        let minors = |p: __m128, q: __m128| -> ([f32; 4], [f32; 4]) {
+/// The twelve 2×2 minors of the cofactor expansion, as the scalar code forms them: of rows
+/// (0, 1) `s = [p0q1 − q0p1, p0q2 − q0p2, p0q3 − q0p3, p1q2 − q1p2, p1q3 − q1p3, p2q3 − q2p3]`,
+/// and `c` the same of rows (2, 3).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn minors(row: &[core::arch::x86_64::__m128; 4]) -> ([f32; 6], [f32; 6]) {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned stores of [f32; 4].
+    unsafe {
+        let six = |p: __m128, q: __m128| -> [f32; 6] {
             let lo = _mm_sub_ps(
                 _mm_mul_ps(
                     _mm_shuffle_ps::<{ lanes!(0, 0, 0, 1) }>(p, p),
@@ -195,15 +226,146 @@ pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::
                     _mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(p, p),
                 ),
             );
-            let (mut a, mut b) = ([0.0f32; 4], [0.0f32; 4]);
-            _mm_storeu_ps(a.as_mut_ptr(), lo);
-            _mm_storeu_ps(b.as_mut_ptr(), hi);
-            (a, b)
+            let mut out = [0.0f32; 8];
+            _mm_storeu_ps(out.as_mut_ptr(), lo);
+            _mm_storeu_ps(out.as_mut_ptr().add(4), hi);
+            [out[0], out[1], out[2], out[3], out[4], out[5]]
         };
-        let (s_lo, s_hi) = minors(row[0], row[1]);
-        let (c_lo, c_hi) = minors(row[2], row[3]);
-        let s = [s_lo[0], s_lo[1], s_lo[2], s_lo[3], s_hi[0], s_hi[1]];
-        let c = [c_lo[0], c_lo[1], c_lo[2], c_lo[3], c_hi[0], c_hi[1]];
+        (six(row[0], row[1]), six(row[2], row[3]))
+    }
+}
+
+/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, operation for operation: the cross
+/// products of `Matrix3::inverse`, its determinant and bound, the scaling by `1/det` and the
+/// product `−A⁻¹d`, lane by lane.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    use crate::Error;
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    unsafe {
+        let col = load(m);
+        // Non-finite input is only looked for once something fails: it always makes something
+        // fail (a NaN determinant or bound, or a non-finite result), and the scalar code's
+        // order of errors (non-finite first) is kept.
+        let fail = |e: Error| if all_finite(&col) { e } else { Error::NonFinite };
+        let zero = _mm_setzero_ps();
+        let last = _mm_or_ps(
+            _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
+            _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
+        );
+        if _mm_movemask_ps(last) & 8 != 0 {
+            return Err(fail(Error::NotAffine));
+        }
+        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes are
+        // 0·0 − 0·0 = +0.
+        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        let c = [col[0], col[1], col[2]];
+        let p = c.map(yzx);
+        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
+        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
+        let dots = _mm_mul_ps(c[0], r[0]);
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
+            _mm_movehl_ps(dots, dots),
+        ));
+        // Column lengths ((x² + y²) + z²)^½, the three at once: (x², y², z²) of each column
+        // gathered into lanes.
+        let q = c.map(|v| _mm_mul_ps(v, v));
+        let (lo, hi) = (_mm_unpacklo_ps(q[0], q[1]), _mm_unpackhi_ps(q[0], q[1]));
+        let xx = _mm_movelh_ps(lo, q[2]);
+        let yy = _mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(lo, q[2]);
+        let zz = _mm_shuffle_ps::<{ lanes!(0, 1, 2, 2) }>(hi, q[2]);
+        let n = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(xx, yy), zz));
+        let n1 = _mm_cvtss_f32(_mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(n, n));
+        let bound = 8.0 * f32::EPSILON * _mm_cvtss_f32(n) * n1 * _mm_cvtss_f32(_mm_movehl_ps(n, n));
+        if det.abs() <= bound || det == 0.0 {
+            return Err(fail(Error::Singular));
+        }
+        let k = 1.0 / det;
+        let s = if k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
+            let kv = _mm_set1_ps(k);
+            r.map(|x| _mm_mul_ps(x, kv))
+        } else {
+            let dv = _mm_set1_ps(det);
+            r.map(|x| _mm_div_ps(x, dv))
+        };
+        // The inverse's rows are `s`; its columns by a 3×3 transpose, w lanes set to +0.
+        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+        let (lo, hi) = (_mm_unpacklo_ps(s[0], s[1]), _mm_unpackhi_ps(s[0], s[1]));
+        let a = [
+            _mm_and_ps(_mm_movelh_ps(lo, s[2]), xyz),
+            _mm_and_ps(_mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(lo, s[2]), xyz),
+            _mm_and_ps(_mm_shuffle_ps::<{ lanes!(0, 1, 2, 2) }>(hi, s[2]), xyz),
+        ];
+        let t = col[3];
+        let at = _mm_add_ps(
+            _mm_add_ps(
+                _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
+                _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
+            ),
+            _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
+        );
+        // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
+        let d =
+            _mm_or_ps(_mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz), _mm_setr_ps(0.0, 0.0, 0.0, 1.0));
+        let inv = [a[0], a[1], a[2], d];
+        if !all_finite(&inv) {
+            return Err(fail(Error::Overflow));
+        }
+        let mut out = [[0.0f32; 4]; 4];
+        for j in 0..4 {
+            _mm_storeu_ps(out[j].as_mut_ptr(), inv[j]);
+        }
+        Ok(out)
+    }
+}
+
+/// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
+/// are `b`'s lanes permuted with signs flipped on the inputs, as `Real::quat_mul` sums them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    unsafe {
+        let (va, vb) = (_mm_loadu_ps(a.as_ptr()), _mm_loadu_ps(b.as_ptr()));
+        let sign = |x: i32, y: i32, z: i32, w: i32| _mm_castsi128_ps(_mm_setr_epi32(x, y, z, w));
+        let n = i32::MIN;
+        let b1 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(3, 2, 1, 0) }>(vb, vb), sign(0, n, 0, n));
+        let b2 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(2, 3, 0, 1) }>(vb, vb), sign(0, 0, n, n));
+        let b3 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(1, 0, 3, 2) }>(vb, vb), sign(n, 0, 0, n));
+        let ax = _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(va, va);
+        let ay = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(va, va);
+        let az = _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(va, va);
+        let aw = _mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(va, va);
+        let s = _mm_add_ps(_mm_mul_ps(aw, vb), _mm_mul_ps(ax, b1));
+        let s = _mm_add_ps(s, _mm_mul_ps(ay, b2));
+        let s = _mm_add_ps(s, _mm_mul_ps(az, b3));
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), s);
+        out
+    }
+}
+
+/// `Matrix4::inverse_scalar` for `f32` with SSE2, operation for operation: the same 2×2
+/// minors, determinant, singularity bound and adjugate sums, lane by lane, so the same bits.
+/// Signs are applied to the inputs (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even
+/// the sign of a zero agrees.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    use crate::Error;
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    unsafe {
+        let col = load(m);
+        if !all_finite(&col) {
+            return Err(Error::NonFinite);
+        }
+        let row = rows(&col);
+        let (s, c) = minors(&row);
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
 
         // Hadamard's bound from the column norms: (((16ε·n₀)·n₁)·n₂)·n₃.

@@ -281,16 +281,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// assert_eq!(Transform::from_matrix(Mat4::ZERO), Err(Error::NotAffine));
     /// ```
     pub fn from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
-        if !m.is_finite() {
-            return Err(Error::NonFinite);
-        }
-        if !m.is_affine() {
-            return Err(Error::NotAffine);
-        }
-        let a = m.to_mat3().inverse()?;
-        // inverse of [A d; 0 1] is [A⁻¹ −A⁻¹d; 0 1]
-        let d = -(a * m.translation());
-        Self::from_parts(m, Matrix4::from_mat3_translation(a, d)).finite()
+        Ok(Self::from_parts(m, m.inverse_affine()?))
     }
 
     /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.

@@ -116,3 +116,61 @@ proptest! {
         }
     }
 }
+
+fn same(g: f32, e: f32) -> bool {
+    g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan())
+}
+
+/// Affine matrices, mostly invertible, with a few special values mixed in.
+fn affine_f32() -> impl Strategy<Value = [f32; 16]> {
+    (prop::array::uniform12(any_f32()), prop_oneof![8 => Just(false), 1 => Just(true)], any::<f32>())
+        .prop_map(|(a, bad_row, x)| {
+            let mut m = [0.0f32; 16];
+            for j in 0..4 {
+                m[4 * j..4 * j + 3].copy_from_slice(&a[3 * j..3 * j + 3]);
+            }
+            m[15] = 1.0;
+            if bad_row {
+                m[7] = x;
+            }
+            m
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn affine_inverse_matches_the_scalar_reference(a in affine_f32()) {
+        let m = Mat4::from_cols_array(a);
+        match (m.inverse_affine(), m.inverse_affine_scalar()) {
+            (Ok(g), Ok(e)) => {
+                for (g, e) in g.to_cols_array().iter().zip(&e.to_cols_array()) {
+                    prop_assert!(same(*g, *e), "{} vs {}", g, e);
+                }
+            }
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
+    #[test]
+    fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
+        let m = Mat4::from_cols_array(a);
+        prop_assert!(same(m.determinant(), m.determinant_scalar()));
+    }
+
+    #[test]
+    fn quaternion_product_matches_the_scalar_order(a in prop::array::uniform4(any_f32()), b in prop::array::uniform4(any_f32())) {
+        let (p, q) = (frames::Quat::new(a[3], a[0], a[1], a[2]), frames::Quat::new(b[3], b[0], b[1], b[2]));
+        let r = p * q;
+        let e = [
+            p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+            p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x,
+            p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w,
+            p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
+        ];
+        for (g, e) in [r.x, r.y, r.z, r.w].iter().zip(&e) {
+            prop_assert!(same(*g, *e), "{} vs {}", g, e);
+        }
+    }
+}
