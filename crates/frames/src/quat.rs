@@ -415,8 +415,9 @@ impl<T: Real> Quaternion<T> {
 
     /// The unit quaternion of a rotation matrix, accurate at every angle including 180°.
     ///
-    /// Shepperd's method: it takes the square root of the largest of `1 + trace` and
-    /// `1 + 2mᵢᵢ − trace`, so it never divides by a small number. The result has `w ≥ 0`.
+    /// Shepperd's method: it builds the quaternion from whichever of `1 + trace` and
+    /// `1 + 2mᵢᵢ − trace` is largest (four times the square of the largest component), so it
+    /// never divides by a small number, and normalises once. The result has `w ≥ 0`.
     /// A matrix with a non-positive determinant (a reflection or a singular matrix) is
     /// [`Error::NotRotation`]; non-finite input is [`Error::NonFinite`]. A matrix that is
     /// close to a rotation gives a nearby unit quaternion.
@@ -430,31 +431,30 @@ impl<T: Real> Quaternion<T> {
     /// assert!(Quat::from_mat3(Mat3::from_diagonal(frames::Vec3::new(-1.0, 1.0, 1.0))).is_err());
     /// ```
     pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
-        if !m.is_finite() {
-            return Err(Error::NonFinite);
-        }
-        if m.determinant() <= T::ZERO {
-            return Err(Error::NotRotation);
+        let det = m.determinant();
+        // NaN fails `det > 0` too; any non-finite element makes the determinant or the
+        // quaternion below non-finite, so finiteness is only checked on the way out.
+        if !(det > T::ZERO) {
+            return Err(if m.is_finite() { Error::NotRotation } else { Error::NonFinite });
         }
         let a = |r: usize, c: usize| m.m[c][r];
         let (m00, m11, m22) = (a(0, 0), a(1, 1), a(2, 2));
         let trace = m00 + m11 + m22;
         let one = T::ONE;
-        let quarter = T::HALF * T::HALF;
+        // Each candidate is 4·(largest component)·q, so one normalisation finishes it (and the
+        // square root of that term is never needed).
+        let (d21, d02, d10) = (a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
+        let (s01, s02, s12) = (a(0, 1) + a(1, 0), a(0, 2) + a(2, 0), a(1, 2) + a(2, 1));
         let q = if trace > m00 && trace > m11 && trace > m22 {
-            let s = (one + trace).sqrt() * T::TWO; // 4w
-            Self::new(s * quarter, (a(2, 1) - a(1, 2)) / s, (a(0, 2) - a(2, 0)) / s, (a(1, 0) - a(0, 1)) / s)
+            Self::new(one + trace, d21, d02, d10)
         } else if m00 >= m11 && m00 >= m22 {
-            let s = (one + m00 - m11 - m22).sqrt() * T::TWO; // 4x
-            Self::new((a(2, 1) - a(1, 2)) / s, s * quarter, (a(0, 1) + a(1, 0)) / s, (a(0, 2) + a(2, 0)) / s)
+            Self::new(d21, one + m00 - m11 - m22, s01, s02)
         } else if m11 >= m22 {
-            let s = (one + m11 - m00 - m22).sqrt() * T::TWO; // 4y
-            Self::new((a(0, 2) - a(2, 0)) / s, (a(0, 1) + a(1, 0)) / s, s * quarter, (a(1, 2) + a(2, 1)) / s)
+            Self::new(d02, s01, one + m11 - m00 - m22, s12)
         } else {
-            let s = (one + m22 - m00 - m11).sqrt() * T::TWO; // 4z
-            Self::new((a(1, 0) - a(0, 1)) / s, (a(0, 2) + a(2, 0)) / s, (a(1, 2) + a(2, 1)) / s, s * quarter)
+            Self::new(d10, s02, s12, one + m22 - m00 - m11)
         };
-        let q = if q.w < T::ZERO { -q } else { q };
+        let q = q * if q.w < T::ZERO { -one } else { one };
         q.normalize()
     }
 
@@ -509,9 +509,9 @@ impl<T: Real> Quaternion<T> {
         let b = if self.dot(b) < T::ZERO { -b } else { b };
         let theta = T::TWO * (self - b).length().atan2((self + b).length());
         // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ
-        let s = sinc(theta);
-        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta) / s;
-        let wb = t * sinc(t * theta) / s;
+        let r = T::ONE / sinc(theta);
+        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta) * r;
+        let wb = t * sinc(t * theta) * r;
         let q = self * wa + b * wb;
         q * (T::ONE / q.length())
     }
@@ -531,8 +531,35 @@ impl<T: Real> Quaternion<T> {
 /// `sin(x)/x`, accurate near 0.
 #[inline]
 fn sinc<T: Real>(x: T) -> T {
-    // Below ε^(1/4) the dropped term x⁴/120 is under ε/120: the series is exact to rounding.
-    if x.abs() < T::EPSILON.sqrt().sqrt() { T::ONE - x * x / T::from_f64(6.0) } else { x.sin() / x }
+    // (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x².
+    const C: [f64; 12] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+        -1.0 / 121_645_100_408_832_000.0,
+        1.0 / 51_090_942_171_709_440_000.0,
+        -1.0 / 25_852_016_738_884_976_640_000.0,
+    ];
+    // On |x| ≤ π/2 (every angle slerp meets for t in [0, 1]) the first dropped term is below
+    // 4e-12 with 8 terms (f32) and 4e-21 with 12 (f64): the series is exact to rounding, and a
+    // polynomial is far cheaper than `sin`.
+    if x.abs() <= T::from_f64(core::f64::consts::FRAC_PI_2) {
+        let n = if T::EPSILON > T::from_f64(1e-10) { 8 } else { 12 };
+        let x2 = x * x;
+        let mut acc = T::from_f64(C[n - 1]);
+        for &c in C[..n - 1].iter().rev() {
+            acc = acc * x2 + T::from_f64(c);
+        }
+        acc
+    } else {
+        x.sin() / x
+    }
 }
 
 impl<T: Real> Default for Quaternion<T> {
