@@ -380,6 +380,26 @@ impl<T: Real> Matrix4<T> {
         if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 
+    /// [`transform_point`](Self::transform_point) for a slice of points `[x, y, z]` into `dst`
+    /// (the last row is ignored, as there); returns how many were written, the shorter of the
+    /// two lengths. The same batch kernel as
+    /// [`Affine::transform_points`](crate::Affine::transform_points), and the same bits as
+    /// point by point.
+    ///
+    /// ```
+    /// use frames::{Mat4, Vec3};
+    /// let m = Mat4::from_translation(Vec3::new(0.0, 0.0, 1.0));
+    /// let mut out = [[0.0; 3]; 2];
+    /// assert_eq!(m.transform_points(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], &mut out), 2);
+    /// assert_eq!(out, [[1.0, 0.0, 1.0], [0.0, 1.0, 1.0]]);
+    /// ```
+    #[inline]
+    pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
+        let n = src.len().min(dst.len());
+        T::mat4_affine_points(&self.m, &src[..n], &mut dst[..n]);
+        n
+    }
+
     /// The inverse of an affine matrix `[A d; 0 1]`, which is `[A⁻¹ −A⁻¹d; 0 1]`: a 3×3 inverse
     /// and a product, cheaper than the general [`inverse`](Self::inverse).
     ///

@@ -434,7 +434,7 @@ impl<T: Real> Quaternion<T> {
         let det = m.determinant();
         // NaN fails `det > 0` too; any non-finite element makes the determinant or the
         // quaternion below non-finite, so finiteness is only checked on the way out.
-        if !(det > T::ZERO) {
+        if det.is_nan() || det <= T::ZERO {
             return Err(if m.is_finite() { Error::NotRotation } else { Error::NonFinite });
         }
         let a = |r: usize, c: usize| m.m[c][r];

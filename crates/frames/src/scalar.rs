@@ -338,6 +338,25 @@ pub trait Real:
         ]
     }
 
+    /// `dst[i] = M src[i]` for the points of an affine `M`, over the shorter of the two
+    /// slices, each as [`Real::mat4_affine_point`] computes it (the same bits).
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_affine_points(m: &[[Self; 4]; 4], src: &[[Self; 3]], dst: &mut [[Self; 3]]) {
+        for (o, p) in dst.iter_mut().zip(src) {
+            *o = Self::mat4_affine_point(m, *p);
+        }
+    }
+
+    /// [`Real::mat4_affine_points`] in place.
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_affine_points_in_place(m: &[[Self; 4]; 4], points: &mut [[Self; 3]]) {
+        for p in points.iter_mut() {
+            *p = Self::mat4_affine_point(m, *p);
+        }
+    }
+
     /// The transpose of a 4×4 matrix.
     #[doc(hidden)]
     #[inline]

@@ -104,6 +104,20 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
+        fn mat4_affine_points(m: &[[f32; 4]; 4], src: &[[f32; 3]], dst: &mut [[f32; 3]]) {
+            let n = src.len().min(dst.len());
+            // SAFETY: both slices hold at least `n` points, and a `&mut` cannot overlap `src`.
+            unsafe { crate::simd::affine_points(m, src.as_ptr().cast(), dst.as_mut_ptr().cast(), n) }
+        }
+
+        #[inline]
+        fn mat4_affine_points_in_place(m: &[[f32; 4]; 4], points: &mut [[f32; 3]]) {
+            let p: *mut f32 = points.as_mut_ptr().cast();
+            // SAFETY: the kernel allows `src == dst`.
+            unsafe { crate::simd::affine_points(m, p, p, points.len()) }
+        }
+
+        #[inline]
         fn mat4_transpose(m: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
             use core::arch::x86_64::*;
             // SAFETY: as above.
@@ -420,5 +434,122 @@ pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::
             _mm_storeu_ps(out[j].as_mut_ptr(), inv[j]);
         }
         Ok(out)
+    }
+}
+
+/// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
+/// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `Real::mat4_affine_point`, so the same bits. AVX when the
+/// CPU has it (checked at run time), else SSE2; no FMA, which would round differently.
+///
+/// # Safety
+/// `src` and `dst` must be valid for `n` points; they may be the same pointer (each block is
+/// read before it is written) but must not otherwise overlap.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) unsafe fn affine_points(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) {
+    // SAFETY: forwarded from the caller; AVX only when detected.
+    unsafe {
+        let done = if n >= 8 && std::is_x86_feature_detected!("avx") {
+            affine_points_avx(m, src, dst, n)
+        } else {
+            0
+        };
+        let done = done + affine_points_sse2(m, src.add(3 * done), dst.add(3 * done), n - done);
+        for i in done..n {
+            let p = [*src.add(3 * i), *src.add(3 * i + 1), *src.add(3 * i + 2)];
+            let [x, y, z] = <f32 as crate::Real>::mat4_affine_point(m, p);
+            *dst.add(3 * i) = x;
+            *dst.add(3 * i + 1) = y;
+            *dst.add(3 * i + 2) = z;
+        }
+    }
+}
+
+/// Twelve floats (four points) in three registers `a, b, c` give three output registers
+/// without transposing: output lane k belongs to point ⌊(12j + k)/3⌋, row (12j + k) mod 3.
+/// The shuffles broadcast each point's x, y, z to its lanes; `col` holds the matrix columns
+/// laid out by the same row pattern (rows 0120, 1201, 2012).
+macro_rules! four_points {
+    ($shuf:ident, $add:ident, $mul:ident, $a:expr, $b:expr, $c:expr, $col:expr) => {{
+        let (a, b, c) = ($a, $b, $c);
+        let col = $col;
+        let row = |k: usize, x, y, z| {
+            $add($add($add($mul(col[k][0], x), $mul(col[k][1], y)), $mul(col[k][2], z)), col[k][3])
+        };
+        let y01 = $shuf::<{ lanes!(1, 1, 0, 0) }>(a, b);
+        let z01 = $shuf::<{ lanes!(2, 2, 1, 1) }>(a, b);
+        let x23 = $shuf::<{ lanes!(2, 2, 1, 1) }>(b, c);
+        let y23 = $shuf::<{ lanes!(3, 3, 2, 2) }>(b, c);
+        let o0 = row(
+            0,
+            $shuf::<{ lanes!(0, 0, 0, 3) }>(a, a),
+            $shuf::<{ lanes!(0, 0, 0, 2) }>(y01, y01),
+            $shuf::<{ lanes!(0, 0, 0, 2) }>(z01, z01),
+        );
+        let o1 = row(
+            1,
+            $shuf::<{ lanes!(3, 3, 2, 2) }>(a, b),
+            $shuf::<{ lanes!(0, 0, 3, 3) }>(b, b),
+            $shuf::<{ lanes!(1, 1, 0, 0) }>(b, c),
+        );
+        let o2 = row(
+            2,
+            $shuf::<{ lanes!(0, 2, 2, 2) }>(x23, x23),
+            $shuf::<{ lanes!(0, 2, 2, 2) }>(y23, y23),
+            $shuf::<{ lanes!(0, 3, 3, 3) }>(c, c),
+        );
+        (o0, o1, o2)
+    }};
+}
+
+/// The matrix entries for the three output patterns: `[pattern][column]`, lanes by row.
+#[cfg(target_arch = "x86_64")]
+fn pattern_columns(m: &[[f32; 4]; 4]) -> [[[f32; 4]; 4]; 3] {
+    const ROWS: [[usize; 4]; 3] = [[0, 1, 2, 0], [1, 2, 0, 1], [2, 0, 1, 2]];
+    ROWS.map(|rows| core::array::from_fn(|j| rows.map(|r| m[j][r])))
+}
+
+/// The SSE2 loop over blocks of four points; returns how many points it did.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+unsafe fn affine_points_sse2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) -> usize {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the caller's pointers are valid for `n` points.
+    unsafe {
+        let col = pattern_columns(m).map(|p| p.map(|c| _mm_loadu_ps(c.as_ptr())));
+        let blocks = n / 4;
+        for i in 0..blocks {
+            let (s, d) = (src.add(12 * i), dst.add(12 * i));
+            let (a, b, c) = (_mm_loadu_ps(s), _mm_loadu_ps(s.add(4)), _mm_loadu_ps(s.add(8)));
+            let (o0, o1, o2) = four_points!(_mm_shuffle_ps, _mm_add_ps, _mm_mul_ps, a, b, c, &col);
+            _mm_storeu_ps(d, o0);
+            _mm_storeu_ps(d.add(4), o1);
+            _mm_storeu_ps(d.add(8), o2);
+        }
+        4 * blocks
+    }
+}
+
+/// The AVX loop over blocks of eight points, four in each 128-bit half (AVX shuffles stay
+/// within halves); returns how many points it did.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn affine_points_avx(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) -> usize {
+    use core::arch::x86_64::*;
+    // SAFETY: AVX is enabled by the caller's detection; pointers valid for `n` points.
+    unsafe {
+        let col = pattern_columns(m)
+            .map(|p| p.map(|c| _mm256_set_m128(_mm_loadu_ps(c.as_ptr()), _mm_loadu_ps(c.as_ptr()))));
+        let blocks = n / 8;
+        let load = |p: *const f32| _mm256_loadu2_m128(p.add(12), p);
+        for i in 0..blocks {
+            let (s, d) = (src.add(24 * i), dst.add(24 * i));
+            let (a, b, c) = (load(s), load(s.add(4)), load(s.add(8)));
+            let (o0, o1, o2) = four_points!(_mm256_shuffle_ps, _mm256_add_ps, _mm256_mul_ps, a, b, c, &col);
+            _mm256_storeu2_m128(d.add(12), d, o0);
+            _mm256_storeu2_m128(d.add(16), d.add(4), o1);
+            _mm256_storeu2_m128(d.add(20), d.add(8), o2);
+        }
+        8 * blocks
     }
 }

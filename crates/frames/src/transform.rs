@@ -468,8 +468,11 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// Transforms a slice of points given as `[x, y, z]` into `dst`, and returns how many were
     /// written (the shorter of the two lengths).
     ///
-    /// The batch path: a plain loop the compiler vectorises across points, the same arithmetic
-    /// as [`transform_point`](Self::transform_point) (so the same bits), and no allocation.
+    /// The batch path, with the arithmetic of [`transform_point`](Self::transform_point) (so
+    /// the same bits) and no allocation. For `f32` on x86-64 it runs eight points at a time
+    /// with AVX when the CPU has it (detected at run time) and four with SSE2 otherwise; no FMA,
+    /// which would round differently. With the `rayon` feature,
+    /// [`par_transform_points`](Self::par_transform_points) splits it across threads.
     ///
     /// ```
     /// use frames::{Transform, Vec3};
@@ -479,17 +482,10 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(t.transform_points(&src, &mut dst), 2);
     /// assert_eq!(dst, [[1.0, 2.0, 3.0], [2.0, 3.0, 4.0]]);
     /// ```
+    #[inline]
     pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
-        let [c0, c1, c2, c3] = self.m.m;
         let n = src.len().min(dst.len());
-        for (o, p) in dst[..n].iter_mut().zip(&src[..n]) {
-            let [x, y, z] = *p;
-            *o = [
-                c0[0] * x + c1[0] * y + c2[0] * z + c3[0],
-                c0[1] * x + c1[1] * y + c2[1] * z + c3[1],
-                c0[2] * x + c1[2] * y + c2[2] * z + c3[2],
-            ];
-        }
+        T::mat4_affine_points(&self.m.m, &src[..n], &mut dst[..n]);
         n
     }
 
@@ -502,16 +498,49 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// Transform::uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
     /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
     /// ```
+    #[inline]
     pub fn transform_points_in_place(&self, points: &mut [[T; 3]]) {
-        let [c0, c1, c2, c3] = self.m.m;
-        for p in points.iter_mut() {
-            let [x, y, z] = *p;
-            *p = [
-                c0[0] * x + c1[0] * y + c2[0] * z + c3[0],
-                c0[1] * x + c1[1] * y + c2[1] * z + c3[1],
-                c0[2] * x + c1[2] * y + c2[2] * z + c3[2],
-            ];
-        }
+        T::mat4_affine_points_in_place(&self.m.m, points);
+    }
+
+    /// [`transform_points`](Self::transform_points) split across rayon's threads, in chunks
+    /// of 16,384 points (the same bits as the single-threaded path). Needs the `rayon`
+    /// feature.
+    ///
+    /// ```
+    /// use frames::{Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 0.0, 0.0));
+    /// let src = vec![[0.0f32; 3]; 100_000];
+    /// let mut dst = vec![[0.0f32; 3]; 100_000];
+    /// assert_eq!(t.par_transform_points(&src, &mut dst), 100_000);
+    /// assert!(dst.iter().all(|p| *p == [1.0, 0.0, 0.0]));
+    /// ```
+    #[cfg(feature = "rayon")]
+    pub fn par_transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
+        use rayon::prelude::*;
+        let n = src.len().min(dst.len());
+        let m = self.m.m;
+        dst[..n]
+            .par_chunks_mut(PAR_CHUNK)
+            .zip(src[..n].par_chunks(PAR_CHUNK))
+            .for_each(|(d, s)| T::mat4_affine_points(&m, s, d));
+        n
+    }
+
+    /// [`transform_points_in_place`](Self::transform_points_in_place) split across rayon's
+    /// threads; see [`par_transform_points`](Self::par_transform_points).
+    ///
+    /// ```
+    /// use frames::Transform;
+    /// let mut pts = vec![[1.0f32, 2.0, 3.0]; 50_000];
+    /// Transform::uniform_scaling(2.0).unwrap().par_transform_points_in_place(&mut pts);
+    /// assert!(pts.iter().all(|p| *p == [2.0, 4.0, 6.0]));
+    /// ```
+    #[cfg(feature = "rayon")]
+    pub fn par_transform_points_in_place(&self, points: &mut [[T; 3]]) {
+        use rayon::prelude::*;
+        let m = self.m.m;
+        points.par_chunks_mut(PAR_CHUNK).for_each(|p| T::mat4_affine_points_in_place(&m, p));
     }
 
     /// Applies the matrix to homogeneous coordinates.
@@ -562,6 +591,10 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         self.m.is_finite() && self.inv.is_finite()
     }
 }
+
+/// Points per rayon task: 192 KiB of `f32` input, enough to dwarf the cost of a task.
+#[cfg(feature = "rayon")]
+const PAR_CHUNK: usize = 16_384;
 
 impl<T: Real, A, B, C> Mul<Affine<T, A, B>> for Affine<T, B, C> {
     type Output = Affine<T, A, C>;

@@ -174,3 +174,52 @@ proptest! {
         }
     }
 }
+
+/// Long batches, starting at every offset modulo the AVX block and ending anywhere, agree
+/// with one point at a time; so does the threaded path (with the `rayon` feature).
+#[test]
+fn long_batches_match_single_points() {
+    let t = frames::Transform::translation(frames::Vec3::new(0.5, -2.0, 3.0))
+        * frames::Transform::rotation_axis(1.1, frames::Vec3::new(-1.0, 2.0, 0.5)).unwrap()
+        * frames::Transform::scaling(1.5, 0.25, 3.0).unwrap();
+    let mut s = 0x9e37_79b9_7f4a_7c15u64;
+    let mut f = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        ((s >> 40) as f32 / (1u64 << 24) as f32 - 0.5) * 200.0
+    };
+    let pts: Vec<[f32; 3]> = (0..40_011).map(|_| [f(), f(), f()]).collect();
+    let expected: Vec<[f32; 3]> =
+        pts.iter().map(|p| (t * frames::Point3::from_array(*p)).to_array()).collect();
+    let bits = |v: &[[f32; 3]]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for start in 0..9 {
+        let src = &pts[start..];
+        let mut out = vec![[0.0f32; 3]; src.len()];
+        assert_eq!(t.transform_points(src, &mut out), src.len());
+        assert_eq!(bits(&out), bits(&expected[start..]), "offset {start}");
+        let mut m_out = vec![[0.0f32; 3]; src.len()];
+        t.matrix().transform_points(src, &mut m_out);
+        assert_eq!(bits(&m_out), bits(&expected[start..]));
+        let mut in_place = src.to_vec();
+        t.transform_points_in_place(&mut in_place);
+        assert_eq!(bits(&in_place), bits(&expected[start..]));
+        #[cfg(feature = "rayon")]
+        {
+            let mut par = vec![[0.0f32; 3]; src.len()];
+            assert_eq!(t.par_transform_points(src, &mut par), src.len());
+            assert_eq!(bits(&par), bits(&expected[start..]));
+            let mut par_in_place = src.to_vec();
+            t.par_transform_points_in_place(&mut par_in_place);
+            assert_eq!(bits(&par_in_place), bits(&expected[start..]));
+        }
+    }
+    // f64 takes the scalar path; the same agreement.
+    let td: frames::DTransform = frames::Transform::cast(&t);
+    let pd: Vec<[f64; 3]> = pts.iter().take(1000).map(|p| p.map(f64::from)).collect();
+    let mut od = vec![[0.0f64; 3]; pd.len()];
+    td.transform_points(&pd, &mut od);
+    for (p, o) in pd.iter().zip(&od) {
+        assert_eq!((td * frames::DPoint3::from_array(*p)).to_array(), *o);
+    }
+}
