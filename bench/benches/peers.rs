@@ -171,13 +171,42 @@ fn mat4(c: &mut Criterion) {
         "ultraviolet" => uv(&p.0) * ultraviolet::Vec4::from(p.1),
     );
     each!("affine inverse", affines.clone(), |m|
-        "frames" => frames::Transform::from_matrix(fr(m)).ok(),
+        "frames" => fr(m).inverse_affine().ok(),
         "glam" => glam::Affine3A::from_mat4(gl(m)).inverse(),
         "nalgebra" => nalgebra::Affine3::from_matrix_unchecked(na(m)).inverse(),
         "cgmath" => cgmath::SquareMatrix::invert(&cg(m)),
         "ultraviolet" => uv(m).inversed(),
         "euclid" => eu(m).inverse(),
     );
+}
+
+fn mat3(c: &mut Criterion) {
+    let mut rng = Rng(7);
+    let lin = |r: &mut Rng| -> [f32; 9] {
+        let m = r.general();
+        [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]
+    };
+    let pairs: Vec<([f32; 9], [f32; 9])> = inputs!(rng, INPUTS, |r: &mut Rng| (lin(r), lin(r)));
+    let fr = |m: &[f32; 9]| frames::Mat3::from_cols_array(*m);
+    let gl = |m: &[f32; 9]| glam::Mat3::from_cols_array(m);
+    let na = |m: &[f32; 9]| nalgebra::Matrix3::<f32>::from_column_slice(m);
+    let cg = |m: &[f32; 9]| -> cgmath::Matrix3<f32> { *<&cgmath::Matrix3<f32>>::from(m) };
+    let uv = |m: &[f32; 9]| ultraviolet::Mat3::from(*m);
+    macro_rules! group {
+        ($name:literal, |$p:ident| $fr:expr, $gl:expr, $na:expr, $cg:expr, $uv:expr) => {{
+            let mut g = settings(c, $name);
+            run(&mut g, "frames", &pairs, |$p| $fr);
+            run(&mut g, "glam", &pairs, |$p| $gl);
+            run(&mut g, "nalgebra", &pairs, |$p| $na);
+            run(&mut g, "cgmath", &pairs, |$p| $cg);
+            run(&mut g, "ultraviolet", &pairs, |$p| $uv);
+            g.finish();
+        }};
+    }
+    group!("mat3 multiply", |p| fr(&p.0) * fr(&p.1), gl(&p.0) * gl(&p.1), na(&p.0) * na(&p.1), cg(&p.0) * cg(&p.1), uv(&p.0) * uv(&p.1));
+    group!("mat3 inverse", |p| fr(&p.0).inverse().ok(), gl(&p.0).inverse(), na(&p.0).try_inverse(), cgmath::SquareMatrix::invert(&cg(&p.0)), uv(&p.0).inversed());
+    group!("mat3 transpose", |p| fr(&p.0).transpose(), gl(&p.0).transpose(), na(&p.0).transpose(), cgmath::Matrix::transpose(&cg(&p.0)), uv(&p.0).transposed());
+    group!("mat3 determinant", |p| fr(&p.0).determinant(), gl(&p.0).determinant(), na(&p.0).determinant(), cgmath::SquareMatrix::determinant(&cg(&p.0)), uv(&p.0).determinant());
 }
 
 fn transforms(c: &mut Criterion) {
@@ -234,10 +263,8 @@ fn transforms(c: &mut Criterion) {
     let params: Vec<([f32; 3], [f32; 3], f32)> =
         inputs!(rng, INPUTS, |r: &mut Rng| (r.v3(), r.axis(), r.f() * 3.0));
     run(&mut g, "frames", &params, |(p0, u, a)| {
-        let d = frames::Vec3::from_array(*p0);
-        frames::Transform::translation(d)
-            * frames::Transform::rotation_axis(*a, frames::Vec3::from_array(*u)).unwrap()
-            * frames::Transform::translation(-d)
+        // the library's constructor for the lecture's C (closed form, with its inverse)
+        frames::Transform::rotation_about(*a, frames::Vec3::from_array(*u), frames::Point3::from_array(*p0)).unwrap()
     });
     run(&mut g, "glam", &params, |(p0, u, a)| {
         let d = glam::Vec3::from_array(*p0);
@@ -500,6 +527,29 @@ fn batches(c: &mut Criterion) {
                 black_box(&out);
             })
         });
+        g.bench_function("frames, rayon (2 threads)", |b| {
+            b.iter(|| {
+                t.par_transform_points(&points, &mut out);
+                black_box(&out);
+            })
+        });
+        // ultraviolet's wide types: eight points to structure-of-arrays and back.
+        let col = |j: usize| ultraviolet::Vec3x8::splat(ultraviolet::Vec3::new(m[4 * j], m[4 * j + 1], m[4 * j + 2]));
+        let um = ultraviolet::Mat3x8::new(col(0), col(1), col(2));
+        let ut = ultraviolet::Vec3x8::splat(ultraviolet::Vec3::new(m[12], m[13], m[14]));
+        g.bench_function("ultraviolet Vec3x8", |b| {
+            b.iter(|| {
+                // n is a multiple of 8
+                for (s, d) in points.chunks_exact(8).zip(out.chunks_exact_mut(8)) {
+                    let v: [ultraviolet::Vec3; 8] = core::array::from_fn(|k| ultraviolet::Vec3::from(s[k]));
+                    let r: [ultraviolet::Vec3; 8] = (um * ultraviolet::Vec3x8::from(v) + ut).into();
+                    for (o, p) in d.iter_mut().zip(r) {
+                        *o = p.into();
+                    }
+                }
+                black_box(&out);
+            })
+        });
         g.bench_function("memcpy (bandwidth)", |b| {
             b.iter(|| {
                 out.copy_from_slice(&points);
@@ -561,5 +611,5 @@ fn f64_ops(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, mat4, transforms, quats, vectors, batches, f64_ops);
+criterion_group!(benches, mat4, mat3, transforms, quats, vectors, batches, f64_ops);
 criterion_main!(benches);

@@ -417,7 +417,9 @@ impl<T: Real> Quaternion<T> {
     ///
     /// Shepperd's method: it builds the quaternion from whichever of `1 + trace` and
     /// `1 + 2mᵢᵢ − trace` is largest (four times the square of the largest component), so it
-    /// never divides by a small number, and normalises once. The result has `w ≥ 0`.
+    /// never divides by a small number, and normalises once. The result has `w ≥ 0`. In `f32`
+    /// it is within 2·ε of the quaternion of the same matrix computed in `f64` (measured worst
+    /// 1.24·ε over 200,000 random rotations, `tests/accuracy.rs`).
     /// A matrix with a non-positive determinant (a reflection or a singular matrix) is
     /// [`Error::NotRotation`]; non-finite input is [`Error::NonFinite`]. A matrix that is
     /// close to a rotation gives a nearby unit quaternion.
@@ -496,7 +498,9 @@ impl<T: Real> Quaternion<T> {
     /// Inputs should be unit quaternions; the result is normalised. The angle between the two
     /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle, and the
     /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc`, so nearly equal inputs need no
-    /// special case. `b` is negated when `a·b < 0` (same rotation, shorter way).
+    /// special case. `b` is negated when `a·b < 0` (same rotation, shorter way). `sinc` is its
+    /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
+    /// the textbook formula evaluated in `f64` (measured worst 1.41·ε, `tests/accuracy.rs`).
     ///
     /// ```
     /// use frames::Quat;

@@ -336,7 +336,8 @@ impl<T: Real, S> Affine<T, S, S> {
     }
 
     /// Rotation by `angle` radians about the line through `p0` along `axis`:
-    /// `M = T(p0) R T(−p0)`.
+    /// `M = T(p0) R T(−p0)`, formed in closed form as `[R | p0 − R p0]` with inverse
+    /// `[Rᵀ | p0 − Rᵀ p0]` (no matrix products).
     ///
     /// ```
     /// use frames::{Point3, Transform, Vec3};
@@ -350,8 +351,11 @@ impl<T: Real, S> Affine<T, S, S> {
         if !p0.is_finite() {
             return Err(Error::NonFinite);
         }
+        let r = crate::axis::rodrigues_matrix(axis, angle)?;
+        let rt = r.transpose();
         let d = p0.to_vector();
-        (Self::translation(d) * Self::rotation_axis(angle, axis)? * Self::translation(-d)).finite()
+        let m = Matrix4::from_mat3_translation(r, d - r * d);
+        Self::from_parts(m, Matrix4::from_mat3_translation(rt, d - rt * d)).finite()
     }
 }
 
