@@ -10,7 +10,8 @@ import json
 import os
 import sys
 
-CRATES = ["frames", "frames, point by point", "glam", "nalgebra", "cgmath", "ultraviolet", "euclid", "memcpy (bandwidth)"]
+CRATES = ["frames", "frames, point by point", "frames, rayon (2 threads)", "glam", "nalgebra", "cgmath", "ultraviolet",
+          "ultraviolet Vec3x8", "euclid", "memcpy (bandwidth)"]
 COLOURS = {"frames": "#d62728", "frames, point by point": "#e377c2", "glam": "#1f77b4", "nalgebra": "#2ca02c", "cgmath": "#9467bd",
            "ultraviolet": "#ff7f0e", "euclid": "#8c564b", "memcpy (bandwidth)": "#7f7f7f"}
 
@@ -66,7 +67,7 @@ def table(results, order):
 def svg(results, order, path):
     """Bars of time relative to glam (log scale), one row of bars per operation."""
     import math
-    crates = [c for c in CRATES if c not in ("memcpy (bandwidth)", "frames, point by point")]
+    crates = [c for c in CRATES if c in COLOURS and c not in ("memcpy (bandwidth)", "frames, point by point")]
     row_h, bar_h, left, width = 16 * len(crates) + 12, 14, 230, 520
     lo, hi = math.log10(0.25), math.log10(64)
     height = row_h * len(order) + 60
@@ -107,7 +108,9 @@ def main():
     singles = [g for g in results if not g.startswith(("transform 1", "compose"))]
     batches = [g for g in results if g.startswith(("transform 1", "compose"))]
     order = sorted(singles, key=lambda g: (g.startswith("f64"), g)) + sorted(batches)
-    print(table(results, order))
+    print(table(results, sorted(singles, key=lambda g: (g.startswith("f64"), g))))
+    print()
+    print(table(results, sorted(batches)))
     if a.svg:
         svg(results, [g for g in order if "glam" in results[g]], a.svg)
 
