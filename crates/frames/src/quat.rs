@@ -434,8 +434,8 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
         let det = m.determinant();
-        // NaN fails `det > 0` too; any non-finite element makes the determinant or the
-        // quaternion below non-finite, so finiteness is only checked on the way out.
+        // Any non-finite element makes the determinant or the quaternion below non-finite,
+        // so finiteness is only checked on the error paths (here and in `normalize`).
         if det.is_nan() || det <= T::ZERO {
             return Err(if m.is_finite() { Error::NotRotation } else { Error::NonFinite });
         }
