@@ -3,6 +3,7 @@
 use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
+use crate::scalar::{hadamard_regular, hadamard_singular};
 use crate::{Error, Real, Vector};
 
 /// A 3×3 matrix, stored column-major: `m[col][row]`.
@@ -231,8 +232,11 @@ impl<T: Real> Matrix3<T> {
     ///
     /// A matrix counts as singular when `|det| ≤ 8·ε·‖c₀‖‖c₁‖‖c₂‖`: Hadamard's bound on the
     /// determinant, scaled by a few roundings, so the test does not depend on the matrix's scale
-    /// and catches dependent columns whose determinant rounded to a tiny non-zero value.
-    /// Non-finite input is [`Error::NonFinite`].
+    /// and catches dependent columns whose determinant rounded to a tiny non-zero value. The
+    /// bound is evaluated in `f64`, so an `f32` matrix with columns of any finite length is
+    /// judged by it (and usually without its square roots, by a cheaper test that implies it).
+    /// Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
+    /// [`Error::Overflow`].
     ///
     /// ```
     /// use frames::{Error, Mat3};
@@ -240,21 +244,46 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m.inverse().unwrap() * m, Mat3::IDENTITY);
     /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).inverse(), Err(Error::Singular));
     /// ```
+    #[inline(always)]
     pub fn inverse(self) -> Result<Self, Error> {
-        if !self.is_finite() {
-            return Err(Error::NonFinite);
+        T::mat3_inverse(&self.m).map(|m| Self { m })
+    }
+
+    /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
+    /// against (they agree bit for bit).
+    #[doc(hidden)]
+    #[inline]
+    pub fn inverse_scalar(self) -> Result<Self, Error> {
+        let (adj, det) = self.adjugate_det();
+        let r = T::ONE / det;
+        // The common case, inlined; anything unusual is decided by `inverse_checked`, which
+        // gives the same bits where this succeeds.
+        if hadamard_regular(det, &self.m) && r.is_finite() && r.abs() >= T::MIN_POSITIVE {
+            let inv = adj * r;
+            if inv.is_finite() {
+                return Ok(inv);
+            }
         }
+        self.inverse_checked(adj, det)
+    }
+
+    /// The adjugate and the determinant: the adjugate's rows are the cross products of column
+    /// pairs, the determinant is `c₀ · (c₁ × c₂)`.
+    #[inline(always)]
+    fn adjugate_det(self) -> (Self, T) {
         let [c0, c1, c2] = self.m.map(Vector::<T>::from_array);
-        // Rows of the inverse are the cross products of column pairs, over the determinant.
         let r0 = c1.cross(c2);
-        let r1 = c2.cross(c0);
-        let r2 = c0.cross(c1);
         let det = c0.dot(r0);
-        let bound = T::from_f64(8.0) * T::EPSILON * c0.length() * c1.length() * c2.length();
-        if det.abs() <= bound || det == T::ZERO {
-            return Err(Error::Singular);
+        (Self::from_rows([r0.to_array(), c2.cross(c0).to_array(), c0.cross(c1).to_array()]), det)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn inverse_checked(self, adj: Self, det: T) -> Result<Self, Error> {
+        if hadamard_singular(det, &self.m) {
+            // Non-finite input always lands here, so it is looked for only here.
+            return Err(if self.is_finite() { Error::Singular } else { Error::NonFinite });
         }
-        let adj = Self::from_rows([r0.to_array(), r1.to_array(), r2.to_array()]);
         let r = T::ONE / det;
         let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
             adj * r

@@ -3,6 +3,7 @@
 use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
+use crate::scalar::{hadamard_regular, hadamard_singular};
 use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
 
 /// A 4×4 matrix, stored column-major: `m[col][row]`, the layout OpenGL reads.
@@ -340,8 +341,10 @@ impl<T: Real> Matrix4<T> {
     ///
     /// Computed by cofactors (Laplace expansion in 2×2 minors). A matrix counts as singular
     /// when `|det| ≤ 16·ε·‖c₀‖‖c₁‖‖c₂‖‖c₃‖`: Hadamard's bound on the determinant, scaled by the
-    /// rounding of the computation, so the test does not depend on the matrix's scale. Non-finite
-    /// input is [`Error::NonFinite`].
+    /// rounding of the computation, so the test does not depend on the matrix's scale. The bound
+    /// is evaluated in `f64` (for `f32`, columns of any finite length are judged by it), usually
+    /// without its square roots, by a cheaper test that implies it. Non-finite input is
+    /// [`Error::NonFinite`]; an inverse too large for `T` is [`Error::Overflow`].
     ///
     /// For affine maps whose factors are known, [`Affine`](crate::Affine) carries an exact
     /// inverse instead.
@@ -352,6 +355,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(t.inverse(), Ok(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
     /// assert_eq!(Mat4::ZERO.inverse(), Err(Error::Singular));
     /// ```
+    #[inline(always)]
     pub fn inverse(self) -> Result<Self, Error> {
         T::mat4_inverse(&self.m).map(|m| Self { m })
     }
@@ -360,14 +364,25 @@ impl<T: Real> Matrix4<T> {
     /// against (they agree bit for bit).
     #[doc(hidden)]
     pub fn inverse_scalar(self) -> Result<Self, Error> {
-        if !self.is_finite() {
-            return Err(Error::NonFinite);
-        }
         let c = Cofactors::new(&self);
-        let norms = self.m.iter().map(|col| Vector4::from_array(*col).dot(Vector4::from_array(*col)).sqrt());
-        let bound = norms.fold(T::from_f64(16.0) * T::EPSILON, |acc, n| acc * n);
-        if c.det == T::ZERO || c.det.abs() <= bound {
-            return Err(Error::Singular);
+        let r = T::ONE / c.det;
+        // The common case; anything unusual is decided by `inverse_checked`, which gives the
+        // same bits where this succeeds.
+        if hadamard_regular(c.det, &self.m) && r.is_finite() && r.abs() >= T::MIN_POSITIVE {
+            let inv = c.adjugate(&self) * r;
+            if inv.is_finite() {
+                return Ok(inv);
+            }
+        }
+        self.inverse_checked(&c)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn inverse_checked(self, c: &Cofactors<T>) -> Result<Self, Error> {
+        if hadamard_singular(c.det, &self.m) {
+            // Non-finite input always lands here, so it is looked for only here.
+            return Err(if self.is_finite() { Error::Singular } else { Error::NonFinite });
         }
         let adj = c.adjugate(&self);
         let r = T::ONE / c.det;
@@ -429,7 +444,7 @@ impl<T: Real> Matrix4<T> {
         if !self.is_affine() {
             return Err(Error::NotAffine);
         }
-        let a = self.to_mat3().inverse()?;
+        let a = self.to_mat3().inverse_scalar()?;
         let inv = Self::from_mat3_translation(a, -(a * self.translation()));
         if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }

@@ -308,6 +308,13 @@ pub trait Real:
         crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
     }
 
+    /// The inverse of a 3×3 matrix; see [`Matrix3::inverse`](crate::Matrix3::inverse).
+    #[doc(hidden)]
+    #[inline]
+    fn mat3_inverse(m: &[[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error> {
+        crate::Matrix3 { m: *m }.inverse_scalar().map(|x| x.m)
+    }
+
     /// The inverse of an affine 4×4 matrix; see
     /// [`Matrix4::inverse_affine`](crate::Matrix4::inverse_affine).
     #[doc(hidden)]
@@ -469,3 +476,77 @@ impl_real!(f32, sse2_kernels);
 #[cfg(not(target_arch = "x86_64"))]
 impl_real!(f32);
 impl_real!(f64);
+
+/// Whether an N×N matrix with determinant `det` and columns `cols` counts as singular:
+/// `|det| ≤ 2ᴺ·ε·‖c₀‖⋯‖c_{N−1}‖`, Hadamard's bound on `|det|` scaled by a few roundings.
+///
+/// Evaluated in `f64`, where the squares and products of any `f32` neither overflow nor
+/// underflow. Any NaN or infinity in `cols` makes the result true. Callers try
+/// [`hadamard_regular`] first, which is cheaper and implies the answer `false`.
+#[cold]
+pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
+    let l2 = |c: &[T; N]| c.iter().fold(0.0, |s, &v| s + v.to_f64() * v.to_f64()).sqrt();
+    let bound = cols.iter().fold(T::EPSILON.to_f64() * (1u64 << N) as f64, |acc, c| acc * l2(c));
+    // Not `<=`: a NaN determinant or bound must count as singular.
+    det.abs().to_f64().partial_cmp(&bound) != Some(core::cmp::Ordering::Greater)
+}
+
+/// A sufficient test for [`hadamard_singular`] being false, without square roots: 1-norms
+/// bound the 2-norms from above, and twice the factor covers this test's own roundings, so
+/// it never passes where the exact test fails. False for any NaN or infinity in `cols`.
+/// The SIMD kernels compute it in the same order (1-norms summed in `T`, products in `f64`).
+#[inline(always)]
+pub(crate) fn hadamard_regular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
+    let l1 = |c: &[T; N]| c.iter().fold(T::ZERO, |s, &v| s + v.abs()).to_f64();
+    det.abs().to_f64() > cols.iter().fold(T::EPSILON.to_f64() * (2u64 << N) as f64, |acc, c| acc * l1(c))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Entries of every magnitude an f32 has, subnormals included, and zeros.
+    fn entry() -> impl Strategy<Value = f32> {
+        prop_oneof![
+            4 => (-1.0f32..1.0, -149i32..128).prop_map(|(m, e)| m * 2f32.powi(e.min(127))),
+            1 => -2.0f32..2.0,
+            1 => Just(0.0f32),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 20000, ..ProptestConfig::default() })]
+
+        /// The cheap test never passes where the exact one fails, for determinants placed
+        /// around the bound (where the margin matters) and anywhere else.
+        #[test]
+        fn the_cheap_test_implies_the_exact_one(c in prop::array::uniform9(entry()), f in 0.25f64..8.0, free in entry()) {
+            let cols = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+            let l2 = |v: &[f32; 3]| v.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>().sqrt();
+            let bound = 8.0 * f64::from(f32::EPSILON) * l2(&cols[0]) * l2(&cols[1]) * l2(&cols[2]);
+            for det in [(bound * f) as f32, free] {
+                if hadamard_regular(det, &cols) {
+                    prop_assert!(!hadamard_singular(det, &cols), "{cols:?}, det {det}");
+                }
+            }
+            let four = [[c[0], c[1], c[2], c[3]], [c[4], c[5], c[6], c[7]], [c[8], c[0], c[1], c[2]], [c[3], c[4], free, c[6]]];
+            let det = free;
+            if hadamard_regular(det, &four) {
+                prop_assert!(!hadamard_singular(det, &four));
+            }
+        }
+    }
+
+    #[test]
+    fn non_finite_columns_are_singular() {
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            let cols = [[1.0, 0.0, 0.0], [0.0, bad, 0.0], [0.0, 0.0, 1.0]];
+            for det in [1.0, bad, f32::INFINITY] {
+                assert!(!hadamard_regular(det, &cols));
+                assert!(hadamard_singular(det, &cols));
+            }
+        }
+        assert!(hadamard_singular(0.0f64, &[[0.0; 2]; 2]));
+    }
+}

@@ -82,6 +82,12 @@ macro_rules! sse2_kernels {
             unsafe { crate::simd::inverse(m) }
         }
 
+        #[inline(always)]
+        fn mat3_inverse(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::mat3_inverse(m) }
+        }
+
         #[inline]
         fn mat4_affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
@@ -132,12 +138,12 @@ macro_rules! sse2_kernels {
                 let t1 = _mm_unpacklo_ps(r2, r3);
                 let t2 = _mm_unpackhi_ps(r0, r1);
                 let t3 = _mm_unpackhi_ps(r2, r3);
-                let mut out = [[0.0f32; 4]; 4];
-                _mm_storeu_ps(out[0].as_mut_ptr(), _mm_movelh_ps(t0, t1));
-                _mm_storeu_ps(out[1].as_mut_ptr(), _mm_movehl_ps(t1, t0));
-                _mm_storeu_ps(out[2].as_mut_ptr(), _mm_movelh_ps(t2, t3));
-                _mm_storeu_ps(out[3].as_mut_ptr(), _mm_movehl_ps(t3, t2));
-                out
+                crate::simd::store(&[
+                    _mm_movelh_ps(t0, t1),
+                    _mm_movehl_ps(t1, t0),
+                    _mm_movelh_ps(t2, t3),
+                    _mm_movehl_ps(t3, t2),
+                ])
             }
         }
     };
@@ -169,13 +175,27 @@ macro_rules! lanes {
 /// True if no lane of any vector is infinite or NaN (`x − x` is 0 exactly for finite `x`).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn all_finite(v: &[core::arch::x86_64::__m128; 4]) -> bool {
+unsafe fn all_finite<const N: usize>(v: &[core::arch::x86_64::__m128; N]) -> bool {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
     unsafe {
-        let d = |x: __m128| _mm_sub_ps(x, x);
-        let any = _mm_add_ps(_mm_add_ps(d(v[0]), d(v[1])), _mm_add_ps(d(v[2]), d(v[3])));
+        let any = v.iter().fold(_mm_setzero_ps(), |acc, &x| _mm_add_ps(acc, _mm_sub_ps(x, x)));
         _mm_movemask_ps(_mm_cmpunord_ps(any, any)) == 0
+    }
+}
+
+/// A column-major matrix from its four columns.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn store(c: &[core::arch::x86_64::__m128; 4]) -> [[f32; 4]; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned stores of [f32; 4].
+    unsafe {
+        let mut out = [[0.0f32; 4]; 4];
+        for (o, &x) in out.iter_mut().zip(c) {
+            _mm_storeu_ps(o.as_mut_ptr(), x);
+        }
+        out
     }
 }
 
@@ -249,33 +269,43 @@ pub(crate) unsafe fn minors(row: &[core::arch::x86_64::__m128; 4]) -> ([f32; 6],
     }
 }
 
-/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, operation for operation: the cross
-/// products of `Matrix3::inverse`, its determinant and bound, the scaling by `1/det` and the
-/// product `−A⁻¹d`, lane by lane.
+/// The 3×3 transpose of `v`'s x, y, z lanes (lane 3 of the result holds a copy of another
+/// element of `v`).
 #[cfg(target_arch = "x86_64")]
-#[inline]
-pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    use crate::Error;
+#[inline(always)]
+unsafe fn transpose3(v: &[core::arch::x86_64::__m128; 3]) -> [core::arch::x86_64::__m128; 3] {
     use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    // SAFETY: SSE2 is part of x86-64.
     unsafe {
-        let col = load(m);
-        // Non-finite input is only looked for once something fails: it always makes something
-        // fail (a NaN determinant or bound, or a non-finite result), and the scalar code's
-        // order of errors (non-finite first) is kept.
-        let fail = |e: Error| if all_finite(&col) { e } else { Error::NonFinite };
-        let zero = _mm_setzero_ps();
-        let last = _mm_or_ps(
-            _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
-            _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
-        );
-        if _mm_movemask_ps(last) & 8 != 0 {
-            return Err(fail(Error::NotAffine));
-        }
-        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes are
-        // 0·0 − 0·0 = +0.
+        let (lo, hi) = (_mm_unpacklo_ps(v[0], v[1]), _mm_unpackhi_ps(v[0], v[1]));
+        [
+            _mm_movelh_ps(lo, v[2]),
+            _mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(lo, v[2]),
+            _mm_shuffle_ps::<{ lanes!(0, 1, 2, 2) }>(hi, v[2]),
+        ]
+    }
+}
+
+/// `|x|` on every lane.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn abs(x: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe { _mm_and_ps(x, _mm_castsi128_ps(_mm_set1_epi32(i32::MAX))) }
+}
+
+/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ±0), operation for
+/// operation: the rows of the inverse, `(cᵢ × cⱼ)/det`, when `hadamard_regular` holds and
+/// `1/det` is a normal number; `None` sends the caller to the scalar code, which decides.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn inverse3_rows(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes stay ±0.
         let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
-        let c = [col[0], col[1], col[2]];
         let p = c.map(yzx);
         let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
         let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
@@ -284,56 +314,100 @@ pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], 
             _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
             _mm_movehl_ps(dots, dots),
         ));
-        // Column lengths ((x² + y²) + z²)^½, the three at once: (x², y², z²) of each column
-        // gathered into lanes.
-        let q = c.map(|v| _mm_mul_ps(v, v));
-        let (lo, hi) = (_mm_unpacklo_ps(q[0], q[1]), _mm_unpackhi_ps(q[0], q[1]));
-        let xx = _mm_movelh_ps(lo, q[2]);
-        let yy = _mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(lo, q[2]);
-        let zz = _mm_shuffle_ps::<{ lanes!(0, 1, 2, 2) }>(hi, q[2]);
-        let n = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(xx, yy), zz));
-        let n1 = _mm_cvtss_f32(_mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(n, n));
-        let bound = 8.0 * f32::EPSILON * _mm_cvtss_f32(n) * n1 * _mm_cvtss_f32(_mm_movehl_ps(n, n));
-        if det.abs() <= bound || det == 0.0 {
-            return Err(fail(Error::Singular));
-        }
+        // `hadamard_regular`: the columns' 1-norms (|x| + |y|) + |z| in lanes, products in f64.
+        let a = transpose3(&c.map(|v| abs(v)));
+        let mut l = [0.0f32; 4];
+        _mm_storeu_ps(l.as_mut_ptr(), _mm_add_ps(_mm_add_ps(a[0], a[1]), a[2]));
+        let quick = f64::from(f32::EPSILON) * 16.0 * f64::from(l[0]) * f64::from(l[1]) * f64::from(l[2]);
         let k = 1.0 / det;
-        let s = if k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
+        if f64::from(det.abs()) > quick && k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
             let kv = _mm_set1_ps(k);
-            r.map(|x| _mm_mul_ps(x, kv))
+            Some(r.map(|x| _mm_mul_ps(x, kv)))
         } else {
-            let dv = _mm_set1_ps(det);
-            r.map(|x| _mm_div_ps(x, dv))
-        };
-        // The inverse's rows are `s`; its columns by a 3×3 transpose, w lanes set to +0.
-        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-        let (lo, hi) = (_mm_unpacklo_ps(s[0], s[1]), _mm_unpackhi_ps(s[0], s[1]));
-        let a = [
-            _mm_and_ps(_mm_movelh_ps(lo, s[2]), xyz),
-            _mm_and_ps(_mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(lo, s[2]), xyz),
-            _mm_and_ps(_mm_shuffle_ps::<{ lanes!(0, 1, 2, 2) }>(hi, s[2]), xyz),
-        ];
-        let t = col[3];
-        let at = _mm_add_ps(
-            _mm_add_ps(
-                _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
-                _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
-            ),
-            _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
-        );
-        // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
-        let d =
-            _mm_or_ps(_mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz), _mm_setr_ps(0.0, 0.0, 0.0, 1.0));
-        let inv = [a[0], a[1], a[2], d];
-        if !all_finite(&inv) {
-            return Err(fail(Error::Overflow));
+            None
         }
-        let mut out = [[0.0f32; 4]; 4];
-        for j in 0..4 {
-            _mm_storeu_ps(out[j].as_mut_ptr(), inv[j]);
-        }
-        Ok(out)
     }
+}
+
+/// `Matrix3::inverse_scalar` for `f32` with SSE2: its common case lane by lane, so the same
+/// bits; anything else goes to the scalar code.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn mat3_inverse(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        // Built from the elements, not loaded through a pointer: that lets the compiler keep a
+        // matrix that was just written in registers instead of reloading it across stores.
+        let c = m.map(|v| _mm_setr_ps(v[0], v[1], v[2], 0.0));
+        if let Some(s) = inverse3_rows(&c) {
+            let a = transpose3(&s);
+            if all_finite(&a) {
+                return Ok(a.map(|v| {
+                    let mut o = [0.0f32; 4];
+                    _mm_storeu_ps(o.as_mut_ptr(), v);
+                    [o[0], o[1], o[2]]
+                }));
+            }
+        }
+    }
+    mat3_inverse_cold(m)
+}
+
+#[cold]
+#[inline(never)]
+fn mat3_inverse_cold(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+    crate::Matrix3 { m: *m }.inverse_scalar().map(|x| x.m)
+}
+
+/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2: its common case (the 3×3 inverse
+/// of `inverse3_rows`, then `−A⁻¹d`) lane by lane, so the same bits; anything else, errors
+/// included, goes to the scalar code.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    unsafe {
+        let col = load(m);
+        let zero = _mm_setzero_ps();
+        let last = _mm_or_ps(
+            _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
+            _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
+        );
+        // An affine matrix's w lanes are ±0 in the first three columns, as inverse3_rows needs.
+        if _mm_movemask_ps(last) & 8 == 0
+            && let Some(s) = inverse3_rows(&[col[0], col[1], col[2]])
+        {
+            // The inverse's columns by a 3×3 transpose, w lanes set to +0.
+            let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+            let a = transpose3(&s).map(|v| _mm_and_ps(v, xyz));
+            let t = col[3];
+            let at = _mm_add_ps(
+                _mm_add_ps(
+                    _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
+                    _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
+                ),
+                _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
+            );
+            // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
+            let d = _mm_or_ps(
+                _mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz),
+                _mm_setr_ps(0.0, 0.0, 0.0, 1.0),
+            );
+            let inv = [a[0], a[1], a[2], d];
+            if all_finite(&inv) {
+                return Ok(store(&inv));
+            }
+        }
+    }
+    affine_inverse_cold(m)
+}
+
+#[cold]
+#[inline(never)]
+fn affine_inverse_cold(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m: *m }.inverse_affine_scalar().map(|x| x.m)
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
@@ -368,28 +442,31 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 /// Signs are applied to the inputs (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even
 /// the sign of a zero agrees.
 #[cfg(target_arch = "x86_64")]
-#[inline]
+#[inline(always)]
 pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    use crate::Error;
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
         let col = load(m);
-        if !all_finite(&col) {
-            return Err(Error::NonFinite);
-        }
         let row = rows(&col);
         let (s, c) = minors(&row);
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
 
-        // Hadamard's bound from the column norms: (((16ε·n₀)·n₁)·n₂)·n₃.
-        let sq = |x: __m128| _mm_mul_ps(x, x);
-        let norms2 = _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(row[0]), sq(row[1])), sq(row[2])), sq(row[3]));
-        let mut n = [0.0f32; 4];
-        _mm_storeu_ps(n.as_mut_ptr(), _mm_sqrt_ps(norms2));
-        let bound = 16.0 * f32::EPSILON * n[0] * n[1] * n[2] * n[3];
-        if det == 0.0 || det.abs() <= bound {
-            return Err(Error::Singular);
+        // `hadamard_regular`: the columns' 1-norms are lane sums of the rows, products in f64.
+        let mut l = [0.0f32; 4];
+        _mm_storeu_ps(
+            l.as_mut_ptr(),
+            _mm_add_ps(_mm_add_ps(_mm_add_ps(abs(row[0]), abs(row[1])), abs(row[2])), abs(row[3])),
+        );
+        let quick = f64::from(f32::EPSILON)
+            * 32.0
+            * f64::from(l[0])
+            * f64::from(l[1])
+            * f64::from(l[2])
+            * f64::from(l[3]);
+        let r = 1.0 / det;
+        if !(f64::from(det.abs()) > quick && r.is_finite() && r.abs() >= f32::MIN_POSITIVE) {
+            return inverse_cold(m);
         }
 
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), with A, B, C columns in lane order
@@ -418,23 +495,16 @@ pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::
         let adj =
             [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)];
 
-        let r = 1.0 / det;
-        let inv = if r.is_finite() && r.abs() >= f32::MIN_POSITIVE {
-            let rv = _mm_set1_ps(r);
-            adj.map(|x| _mm_mul_ps(x, rv))
-        } else {
-            let dv = _mm_set1_ps(det);
-            adj.map(|x| _mm_div_ps(x, dv))
-        };
-        if !all_finite(&inv) {
-            return Err(Error::Overflow);
-        }
-        let mut out = [[0.0f32; 4]; 4];
-        for j in 0..4 {
-            _mm_storeu_ps(out[j].as_mut_ptr(), inv[j]);
-        }
-        Ok(out)
+        let rv = _mm_set1_ps(r);
+        let inv = adj.map(|x| _mm_mul_ps(x, rv));
+        if all_finite(&inv) { Ok(store(&inv)) } else { inverse_cold(m) }
     }
+}
+
+#[cold]
+#[inline(never)]
+fn inverse_cold(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as

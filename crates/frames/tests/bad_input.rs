@@ -90,6 +90,28 @@ fn singular_matrices() {
         DMat4::from_scale(DVec3::splat(1e78)),
         max_relative = 1e-3
     );
+    // Columns far from unit length whose inverse fits in f32: the bound is evaluated in f64,
+    // so squares that would overflow or underflow f32 do not make the matrix "singular".
+    let d = Vec3::new(1e20, 1e-20, 1.0);
+    let inv = Vec3::new(1e-20, 1e20, 1.0);
+    approx::assert_relative_eq!(
+        Mat3::from_diagonal(d).inverse().unwrap(),
+        Mat3::from_diagonal(inv),
+        max_relative = 1e-6
+    );
+    approx::assert_relative_eq!(
+        Mat4::from_scale(d).inverse().unwrap(),
+        Mat4::from_scale(inv),
+        max_relative = 1e-6
+    );
+    approx::assert_relative_eq!(
+        Mat4::from_scale(d).inverse_affine().unwrap(),
+        Mat4::from_scale(inv),
+        max_relative = 1e-6
+    );
+    // ...while dependent columns of that size still are.
+    let flat = Mat3::from_cols(Vec3::new(1e20, 1e20, 0.0), Vec3::new(3e19, 3e19, 0.0), Vec3::Z);
+    assert_eq!(flat.inverse(), Err(Error::Singular));
     // An affine transform needs an affine matrix.
     assert_eq!(Transform::from_matrix(Mat4::perspective(1.0, 1.0, 1.0, 2.0).unwrap()), Err(Error::NotAffine));
 }

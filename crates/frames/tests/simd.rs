@@ -1,7 +1,7 @@
 //! The SIMD kernels agree with the scalar arithmetic bit for bit: same operations, same
 //! order. (On targets without the SSE2 kernels this tests the scalar code against itself.)
 
-use frames::{Mat4, Vec4};
+use frames::{Mat3, Mat4, Vec4};
 use proptest::prelude::*;
 
 fn scalar_mul_vec4(m: &[[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
@@ -112,6 +112,30 @@ proptest! {
         let m = Mat4::from_cols_array(c);
         match (m.inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
+            (x, y) => prop_assert_eq!(x.err(), y.err()),
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 5000, ..ProptestConfig::default() })]
+
+    /// The SIMD 3×3 inverse is the scalar one: the same errors, and the same bits.
+    #[test]
+    fn mat3_inverse_matches_the_scalar_reference(a in prop::array::uniform9(matrix_entry())) {
+        let m = Mat3::from_cols_array(a);
+        match (m.inverse(), m.inverse_scalar()) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
+            (x, y) => prop_assert_eq!(x.err(), y.err()),
+        }
+    }
+
+    /// Small integer matrices: exactly singular ones, cancellation and −0 results.
+    #[test]
+    fn mat3_inverse_matches_on_integer_matrices(a in prop::array::uniform9(-3i8..3)) {
+        let m = Mat3::from_cols_array(a.map(f32::from));
+        match (m.inverse(), m.inverse_scalar()) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
     }
