@@ -246,7 +246,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline(always)]
     pub fn inverse(self) -> Result<Self, Error> {
-        T::mat3_inverse(&self.m).map(|m| Self { m })
+        T::mat3_inverse(self.m).map(|m| Self { m })
     }
 
     /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested

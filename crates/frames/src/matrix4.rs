@@ -357,7 +357,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline(always)]
     pub fn inverse(self) -> Result<Self, Error> {
-        T::mat4_inverse(&self.m).map(|m| Self { m })
+        T::mat4_inverse(self.m).map(|m| Self { m })
     }
 
     /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
@@ -431,7 +431,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn inverse_affine(self) -> Result<Self, Error> {
-        T::mat4_affine_inverse(&self.m).map(|m| Self { m })
+        T::mat4_affine_inverse(self.m).map(|m| Self { m })
     }
 
     /// [`inverse_affine`](Self::inverse_affine) without the SIMD kernel: the reference the

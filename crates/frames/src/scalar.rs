@@ -304,23 +304,23 @@ pub trait Real:
     /// The inverse of a 4×4 matrix; see [`Matrix4::inverse`](crate::Matrix4::inverse).
     #[doc(hidden)]
     #[inline]
-    fn mat4_inverse(m: &[[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
-        crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
+    fn mat4_inverse(m: [[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
+        crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
     }
 
     /// The inverse of a 3×3 matrix; see [`Matrix3::inverse`](crate::Matrix3::inverse).
     #[doc(hidden)]
     #[inline]
-    fn mat3_inverse(m: &[[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error> {
-        crate::Matrix3 { m: *m }.inverse_scalar().map(|x| x.m)
+    fn mat3_inverse(m: [[Self; 3]; 3]) -> Result<[[Self; 3]; 3], crate::Error> {
+        crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
     }
 
     /// The inverse of an affine 4×4 matrix; see
     /// [`Matrix4::inverse_affine`](crate::Matrix4::inverse_affine).
     #[doc(hidden)]
     #[inline]
-    fn mat4_affine_inverse(m: &[[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
-        crate::Matrix4 { m: *m }.inverse_affine_scalar().map(|x| x.m)
+    fn mat4_affine_inverse(m: [[Self; 4]; 4]) -> Result<[[Self; 4]; 4], crate::Error> {
+        crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
     }
 
     /// The determinant of a 4×4 matrix, by the cofactors of [`Real::mat4_inverse`].

@@ -77,19 +77,19 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
-        fn mat4_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+        fn mat4_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::inverse(m) }
         }
 
         #[inline(always)]
-        fn mat3_inverse(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+        fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::mat3_inverse(m) }
         }
 
         #[inline]
-        fn mat4_affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::affine_inverse(m) }
         }
@@ -199,6 +199,16 @@ pub(crate) unsafe fn store(c: &[core::arch::x86_64::__m128; 4]) -> [[f32; 4]; 4]
     }
 }
 
+/// The four columns of a matrix passed by value, built from its elements: the compiler then
+/// loads them from wherever the matrix is (a pointer load would copy it to the stack first).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn columns(m: [[f32; 4]; 4]) -> [core::arch::x86_64::__m128; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe { m.map(|c| _mm_setr_ps(c[0], c[1], c[2], c[3])) }
+}
+
 /// The four columns of a column-major matrix.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
@@ -295,34 +305,40 @@ unsafe fn abs(x: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
     unsafe { _mm_and_ps(x, _mm_castsi128_ps(_mm_set1_epi32(i32::MAX))) }
 }
 
-/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ±0), operation for
-/// operation: the rows of the inverse, `(cᵢ × cⱼ)/det`, when `hadamard_regular` holds and
-/// `1/det` is a normal number; `None` sends the caller to the scalar code, which decides.
+/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ignored), operation
+/// for operation: the inverse's columns (w lanes ±0) when `hadamard_regular` holds and `1/det`
+/// is a normal number; `None` sends the caller to the scalar code, which decides.
+///
+/// Works on the rows: the inverse's columns are cross products of rows, `(rⱼ₊₁ × rⱼ₊₂)/det`,
+/// the same products and differences as the scalar code's column cross products, and the
+/// columns' 1-norms are lane sums, so after one transpose nothing is shuffled across lanes.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn inverse3_rows(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
+unsafe fn inverse3(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
     unsafe {
-        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes stay ±0.
+        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+        let r = transpose3(c).map(|v| _mm_and_ps(v, xyz));
+        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes stay +0.
         let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
-        let p = c.map(yzx);
-        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
-        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
-        let dots = _mm_mul_ps(c[0], r[0]);
-        let det = _mm_cvtss_f32(_mm_add_ss(
-            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
-            _mm_movehl_ps(dots, dots),
-        ));
-        // `hadamard_regular`: the columns' 1-norms (|x| + |y|) + |z| in lanes, products in f64.
-        let a = transpose3(&c.map(|v| abs(v)));
-        let mut l = [0.0f32; 4];
-        _mm_storeu_ps(l.as_mut_ptr(), _mm_add_ps(_mm_add_ps(a[0], a[1]), a[2]));
-        let quick = f64::from(f32::EPSILON) * 16.0 * f64::from(l[0]) * f64::from(l[1]) * f64::from(l[2]);
-        let k = 1.0 / det;
-        if f64::from(det.abs()) > quick && k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
-            let kv = _mm_set1_ps(k);
-            Some(r.map(|x| _mm_mul_ps(x, kv)))
+        let p = r.map(yzx);
+        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(r[i], p[j]), _mm_mul_ps(p[i], r[j])));
+        let k = [cross(1, 2), cross(2, 0), cross(0, 1)];
+        // c₀ · (c₁ × c₂) = (r₀₀k₀₀ + r₁₀k₁₀) + r₂₀k₂₀: lane 0.
+        let det =
+            _mm_add_ss(_mm_add_ss(_mm_mul_ss(r[0], k[0]), _mm_mul_ss(r[1], k[1])), _mm_mul_ss(r[2], k[2]));
+        // `hadamard_regular`: the columns' 1-norms (|x| + |y|) + |z| in lanes, their product
+        // with 16ε in f64 in lane order.
+        let l = _mm_add_ps(_mm_add_ps(abs(r[0]), abs(r[1])), abs(r[2]));
+        let (l01, l23) = (_mm_cvtps_pd(l), _mm_cvtps_pd(_mm_movehl_ps(l, l)));
+        let eps16 = _mm_set_sd(f64::from(f32::EPSILON) * 16.0);
+        let quick = _mm_mul_sd(_mm_mul_sd(_mm_mul_sd(eps16, l01), _mm_unpackhi_pd(l01, l01)), l23);
+        let det_abs = _mm_cvtss_sd(_mm_setzero_pd(), abs(det));
+        let inv = _mm_cvtss_f32(_mm_div_ss(_mm_set_ss(1.0), det));
+        if _mm_comigt_sd(det_abs, quick) == 1 && inv.is_finite() && inv.abs() >= f32::MIN_POSITIVE {
+            let iv = _mm_set1_ps(inv);
+            Some(k.map(|x| _mm_mul_ps(x, iv)))
         } else {
             None
         }
@@ -333,22 +349,31 @@ unsafe fn inverse3_rows(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::ar
 /// bits; anything else goes to the scalar code.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub(crate) unsafe fn mat3_inverse(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
     use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
+    // SAFETY: SSE2 is part of x86-64; the transmutes are between types of the same size.
     unsafe {
-        // Built from the elements, not loaded through a pointer: that lets the compiler keep a
-        // matrix that was just written in registers instead of reloading it across stores.
-        let c = m.map(|v| _mm_setr_ps(v[0], v[1], v[2], 0.0));
-        if let Some(s) = inverse3_rows(&c) {
-            let a = transpose3(&s);
-            if all_finite(&a) {
-                return Ok(a.map(|v| {
-                    let mut o = [0.0f32; 4];
-                    _mm_storeu_ps(o.as_mut_ptr(), v);
-                    [o[0], o[1], o[2]]
-                }));
-            }
+        // Four consecutive elements each, which the compiler loads as one vector from wherever
+        // the matrix is (a pointer load would first copy a by-value matrix to the stack).
+        let f: [f32; 9] = core::mem::transmute(m);
+        let c2 = _mm_setr_ps(f[5], f[6], f[7], f[8]);
+        let c = [
+            _mm_setr_ps(f[0], f[1], f[2], f[3]),
+            _mm_setr_ps(f[3], f[4], f[5], f[6]),
+            _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
+        ];
+        if let Some(a) = inverse3(&c)
+            && all_finite(&a)
+        {
+            // The nine floats packed into two vectors and a scalar, kept as values, so that the
+            // compiler can store them straight into the result.
+            let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(a[0], a[1]);
+            let v: [f32; 8] = core::mem::transmute([
+                _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(a[0], t),
+                _mm_shuffle_ps::<{ lanes!(1, 2, 0, 1) }>(a[1], a[2]),
+            ]);
+            let z = _mm_cvtss_f32(_mm_movehl_ps(a[2], a[2]));
+            return Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], z]]);
         }
     }
     mat3_inverse_cold(m)
@@ -356,32 +381,31 @@ pub(crate) unsafe fn mat3_inverse(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cr
 
 #[cold]
 #[inline(never)]
-fn mat3_inverse_cold(m: &[[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
-    crate::Matrix3 { m: *m }.inverse_scalar().map(|x| x.m)
+fn mat3_inverse_cold(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+    crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `Matrix4::inverse_affine_scalar` for `f32` with SSE2: its common case (the 3×3 inverse
-/// of `inverse3_rows`, then `−A⁻¹d`) lane by lane, so the same bits; anything else, errors
+/// of `inverse3`, then `−A⁻¹d`) lane by lane, so the same bits; anything else, errors
 /// included, goes to the scalar code.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
-        let col = load(m);
+        let col = columns(m);
         let zero = _mm_setzero_ps();
         let last = _mm_or_ps(
             _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
             _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
         );
-        // An affine matrix's w lanes are ±0 in the first three columns, as inverse3_rows needs.
         if _mm_movemask_ps(last) & 8 == 0
-            && let Some(s) = inverse3_rows(&[col[0], col[1], col[2]])
+            && let Some(a) = inverse3(&[col[0], col[1], col[2]])
         {
-            // The inverse's columns by a 3×3 transpose, w lanes set to +0.
+            // w lanes +0 (they are ±0 from `inverse3`).
             let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-            let a = transpose3(&s).map(|v| _mm_and_ps(v, xyz));
+            let a = a.map(|v| _mm_and_ps(v, xyz));
             let t = col[3];
             let at = _mm_add_ps(
                 _mm_add_ps(
@@ -397,7 +421,7 @@ pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], 
             );
             let inv = [a[0], a[1], a[2], d];
             if all_finite(&inv) {
-                return Ok(store(&inv));
+                return Ok(core::mem::transmute::<[__m128; 4], [[f32; 4]; 4]>(inv));
             }
         }
     }
@@ -406,8 +430,8 @@ pub(crate) unsafe fn affine_inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], 
 
 #[cold]
 #[inline(never)]
-fn affine_inverse_cold(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    crate::Matrix4 { m: *m }.inverse_affine_scalar().map(|x| x.m)
+fn affine_inverse_cold(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
@@ -443,11 +467,11 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 /// the sign of a zero agrees.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
-        let col = load(m);
+        let col = columns(m);
         let row = rows(&col);
         let (s, c) = minors(&row);
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
@@ -497,14 +521,18 @@ pub(crate) unsafe fn inverse(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::
 
         let rv = _mm_set1_ps(r);
         let inv = adj.map(|x| _mm_mul_ps(x, rv));
-        if all_finite(&inv) { Ok(store(&inv)) } else { inverse_cold(m) }
+        if all_finite(&inv) {
+            Ok(core::mem::transmute::<[__m128; 4], [[f32; 4]; 4]>(inv))
+        } else {
+            inverse_cold(m)
+        }
     }
 }
 
 #[cold]
 #[inline(never)]
-fn inverse_cold(m: &[[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    crate::Matrix4 { m: *m }.inverse_scalar().map(|x| x.m)
+fn inverse_cold(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
