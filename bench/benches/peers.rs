@@ -568,8 +568,11 @@ fn batches(c: &mut Criterion) {
         b.iter(|| {
             for (o, (t, u, a, s)) in out_fr.iter_mut().zip(&params) {
                 let q = frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).unwrap_or_default();
-                let r = q.to_mat3() * frames::Mat3::from_diagonal(frames::Vec3::splat(*s));
-                *o = frames::Mat4::from_mat3_translation(r, frames::Vec3::from_array(*t));
+                *o = frames::Mat4::from_scale_rotation_translation(
+                    frames::Vec3::splat(*s),
+                    q,
+                    frames::Vec3::from_array(*t),
+                );
             }
             black_box(&out_fr);
         })

@@ -273,6 +273,39 @@ impl<T: Real> Matrix4<T> {
         }
     }
 
+    /// The model matrix `T(translation) · R(rotation) · S(scale)`: scale first, then rotate,
+    /// then translate. The columns of `R` are scaled directly, so this is the product of the
+    /// three matrices without the multiplications by their zeros (the same values, up to the
+    /// sign of zero terms). `rotation` must be a unit quaternion, as for
+    /// [`Quaternion::to_mat3`](crate::Quaternion::to_mat3).
+    ///
+    /// ```
+    /// use frames::{Mat4, Point3, Quat, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let q = Quat::from_rotation_z(std::f32::consts::FRAC_PI_2);
+    /// let m = Mat4::from_scale_rotation_translation(Vec3::splat(2.0), q, Vec3::new(0.0, 0.0, 5.0));
+    /// // (1, 0, 0) → scaled (2, 0, 0) → rotated (0, 2, 0) → moved (0, 2, 5)
+    /// assert_abs_diff_eq!(m.transform_point(Point3::new(1.0, 0.0, 0.0)), Point3::new(0.0, 2.0, 5.0), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_scale_rotation_translation<S>(
+        scale: Vector<T, S>,
+        rotation: crate::Quaternion<T>,
+        translation: Vector<T, S>,
+    ) -> Self {
+        let [c0, c1, c2] = rotation.to_mat3().m;
+        let z = T::ZERO;
+        let (sx, sy, sz) = (scale.x, scale.y, scale.z);
+        Self {
+            m: [
+                [c0[0] * sx, c0[1] * sx, c0[2] * sx, z],
+                [c1[0] * sy, c1[1] * sy, c1[2] * sy, z],
+                [c2[0] * sz, c2[1] * sz, c2[2] * sz, z],
+                [translation.x, translation.y, translation.z, T::ONE],
+            ],
+        }
+    }
+
     /// The upper-left 3×3 block: the linear part of an affine map.
     ///
     /// ```
@@ -363,6 +396,7 @@ impl<T: Real> Matrix4<T> {
     /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
     /// against (they agree bit for bit).
     #[doc(hidden)]
+    #[inline]
     pub fn inverse_scalar(self) -> Result<Self, Error> {
         let c = Cofactors::new(&self);
         let r = T::ONE / c.det;

@@ -83,6 +83,14 @@ fn same_rotation(a: DQuat, b: DQuat, eps: f64) -> bool {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
 
+    /// The model-matrix constructor is the product T·R·S, exactly (it only skips the zeros).
+    #[test]
+    fn scale_rotation_translation_is_the_product(s in (scale(), scale(), scale()), q in unit_quat(), t in vec3()) {
+        let s = DVec3::new(s.0, s.1, s.2);
+        let product = DMat4::from_translation(t) * DMat4::from_mat3(q.to_mat3()) * DMat4::from_scale(s);
+        prop_assert_eq!(DMat4::from_scale_rotation_translation(s, q, t), product);
+    }
+
     #[test]
     fn translation_inverse_is_minus_d(d in vec3(), p in point3()) {
         let t = DTransform::translation(d);
