@@ -496,11 +496,12 @@ impl<T: Real> Quaternion<T> {
     /// Spherical linear interpolation along the shorter arc, at constant angular speed.
     ///
     /// Inputs should be unit quaternions; the result is normalised. The angle between the two
-    /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle, and the
-    /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc`, so nearly equal inputs need no
-    /// special case. `b` is negated when `a·b < 0` (same rotation, shorter way). `sinc` is its
+    /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle (in `f32`, by
+    /// a polynomial evaluated in `f64` within 1e-11 of the exact arctangent), and the
+    /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc` (their common `1/sin θ` is left
+    /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when `a·b < 0` (same rotation, shorter way). `sinc` is its
     /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
-    /// the textbook formula evaluated in `f64` (measured worst 1.41·ε, `tests/accuracy.rs`).
+    /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`).
     ///
     /// ```
     /// use frames::Quat;
@@ -511,11 +512,11 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn slerp(self, b: Self, t: T) -> Self {
         let b = if self.dot(b) < T::ZERO { -b } else { b };
-        let theta = T::TWO * (self - b).length().atan2((self + b).length());
-        // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ
-        let r = T::ONE / sinc(theta);
-        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta) * r;
-        let wb = t * sinc(t * theta) * r;
+        let theta = T::TWO * half_angle((self - b).length(), (self + b).length());
+        // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ; the common 1/sinc θ is left to the final
+        // normalisation, which removes any common factor.
+        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta);
+        let wb = t * sinc(t * theta);
         let q = self * wa + b * wb;
         q * (T::ONE / q.length())
     }
@@ -530,6 +531,44 @@ impl<T: Real> Quaternion<T> {
         let c = |v: T| U::from_f64(v.to_f64());
         Quaternion::new(c(self.w), c(self.x), c(self.y), c(self.z))
     }
+}
+
+/// `atan(√s)/√s ≈ P(s)` on `[0, 1.02·tan²(π/8)]`, lowest degree first.
+const P: [f64; 7] = [
+    0.999_999_999_975_420_3,
+    -0.333_333_319_547_472_9,
+    0.199_998_729_501_029_5,
+    -0.142_812_884_865_148_76,
+    0.110_367_936_365_723_77,
+    -0.084_354_210_306_453_85,
+    0.046_638_979_041_309_22,
+];
+/// tan(π/8) = √2 − 1.
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+
+/// `atan2(y, x)` for `0 ≤ y ≲ x`, the half angle slerp needs (in `[0, π/4]`, a little more
+/// when rounding makes `y` exceed `x`).
+///
+/// `f64` keeps the platform's `atan2`. `f32` evaluates in `f64`: one reduction,
+/// `atan z = π/4 + atan((z − 1)/(z + 1))` for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`,
+/// where `atan u = u·P(u²)` with `P` the degree-6 interpolant of `atan(√s)/√s` at Chebyshev
+/// nodes on `s ∈ [0, 1.02·tan²(π/8)]` (error below 1e-11, far under an `f32` ulp). Zeros,
+/// infinities and NaN go to `atan2`.
+#[inline]
+fn half_angle<T: Real>(y: T, x: T) -> T {
+    if T::EPSILON < T::from_f64(1e-10) || !(x > T::ZERO && x < T::INFINITY && y < T::INFINITY) {
+        return y.atan2(x);
+    }
+    T::from_f64(atan_octant(y.to_f64(), x.to_f64()))
+}
+
+/// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
+#[inline]
+fn atan_octant(y: f64, x: f64) -> f64 {
+    let (base, num, den) =
+        if y > TAN_PI_8 * x { (core::f64::consts::FRAC_PI_4, y - x, y + x) } else { (0.0, y, x) };
+    let u = num / den;
+    base + u * estrin(&P, u * u)
 }
 
 /// `sin(x)/x`, accurate near 0.
@@ -552,18 +591,32 @@ fn sinc<T: Real>(x: T) -> T {
     ];
     // On |x| ≤ π/2 (every angle slerp meets for t in [0, 1]) the first dropped term is below
     // 4e-12 with 8 terms (f32) and 4e-21 with 12 (f64): the series is exact to rounding, and a
-    // polynomial is far cheaper than `sin`.
+    // polynomial is far cheaper than `sin` (in f32 by Estrin's scheme, for its short chain).
     if x.abs() <= T::from_f64(core::f64::consts::FRAC_PI_2) {
-        let n = if T::EPSILON > T::from_f64(1e-10) { 8 } else { 12 };
         let x2 = x * x;
-        let mut acc = T::from_f64(C[n - 1]);
-        for &c in C[..n - 1].iter().rev() {
-            acc = acc * x2 + T::from_f64(c);
+        if T::EPSILON > T::from_f64(1e-10) {
+            estrin(&core::array::from_fn::<f64, 8, _>(|i| C[i]), x2)
+        } else {
+            C.iter().rev().fold(T::ZERO, |acc, &c| acc * x2 + T::from_f64(c))
         }
-        acc
     } else {
         x.sin() / x
     }
+}
+
+/// `c₀ + c₁x + c₂x² + …` by Estrin's scheme: pairs `cᵢ + cᵢ₊₁x`, then pairs of those with
+/// `x²`, then with `x⁴`, so the chain of dependent operations is three deep for up to eight
+/// coefficients (Horner's would be eight; these polynomials sit on slerp's critical path).
+/// Written out, not looped, so that it compiles to straight-line code. `N ≤ 8`.
+#[inline(always)]
+fn estrin<T: Real, const N: usize>(c: &[f64; N], x: T) -> T {
+    let k = |i: usize| if i < N { T::from_f64(c[i]) } else { T::ZERO };
+    let (x2, pair) = (x * x, |i: usize| k(i) + k(i + 1) * x);
+    let lo = pair(0) + pair(2) * x2;
+    if N <= 4 {
+        return lo;
+    }
+    lo + (pair(4) + pair(6) * x2) * (x2 * x2)
 }
 
 impl<T: Real> Default for Quaternion<T> {
@@ -626,5 +679,28 @@ impl<T: Real, S> Mul<Vector<T, S>> for Quaternion<T> {
     #[inline]
     fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
         self.rotate_vector(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The polynomial against `atan2` in `f64` over the whole octant and a little past it.
+    #[test]
+    fn the_octant_arctangent_is_within_1e_11() {
+        let mut worst = 0.0f64;
+        for i in 0..=200_000 {
+            let z = 1.05 * f64::from(i) / 200_000.0;
+            for x in [1.0, 3.7e-3, 2.9e4] {
+                worst = worst.max((atan_octant(z * x, x) - (z * x).atan2(x)).abs());
+            }
+        }
+        assert!(worst < 1e-11, "{worst}");
+        // Zeros, infinities and NaN take atan2's values.
+        assert_eq!(half_angle(0.0f32, 0.0), 0.0);
+        assert_eq!(half_angle(f32::INFINITY, f32::INFINITY), core::f32::consts::FRAC_PI_4);
+        assert!(half_angle(f32::NAN, 1.0).is_nan());
+        assert_eq!(half_angle(0.5f64, 1.0), 0.5f64.atan2(1.0));
     }
 }
