@@ -204,7 +204,7 @@ impl<T: Real> Quaternion<T> {
     pub fn normalize(self) -> Result<Self, Error> {
         let n2 = self.length_squared();
         // The common case first: a normal, finite |q|² (NaN fails both comparisons).
-        if n2 >= T::MIN_POSITIVE && n2 < T::INFINITY {
+        if (n2 >= T::MIN_POSITIVE) & (n2 < T::INFINITY) {
             return Ok(self * (T::ONE / n2.sqrt()));
         }
         if !self.is_finite() {

@@ -142,7 +142,7 @@ impl<T: Real, S> Vector<T, S> {
     pub fn normalize(self) -> Result<Self, Error> {
         let ls = self.length_squared();
         // The common case first: a normal, finite |v|² (NaN fails both comparisons).
-        if ls >= T::MIN_POSITIVE && ls < T::INFINITY {
+        if (ls >= T::MIN_POSITIVE) & (ls < T::INFINITY) {
             return Ok(self / ls.sqrt());
         }
         if !self.is_finite() {
