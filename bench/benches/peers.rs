@@ -89,12 +89,17 @@ fn settings<'a>(c: &'a mut Criterion, name: &str) -> BenchmarkGroup<'a, WallTime
 }
 
 /// Benches `op` over `inputs` cyclically under the name `crate_name`.
+///
+/// The result goes to `std::hint::black_box` and the routine returns `()`: criterion reads a
+/// returned value back with volatile loads, one per scalar field, which costs sixteen loads
+/// for a `[[f32; 4]; 4]` matrix but four for a matrix of SIMD vectors, and would bill that
+/// difference to the operation.
 fn run<I, O>(g: &mut BenchmarkGroup<'_, WallTime>, crate_name: &str, inputs: &[I], op: impl Fn(&I) -> O) {
     g.bench_function(crate_name, |b| {
         let mut i = 0usize;
         b.iter(|| {
             i = (i + 1) & (INPUTS - 1);
-            black_box(op(black_box(&inputs[i])))
+            black_box(op(black_box(&inputs[i])));
         })
     });
 }
