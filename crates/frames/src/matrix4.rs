@@ -25,7 +25,7 @@ use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
 /// assert_eq!(t.to_cols_array()[12], 4.0); // where glLoadMatrixf expects it
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C, align(16))]
+#[repr(C)]
 pub struct Matrix4<T> {
     /// The columns: `m[col][row]`.
     pub m: [[T; 4]; 4],

@@ -23,7 +23,7 @@ use crate::{Error, Matrix3, Matrix4, Point, Real, Vector};
 /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6); // counter-clockwise about z
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C, align(16))]
+#[repr(C)]
 pub struct Quaternion<T> {
     /// Vector part, i.
     pub x: T,

@@ -199,16 +199,6 @@ pub(crate) unsafe fn store(c: &[core::arch::x86_64::__m128; 4]) -> [[f32; 4]; 4]
     }
 }
 
-/// The four columns of a matrix passed by value, built from its elements: the compiler then
-/// loads them from wherever the matrix is (a pointer load would copy it to the stack first).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn columns(m: [[f32; 4]; 4]) -> [core::arch::x86_64::__m128; 4] {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe { m.map(|c| _mm_setr_ps(c[0], c[1], c[2], c[3])) }
-}
-
 /// The four columns of a column-major matrix.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
@@ -296,25 +286,45 @@ unsafe fn transpose3(v: &[core::arch::x86_64::__m128; 3]) -> [core::arch::x86_64
     }
 }
 
-/// `|x|` on every lane.
+/// A sufficient test for "not singular" (see `scalar::hadamard_singular`) on `f32` lanes:
+/// `|det| > 2ᴺ⁺¹ε·n₀⋯n_{N−1}` with `n` the column norms in the first `N` lanes, accepted only
+/// when every norm lies in [2⁻²⁵, 2²⁵]. There the squares, sums, roots and products are normal
+/// numbers with relative roundings of a few 2⁻²⁴ each, which the factor 2 over the exact test
+/// covers; anything else (tiny, huge, infinite or NaN norms) fails it and goes to the scalar
+/// code, which decides exactly.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn abs(x: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+unsafe fn regular<const N: usize>(det: f32, norms2: core::arch::x86_64::__m128) -> bool {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
-    unsafe { _mm_and_ps(x, _mm_castsi128_ps(_mm_set1_epi32(i32::MAX))) }
+    unsafe {
+        let n = _mm_sqrt_ps(norms2);
+        let inside = _mm_and_ps(
+            _mm_cmpge_ps(n, _mm_set1_ps(2f32.powi(-25))),
+            _mm_cmple_ps(n, _mm_set1_ps(2f32.powi(25))),
+        );
+        let mut v = [0.0f32; 4];
+        _mm_storeu_ps(v.as_mut_ptr(), n);
+        let bound = v[..N].iter().fold(f32::EPSILON * (2u32 << N) as f32, |acc, &x| acc * x);
+        _mm_movemask_ps(inside) & ((1 << N) - 1) == (1 << N) - 1 && det.abs() > bound
+    }
 }
 
-/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ignored), operation
-/// for operation: the inverse's columns (w lanes ±0) when `hadamard_regular` holds and `1/det`
-/// is a normal number; `None` sends the caller to the scalar code, which decides.
+/// `Matrix3::inverse_scalar` for columns `c` (w lanes ignored) and the same matrix `m`,
+/// operation for operation: the inverse's columns (w lanes ±0, possibly not finite: the caller
+/// checks) or the error. The singularity decision is [`regular`], or when that cannot tell,
+/// the scalar code's exact test, which `regular` implies; so the results are the scalar
+/// code's bits and errors.
 ///
 /// Works on the rows: the inverse's columns are cross products of rows, `(rⱼ₊₁ × rⱼ₊₂)/det`,
 /// the same products and differences as the scalar code's column cross products, and the
-/// columns' 1-norms are lane sums, so after one transpose nothing is shuffled across lanes.
+/// columns' norms are lane sums, so after one transpose nothing is shuffled across lanes.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn inverse3(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
+unsafe fn inverse3(
+    c: &[core::arch::x86_64::__m128; 3],
+    m: impl FnOnce() -> [[f32; 3]; 3],
+) -> Result<[core::arch::x86_64::__m128; 3], crate::Error> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
     unsafe {
@@ -326,27 +336,54 @@ unsafe fn inverse3(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x
         let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(r[i], p[j]), _mm_mul_ps(p[i], r[j])));
         let k = [cross(1, 2), cross(2, 0), cross(0, 1)];
         // c₀ · (c₁ × c₂) = (r₀₀k₀₀ + r₁₀k₁₀) + r₂₀k₂₀: lane 0.
-        let det =
-            _mm_add_ss(_mm_add_ss(_mm_mul_ss(r[0], k[0]), _mm_mul_ss(r[1], k[1])), _mm_mul_ss(r[2], k[2]));
-        // `hadamard_regular`: the columns' 1-norms (|x| + |y|) + |z| in lanes, their product
-        // with 16ε in f64 in lane order.
-        let l = _mm_add_ps(_mm_add_ps(abs(r[0]), abs(r[1])), abs(r[2]));
-        let (l01, l23) = (_mm_cvtps_pd(l), _mm_cvtps_pd(_mm_movehl_ps(l, l)));
-        let eps16 = _mm_set_sd(f64::from(f32::EPSILON) * 16.0);
-        let quick = _mm_mul_sd(_mm_mul_sd(_mm_mul_sd(eps16, l01), _mm_unpackhi_pd(l01, l01)), l23);
-        let det_abs = _mm_cvtss_sd(_mm_setzero_pd(), abs(det));
-        let inv = _mm_cvtss_f32(_mm_div_ss(_mm_set_ss(1.0), det));
-        if _mm_comigt_sd(det_abs, quick) == 1 && inv.is_finite() && inv.abs() >= f32::MIN_POSITIVE {
-            let iv = _mm_set1_ps(inv);
-            Some(k.map(|x| _mm_mul_ps(x, iv)))
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(_mm_mul_ss(r[0], k[0]), _mm_mul_ss(r[1], k[1])),
+            _mm_mul_ss(r[2], k[2]),
+        ));
+        // The columns' squared norms are lane sums of the rows' squares.
+        let sq = |x: __m128| _mm_mul_ps(x, x);
+        if !regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2]))) {
+            let m = m();
+            if singular(det, &m) {
+                // Non-finite input always lands here.
+                let finite = m.iter().flatten().all(|v| v.is_finite());
+                return Err(if finite { crate::Error::Singular } else { crate::Error::NonFinite });
+            }
+        }
+        Ok(scale(k, det))
+    }
+}
+
+/// `v / det` as the scalar code forms it: times `1/det` when that is a normal number, else
+/// divided.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn scale<const N: usize>(
+    v: [core::arch::x86_64::__m128; N],
+    det: f32,
+) -> [core::arch::x86_64::__m128; N] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let r = 1.0 / det;
+        if r.is_finite() && r.abs() >= f32::MIN_POSITIVE {
+            let rv = _mm_set1_ps(r);
+            v.map(|x| _mm_mul_ps(x, rv))
         } else {
-            None
+            let dv = _mm_set1_ps(det);
+            v.map(|x| _mm_div_ps(x, dv))
         }
     }
 }
 
-/// `Matrix3::inverse_scalar` for `f32` with SSE2: its common case lane by lane, so the same
-/// bits; anything else goes to the scalar code.
+/// The exact singularity test, out of line: only reached when [`regular`] cannot tell.
+#[cold]
+#[inline(never)]
+fn singular<const N: usize>(det: f32, cols: &[[f32; N]; N]) -> bool {
+    crate::scalar::hadamard_singular(det, cols)
+}
+
+/// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
@@ -362,76 +399,92 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             _mm_setr_ps(f[3], f[4], f[5], f[6]),
             _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
         ];
-        if let Some(a) = inverse3(&c)
-            && all_finite(&a)
-        {
-            // The nine floats packed into two vectors and a scalar, kept as values, so that the
-            // compiler can store them straight into the result.
-            let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(a[0], a[1]);
-            let v: [f32; 8] = core::mem::transmute([
-                _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(a[0], t),
-                _mm_shuffle_ps::<{ lanes!(1, 2, 0, 1) }>(a[1], a[2]),
-            ]);
-            let z = _mm_cvtss_f32(_mm_movehl_ps(a[2], a[2]));
-            return Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], z]]);
+        let a = inverse3(&c, || m)?;
+        if !all_finite(&a) {
+            return Err(crate::Error::Overflow);
         }
+        // The nine floats packed into two vectors and a scalar, kept as values, so that the
+        // compiler can store them straight into the result.
+        let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(a[0], a[1]);
+        let v: [f32; 8] = core::mem::transmute([
+            _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(a[0], t),
+            _mm_shuffle_ps::<{ lanes!(1, 2, 0, 1) }>(a[1], a[2]),
+        ]);
+        let z = _mm_cvtss_f32(_mm_movehl_ps(a[2], a[2]));
+        Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], z]])
     }
-    mat3_inverse_cold(m)
 }
 
-#[cold]
-#[inline(never)]
-fn mat3_inverse_cold(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
-    crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
-}
-
-/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2: its common case (the 3×3 inverse
-/// of `inverse3`, then `−A⁻¹d`) lane by lane, so the same bits; anything else, errors
-/// included, goes to the scalar code.
+/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, lane by lane (the 3×3 inverse of
+/// `inverse3`, then `−A⁻¹d`): the same bits and errors.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    use crate::Error;
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
-        let col = columns(m);
+        let col = load(&m);
+        // Non-finite input is only looked for once something fails: it always makes something
+        // fail (a NaN determinant or bound, or a non-finite result), and the scalar code's
+        // order of errors (non-finite first) is kept.
+        let fail = |e: Error| if all_finite(&col) { e } else { Error::NonFinite };
         let zero = _mm_setzero_ps();
         let last = _mm_or_ps(
             _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
             _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
         );
-        if _mm_movemask_ps(last) & 8 == 0
-            && let Some(a) = inverse3(&[col[0], col[1], col[2]])
-        {
-            // w lanes +0 (they are ±0 from `inverse3`).
-            let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-            let a = a.map(|v| _mm_and_ps(v, xyz));
-            let t = col[3];
-            let at = _mm_add_ps(
-                _mm_add_ps(
-                    _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
-                    _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
-                ),
-                _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
-            );
-            // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
-            let d = _mm_or_ps(
-                _mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz),
-                _mm_setr_ps(0.0, 0.0, 0.0, 1.0),
-            );
-            let inv = [a[0], a[1], a[2], d];
-            if all_finite(&inv) {
-                return Ok(core::mem::transmute::<[__m128; 4], [[f32; 4]; 4]>(inv));
-            }
+        if _mm_movemask_ps(last) & 8 != 0 {
+            return Err(fail(Error::NotAffine));
         }
+        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes are
+        // 0·0 − 0·0 = +0.
+        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        let c = [col[0], col[1], col[2]];
+        let p = c.map(yzx);
+        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
+        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
+        let dots = _mm_mul_ps(c[0], r[0]);
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
+            _mm_movehl_ps(dots, dots),
+        ));
+        // Squared column lengths (x² + y²) + z², the three at once: (x², y², z²) of each
+        // column gathered into lanes.
+        let q = transpose3(&c.map(|v| _mm_mul_ps(v, v)));
+        if !regular::<3>(det, _mm_add_ps(_mm_add_ps(q[0], q[1]), q[2]))
+            && singular(det, &[m[0], m[1], m[2]].map(|c| [c[0], c[1], c[2]]))
+        {
+            return Err(fail(Error::Singular));
+        }
+        let k = 1.0 / det;
+        let s = if k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
+            let kv = _mm_set1_ps(k);
+            r.map(|x| _mm_mul_ps(x, kv))
+        } else {
+            let dv = _mm_set1_ps(det);
+            r.map(|x| _mm_div_ps(x, dv))
+        };
+        // The inverse's rows are `s`; its columns by a 3×3 transpose, w lanes set to +0.
+        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+        let a = transpose3(&s).map(|v| _mm_and_ps(v, xyz));
+        let t = col[3];
+        let at = _mm_add_ps(
+            _mm_add_ps(
+                _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
+                _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
+            ),
+            _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
+        );
+        // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
+        let d =
+            _mm_or_ps(_mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz), _mm_setr_ps(0.0, 0.0, 0.0, 1.0));
+        let inv = [a[0], a[1], a[2], d];
+        if !all_finite(&inv) {
+            return Err(fail(Error::Overflow));
+        }
+        Ok(store(&inv))
     }
-    affine_inverse_cold(m)
-}
-
-#[cold]
-#[inline(never)]
-fn affine_inverse_cold(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
@@ -468,29 +521,21 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    use crate::Error;
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
-        let col = columns(m);
+        let col = load(&m);
         let row = rows(&col);
         let (s, c) = minors(&row);
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
 
-        // `hadamard_regular`: the columns' 1-norms are lane sums of the rows, products in f64.
-        let mut l = [0.0f32; 4];
-        _mm_storeu_ps(
-            l.as_mut_ptr(),
-            _mm_add_ps(_mm_add_ps(_mm_add_ps(abs(row[0]), abs(row[1])), abs(row[2])), abs(row[3])),
-        );
-        let quick = f64::from(f32::EPSILON)
-            * 32.0
-            * f64::from(l[0])
-            * f64::from(l[1])
-            * f64::from(l[2])
-            * f64::from(l[3]);
-        let r = 1.0 / det;
-        if !(f64::from(det.abs()) > quick && r.is_finite() && r.abs() >= f32::MIN_POSITIVE) {
-            return inverse_cold(m);
+        // The columns' squared norms are lane sums of the rows' squares.
+        let sq = |x: __m128| _mm_mul_ps(x, x);
+        let norms2 = _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(row[0]), sq(row[1])), sq(row[2])), sq(row[3]));
+        if !regular::<4>(det, norms2) && singular(det, &m) {
+            // Non-finite input always lands here.
+            return Err(if all_finite(&col) { Error::Singular } else { Error::NonFinite });
         }
 
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), with A, B, C columns in lane order
@@ -519,20 +564,12 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let adj =
             [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)];
 
-        let rv = _mm_set1_ps(r);
-        let inv = adj.map(|x| _mm_mul_ps(x, rv));
-        if all_finite(&inv) {
-            Ok(core::mem::transmute::<[__m128; 4], [[f32; 4]; 4]>(inv))
-        } else {
-            inverse_cold(m)
+        let inv = scale(adj, det);
+        if !all_finite(&inv) {
+            return Err(Error::Overflow);
         }
+        Ok(store(&inv))
     }
-}
-
-#[cold]
-#[inline(never)]
-fn inverse_cold(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as

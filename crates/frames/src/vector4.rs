@@ -17,7 +17,7 @@ use crate::Real;
 /// assert_eq!(t * Vec3::X.to_homogeneous(), Vec4::new(1.0, 0.0, 0.0, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C, align(16))]
+#[repr(C)]
 pub struct Vector4<T> {
     /// x coordinate.
     pub x: T,

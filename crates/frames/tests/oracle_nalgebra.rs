@@ -69,7 +69,9 @@ proptest! {
     fn quat_to_matrix_matches_nalgebra(q in unit_quat()) {
         let theirs = na::UnitQuaternion::from_quaternion(na::Quaternion::new(q.w, q.x, q.y, q.z));
         let m = theirs.to_rotation_matrix();
-        prop_assert!(max_diff(&q.to_mat3().to_cols_array(), m.matrix().as_slice()) < 1e-15);
+        // nalgebra renormalises q first; |q| is 1 only to a few ulps, which moves the entries
+        // (quadratic in q) by twice that on top of both sides' roundings.
+        prop_assert!(max_diff(&q.to_mat3().to_cols_array(), m.matrix().as_slice()) < 4e-15);
     }
 
     #[test]
@@ -127,7 +129,10 @@ proptest! {
         let Some(theirs) = na_a.try_slerp(&na_b, t, 1e-9) else { return Ok(()); };
         let ours = a.slerp(b, t);
         let t = DQuat::new(theirs.w, theirs.i, theirs.j, theirs.k);
-        prop_assert!(relative_eq!(ours, t, epsilon = 1e-12) || relative_eq!(ours, -t, epsilon = 1e-12));
+        // nalgebra divides by sin θ, so its own error grows like ε / sin θ for close inputs
+        // (1.5e-12 at θ = 0.004, t = 0, where frames returns a to the last ulp).
+        let tol = 1e-12f64.max(64.0 * f64::EPSILON / (1.0 - a.dot(b).powi(2)).sqrt());
+        prop_assert!(relative_eq!(ours, t, epsilon = tol) || relative_eq!(ours, -t, epsilon = tol));
     }
 
     #[test]
