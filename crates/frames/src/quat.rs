@@ -432,6 +432,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(q.to_mat3(), m, epsilon = 1e-6);
     /// assert!(Quat::from_mat3(Mat3::from_diagonal(frames::Vec3::new(-1.0, 1.0, 1.0))).is_err());
     /// ```
+    #[inline]
     pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
         let det = m.determinant();
         // Any non-finite element makes the determinant or the quaternion below non-finite,
@@ -487,6 +488,7 @@ impl<T: Real> Quaternion<T> {
     /// let b = Quat::from_rotation_z(1.0);
     /// assert_abs_diff_eq!(a.nlerp(b, 0.5), Quat::from_rotation_z(0.5), epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn nlerp(self, b: Self, t: T) -> Self {
         let b = if self.dot(b) < T::ZERO { -b } else { b };
         let q = self * (T::ONE - t) + b * t;
@@ -510,6 +512,7 @@ impl<T: Real> Quaternion<T> {
     /// let b = Quat::from_rotation_x(3.0);
     /// assert_abs_diff_eq!(a.slerp(b, 1.0 / 3.0), Quat::from_rotation_x(1.0), epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn slerp(self, b: Self, t: T) -> Self {
         let b = if self.dot(b) < T::ZERO { -b } else { b };
         let theta = T::TWO * half_angle((self - b).length(), (self + b).length());
