@@ -234,7 +234,7 @@ impl<T: Real> Matrix3<T> {
     /// determinant, scaled by a few roundings, so the test does not depend on the matrix's scale
     /// and catches dependent columns whose determinant rounded to a tiny non-zero value. The
     /// bound is evaluated in `f64`, so an `f32` matrix with columns of any finite length is
-    /// judged by it (and usually without its square roots, by a cheaper test that implies it).
+    /// judged by it (usually through a cheaper test that implies it).
     /// Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
     /// [`Error::Overflow`].
     ///

@@ -376,7 +376,7 @@ impl<T: Real> Matrix4<T> {
     /// when `|det| ≤ 16·ε·‖c₀‖‖c₁‖‖c₂‖‖c₃‖`: Hadamard's bound on the determinant, scaled by the
     /// rounding of the computation, so the test does not depend on the matrix's scale. The bound
     /// is evaluated in `f64` (for `f32`, columns of any finite length are judged by it), usually
-    /// without its square roots, by a cheaper test that implies it. Non-finite input is
+    /// through a cheaper test that implies it. Non-finite input is
     /// [`Error::NonFinite`]; an inverse too large for `T` is [`Error::Overflow`].
     ///
     /// For affine maps whose factors are known, [`Affine`](crate::Affine) carries an exact

@@ -501,7 +501,8 @@ impl<T: Real> Quaternion<T> {
     /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle (in `f32`, by
     /// a polynomial evaluated in `f64` within 1e-11 of the exact arctangent), and the
     /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc` (their common `1/sin θ` is left
-    /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when `a·b < 0` (same rotation, shorter way). `sinc` is its
+    /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when
+    /// `a·b < 0` (same rotation, shorter way). `sinc` is its
     /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
     /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`).
     ///
@@ -613,6 +614,7 @@ fn sinc<T: Real>(x: T) -> T {
 /// Written out, not looped, so that it compiles to straight-line code. `N ≤ 8`.
 #[inline(always)]
 fn estrin<T: Real, const N: usize>(c: &[f64; N], x: T) -> T {
+    const { assert!(N <= 8) };
     let k = |i: usize| if i < N { T::from_f64(c[i]) } else { T::ZERO };
     let (x2, pair) = (x * x, |i: usize| k(i) + k(i + 1) * x);
     let lo = pair(0) + pair(2) * x2;

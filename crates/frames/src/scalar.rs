@@ -494,7 +494,7 @@ pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N];
 /// A sufficient test for [`hadamard_singular`] being false, without square roots: 1-norms
 /// bound the 2-norms from above, and twice the factor covers this test's own roundings, so
 /// it never passes where the exact test fails. False for any NaN or infinity in `cols`.
-/// The SIMD kernels compute it in the same order (1-norms summed in `T`, products in `f64`).
+/// (The SIMD kernels have their own sufficient test, `simd::regular`.)
 #[inline(always)]
 pub(crate) fn hadamard_regular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
     let l1 = |c: &[T; N]| c.iter().fold(T::ZERO, |s, &v| s + v.abs()).to_f64();

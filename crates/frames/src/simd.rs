@@ -377,6 +377,7 @@ unsafe fn scale<const N: usize>(
 }
 
 /// The exact singularity test, out of line: only reached when [`regular`] cannot tell.
+#[cfg(target_arch = "x86_64")]
 #[cold]
 #[inline(never)]
 fn singular<const N: usize>(det: f32, cols: &[[f32; N]; N]) -> bool {
@@ -415,8 +416,11 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
     }
 }
 
-/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, lane by lane (the 3×3 inverse of
-/// `inverse3`, then `−A⁻¹d`): the same bits and errors.
+/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, lane by lane: the column cross
+/// products and determinant of `Matrix3::inverse_scalar`, the singularity decision of
+/// [`regular`] (or the exact test), the scaling by `1/det` and the product `−A⁻¹d`, so the
+/// same bits and errors. (The same 3×3 inverse as [`inverse3`], in the column form: the
+/// compiler keeps this one in registers better.)
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
@@ -457,14 +461,7 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
         {
             return Err(fail(Error::Singular));
         }
-        let k = 1.0 / det;
-        let s = if k.is_finite() && k.abs() >= f32::MIN_POSITIVE {
-            let kv = _mm_set1_ps(k);
-            r.map(|x| _mm_mul_ps(x, kv))
-        } else {
-            let dv = _mm_set1_ps(det);
-            r.map(|x| _mm_div_ps(x, dv))
-        };
+        let s = scale(r, det);
         // The inverse's rows are `s`; its columns by a 3×3 transpose, w lanes set to +0.
         let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
         let a = transpose3(&s).map(|v| _mm_and_ps(v, xyz));
