@@ -483,7 +483,7 @@ impl_real!(f64);
 /// Evaluated in `f64`, where the squares and products of any `f32` neither overflow nor
 /// underflow. Any NaN or infinity in `cols` makes the result true. Callers try
 /// [`hadamard_regular`] first, which is cheaper and implies the answer `false`.
-#[cold]
+#[inline]
 pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
     let l2 = |c: &[T; N]| c.iter().fold(0.0, |s, &v| s + v.to_f64() * v.to_f64()).sqrt();
     let bound = cols.iter().fold(T::EPSILON.to_f64() * (1u64 << N) as f64, |acc, c| acc * l2(c));

@@ -376,10 +376,10 @@ unsafe fn scale<const N: usize>(
     }
 }
 
-/// The exact singularity test, out of line: only reached when [`regular`] cannot tell.
+/// The exact singularity test, only reached when [`regular`] cannot tell. Inline: a call,
+/// even a cold one, makes the kernel keep a stack frame on its common path too.
 #[cfg(target_arch = "x86_64")]
-#[cold]
-#[inline(never)]
+#[inline(always)]
 fn singular<const N: usize>(det: f32, cols: &[[f32; N]; N]) -> bool {
     crate::scalar::hadamard_singular(det, cols)
 }
