@@ -3,7 +3,7 @@
 use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
-use crate::scalar::{hadamard_regular, hadamard_singular};
+use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
 use crate::{Error, Real, Vector};
 
 /// A 3×3 matrix, stored column-major: `m[col][row]`.
@@ -255,14 +255,11 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     pub fn inverse_scalar(self) -> Result<Self, Error> {
         let (adj, det) = self.adjugate_det();
-        let r = T::ONE / det;
-        // The common case, inlined; anything unusual is decided by `inverse_checked`, which
-        // gives the same bits where this succeeds.
-        if hadamard_regular(det, &self.m) && r.is_finite() && r.abs() >= T::MIN_POSITIVE {
-            let inv = adj * r;
-            if inv.is_finite() {
-                return Ok(inv);
-            }
+        // The common case, inlined. The cheap test implies that the exact one passes, that
+        // 1/det is normal and that the inverse is finite, so this is what `inverse_checked`
+        // would return.
+        if frobenius_regular::<T, 3>(det, sum_of_squares(&self.m)) {
+            return Ok(adj * (T::ONE / det));
         }
         self.inverse_checked(adj, det)
     }

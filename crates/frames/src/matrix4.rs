@@ -3,7 +3,7 @@
 use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
-use crate::scalar::{hadamard_regular, hadamard_singular};
+use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
 use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
 
 /// A 4×4 matrix, stored column-major: `m[col][row]`, the layout OpenGL reads.
@@ -399,14 +399,11 @@ impl<T: Real> Matrix4<T> {
     #[inline]
     pub fn inverse_scalar(self) -> Result<Self, Error> {
         let c = Cofactors::new(&self);
-        let r = T::ONE / c.det;
-        // The common case; anything unusual is decided by `inverse_checked`, which gives the
-        // same bits where this succeeds.
-        if hadamard_regular(c.det, &self.m) && r.is_finite() && r.abs() >= T::MIN_POSITIVE {
-            let inv = c.adjugate(&self) * r;
-            if inv.is_finite() {
-                return Ok(inv);
-            }
+        // The common case. The cheap test implies that the exact one passes, that 1/det is
+        // normal and that the inverse is finite, so this is what `inverse_checked` would
+        // return.
+        if frobenius_regular::<T, 4>(c.det, sum_of_squares(&self.m)) {
+            return Ok(c.adjugate(&self) * (T::ONE / c.det));
         }
         self.inverse_checked(&c)
     }
@@ -479,7 +476,8 @@ impl<T: Real> Matrix4<T> {
             return Err(Error::NotAffine);
         }
         let a = self.to_mat3().inverse_scalar()?;
-        let inv = Self::from_mat3_translation(a, -(a * self.translation()));
+        // 0 − A⁻¹d rather than −(A⁻¹d): a zero component comes out +0, not −0.
+        let inv = Self::from_mat3_translation(a, Vector::ZERO - a * self.translation());
         if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 

@@ -482,7 +482,7 @@ impl_real!(f64);
 ///
 /// Evaluated in `f64`, where the squares and products of any `f32` neither overflow nor
 /// underflow. Any NaN or infinity in `cols` makes the result true. Callers try
-/// [`hadamard_regular`] first, which is cheaper and implies the answer `false`.
+/// [`frobenius_regular`] first, which is cheaper and implies the answer `false`.
 #[inline]
 pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
     let l2 = |c: &[T; N]| c.iter().fold(0.0, |s, &v| s + v.to_f64() * v.to_f64()).sqrt();
@@ -491,14 +491,32 @@ pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N];
     det.abs().to_f64().partial_cmp(&bound) != Some(core::cmp::Ordering::Greater)
 }
 
-/// A sufficient test for [`hadamard_singular`] being false, without square roots: 1-norms
-/// bound the 2-norms from above, and twice the factor covers this test's own roundings, so
-/// it never passes where the exact test fails. False for any NaN or infinity in `cols`.
-/// (The SIMD kernels have their own sufficient test, `simd::regular`.)
+/// A sufficient test for [`hadamard_singular`] being false, from `f`, the sum of the squares
+/// of all `N²` elements (formed in `T`, in any order). By the AM–GM inequality
+/// `∏‖cᵢ‖² ≤ (f/N)ᴺ`, so `det² > 2·(2ᴺε)²·(f/N)ᴺ` implies `|det| > 2ᴺε∏‖cᵢ‖`, with a factor
+/// √2 to spare for this test's own roundings.
+///
+/// The bound has `τ`, 2²⁶ times the smallest normal number, added to it, which only makes the
+/// test stricter. Where it passes, `f` is finite, so are the elements and the cofactors; and
+/// `1/det` is a normal number and the inverse `adj/det` is finite (its elements are at most
+/// about `1/(ε√f)`), so callers that pass it skip those checks. False for a NaN or infinite
+/// `f` or `det`. Tight for matrices whose columns have similar lengths (the usual rotations
+/// and scalings); anything else goes to the exact test.
 #[inline(always)]
-pub(crate) fn hadamard_regular<T: Real, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
-    let l1 = |c: &[T; N]| c.iter().fold(T::ZERO, |s, &v| s + v.abs()).to_f64();
-    det.abs().to_f64() > cols.iter().fold(T::EPSILON.to_f64() * (2u64 << N) as f64, |acc, c| acc * l1(c))
+pub(crate) fn frobenius_regular<T: Real, const N: usize>(det: T, f: T) -> bool {
+    const { assert!(N == 3 || N == 4) };
+    let k = T::from_f64(2.0 * ((1u64 << N) as f64 * T::EPSILON.to_f64()).powi(2) / (N as f64).powi(N as i32));
+    let f2 = f * f;
+    // τ is added rather than compared, for one comparison: the bound is then at least τ, and
+    // what its products lose to underflow is far below τ.
+    let tau = T::MIN_POSITIVE * T::from_f64((1u64 << 26) as f64);
+    det * det > if N == 4 { f2 * f2 } else { f2 * f } * k + tau
+}
+
+/// The sum of the squares of all elements, for [`frobenius_regular`].
+#[inline(always)]
+pub(crate) fn sum_of_squares<T: Real, const N: usize>(cols: &[[T; N]; N]) -> T {
+    cols.iter().flatten().fold(T::ZERO, |s, &v| s + v * v)
 }
 
 #[cfg(test)]
@@ -515,25 +533,59 @@ mod tests {
         ]
     }
 
+    /// Entries of one magnitude (any an f32 has) with mantissas and signs at random: columns
+    /// of similar lengths, where the cheap test is tight enough to be exercised at its margin.
+    fn similar() -> impl Strategy<Value = [f32; 16]> {
+        (prop::array::uniform16(-1.0f32..1.0), -149i32..128)
+            .prop_map(|(m, e)| m.map(|v| v * 2f32.powi(e.min(127) - 1) * 2.0))
+    }
+
+    fn l2<const N: usize>(c: &[f32; N]) -> f64 {
+        c.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>().sqrt()
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig { cases: 20000, ..ProptestConfig::default() })]
 
         /// The cheap test never passes where the exact one fails, for determinants placed
-        /// around the bound (where the margin matters) and anywhere else.
+        /// around the exact bound (where the margin matters) and anywhere else; and where it
+        /// passes, `1/det` is normal and the inverse finite, as its callers assume.
         #[test]
-        fn the_cheap_test_implies_the_exact_one(c in prop::array::uniform9(entry()), f in 0.25f64..8.0, free in entry()) {
-            let cols = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
-            let l2 = |v: &[f32; 3]| v.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>().sqrt();
-            let bound = 8.0 * f64::from(f32::EPSILON) * l2(&cols[0]) * l2(&cols[1]) * l2(&cols[2]);
-            for det in [(bound * f) as f32, free] {
-                if hadamard_regular(det, &cols) {
-                    prop_assert!(!hadamard_singular(det, &cols), "{cols:?}, det {det}");
+        fn the_cheap_test_implies_the_exact_one(
+            any in prop::array::uniform16(entry()),
+            near in similar(),
+            f in 0.25f64..8.0,
+            free in entry(),
+        ) {
+            for c in [any, near] {
+                let three = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+                let m3 = crate::Matrix3::from_cols_array([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]]);
+                let bound = 8.0 * f64::from(f32::EPSILON) * three.iter().map(l2).product::<f64>();
+                for det in [(bound * f) as f32, free, m3.determinant()] {
+                    if frobenius_regular::<f32, 3>(det, sum_of_squares(&three)) {
+                        prop_assert!(!hadamard_singular(det, &three), "{three:?}, det {det}");
+                    }
                 }
-            }
-            let four = [[c[0], c[1], c[2], c[3]], [c[4], c[5], c[6], c[7]], [c[8], c[0], c[1], c[2]], [c[3], c[4], free, c[6]]];
-            let det = free;
-            if hadamard_regular(det, &four) {
-                prop_assert!(!hadamard_singular(det, &four));
+                let four = [[c[0], c[1], c[2], c[3]], [c[4], c[5], c[6], c[7]], [c[8], c[9], c[10], c[11]], [c[12], c[13], c[14], c[15]]];
+                let m4 = crate::Matrix4::from_cols_array(c);
+                let bound = 16.0 * f64::from(f32::EPSILON) * four.iter().map(l2).product::<f64>();
+                for det in [(bound * f) as f32, free, m4.determinant_scalar()] {
+                    if frobenius_regular::<f32, 4>(det, sum_of_squares(&four)) {
+                        prop_assert!(!hadamard_singular(det, &four), "{four:?}, det {det}");
+                    }
+                }
+                // With the matrices' own determinants, 1/det is normal and the inverse finite
+                // (the inverses return their fast path's result unchecked).
+                let det = m3.determinant();
+                if frobenius_regular::<f32, 3>(det, sum_of_squares(&three)) {
+                    prop_assert!((1.0 / det).is_normal());
+                    prop_assert!(m3.inverse_scalar().is_ok_and(|i| i.is_finite()), "{m3:?}");
+                }
+                let det = m4.determinant_scalar();
+                if frobenius_regular::<f32, 4>(det, sum_of_squares(&four)) {
+                    prop_assert!((1.0 / det).is_normal());
+                    prop_assert!(m4.inverse_scalar().is_ok_and(|i| i.is_finite()), "{m4:?}");
+                }
             }
         }
     }
@@ -543,7 +595,7 @@ mod tests {
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             let cols = [[1.0, 0.0, 0.0], [0.0, bad, 0.0], [0.0, 0.0, 1.0]];
             for det in [1.0, bad, f32::INFINITY] {
-                assert!(!hadamard_regular(det, &cols));
+                assert!(!frobenius_regular::<f32, 3>(det, sum_of_squares(&cols)));
                 assert!(hadamard_singular(det, &cols));
             }
         }

@@ -172,15 +172,15 @@ macro_rules! lanes {
     };
 }
 
-/// True if no lane of any vector is infinite or NaN (`x − x` is 0 exactly for finite `x`).
+/// The sum of the four lanes (in some order: the sufficient tests that use it allow for any).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn all_finite<const N: usize>(v: &[core::arch::x86_64::__m128; N]) -> bool {
+unsafe fn hsum(v: core::arch::x86_64::__m128) -> f32 {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
     unsafe {
-        let any = v.iter().fold(_mm_setzero_ps(), |acc, &x| _mm_add_ps(acc, _mm_sub_ps(x, x)));
-        _mm_movemask_ps(_mm_cmpunord_ps(any, any)) == 0
+        let s = _mm_add_ps(v, _mm_movehl_ps(v, v));
+        _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(s, s)))
     }
 }
 
@@ -188,15 +188,10 @@ unsafe fn all_finite<const N: usize>(v: &[core::arch::x86_64::__m128; N]) -> boo
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn store(c: &[core::arch::x86_64::__m128; 4]) -> [[f32; 4]; 4] {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64; unaligned stores of [f32; 4].
-    unsafe {
-        let mut out = [[0.0f32; 4]; 4];
-        for (o, &x) in out.iter_mut().zip(c) {
-            _mm_storeu_ps(o.as_mut_ptr(), x);
-        }
-        out
-    }
+    // SAFETY: the same size, and any bits are valid f32s. A transmute, not four stores into an
+    // array: the compiler then moves the value as four vectors (with stores, it split some
+    // into scalars on their way into a `Result`).
+    unsafe { core::mem::transmute::<[core::arch::x86_64::__m128; 4], [[f32; 4]; 4]>(*c) }
 }
 
 /// The four columns of a column-major matrix.
@@ -286,45 +281,27 @@ unsafe fn transpose3(v: &[core::arch::x86_64::__m128; 3]) -> [core::arch::x86_64
     }
 }
 
-/// A sufficient test for "not singular" (see `scalar::hadamard_singular`) on `f32` lanes:
-/// `|det| > 2ᴺ⁺¹ε·n₀⋯n_{N−1}` with `n` the column norms in the first `N` lanes, accepted only
-/// when every norm lies in [2⁻²⁵, 2²⁵]. There the squares, sums, roots and products are normal
-/// numbers with relative roundings of a few 2⁻²⁴ each, which the factor 2 over the exact test
-/// covers; anything else (tiny, huge, infinite or NaN norms) fails it and goes to the scalar
-/// code, which decides exactly.
+/// The sufficient test `scalar::frobenius_regular` on the lane sum of `squares`, the squares
+/// of a matrix's elements (for the 3×3 kernels, lanes may add squares of elements outside the
+/// matrix: a larger sum only makes the test stricter).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn regular<const N: usize>(det: f32, norms2: core::arch::x86_64::__m128) -> bool {
-    use core::arch::x86_64::*;
+unsafe fn regular<const N: usize>(det: f32, squares: core::arch::x86_64::__m128) -> bool {
     // SAFETY: SSE2 is part of x86-64.
-    unsafe {
-        let n = _mm_sqrt_ps(norms2);
-        let inside = _mm_and_ps(
-            _mm_cmpge_ps(n, _mm_set1_ps(2f32.powi(-25))),
-            _mm_cmple_ps(n, _mm_set1_ps(2f32.powi(25))),
-        );
-        let mut v = [0.0f32; 4];
-        _mm_storeu_ps(v.as_mut_ptr(), n);
-        let bound = v[..N].iter().fold(f32::EPSILON * (2u32 << N) as f32, |acc, &x| acc * x);
-        _mm_movemask_ps(inside) & ((1 << N) - 1) == (1 << N) - 1 && det.abs() > bound
-    }
+    crate::scalar::frobenius_regular::<f32, N>(det, unsafe { hsum(squares) })
 }
 
-/// `Matrix3::inverse_scalar` for columns `c` (w lanes ignored) and the same matrix `m`,
-/// operation for operation: the inverse's columns (w lanes ±0, possibly not finite: the caller
-/// checks) or the error. The singularity decision is [`regular`], or when that cannot tell,
-/// the scalar code's exact test, which `regular` implies; so the results are the scalar
-/// code's bits and errors.
+/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ignored), operation
+/// for operation: the inverse's columns (w lanes +0), or `None` when the sufficient test
+/// [`regular`] does not pass and the scalar code must decide. Where it passes, the scalar code
+/// takes its own fast path to the same bits.
 ///
 /// Works on the rows: the inverse's columns are cross products of rows, `(rⱼ₊₁ × rⱼ₊₂)/det`,
 /// the same products and differences as the scalar code's column cross products, and the
 /// columns' norms are lane sums, so after one transpose nothing is shuffled across lanes.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-unsafe fn inverse3(
-    c: &[core::arch::x86_64::__m128; 3],
-    m: impl FnOnce() -> [[f32; 3]; 3],
-) -> Result<[core::arch::x86_64::__m128; 3], crate::Error> {
+unsafe fn inverse3(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64.
     unsafe {
@@ -340,48 +317,13 @@ unsafe fn inverse3(
             _mm_add_ss(_mm_mul_ss(r[0], k[0]), _mm_mul_ss(r[1], k[1])),
             _mm_mul_ss(r[2], k[2]),
         ));
-        // The columns' squared norms are lane sums of the rows' squares.
         let sq = |x: __m128| _mm_mul_ps(x, x);
         if !regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2]))) {
-            let m = m();
-            if singular(det, &m) {
-                // Non-finite input always lands here.
-                let finite = m.iter().flatten().all(|v| v.is_finite());
-                return Err(if finite { crate::Error::Singular } else { crate::Error::NonFinite });
-            }
+            return None;
         }
-        Ok(scale(k, det))
+        let rv = _mm_set1_ps(1.0 / det);
+        Some(k.map(|x| _mm_mul_ps(x, rv)))
     }
-}
-
-/// `v / det` as the scalar code forms it: times `1/det` when that is a normal number, else
-/// divided.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn scale<const N: usize>(
-    v: [core::arch::x86_64::__m128; N],
-    det: f32,
-) -> [core::arch::x86_64::__m128; N] {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe {
-        let r = 1.0 / det;
-        if r.is_finite() && r.abs() >= f32::MIN_POSITIVE {
-            let rv = _mm_set1_ps(r);
-            v.map(|x| _mm_mul_ps(x, rv))
-        } else {
-            let dv = _mm_set1_ps(det);
-            v.map(|x| _mm_div_ps(x, dv))
-        }
-    }
-}
-
-/// The exact singularity test, only reached when [`regular`] cannot tell. Inline: a call,
-/// even a cold one, makes the kernel keep a stack frame on its common path too.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn singular<const N: usize>(det: f32, cols: &[[f32; N]; N]) -> bool {
-    crate::scalar::hadamard_singular(det, cols)
 }
 
 /// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
@@ -400,10 +342,15 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             _mm_setr_ps(f[3], f[4], f[5], f[6]),
             _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
         ];
-        let a = inverse3(&c, || m)?;
-        if !all_finite(&a) {
-            return Err(crate::Error::Overflow);
-        }
+        // The rare path's result joins the common one in registers, not through a copy of
+        // the whole `Result` on the stack.
+        let a = match inverse3(&c) {
+            Some(a) => a,
+            None => {
+                let r = mat3_inverse_rare(m)?;
+                r.map(|v| _mm_setr_ps(v[0], v[1], v[2], 0.0))
+            }
+        };
         // The nine floats packed into two vectors and a scalar, kept as values, so that the
         // compiler can store them straight into the result.
         let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(a[0], a[1]);
@@ -416,33 +363,28 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
     }
 }
 
+/// The scalar code, for the matrices that the kernels' sufficient test does not decide.
+#[cold]
+#[inline(never)]
+fn mat3_inverse_rare(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+    crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
+}
+
 /// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, lane by lane: the column cross
-/// products and determinant of `Matrix3::inverse_scalar`, the singularity decision of
-/// [`regular`] (or the exact test), the scaling by `1/det` and the product `−A⁻¹d`, so the
-/// same bits and errors. (The same 3×3 inverse as [`inverse3`], in the column form: the
-/// compiler keeps this one in registers better.)
+/// products and determinant of `Matrix3::inverse_scalar`, the scaling by `1/det` and the
+/// product `−A⁻¹d`, so the same bits. The checks are the sufficient test [`regular`] (which
+/// implies a finite `A⁻¹`), an exact last row and a finite `−A⁻¹d`, all decided at once;
+/// when any fails, the scalar code decides, errors and all. (The same 3×3 inverse as
+/// [`inverse3`], in the column form: the compiler keeps this one in registers better.)
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    use crate::Error;
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
         let col = load(&m);
-        // Non-finite input is only looked for once something fails: it always makes something
-        // fail (a NaN determinant or bound, or a non-finite result), and the scalar code's
-        // order of errors (non-finite first) is kept.
-        let fail = |e: Error| if all_finite(&col) { e } else { Error::NonFinite };
-        let zero = _mm_setzero_ps();
-        let last = _mm_or_ps(
-            _mm_or_ps(_mm_cmpneq_ps(col[0], zero), _mm_cmpneq_ps(col[1], zero)),
-            _mm_or_ps(_mm_cmpneq_ps(col[2], zero), _mm_cmpneq_ps(col[3], _mm_set1_ps(1.0))),
-        );
-        if _mm_movemask_ps(last) & 8 != 0 {
-            return Err(fail(Error::NotAffine));
-        }
         // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes are
-        // 0·0 − 0·0 = +0.
+        // 0·0 − 0·0 = +0 (or not, when the matrix is not affine: then the last check fails).
         let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
         let c = [col[0], col[1], col[2]];
         let p = c.map(yzx);
@@ -453,35 +395,45 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
             _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
             _mm_movehl_ps(dots, dots),
         ));
-        // Squared column lengths (x² + y²) + z², the three at once: (x², y², z²) of each
-        // column gathered into lanes.
-        let q = transpose3(&c.map(|v| _mm_mul_ps(v, v)));
-        if !regular::<3>(det, _mm_add_ps(_mm_add_ps(q[0], q[1]), q[2]))
-            && singular(det, &[m[0], m[1], m[2]].map(|c| [c[0], c[1], c[2]]))
-        {
-            return Err(fail(Error::Singular));
-        }
-        let s = scale(r, det);
-        // The inverse's rows are `s`; its columns by a 3×3 transpose, w lanes set to +0.
-        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-        let a = transpose3(&s).map(|v| _mm_and_ps(v, xyz));
-        let t = col[3];
-        let at = _mm_add_ps(
-            _mm_add_ps(
-                _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
-                _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
-            ),
-            _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
-        );
-        // −(A⁻¹d) with w = 1 (the w lane of `at` is ±0 and is replaced).
-        let d =
-            _mm_or_ps(_mm_and_ps(_mm_xor_ps(at, _mm_set1_ps(-0.0)), xyz), _mm_setr_ps(0.0, 0.0, 0.0, 1.0));
-        let inv = [a[0], a[1], a[2], d];
-        if !all_finite(&inv) {
-            return Err(fail(Error::Overflow));
-        }
+        let sq = |v: __m128| _mm_mul_ps(v, v);
+        // The rare path's result joins the common one in registers, not through a copy of
+        // the whole `Result` on the stack.
+        let inv = 'fast: {
+            if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2]))) {
+                let rv = _mm_set1_ps(1.0 / det);
+                // The inverse's rows are `r/det`; its columns by a 3×3 transpose, w lanes set to +0.
+                let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+                let a = transpose3(&r.map(|x| _mm_mul_ps(x, rv))).map(|v| _mm_and_ps(v, xyz));
+                let t = col[3];
+                let at = _mm_add_ps(
+                    _mm_add_ps(
+                        _mm_mul_ps(a[0], _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(t, t)),
+                        _mm_mul_ps(a[1], _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(t, t)),
+                    ),
+                    _mm_mul_ps(a[2], _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(t, t)),
+                );
+                // The last row, [c₀w, c₁w, c₂w, c₃w], must be exactly (0, 0, 0, 1), and −A⁻¹d finite
+                // (`x − x` is 0 exactly for finite x, NaN otherwise).
+                let w = _mm_movehl_ps(_mm_unpackhi_ps(col[2], col[3]), _mm_unpackhi_ps(col[0], col[1]));
+                let e3 = _mm_setr_ps(0.0, 0.0, 0.0, 1.0);
+                let diff = _mm_sub_ps(at, at);
+                if _mm_movemask_ps(_mm_or_ps(_mm_cmpneq_ps(w, e3), _mm_cmpunord_ps(diff, diff))) == 0 {
+                    // 0 − A⁻¹d with w = 1 − 0 = 1 (the w lane of `at` is 0·t = +0).
+                    let d = _mm_sub_ps(e3, at);
+                    break 'fast [a[0], a[1], a[2], d];
+                }
+            }
+            load(&affine_inverse_rare(m)?)
+        };
         Ok(store(&inv))
     }
+}
+
+/// The scalar code, for the matrices that the kernels' checks do not decide.
+#[cold]
+#[inline(never)]
+fn affine_inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
@@ -512,13 +464,12 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 }
 
 /// `Matrix4::inverse_scalar` for `f32` with SSE2, operation for operation: the same 2×2
-/// minors, determinant, singularity bound and adjugate sums, lane by lane, so the same bits.
-/// Signs are applied to the inputs (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even
-/// the sign of a zero agrees.
+/// minors, determinant and adjugate sums, lane by lane, so the same bits; when the sufficient
+/// test [`regular`] does not pass, the scalar code decides. Signs are applied to the inputs
+/// (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even the sign of a zero agrees.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
-    use crate::Error;
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
@@ -527,12 +478,13 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let (s, c) = minors(&row);
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
 
-        // The columns' squared norms are lane sums of the rows' squares.
         let sq = |x: __m128| _mm_mul_ps(x, x);
-        let norms2 = _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(row[0]), sq(row[1])), sq(row[2])), sq(row[3]));
-        if !regular::<4>(det, norms2) && singular(det, &m) {
-            // Non-finite input always lands here.
-            return Err(if all_finite(&col) { Error::Singular } else { Error::NonFinite });
+        if !regular::<4>(
+            det,
+            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(row[0]), sq(row[1])), sq(row[2])), sq(row[3])),
+        ) {
+            // Joins the common path in registers, not through a copy of the whole `Result`.
+            return Ok(store(&load(&inverse_rare(m)?)));
         }
 
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), with A, B, C columns in lane order
@@ -561,12 +513,16 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let adj =
             [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)];
 
-        let inv = scale(adj, det);
-        if !all_finite(&inv) {
-            return Err(Error::Overflow);
-        }
-        Ok(store(&inv))
+        let rv = _mm_set1_ps(1.0 / det);
+        Ok(store(&adj.map(|x| _mm_mul_ps(x, rv))))
     }
+}
+
+/// The scalar code, for the matrices that the kernel's sufficient test does not decide.
+#[cold]
+#[inline(never)]
+fn inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
