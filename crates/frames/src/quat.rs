@@ -203,8 +203,8 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn normalize(self) -> Result<Self, Error> {
         let n2 = self.length_squared();
-        // The common case first: a normal, finite |q|² (NaN fails both comparisons).
-        if (n2 >= T::MIN_POSITIVE) & (n2 < T::INFINITY) {
+        // The common case first: a normal, finite |q|².
+        if n2.is_positive_normal() {
             return Ok(self * (T::ONE / n2.sqrt()));
         }
         if !self.is_finite() {
@@ -457,8 +457,13 @@ impl<T: Real> Quaternion<T> {
         } else {
             Self::new(d10, s02, s12, one + m22 - m00 - m11)
         };
-        let q = q * if q.w < T::ZERO { -one } else { one };
-        q.normalize()
+        // w ≥ 0 and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r).
+        let sign = if q.w < T::ZERO { -one } else { one };
+        let n2 = q.length_squared();
+        if n2.is_positive_normal() {
+            return Ok(q * (sign / n2.sqrt()));
+        }
+        (q * sign).normalize()
     }
 
     /// The unit quaternion of the rotation part (upper-left 3×3) of `m`; see

@@ -127,6 +127,17 @@ pub trait Real:
     /// assert_eq!(Real::to_f64(0.5f32), 0.5f64);
     /// ```
     fn to_f64(self) -> f64;
+    /// True for a positive, normal (not subnormal), finite number; false for zero, NaN and
+    /// infinities. One integer comparison of the bits, which the compiler keeps (the two
+    /// float comparisons it turned into several).
+    ///
+    /// ```
+    /// use frames::Real;
+    /// assert!(Real::is_positive_normal(1e-30f32));
+    /// assert!(!Real::is_positive_normal(1e-40f32) && !Real::is_positive_normal(-1.0f32));
+    /// assert!(!Real::is_positive_normal(f64::INFINITY) && !Real::is_positive_normal(f64::NAN));
+    /// ```
+    fn is_positive_normal(self) -> bool;
     /// Square root.
     ///
     /// ```
@@ -261,6 +272,13 @@ pub trait Real:
             c0[2] * x + c1[2] * y + c2[2] * z + c3[2] * w,
             c0[3] * x + c1[3] * y + c2[3] * z + c3[3] * w,
         ]
+    }
+
+    /// `v / s`, each coordinate divided (correctly rounded, unlike a product with `1/s`).
+    #[doc(hidden)]
+    #[inline]
+    fn vec3_div(v: [Self; 3], s: Self) -> [Self; 3] {
+        v.map(|c| c / s)
     }
 
     /// `M p` for the point `p` of an affine `M`: `((c₀x + c₁y) + c₂z) + c₃`, three rows.
@@ -399,6 +417,13 @@ macro_rules! impl_real {
             #[inline]
             fn to_f64(self) -> f64 {
                 self as f64
+            }
+            #[inline]
+            fn is_positive_normal(self) -> bool {
+                // Bits of positive normal numbers are [MIN_POSITIVE, INFINITY) as integers;
+                // negative numbers and NaNs lie above, so one unsigned comparison.
+                let (lo, hi) = ($t::MIN_POSITIVE.to_bits(), $t::INFINITY.to_bits());
+                self.to_bits().wrapping_sub(lo) < hi - lo
             }
             #[inline]
             fn sqrt(self) -> Self {

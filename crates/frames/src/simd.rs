@@ -77,6 +77,20 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
+        fn vec3_div(v: [f32; 3], s: f32) -> [f32; 3] {
+            use core::arch::x86_64::*;
+            // SAFETY: SSE2 is part of x86-64. One division of three lanes (the fourth, a copy,
+            // is dropped): the same correctly rounded quotients as three scalar divisions, with
+            // a third of their cost on the divider.
+            unsafe {
+                let q = _mm_div_ps(_mm_setr_ps(v[0], v[1], v[2], v[2]), _mm_set1_ps(s));
+                let mut out = [0.0f32; 4];
+                _mm_storeu_ps(out.as_mut_ptr(), q);
+                [out[0], out[1], out[2]]
+            }
+        }
+
+        #[inline]
         fn mat4_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::inverse(m) }

@@ -141,8 +141,8 @@ impl<T: Real, S> Vector<T, S> {
     #[inline]
     pub fn normalize(self) -> Result<Self, Error> {
         let ls = self.length_squared();
-        // The common case first: a normal, finite |v|² (NaN fails both comparisons).
-        if (ls >= T::MIN_POSITIVE) & (ls < T::INFINITY) {
+        // The common case first: a normal, finite |v|².
+        if ls.is_positive_normal() {
             return Ok(self / ls.sqrt());
         }
         if !self.is_finite() {
@@ -236,7 +236,8 @@ impl<T: Real, S> Div<T> for Vector<T, S> {
     type Output = Self;
     #[inline]
     fn div(self, s: T) -> Self {
-        Self::new_in(self.x / s, self.y / s, self.z / s)
+        let [x, y, z] = T::vec3_div([self.x, self.y, self.z], s);
+        Self::new_in(x, y, z)
     }
 }
 

@@ -50,6 +50,14 @@ proptest! {
     }
 
     #[test]
+    fn vector_division_matches_the_scalar_quotients(v in prop::array::uniform3(any_f32()), d in any_f32()) {
+        let got = (frames::Vec3::from_array(v) / d).to_array();
+        for (g, e) in got.iter().zip(v.map(|c| c / d)) {
+            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
+        }
+    }
+
+    #[test]
     fn transpose_moves_bits(a in prop::array::uniform16(any::<f32>())) {
         let t = Mat4::from_cols_array(a).transpose().to_cols_array();
         let expected: [f32; 16] = core::array::from_fn(|k| a[(k % 4) * 4 + k / 4]);
