@@ -39,6 +39,7 @@ pub(crate) fn unit_axis<T: Real, S>(axis: Vector<T, S>) -> Result<Vector<T, S>, 
 /// let r = axis::rodrigues_matrix(Vec3::new(0.0, 0.0, 5.0), 0.7).unwrap();
 /// assert_abs_diff_eq!(r, Mat3::from_rotation_z(0.7), epsilon = 1e-6);
 /// ```
+#[inline]
 pub fn rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<Matrix3<T>, Error> {
     if !angle.is_finite() {
         return Err(Error::NonFinite);
@@ -119,6 +120,7 @@ impl<T: Real> AxisAlignment<T> {
     /// assert_eq!(a.d, 0.0);
     /// assert_eq!(a.rx, Mat4::IDENTITY);
     /// ```
+    #[inline]
     pub fn new<S>(axis: Vector<T, S>) -> Result<Self, Error> {
         let u = unit_axis(axis)?.to_untyped();
         let d = (u.y * u.y + u.z * u.z).sqrt();
@@ -144,6 +146,7 @@ impl<T: Real> AxisAlignment<T> {
     /// let [rx_inv, ry_inv, rz, ry, rx] = a.factors(0.5);
     /// assert_eq!(rx_inv * ry_inv * rz * ry * rx, a.rotation(0.5));
     /// ```
+    #[inline]
     pub fn factors(&self, angle: T) -> [Matrix4<T>; 5] {
         [self.rx.transpose(), self.ry.transpose(), Matrix4::from_rotation_z(angle), self.ry, self.rx]
     }
@@ -158,6 +161,7 @@ impl<T: Real> AxisAlignment<T> {
     /// let r = AxisAlignment::new(u).unwrap().rotation(0.5);
     /// assert_abs_diff_eq!(r, Mat4::from_mat3(rodrigues_matrix(u, 0.5).unwrap()), epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn rotation(&self, angle: T) -> Matrix4<T> {
         let [a, b, c, d, e] = self.factors(angle);
         a * b * c * d * e

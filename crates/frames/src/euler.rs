@@ -135,6 +135,7 @@ impl<T: Real> Matrix3<T> {
     /// use frames::{EulerOrder, Mat3};
     /// assert_eq!(Mat3::from_euler(EulerOrder::ZYZ, 0.0, 0.0, 0.0), Mat3::IDENTITY);
     /// ```
+    #[inline]
     pub fn from_euler(order: EulerOrder, a: T, b: T, c: T) -> Self {
         let [i, j, k] = order.axes();
         axis_rotation(i, a) * axis_rotation(j, b) * axis_rotation(k, c)
@@ -157,6 +158,7 @@ impl<T: Real> Matrix3<T> {
     /// let [a, b, c] = m.to_euler(EulerOrder::XYZ);
     /// assert_abs_diff_eq!(Mat3::from_euler(EulerOrder::XYZ, a, b, c), m, epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn to_euler(self, order: EulerOrder) -> [T; 3] {
         let r = |row: usize, col: usize| self.m[col][row];
         let (i, j, k, s) = order.frame::<T>();
@@ -192,6 +194,7 @@ impl<T: Real> Quaternion<T> {
     /// let q = Quat::from_euler(EulerOrder::YXZ, 0.4, -0.2, 1.0);
     /// assert_abs_diff_eq!(q.to_mat3(), Mat3::from_euler(EulerOrder::YXZ, 0.4, -0.2, 1.0), epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn from_euler(order: EulerOrder, a: T, b: T, c: T) -> Self {
         let [i, j, k] = order.axes();
         axis_quat(i, a) * axis_quat(j, b) * axis_quat(k, c)
@@ -207,6 +210,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(b, 0.25, epsilon = 1e-6);
     /// assert_abs_diff_eq!(c, -0.5, epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn to_euler(self, order: EulerOrder) -> [T; 3] {
         self.to_mat3().to_euler(order)
     }

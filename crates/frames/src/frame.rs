@@ -71,6 +71,7 @@ impl<T: Real> Basis<T, Untyped, Untyped> {
     /// let dependent = Basis3::new(Vec3::new(1.0, 2.0, 3.0), Vec3::new(2.0, 4.0, 6.0), Vec3::Z);
     /// assert_eq!(dependent.unwrap_err(), Error::DependentBasis);
     /// ```
+    #[inline]
     pub fn new(u1: Vector<T>, u2: Vector<T>, u3: Vector<T>) -> Result<Self, Error> {
         Self::new_in(u1, u2, u3)
     }
@@ -81,6 +82,7 @@ impl<T: Real> Basis<T, Untyped, Untyped> {
     /// use frames::{Basis3, Vec3};
     /// assert_eq!(Basis3::standard().vector([1.0, 2.0, 3.0]), Vec3::new(1.0, 2.0, 3.0));
     /// ```
+    #[inline]
     pub fn standard() -> Self {
         Self::standard_in()
     }
@@ -96,6 +98,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = Basis3::<Local, Parent>::new_in(Vec3::new_in(2.0, 0.0, 0.0), Vec3::new_in(0.0, 1.0, 0.0), Vec3::new_in(0.0, 0.0, 1.0)).unwrap();
     /// assert_eq!(b.to_parent(Vec3::<Local>::new_in(1.0, 0.0, 0.0)).x, 2.0);
     /// ```
+    #[inline]
     pub fn new_in(u1: Vector<T, P>, u2: Vector<T, P>, u3: Vector<T, P>) -> Result<Self, Error> {
         let a = Matrix3::from_cols(u1, u2, u3);
         let inv = a.inverse().map_err(|e| if e == Error::Singular { Error::DependentBasis } else { e })?;
@@ -110,6 +113,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = frames::Basis3::<Local, Parent>::standard_in();
     /// assert_eq!(b.matrix(), frames::Mat3::IDENTITY);
     /// ```
+    #[inline]
     pub fn standard_in() -> Self {
         Self { to_parent: Matrix3::IDENTITY, to_local: Matrix3::IDENTITY, spaces: PhantomData }
     }
@@ -120,6 +124,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// use frames::{Basis3, Vec3};
     /// assert_eq!(Basis3::standard().vectors(), [Vec3::X, Vec3::Y, Vec3::Z]);
     /// ```
+    #[inline]
     pub fn vectors(&self) -> [Vector<T, P>; 3] {
         self.to_parent.m.map(Vector::from_array_in)
     }
@@ -131,6 +136,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = Basis3::new(Vec3::new(1.0, 2.0, 3.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.matrix().row(0), Vec3::new(1.0, 2.0, 3.0));
     /// ```
+    #[inline]
     pub fn matrix(&self) -> Matrix3<T> {
         self.to_parent.transpose()
     }
@@ -143,6 +149,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = Basis3::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.vector([1.0, 1.0, 1.0]), Vec3::new(2.0, 1.0, 1.0));
     /// ```
+    #[inline]
     pub fn vector(&self, b: [T; 3]) -> Vector<T, P> {
         self.to_parent * Vector::from_array_in(b)
     }
@@ -154,6 +161,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = Basis3::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.coordinates(Vec3::new(2.0, 1.0, 1.0)), [1.0, 1.0, 1.0]);
     /// ```
+    #[inline]
     pub fn coordinates(&self, a: Vector<T, P>) -> [T; 3] {
         (self.to_local * a).to_array()
     }
@@ -168,6 +176,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let v: Vec3<Parent> = b.to_parent(Vec3::<Local>::new_in(1.0, 0.0, 0.0));
     /// assert_eq!(v.to_array(), [0.0, 1.0, 0.0]);
     /// ```
+    #[inline]
     pub fn to_parent(&self, b: Vector<T, L>) -> Vector<T, P> {
         self.to_parent * b.cast_space()
     }
@@ -179,6 +188,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// let b = Basis3::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(-1.0, 0.0, 0.0), Vec3::Z).unwrap();
     /// assert_eq!(b.to_local(Vec3::Y), Vec3::X);
     /// ```
+    #[inline]
     pub fn to_local(&self, a: Vector<T, P>) -> Vector<T, L> {
         (self.to_local * a).cast_space()
     }
@@ -250,6 +260,7 @@ impl<T: Real> CoordFrame<T, Untyped, Untyped> {
     /// let flat = Frame::new(Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.0), Point3::ORIGIN);
     /// assert_eq!(flat.unwrap_err(), Error::DependentBasis);
     /// ```
+    #[inline]
     pub fn new(u1: Vector<T>, u2: Vector<T>, u3: Vector<T>, q0: Point<T>) -> Result<Self, Error> {
         Self::new_in(u1, u2, u3, q0)
     }
@@ -260,6 +271,7 @@ impl<T: Real> CoordFrame<T, Untyped, Untyped> {
     /// use frames::{Frame, Point3};
     /// assert_eq!(Frame::standard().point([1.0, 2.0, 3.0]), Point3::new(1.0, 2.0, 3.0));
     /// ```
+    #[inline]
     pub fn standard() -> Self {
         Self::standard_in()
     }
@@ -276,6 +288,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let p: Point3<World> = f.to_parent() * Point3::<Body>::origin();
     /// assert_eq!(p.x, 1.0);
     /// ```
+    #[inline]
     pub fn new_in(
         u1: Vector<T, P>,
         u2: Vector<T, P>,
@@ -298,6 +311,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = frames::Frame::<Body, World>::standard_in();
     /// assert_eq!(f.matrix(), frames::Mat4::IDENTITY);
     /// ```
+    #[inline]
     pub fn standard_in() -> Self {
         Self { basis: Basis::standard_in(), origin: Point::origin() }
     }
@@ -311,6 +325,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::from_transform(&Transform::translation(Vec3::new(1.0, 2.0, 3.0)));
     /// assert_eq!(f.origin(), Point3::new(1.0, 2.0, 3.0));
     /// ```
+    #[inline]
     pub fn from_transform(t: &Affine<T, L, P>) -> Self {
         let (m, inv) = (t.matrix(), t.inverse_matrix());
         let basis = Basis { to_parent: m.to_mat3(), to_local: inv.to_mat3(), spaces: PhantomData };
@@ -324,6 +339,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
     /// assert_eq!(f.origin(), Point3::new(1.0, 2.0, 3.0));
     /// ```
+    #[inline]
     pub fn origin(&self) -> Point<T, P> {
         self.origin
     }
@@ -334,6 +350,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// use frames::{Frame, Vec3};
     /// assert_eq!(Frame::standard().basis().vectors(), [Vec3::X, Vec3::Y, Vec3::Z]);
     /// ```
+    #[inline]
     pub fn basis(&self) -> &Basis<T, L, P> {
         &self.basis
     }
@@ -346,6 +363,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.matrix().to_rows()[3], [4.0, 5.0, 6.0, 1.0]);
     /// assert_eq!(f.matrix().transpose(), f.to_parent().matrix()); // Mᵀ
     /// ```
+    #[inline]
     pub fn matrix(&self) -> Matrix4<T> {
         self.parent_matrix().transpose()
     }
@@ -364,6 +382,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let p: Point3<World> = f.to_parent() * Point3::<Body>::new_in(1.0, 0.0, 0.0);
     /// assert_eq!(p.x, 1.0);
     /// ```
+    #[inline]
     pub fn to_parent(&self) -> Affine<T, L, P> {
         let inv_lin = self.basis.to_local;
         let inv = Matrix4::from_mat3_translation(inv_lin, -(inv_lin * self.origin.to_vector()));
@@ -377,6 +396,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 0.0, 0.0)).unwrap();
     /// assert_eq!(f.from_parent() * Point3::new(1.0, 0.0, 0.0), Point3::ORIGIN);
     /// ```
+    #[inline]
     pub fn from_parent(&self) -> Affine<T, P, L> {
         self.to_parent().inverse()
     }
@@ -388,6 +408,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.point([1.0, 0.0, 0.0]), Point3::new(3.0, 1.0, 1.0));
     /// ```
+    #[inline]
     pub fn point(&self, b: [T; 3]) -> Point<T, P> {
         self.origin + self.basis.vector(b)
     }
@@ -399,6 +420,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.vector([1.0, 0.0, 0.0]), Vec3::new(2.0, 0.0, 0.0));
     /// ```
+    #[inline]
     pub fn vector(&self, b: [T; 3]) -> Vector<T, P> {
         self.basis.vector(b)
     }
@@ -410,6 +432,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.point_coordinates(Point3::new(3.0, 1.0, 1.0)), [1.0, 0.0, 0.0]);
     /// ```
+    #[inline]
     pub fn point_coordinates(&self, p: Point<T, P>) -> [T; 3] {
         self.basis.coordinates(p - self.origin)
     }
@@ -421,6 +444,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.vector_coordinates(Vec3::new(2.0, 0.0, 0.0)), [1.0, 0.0, 0.0]);
     /// ```
+    #[inline]
     pub fn vector_coordinates(&self, v: Vector<T, P>) -> [T; 3] {
         self.basis.coordinates(v)
     }
@@ -434,6 +458,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.change_to_parent(Vec4::new(0.0, 0.0, 0.0, 1.0)), Vec4::new(1.0, 2.0, 3.0, 1.0));
     /// assert_eq!(f.change_to_parent(Vec4::new(1.0, 0.0, 0.0, 0.0)), Vec4::new(1.0, 0.0, 0.0, 0.0));
     /// ```
+    #[inline]
     pub fn change_to_parent(&self, b: Vector4<T>) -> Vector4<T> {
         self.parent_matrix() * b
     }
@@ -445,6 +470,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
     /// assert_eq!(f.change_to_local(Vec4::new(1.0, 2.0, 3.0, 1.0)), Vec4::new(0.0, 0.0, 0.0, 1.0));
     /// ```
+    #[inline]
     pub fn change_to_local(&self, a: Vector4<T>) -> Vector4<T> {
         self.to_parent().inverse_matrix() * a
     }

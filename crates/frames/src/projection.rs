@@ -21,6 +21,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(p.project_point(Point3::new(0.0, 0.0, -3.0)).unwrap().z, 1.0);
     /// assert!(Mat4::frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 3.0).is_err());
     /// ```
+    #[inline]
     pub fn frustum(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
         all_finite(&[l, r, b, t, n, f])?;
         if l == r {
@@ -55,6 +56,7 @@ impl<T: Real> Matrix4<T> {
     /// let o = Mat4::ortho(-2.0, 2.0, -2.0, 2.0, -10.0, 10.0).unwrap();
     /// assert_eq!(o.project_point(Point3::new(2.0, -2.0, -10.0)).unwrap(), Point3::new(1.0, -1.0, 1.0));
     /// ```
+    #[inline]
     pub fn ortho(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
         all_finite(&[l, r, b, t, n, f])?;
         if l == r {
@@ -91,6 +93,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_abs_diff_eq!(q, Point3::new(1.0, 1.0, -1.0), epsilon = 1e-6);
     /// assert!(Mat4::perspective(0.0, 1.0, 1.0, 100.0).is_err());
     /// ```
+    #[inline]
     pub fn perspective(fovy: T, aspect: T, near: T, far: T) -> Result<Self, Error> {
         all_finite(&[fovy, aspect, near, far])?;
         if fovy <= T::ZERO || fovy >= T::PI {
@@ -131,6 +134,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_abs_diff_eq!(v.transform_point(Point3::ORIGIN), Point3::new(0.0, 0.0, -5.0), epsilon = 1e-6);
     /// assert!(Mat4::look_at(Point3::ORIGIN, Point3::ORIGIN, Vec3::Y).is_err());
     /// ```
+    #[inline]
     pub fn look_at<S>(eye: Point<T, S>, center: Point<T, S>, up: Vector<T, S>) -> Result<Self, Error> {
         if !eye.is_finite() || !center.is_finite() || !up.is_finite() {
             return Err(Error::NonFinite);

@@ -276,6 +276,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(axis, -Vec3::Y, epsilon = 1e-6);
     /// assert_abs_diff_eq!(angle, 0.5, epsilon = 1e-6);
     /// ```
+    #[inline]
     pub fn to_axis_angle(self) -> (Vector<T>, T) {
         let q = if self.w < T::ZERO { -self } else { self };
         let v = q.vector();

@@ -183,6 +183,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// assert_eq!(s.inverse() * Point3::new(2.0, 4.0, 0.5), Point3::new(1.0, 1.0, 1.0));
     /// assert_eq!(Transform::scaling(1.0, 0.0, 1.0), Err(Error::ZeroScale));
     /// ```
+    #[inline]
     pub fn scaling(bx: T, by: T, bz: T) -> Result<Self, Error> {
         let b = Vector::<T>::new(bx, by, bz);
         if !b.is_finite() {
@@ -221,6 +222,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// assert_abs_diff_eq!(h * Point3::new(0.0, 1.0, 0.0), Point3::new(1.0, 1.0, 0.0), epsilon = 1e-6);
     /// assert_eq!(Transform::shear_x(0.0), Err(Error::InfiniteShear));
     /// ```
+    #[inline]
     pub fn shear_x(theta: T) -> Result<Self, Error> {
         if !theta.is_finite() {
             return Err(Error::NonFinite);
@@ -243,6 +245,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// assert_eq!(h * p, Point3::new(2.0, 0.0, 1.0));
     /// assert_eq!(h.inverse() * (h * p), p);
     /// ```
+    #[inline]
     pub fn shear(axes: ShearAxes, k: T) -> Result<Self, Error> {
         if !k.is_finite() {
             return Err(Error::NonFinite);
@@ -280,6 +283,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// assert_eq!(t.inverse_matrix() * m, Mat4::IDENTITY);
     /// assert_eq!(Transform::from_matrix(Mat4::ZERO), Err(Error::NotAffine));
     /// ```
+    #[inline]
     pub fn from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
         Ok(Self::from_parts(m, m.inverse_affine()?))
     }
@@ -354,8 +358,14 @@ impl<T: Real, S> Affine<T, S, S> {
         let r = crate::axis::rodrigues_matrix(axis, angle)?;
         let rt = r.transpose();
         let d = p0.to_vector();
-        let m = Matrix4::from_mat3_translation(r, d - r * d);
-        Self::from_parts(m, Matrix4::from_mat3_translation(rt, d - rt * d)).finite()
+        let (t, ti) = (d - r * d, d - rt * d);
+        // R is finite (a unit axis, the sine and cosine of a finite angle): only the
+        // translations can overflow, so only they are checked.
+        if !(t.is_finite() && ti.is_finite()) {
+            return Err(Error::Overflow);
+        }
+        let m = Matrix4::from_mat3_translation(r, t);
+        Ok(Self::from_parts(m, Matrix4::from_mat3_translation(rt, ti)))
     }
 }
 
@@ -378,12 +388,6 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     #[inline]
     pub(crate) fn from_parts(m: Matrix4<T>, inv: Matrix4<T>) -> Self {
         Self { m, inv, spaces: PhantomData }
-    }
-
-    /// `Ok(self)` if both matrices are finite, else [`Error::Overflow`] (inputs were checked).
-    #[inline]
-    pub(crate) fn finite(self) -> Result<Self, Error> {
-        if self.is_finite() { Ok(self) } else { Err(Error::Overflow) }
     }
 
     /// The 4×4 matrix (column-major, last row `(0, 0, 0, 1)`).
