@@ -458,8 +458,9 @@ impl<T: Real> Quaternion<T> {
         } else {
             Self::new(d10, s02, s12, one + m22 - m00 - m11)
         };
-        // w ≥ 0 and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r).
-        let sign = if q.w < T::ZERO { -one } else { one };
+        // w ≥ 0 (+0 too) and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r). The
+        // sign by bits, not a branch: which candidate won is as good as random.
+        let sign = one.copysign(q.w);
         let n2 = q.length_squared();
         if n2.is_positive_normal() {
             return Ok(q * (sign / n2.sqrt()));
@@ -484,8 +485,8 @@ impl<T: Real> Quaternion<T> {
     /// Normalised linear interpolation along the shorter arc.
     ///
     /// Cheaper than [`slerp`](Self::slerp); same end points, non-uniform speed. Inputs should be
-    /// unit quaternions. `b` is negated when `a·b < 0`, which picks the shorter arc and keeps the
-    /// interpolated sum away from zero for unit inputs.
+    /// unit quaternions. `b` is negated when `a·b` is negative (or −0), which picks the shorter
+    /// arc and keeps the interpolated sum away from zero for unit inputs.
     ///
     /// ```
     /// use frames::Quat;
@@ -496,7 +497,8 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, b: Self, t: T) -> Self {
-        let b = if self.dot(b) < T::ZERO { -b } else { b };
+        // By bits, not a branch (which way is as good as random); −0 flips, harmlessly.
+        let b = b * T::ONE.copysign(self.dot(b));
         let q = self * (T::ONE - t) + b * t;
         q * (T::ONE / q.length())
     }
@@ -508,7 +510,7 @@ impl<T: Real> Quaternion<T> {
     /// a polynomial evaluated in `f64` within 1e-11 of the exact arctangent), and the
     /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc` (their common `1/sin θ` is left
     /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when
-    /// `a·b < 0` (same rotation, shorter way). `sinc` is its
+    /// `|a + b| < |a − b|`, that is when `a·b < 0` (same rotation, shorter way). `sinc` is its
     /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
     /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`).
     ///
@@ -521,12 +523,16 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, b: Self, t: T) -> Self {
-        let b = if self.dot(b) < T::ZERO { -b } else { b };
-        let theta = T::TWO * half_angle((self - b).length(), (self + b).length());
+        // The shorter arc uses s·b with s = ±1 such that |a − s·b| ≤ |a + s·b| (the sign of
+        // a·b, as |a + b|² − |a − b|² = 4a·b): the two lengths, their order and s come straight
+        // from |a ∓ b|², with no dot product before them and no branch (which way is as good
+        // as random).
+        let (lm, lp) = ((self - b).length_squared(), (self + b).length_squared());
+        let theta = T::TWO * half_angle(lm.min(lp), lm.max(lp));
         // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ; the common 1/sinc θ is left to the final
         // normalisation, which removes any common factor.
         let wa = (T::ONE - t) * sinc((T::ONE - t) * theta);
-        let wb = t * sinc(t * theta);
+        let wb = t * sinc(t * theta) * T::ONE.copysign(lp - lm);
         let q = self * wa + b * wb;
         q * (T::ONE / q.length())
     }
@@ -556,29 +562,32 @@ const P: [f64; 7] = [
 /// tan(π/8) = √2 − 1.
 const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 
-/// `atan2(y, x)` for `0 ≤ y ≲ x`, the half angle slerp needs (in `[0, π/4]`, a little more
-/// when rounding makes `y` exceed `x`).
+/// `atan2(√y2, √x2)` for `0 ≤ y2 ≲ x2`, the half angle slerp needs (in `[0, π/4]`, a little
+/// more when rounding makes `y2` exceed `x2`), from the two squared lengths.
 ///
-/// `f64` keeps the platform's `atan2`. `f32` evaluates in `f64`: one reduction,
+/// `f64` keeps the platform's `atan2`. `f32` evaluates in `f64`: both square roots (exact
+/// enough that the lengths are not rounded to `f32` first), then one reduction,
 /// `atan z = π/4 + atan((z − 1)/(z + 1))` for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`,
 /// where `atan u = u·P(u²)` with `P` the degree-6 interpolant of `atan(√s)/√s` at Chebyshev
 /// nodes on `s ∈ [0, 1.02·tan²(π/8)]` (error below 1e-11, far under an `f32` ulp). Zeros,
 /// infinities and NaN go to `atan2`.
 #[inline]
-fn half_angle<T: Real>(y: T, x: T) -> T {
-    if T::EPSILON < T::from_f64(1e-10) || !(x > T::ZERO && x < T::INFINITY && y < T::INFINITY) {
-        return y.atan2(x);
+fn half_angle<T: Real>(y2: T, x2: T) -> T {
+    if T::EPSILON < T::from_f64(1e-10) || !(x2.is_positive_normal() && y2 < T::INFINITY) {
+        return y2.sqrt().atan2(x2.sqrt());
     }
-    T::from_f64(atan_octant(y.to_f64(), x.to_f64()))
+    T::from_f64(atan_octant(y2.to_f64().sqrt(), x2.to_f64().sqrt()))
 }
 
 /// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
 #[inline]
 fn atan_octant(y: f64, x: f64) -> f64 {
-    let (base, num, den) =
-        if y > TAN_PI_8 * x { (core::f64::consts::FRAC_PI_4, y - x, y + x) } else { (0.0, y, x) };
-    let u = num / den;
-    base + u * estrin(&P, u * u)
+    // The reduction selected by arithmetic with k ∈ {0, 1}, not a branch: which side of π/8
+    // an angle falls is as good as random, and a mispredicted branch this deep in slerp's
+    // chain throws away much work. y − 0·x and x + 0·y are y and x exactly.
+    let k = f64::from(u8::from(y > TAN_PI_8 * x));
+    let u = (y - k * x) / (x + k * y);
+    k * core::f64::consts::FRAC_PI_4 + u * estrin(&P, u * u)
 }
 
 /// `sin(x)/x`, accurate near 0.
@@ -712,6 +721,7 @@ mod tests {
         assert_eq!(half_angle(0.0f32, 0.0), 0.0);
         assert_eq!(half_angle(f32::INFINITY, f32::INFINITY), core::f32::consts::FRAC_PI_4);
         assert!(half_angle(f32::NAN, 1.0).is_nan());
-        assert_eq!(half_angle(0.5f64, 1.0), 0.5f64.atan2(1.0));
+        assert_eq!(half_angle(0.25f64, 1.0), 0.5f64.atan2(1.0));
+        assert_eq!(half_angle(0.25f32, 1.0), 0.5f32.atan2(1.0));
     }
 }
