@@ -538,10 +538,18 @@ pub(crate) fn frobenius_regular<T: Real, const N: usize>(det: T, f: T) -> bool {
     det * det > if N == 4 { f2 * f2 } else { f2 * f } * k + tau
 }
 
-/// The sum of the squares of all elements, for [`frobenius_regular`].
+/// The sum of the squares of all elements, for [`frobenius_regular`]: row by row across the
+/// columns, then the row sums pairwise. Any order will do (every term is ≥ 0); this one keeps
+/// the chains of dependent additions short (one chain of N² took 64 cycles for an f64 4×4).
 #[inline(always)]
 pub(crate) fn sum_of_squares<T: Real, const N: usize>(cols: &[[T; N]; N]) -> T {
-    cols.iter().flatten().fold(T::ZERO, |s, &v| s + v * v)
+    let mut rows = cols[0].map(|v| v * v);
+    for c in &cols[1..] {
+        for (r, &v) in rows.iter_mut().zip(c) {
+            *r = *r + v * v;
+        }
+    }
+    rows.chunks(2).map(|p| p.iter().fold(T::ZERO, |s, &v| s + v)).fold(T::ZERO, |s, v| s + v)
 }
 
 #[cfg(test)]
