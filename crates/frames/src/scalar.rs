@@ -546,7 +546,7 @@ pub(crate) fn sum_of_squares<T: Real, const N: usize>(cols: &[[T; N]; N]) -> T {
     let mut rows = cols[0].map(|v| v * v);
     for c in &cols[1..] {
         for (r, &v) in rows.iter_mut().zip(c) {
-            *r = *r + v * v;
+            *r += v * v;
         }
     }
     rows.chunks(2).map(|p| p.iter().fold(T::ZERO, |s, &v| s + v)).fold(T::ZERO, |s, v| s + v)
