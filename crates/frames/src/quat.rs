@@ -523,6 +523,15 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, b: Self, t: T) -> Self {
+        let [x, y, z, w] = T::quat_slerp([self.x, self.y, self.z, self.w], [b.x, b.y, b.z, b.w], t);
+        Self::new(w, x, y, z)
+    }
+
+    /// [`slerp`](Self::slerp) without the SIMD kernel: the reference the kernel is tested
+    /// against (they agree bit for bit).
+    #[doc(hidden)]
+    #[inline]
+    pub fn slerp_scalar(self, b: Self, t: T) -> Self {
         // The shorter arc uses s·b with s = ±1 such that |a − s·b| ≤ |a + s·b| (the sign of
         // a·b, as |a + b|² − |a − b|² = 4a·b): the two lengths, their order and s come straight
         // from |a ∓ b|², with no dot product before them and no branch (which way is as good
@@ -581,7 +590,7 @@ fn half_angle<T: Real>(y2: T, x2: T) -> T {
 
 /// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
 #[inline]
-fn atan_octant(y: f64, x: f64) -> f64 {
+pub(crate) fn atan_octant(y: f64, x: f64) -> f64 {
     // The reduction selected by arithmetic with k ∈ {0, 1}, not a branch: which side of π/8
     // an angle falls is as good as random, and a mispredicted branch this deep in slerp's
     // chain throws away much work. y − 0·x and x + 0·y are y and x exactly.
@@ -590,24 +599,26 @@ fn atan_octant(y: f64, x: f64) -> f64 {
     k * core::f64::consts::FRAC_PI_4 + u * estrin(&P, u * u)
 }
 
+/// (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x² (the first eight for `f32`).
+pub(crate) const SINC: [f64; 12] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+    -1.0 / 121_645_100_408_832_000.0,
+    1.0 / 51_090_942_171_709_440_000.0,
+    -1.0 / 25_852_016_738_884_976_640_000.0,
+];
+
 /// `sin(x)/x`, accurate near 0.
 #[inline]
 fn sinc<T: Real>(x: T) -> T {
-    // (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x².
-    const C: [f64; 12] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5040.0,
-        1.0 / 362_880.0,
-        -1.0 / 39_916_800.0,
-        1.0 / 6_227_020_800.0,
-        -1.0 / 1_307_674_368_000.0,
-        1.0 / 355_687_428_096_000.0,
-        -1.0 / 121_645_100_408_832_000.0,
-        1.0 / 51_090_942_171_709_440_000.0,
-        -1.0 / 25_852_016_738_884_976_640_000.0,
-    ];
+    const C: [f64; 12] = SINC;
     // On |x| ≤ π/2 (every angle slerp meets for t in [0, 1]) the first dropped term is below
     // 4e-12 with 8 terms (f32) and 4e-21 with 12 (f64): the series is exact to rounding, and a
     // polynomial is far cheaper than `sin` (in f32 by Estrin's scheme, for its short chain).

@@ -348,6 +348,16 @@ pub trait Real:
         crate::Matrix4 { m: *m }.determinant_scalar()
     }
 
+    /// Spherical linear interpolation of quaternions stored `[x, y, z, w]`; see
+    /// [`Quaternion::slerp`](crate::Quaternion::slerp).
+    #[doc(hidden)]
+    #[inline]
+    fn quat_slerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
+        let q = |v: [Self; 4]| crate::Quaternion { x: v[0], y: v[1], z: v[2], w: v[3] };
+        let r = q(a).slerp_scalar(q(b), t);
+        [r.x, r.y, r.z, r.w]
+    }
+
     /// The Hamilton product of quaternions stored `[x, y, z, w]`, each component summed as
     /// `((a_w·b_i ± a_x·b_j) ± a_y·b_k) ± a_z·b_l`.
     #[doc(hidden)]

@@ -124,6 +124,12 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
+        fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::quat_slerp(a, b, t) }
+        }
+
+        #[inline]
         fn mat4_affine_points(m: &[[f32; 4]; 4], src: &[[f32; 3]], dst: &mut [[f32; 3]]) {
             let n = src.len().min(dst.len());
             // SAFETY: both slices hold at least `n` points, and a `&mut` cannot overlap `src`.
@@ -475,6 +481,77 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         _mm_storeu_ps(out.as_mut_ptr(), s);
         out
     }
+}
+
+/// `Quaternion::slerp_scalar` for `f32` with SSE2, operation for operation, so the same bits:
+/// `|a ∓ b|²` side by side in two lanes (each summed `((w² + x²) + y²) + z²`, as
+/// `Quaternion::dot` does), the arctangent by the same scalar `f64` code, both `sinc`
+/// polynomials in the lanes of one vector, and the weighted sum and its normalisation as
+/// vectors. Inputs the scalar code sends elsewhere (non-finite or tiny lengths, `sinc`
+/// arguments beyond π/2, which need `sin`) and lengths whose sum overflows go to the scalar
+/// code.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
+    unsafe {
+        let (va, vb) = (_mm_loadu_ps(a.as_ptr()), _mm_loadu_ps(b.as_ptr()));
+        let (d, s) = (_mm_sub_ps(va, vb), _mm_add_ps(va, vb));
+        let (d2, s2) = (_mm_mul_ps(d, d), _mm_mul_ps(s, s));
+        let lo = _mm_unpacklo_ps(d2, s2); // [x²₋, x²₊, y²₋, y²₊]
+        let hi = _mm_unpackhi_ps(d2, s2); // [z²₋, z²₊, w²₋, w²₊]
+        let l = _mm_add_ps(_mm_movehl_ps(hi, hi), lo);
+        let l = _mm_add_ps(_mm_add_ps(l, _mm_movehl_ps(lo, lo)), hi);
+        let l1 = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(l, l);
+        let (lm, lp) = (_mm_cvtss_f32(l), _mm_cvtss_f32(l1));
+        // With both finite (a NaN or infinity makes the sum fail), plain min and max are
+        // `Real::min` and `Real::max`.
+        let (y2, x2) = (_mm_cvtss_f32(_mm_min_ss(l, l1)), _mm_cvtss_f32(_mm_max_ss(l, l1)));
+        let half_pi = core::f64::consts::FRAC_PI_2 as f32;
+        if lm + lp < f32::INFINITY && crate::Real::is_positive_normal(x2) {
+            let theta = 2.0 * crate::quat::atan_octant(f64::from(y2).sqrt(), f64::from(x2).sqrt()) as f32;
+            let (k0, k1) = (1.0 - t, t);
+            let (x0, x1) = (k0 * theta, k1 * theta);
+            if x0.abs() <= half_pi && x1.abs() <= half_pi {
+                // Estrin's scheme on [x0², x1²], as `quat::estrin` with the first eight terms.
+                let c = |i: usize| _mm_set1_ps(crate::quat::SINC[i] as f32);
+                let xv = _mm_setr_ps(x0, x1, x0, x1);
+                let x2v = _mm_mul_ps(xv, xv);
+                let pair = |i: usize| _mm_add_ps(c(i), _mm_mul_ps(c(i + 1), x2v));
+                let x4v = _mm_mul_ps(x2v, x2v);
+                let lo = _mm_add_ps(pair(0), _mm_mul_ps(pair(2), x4v));
+                let hi = _mm_add_ps(pair(4), _mm_mul_ps(pair(6), x4v));
+                let sinc = _mm_add_ps(lo, _mm_mul_ps(hi, _mm_mul_ps(x4v, x4v)));
+                // [(1 − t)·sinc₀, (t·sinc₁)·(±1)]: b's sign for the shorter arc on its weight.
+                let sign = _mm_setr_ps(1.0, 1.0f32.copysign(lp - lm), 1.0, 1.0);
+                let w = _mm_mul_ps(_mm_mul_ps(_mm_setr_ps(k0, k1, k0, k1), sinc), sign);
+                let q = _mm_add_ps(
+                    _mm_mul_ps(va, _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(w, w)),
+                    _mm_mul_ps(vb, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(w, w)),
+                );
+                // |q|² = ((w² + x²) + y²) + z², then q·(1/|q|).
+                let q2 = _mm_mul_ps(q, q);
+                let n = _mm_add_ss(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q2, q2), q2);
+                let n = _mm_add_ss(n, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(q2, q2));
+                let n = _mm_add_ss(n, _mm_movehl_ps(q2, q2));
+                let r = 1.0 / _mm_cvtss_f32(n).sqrt();
+                let mut out = [0.0f32; 4];
+                _mm_storeu_ps(out.as_mut_ptr(), _mm_mul_ps(q, _mm_set1_ps(r)));
+                return out;
+            }
+        }
+        quat_slerp_rare(a, b, t)
+    }
+}
+
+/// The scalar code, for the inputs the kernel leaves to it.
+#[cold]
+#[inline(never)]
+fn quat_slerp_rare(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+    let q = |v: [f32; 4]| crate::Quaternion { x: v[0], y: v[1], z: v[2], w: v[3] };
+    let r = q(a).slerp_scalar(q(b), t);
+    [r.x, r.y, r.z, r.w]
 }
 
 /// `Matrix4::inverse_scalar` for `f32` with SSE2, operation for operation: the same 2×2

@@ -58,6 +58,27 @@ proptest! {
     }
 
     #[test]
+    fn slerp_matches_the_scalar_reference(
+        a in prop::array::uniform4(-1.0f32..1.0),
+        b in prop::array::uniform4(-1.0f32..1.0),
+        raw in prop::array::uniform4(any_f32()),
+        t in prop_oneof![4 => 0.0f32..=1.0, 1 => -0.5f32..1.5, 1 => any_f32()],
+        near in -1e-3f32..1e-3,
+    ) {
+        let q = |v: [f32; 4]| frames::Quat::new(v[3], v[0], v[1], v[2]);
+        let unit = |v: [f32; 4]| q(v).normalize().unwrap_or(frames::Quat::IDENTITY);
+        let (ua, ub) = (unit(a), unit(b));
+        // Unit pairs at any angle, nearly equal and nearly opposite ones, and raw components.
+        let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
+        for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
+            let (got, expected) = (x.slerp(y, t), x.slerp_scalar(y, t));
+            for (g, e) in [(got.x, expected.x), (got.y, expected.y), (got.z, expected.z), (got.w, expected.w)] {
+                prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{x:?} {y:?} {t}: {got:?} vs {expected:?}");
+            }
+        }
+    }
+
+    #[test]
     fn transpose_moves_bits(a in prop::array::uniform16(any::<f32>())) {
         let t = Mat4::from_cols_array(a).transpose().to_cols_array();
         let expected: [f32; 16] = core::array::from_fn(|k| a[(k % 4) * 4 + k / 4]);
