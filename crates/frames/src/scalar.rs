@@ -510,6 +510,9 @@ macro_rules! impl_real {
 impl_real!(f32, sse2_kernels);
 #[cfg(not(target_arch = "x86_64"))]
 impl_real!(f32);
+#[cfg(target_arch = "x86_64")]
+impl_real!(f64, sse2_f64_kernels);
+#[cfg(not(target_arch = "x86_64"))]
 impl_real!(f64);
 
 /// Whether an N×N matrix with determinant `det` and columns `cols` counts as singular:

@@ -171,6 +171,20 @@ macro_rules! sse2_kernels {
 #[cfg(target_arch = "x86_64")]
 pub(crate) use sse2_kernels;
 
+/// The `Real` kernel overrides for `f64`, spliced into its `impl Real`.
+#[cfg(target_arch = "x86_64")]
+macro_rules! sse2_f64_kernels {
+    () => {
+        #[inline]
+        fn mat4_inverse(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::inverse_f64(m) }
+        }
+    };
+}
+#[cfg(target_arch = "x86_64")]
+pub(crate) use sse2_f64_kernels;
+
 /// `((c₀·x + c₁·y) + c₂·z) + c₃·w` on four lanes: one column of a product.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
@@ -613,6 +627,97 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
 #[cold]
 #[inline(never)]
 fn inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
+}
+
+/// `Matrix4::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// the same 2×2 minors and determinant (in scalar code), the adjugate's rows as pairs of
+/// two-lane vectors built like the `f32` kernel's (signs on the inputs, never on a sum), and
+/// the scaling by `1/det`. Written out because the compiler's own vectorisation of the scalar
+/// code varied from build to build (1.1× to 1.9× glam's time for the same source). When the
+/// sufficient test `scalar::frobenius_regular` does not pass, the scalar code decides.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f64; 2].
+    unsafe {
+        let a = |r: usize, c: usize| m[c][r];
+        let s = [
+            a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1),
+            a(0, 0) * a(1, 2) - a(1, 0) * a(0, 2),
+            a(0, 0) * a(1, 3) - a(1, 0) * a(0, 3),
+            a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2),
+            a(0, 1) * a(1, 3) - a(1, 1) * a(0, 3),
+            a(0, 2) * a(1, 3) - a(1, 2) * a(0, 3),
+        ];
+        let c = [
+            a(2, 0) * a(3, 1) - a(3, 0) * a(2, 1),
+            a(2, 0) * a(3, 2) - a(3, 0) * a(2, 2),
+            a(2, 0) * a(3, 3) - a(3, 0) * a(2, 3),
+            a(2, 1) * a(3, 2) - a(3, 1) * a(2, 2),
+            a(2, 1) * a(3, 3) - a(3, 1) * a(2, 3),
+            a(2, 2) * a(3, 3) - a(3, 2) * a(2, 3),
+        ];
+        let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
+        // Columns as (rows 0–1, rows 2–3) pairs.
+        let col = m.map(|v| (_mm_loadu_pd(v.as_ptr()), _mm_loadu_pd(v.as_ptr().add(2))));
+        let sq = |x: __m128d| _mm_mul_pd(x, x);
+        let (lo, hi) = col.iter().skip(1).fold((sq(col[0].0), sq(col[0].1)), |(l, h), &(x, y)| {
+            (_mm_add_pd(l, sq(x)), _mm_add_pd(h, sq(y)))
+        });
+        let sum = _mm_add_pd(lo, hi);
+        let f = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
+        if !crate::scalar::frobenius_regular::<f64, 4>(det, f) {
+            return inverse_f64_rare(m);
+        }
+        // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), A, B, C columns with each pair's lanes
+        // swapped and alternate signs flipped on the inputs; M the minors, c in the first pair
+        // and s in the second (as the `f32` kernel's lanes).
+        let swap = |x: __m128d| _mm_shuffle_pd::<1>(x, x);
+        let k = col.map(|(x, y)| (swap(x), swap(y)));
+        let odd = _mm_castsi128_pd(_mm_set_epi64x(i64::MIN, 0));
+        let even = _mm_castsi128_pd(_mm_set_epi64x(0, i64::MIN));
+        let adj_row = |sign: __m128d, ka: usize, kb: usize, kc: usize, m1: usize, m2: usize, m3: usize| {
+            let half = |x: fn(&(__m128d, __m128d)) -> __m128d, v: &[f64; 6]| {
+                let (va, vb, vc) =
+                    (_mm_xor_pd(x(&k[ka]), sign), _mm_xor_pd(x(&k[kb]), sign), _mm_xor_pd(x(&k[kc]), sign));
+                _mm_add_pd(
+                    _mm_sub_pd(_mm_mul_pd(va, _mm_set1_pd(v[m1])), _mm_mul_pd(vb, _mm_set1_pd(v[m2]))),
+                    _mm_mul_pd(vc, _mm_set1_pd(v[m3])),
+                )
+            };
+            (half(|p| p.0, &c), half(|p| p.1, &s))
+        };
+        let r = [
+            adj_row(odd, 1, 2, 3, 5, 4, 3),
+            adj_row(even, 0, 2, 3, 5, 2, 1),
+            adj_row(odd, 0, 1, 3, 4, 2, 0),
+            adj_row(even, 0, 1, 2, 3, 1, 0),
+        ];
+        // Rows to columns: column j is (rows 0–1 of lane j, rows 2–3 of lane j).
+        let rv = _mm_set1_pd(1.0 / det);
+        let mut out = [[0.0f64; 4]; 4];
+        for (j, o) in out.iter_mut().enumerate() {
+            let pick = |x: __m128d, y: __m128d| {
+                if j % 2 == 0 { _mm_unpacklo_pd(x, y) } else { _mm_unpackhi_pd(x, y) }
+            };
+            let (top, bottom) = if j < 2 {
+                (pick(r[0].0, r[1].0), pick(r[2].0, r[3].0))
+            } else {
+                (pick(r[0].1, r[1].1), pick(r[2].1, r[3].1))
+            };
+            _mm_storeu_pd(o.as_mut_ptr(), _mm_mul_pd(top, rv));
+            _mm_storeu_pd(o.as_mut_ptr().add(2), _mm_mul_pd(bottom, rv));
+        }
+        Ok(out)
+    }
+}
+
+/// The scalar code, for the matrices that the kernel's sufficient test does not decide.
+#[cold]
+#[inline(never)]
+fn inverse_f64_rare(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
     crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 

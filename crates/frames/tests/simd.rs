@@ -130,6 +130,25 @@ proptest! {
 
     /// Rank-deficient and affine matrices take the same branches too.
     #[test]
+    fn f64_inverse_matches_the_scalar_reference(a in prop::array::uniform16(matrix_entry()), small in prop::array::uniform16(-1.0f64..1.0), dup in 0usize..4) {
+        // The f32 entries widened (specials included), full f64 mantissas, and an exactly
+        // singular copy.
+        let mut wide: [f64; 16] = a.map(f64::from);
+        if dup > 0 {
+            for i in 0..4 {
+                wide[4 * dup + i] = wide[i];
+            }
+        }
+        for c in [a.map(f64::from), small, wide] {
+            let m = frames::DMat4::from_cols_array(c);
+            match (m.inverse(), m.inverse_scalar()) {
+                (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
+                (x, y) => prop_assert_eq!(x.err(), y.err()),
+            }
+        }
+    }
+
+    #[test]
     fn inverse_matches_on_structured_matrices(a in prop::array::uniform12(-4i8..4), dup in 0usize..4) {
         let mut c: [f32; 16] = core::array::from_fn(|k| if k < 12 { f32::from(a[k]) } else { [0.5, -1.0, 2.0, 1.0][k - 12] });
         if dup > 0 {
