@@ -543,15 +543,15 @@ impl<T: Real> Matrix4<T> {
 
 /// The 2×2 minors of rows 0–1 (`s`) and rows 2–3 (`c`), from which the determinant and the
 /// adjugate follow.
-struct Cofactors<T> {
-    s: [T; 6],
-    c: [T; 6],
-    det: T,
+pub(crate) struct Cofactors<T> {
+    pub(crate) s: [T; 6],
+    pub(crate) c: [T; 6],
+    pub(crate) det: T,
 }
 
 impl<T: Real> Cofactors<T> {
     #[inline]
-    fn new(m: &Matrix4<T>) -> Self {
+    pub(crate) fn new(m: &Matrix4<T>) -> Self {
         let a = |r: usize, c: usize| m.m[c][r];
         let s = [
             a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1),

@@ -623,15 +623,15 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
     }
 }
 
-/// The scalar code, for the matrices that the kernel's sufficient test does not decide.
+/// The scalar code, for the matrices that the kernels' sufficient test does not decide.
 #[cold]
 #[inline(never)]
-fn inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+fn inverse_rare<T: crate::Real>(m: [[T; 4]; 4]) -> Result<[[T; 4]; 4], crate::Error> {
     crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `Matrix4::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
-/// the same 2×2 minors and determinant (in scalar code), the adjugate's rows as pairs of
+/// the same 2×2 minors and determinant (the scalar code's), the adjugate's rows as pairs of
 /// two-lane vectors built like the `f32` kernel's (signs on the inputs, never on a sum), and
 /// the scaling by `1/det`. Written out because the compiler's own vectorisation of the scalar
 /// code varied from build to build (1.1× to 1.9× glam's time for the same source). When the
@@ -642,24 +642,8 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f64; 2].
     unsafe {
-        let a = |r: usize, c: usize| m[c][r];
-        let s = [
-            a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1),
-            a(0, 0) * a(1, 2) - a(1, 0) * a(0, 2),
-            a(0, 0) * a(1, 3) - a(1, 0) * a(0, 3),
-            a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2),
-            a(0, 1) * a(1, 3) - a(1, 1) * a(0, 3),
-            a(0, 2) * a(1, 3) - a(1, 2) * a(0, 3),
-        ];
-        let c = [
-            a(2, 0) * a(3, 1) - a(3, 0) * a(2, 1),
-            a(2, 0) * a(3, 2) - a(3, 0) * a(2, 2),
-            a(2, 0) * a(3, 3) - a(3, 0) * a(2, 3),
-            a(2, 1) * a(3, 2) - a(3, 1) * a(2, 2),
-            a(2, 1) * a(3, 3) - a(3, 1) * a(2, 3),
-            a(2, 2) * a(3, 3) - a(3, 2) * a(2, 3),
-        ];
-        let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
+        let cof = crate::matrix4::Cofactors::new(&crate::Matrix4 { m });
+        let (s, c, det) = (cof.s, cof.c, cof.det);
         // Columns as (rows 0–1, rows 2–3) pairs.
         let col = m.map(|v| (_mm_loadu_pd(v.as_ptr()), _mm_loadu_pd(v.as_ptr().add(2))));
         let sq = |x: __m128d| _mm_mul_pd(x, x);
@@ -669,7 +653,7 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         let sum = _mm_add_pd(lo, hi);
         let f = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
         if !crate::scalar::frobenius_regular::<f64, 4>(det, f) {
-            return inverse_f64_rare(m);
+            return inverse_rare(m);
         }
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), A, B, C columns with each pair's lanes
         // swapped and alternate signs flipped on the inputs; M the minors, c in the first pair
@@ -712,13 +696,6 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         }
         Ok(out)
     }
-}
-
-/// The scalar code, for the matrices that the kernel's sufficient test does not decide.
-#[cold]
-#[inline(never)]
-fn inverse_f64_rare(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
-    crate::Matrix4 { m }.inverse_scalar().map(|x| x.m)
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
