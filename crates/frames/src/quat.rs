@@ -618,16 +618,15 @@ pub(crate) const SINC: [f64; 12] = [
 /// `sin(x)/x`, accurate near 0.
 #[inline]
 fn sinc<T: Real>(x: T) -> T {
-    const C: [f64; 12] = SINC;
     // On |x| ≤ π/2 (every angle slerp meets for t in [0, 1]) the first dropped term is below
     // 4e-12 with 8 terms (f32) and 4e-21 with 12 (f64): the series is exact to rounding, and a
     // polynomial is far cheaper than `sin` (in f32 by Estrin's scheme, for its short chain).
     if x.abs() <= T::from_f64(core::f64::consts::FRAC_PI_2) {
         let x2 = x * x;
         if T::EPSILON > T::from_f64(1e-10) {
-            estrin(&core::array::from_fn::<f64, 8, _>(|i| C[i]), x2)
+            estrin(&core::array::from_fn::<f64, 8, _>(|i| SINC[i]), x2)
         } else {
-            C.iter().rev().fold(T::ZERO, |acc, &c| acc * x2 + T::from_f64(c))
+            SINC.iter().rev().fold(T::ZERO, |acc, &c| acc * x2 + T::from_f64(c))
         }
     } else {
         x.sin() / x

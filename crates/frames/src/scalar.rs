@@ -537,8 +537,9 @@ pub(crate) fn hadamard_singular<T: Real, const N: usize>(det: T, cols: &[[T; N];
 /// The bound has `τ`, 2²⁶ times the smallest normal number, added to it, which only makes the
 /// test stricter. Where it passes, `f` is finite, so are the elements and the cofactors; and
 /// `1/det` is a normal number and the inverse `adj/det` is finite (its elements are at most
-/// about `1/(ε√f)`), so callers that pass it skip those checks. False for a NaN or infinite
-/// `f` or `det`. Tight for matrices whose columns have similar lengths (the usual rotations
+/// about `1/(ε√f)`), so callers that pass it skip those checks: this holds for the matrix's
+/// own determinant, which cannot overflow where the test passes. False for a NaN or infinite
+/// `f` and a NaN `det`. Tight for matrices whose columns have similar lengths (the usual rotations
 /// and scalings); anything else goes to the exact test.
 #[inline(always)]
 pub(crate) fn frobenius_regular<T: Real, const N: usize>(det: T, f: T) -> bool {

@@ -480,7 +480,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// the same bits) and no allocation. For `f32` on x86-64 it runs eight points at a time
     /// with AVX when the CPU has it (detected at run time) and four with SSE2 otherwise; no FMA,
     /// which would round differently. With the `rayon` feature,
-    /// [`par_transform_points`](Self::par_transform_points) splits it across threads.
+    /// `par_transform_points` splits it across threads.
     ///
     /// ```
     /// use frames::{Transform, Vec3};
