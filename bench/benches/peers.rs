@@ -264,6 +264,33 @@ fn transforms(c: &mut Criterion) {
     run(&mut g, "euclid", &eu, |(t, p)| t.transform_vector3d(p.to_vector()));
     g.finish();
 
+    // frames' `Transform` carries its inverse (built with it, kept exact), so inverting one
+    // is a swap and composing two is two products; glam's `Affine3A` stores one matrix.
+    let mut g = settings(c, "transform inverse");
+    run(&mut g, "frames", &fr, |(t, _)| t.inverse());
+    run(&mut g, "glam", &gl, |(t, _)| t.inverse());
+    let na_aff: Vec<nalgebra::Affine3<f32>> =
+        na.iter().map(|(m, _)| nalgebra::Affine3::from_matrix_unchecked(*m)).collect();
+    run(&mut g, "nalgebra", &na_aff, |t| t.inverse());
+    run(&mut g, "euclid", &eu, |(t, _)| t.inverse());
+    g.finish();
+
+    let mut g = settings(c, "transform compose");
+    let next = |i: usize| (i + 1) & (INPUTS - 1);
+    let fr2: Vec<_> = (0..INPUTS).map(|i| (fr[i].0, fr[next(i)].0)).collect();
+    run(&mut g, "frames", &fr2, |(a, b)| *a * *b);
+    let gl2: Vec<_> = (0..INPUTS).map(|i| (gl[i].0, gl[next(i)].0)).collect();
+    run(&mut g, "glam", &gl2, |(a, b)| *a * *b);
+    let na2: Vec<_> = (0..INPUTS).map(|i| (na_aff[i], na_aff[next(i)])).collect();
+    run(&mut g, "nalgebra", &na2, |(a, b)| a * b);
+    let cg2: Vec<_> = (0..INPUTS).map(|i| (cg[i].0, cg[next(i)].0)).collect();
+    run(&mut g, "cgmath", &cg2, |(a, b)| a * b);
+    let uv2: Vec<_> = (0..INPUTS).map(|i| (uv[i].0, uv[next(i)].0)).collect();
+    run(&mut g, "ultraviolet", &uv2, |(a, b)| *a * *b);
+    let eu2: Vec<_> = (0..INPUTS).map(|i| (eu[i].0, eu[next(i)].0)).collect();
+    run(&mut g, "euclid", &eu2, |(a, b)| b.then(a));
+    g.finish();
+
     let mut g = settings(c, "lecture C = T R T^-1");
     let params: Vec<([f32; 3], [f32; 3], f32)> =
         inputs!(rng, INPUTS, |r: &mut Rng| (r.v3(), r.axis(), r.f() * 3.0));

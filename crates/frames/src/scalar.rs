@@ -319,6 +319,24 @@ pub trait Real:
         ]
     }
 
+    /// `a · b` for affine `a` and `b` (last rows `0 0 0 1`): columns `A bⱼ` for `j < 3` and
+    /// `A b₃ + a₃`, summed as [`Real::mat4_linear`] and [`Real::mat4_affine_point`]; the last
+    /// row is set to `0 0 0 1`, not computed. A quarter fewer operations than
+    /// [`Real::mat4_mul`], equal to it wherever that is finite (it adds `a₃·0` terms, which
+    /// can only change the sign of a zero).
+    #[doc(hidden)]
+    #[inline]
+    fn mat4_affine_mul(a: &[[Self; 4]; 4], b: &[[Self; 4]; 4]) -> [[Self; 4]; 4] {
+        let xyz = |c: &[Self; 4]| [c[0], c[1], c[2]];
+        let col = |v: [Self; 3], w: Self| [v[0], v[1], v[2], w];
+        [
+            col(Self::mat4_linear(a, xyz(&b[0])), Self::ZERO),
+            col(Self::mat4_linear(a, xyz(&b[1])), Self::ZERO),
+            col(Self::mat4_linear(a, xyz(&b[2])), Self::ZERO),
+            col(Self::mat4_affine_point(a, xyz(&b[3])), Self::ONE),
+        ]
+    }
+
     /// The inverse of a 4×4 matrix; see [`Matrix4::inverse`](crate::Matrix4::inverse).
     #[doc(hidden)]
     #[inline]

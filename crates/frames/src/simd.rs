@@ -44,6 +44,29 @@ macro_rules! sse2_kernels {
         }
 
         #[inline]
+        fn mat4_affine_mul(a: &[[f32; 4]; 4], b: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
+            use core::arch::x86_64::*;
+            // SAFETY: as above.
+            unsafe {
+                let c = crate::simd::load(a);
+                let lin = |v: &[f32; 4]| {
+                    let s =
+                        _mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(v[0])), _mm_mul_ps(c[1], _mm_set1_ps(v[1])));
+                    _mm_add_ps(s, _mm_mul_ps(c[2], _mm_set1_ps(v[2])))
+                };
+                // The last row is set, as in the scalar code: lane 3 masked to +0, and 1 or-ed in.
+                let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+                let w = _mm_setr_ps(0.0, 0.0, 0.0, 1.0);
+                crate::simd::store(&[
+                    _mm_and_ps(lin(&b[0]), xyz),
+                    _mm_and_ps(lin(&b[1]), xyz),
+                    _mm_and_ps(lin(&b[2]), xyz),
+                    _mm_or_ps(_mm_and_ps(_mm_add_ps(lin(&b[3]), c[3]), xyz), w),
+                ])
+            }
+        }
+
+        #[inline]
         fn mat4_affine_point(m: &[[f32; 4]; 4], p: [f32; 3]) -> [f32; 3] {
             use core::arch::x86_64::*;
             // SAFETY: as above. The fourth lane holds row 3 and is dropped.

@@ -609,7 +609,8 @@ impl<T: Real, A, B, C> Mul<Affine<T, A, B>> for Affine<T, B, C> {
     /// Composition: `(self * rhs) p = self (rhs p)`; the inverse is `rhs⁻¹ self⁻¹`.
     #[inline]
     fn mul(self, rhs: Affine<T, A, B>) -> Affine<T, A, C> {
-        Affine::from_parts(self.m * rhs.m, rhs.inv * self.inv)
+        let mul = |a: &Matrix4<T>, b: &Matrix4<T>| Matrix4 { m: T::mat4_affine_mul(&a.m, &b.m) };
+        Affine::from_parts(mul(&self.m, &rhs.m), mul(&rhs.inv, &self.inv))
     }
 }
 

@@ -136,6 +136,21 @@ proptest! {
     }
 
     #[test]
+    fn composition_is_the_matrix_product_both_ways(a in affine(), b in affine()) {
+        // The affine product skips the last row's terms, which are exact zeros here: the same
+        // numbers as the general product, for the transform and its stored inverse.
+        let c = a * b;
+        prop_assert_eq!(c.matrix(), a.matrix() * b.matrix());
+        prop_assert_eq!(c.inverse_matrix(), b.inverse_matrix() * a.inverse_matrix());
+        prop_assert_eq!(a.then(b).matrix(), b.matrix() * a.matrix());
+        let (fa, fb) = (a.matrix().cast::<f32>(), b.matrix().cast::<f32>());
+        if let (Ok(ta), Ok(tb)) = (frames::Transform::from_matrix(fa), frames::Transform::from_matrix(fb)) {
+            prop_assert_eq!((ta * tb).matrix(), fa * fb);
+            prop_assert_eq!((ta * tb).inverse_matrix(), tb.inverse_matrix() * ta.inverse_matrix());
+        }
+    }
+
+    #[test]
     fn three_arbitrary_axis_routes_agree(theta in angle(), a in axis()) {
         let lecture = AxisAlignment::new(a).unwrap().rotation(theta);
         let rodrigues = DMat4::from_mat3(rodrigues_matrix(a, theta).unwrap());

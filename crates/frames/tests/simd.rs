@@ -226,6 +226,30 @@ proptest! {
     }
 
     #[test]
+    fn affine_products_match_the_scalar_order(a in affine_f32(), b in affine_f32()) {
+        // Through `Transform`, the kernel's one user: composition multiplies both matrices.
+        let t = |m: [f32; 16]| frames::Transform::from_matrix(Mat4::from_cols_array(m));
+        let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
+        // Columns A·bⱼ for j < 3 and A·b₃ + a₃, each ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
+        let product = |a: [[f32; 4]; 4], b: [[f32; 4]; 4]| -> [f32; 16] {
+            let mut m = [0.0f32; 16];
+            for j in 0..4 {
+                for i in 0..3 {
+                    let s = a[0][i] * b[j][0] + a[1][i] * b[j][1] + a[2][i] * b[j][2];
+                    m[4 * j + i] = if j == 3 { s + a[3][i] } else { s };
+                }
+            }
+            m[15] = 1.0;
+            m
+        };
+        let c = ta * tb;
+        let expected = [product(ta.matrix().m, tb.matrix().m), product(tb.inverse_matrix().m, ta.inverse_matrix().m)];
+        for (got, e) in [c.matrix(), c.inverse_matrix()].iter().zip(&expected) {
+            prop_assert_eq!(bits(got.to_cols_array()), bits(*e));
+        }
+    }
+
+    #[test]
     fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
         let m = Mat4::from_cols_array(a);
         prop_assert!(same(m.determinant(), m.determinant_scalar()));

@@ -1,0 +1,242 @@
+//! frames and glam in one process, alternating: a steadier ratio than two criterion runs on a
+//! machine whose speed drifts. Each round times 200,000 calls of one crate, then of the other,
+//! over the same 1,024 inputs the criterion bench cycles through; 61 rounds.
+//!
+//! ```sh
+//! cargo run --release --manifest-path bench/Cargo.toml --example interleaved            # all
+//! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- slerp   # one
+//! ```
+//!
+//! It prints the ratio of the fastest rounds (min/min) and the median and quartiles of the
+//! per-round ratios (frames' time over glam's: below 1 is faster than glam).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+const INPUTS: usize = 1024;
+
+/// xorshift64*, as in `benches/peers.rs`.
+fn rng() -> impl FnMut() -> f32 {
+    let mut s = 1u64;
+    move || {
+        s ^= s >> 12;
+        s ^= s << 25;
+        s ^= s >> 27;
+        ((s.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 40) as f32) / 16_777_216.0 * 2.0 - 1.0
+    }
+}
+
+fn ab<I>(name: &str, d: &[I], fr: impl Fn(&I), gl: impl Fn(&I)) {
+    const N: usize = 200_000;
+    let time = |f: &dyn Fn(&I)| {
+        let t0 = Instant::now();
+        let mut i = 0;
+        for _ in 0..N {
+            i = (i + 1) & (INPUTS - 1);
+            f(black_box(&d[i]));
+        }
+        t0.elapsed().as_secs_f64()
+    };
+    let (mut ratios, mut best_fr, mut best_gl) = (vec![], f64::MAX, f64::MAX);
+    for _ in 0..61 {
+        let (a, b) = (time(&fr), time(&gl));
+        ratios.push(a / b);
+        best_fr = best_fr.min(a);
+        best_gl = best_gl.min(b);
+    }
+    ratios.sort_by(f64::total_cmp);
+    let k = ratios.len();
+    let ns = |t: f64| t / N as f64 * 1e9;
+    println!(
+        "{name:<22} min/min {:.2}  median {:.2} (quartiles {:.2}–{:.2})  frames {:.2} ns, glam {:.2} ns",
+        best_fr / best_gl,
+        ratios[k / 2],
+        ratios[k / 4],
+        ratios[3 * k / 4],
+        ns(best_fr),
+        ns(best_gl)
+    );
+}
+
+fn main() {
+    let only: Vec<String> = std::env::args().skip(1).collect();
+    let on = |s: &str| only.is_empty() || only.iter().any(|w| w == s);
+    let mut f = rng();
+    let mut unit = || loop {
+        let v = [f(), f(), f()];
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if n > 0.1 {
+            return v.map(|c| c / n);
+        }
+    };
+    let axes: Vec<([f32; 3], f32)> = (0..INPUTS).map(|_| (unit(), 0.0)).collect();
+    let mut f = rng();
+    let axes: Vec<([f32; 3], f32)> = axes.into_iter().map(|(u, _)| (u, f() * 3.0)).collect();
+    let quat = |(u, a): ([f32; 3], f32)| frames::Quat::from_axis_angle(frames::Vec3::from_array(u), a).unwrap();
+    let quats: Vec<(frames::Quat, frames::Quat, f32)> =
+        (0..INPUTS).map(|i| (quat(axes[i]), quat(axes[(i + 7) % INPUTS]), f().abs())).collect();
+    // Affine: rotation · scale in [1, 2] + shift; general: the same with a perspective row.
+    let affine: Vec<[f32; 16]> = (0..INPUTS)
+        .map(|i| {
+            let r = quats[i].0.to_mat3().to_cols_array();
+            let s = [1.0 + f().abs(), 1.0 + f().abs(), 1.0 + f().abs()];
+            let t = [f() * 10.0, f() * 10.0, f() * 10.0];
+            let c = |j: usize| [r[3 * j] * s[j], r[3 * j + 1] * s[j], r[3 * j + 2] * s[j], 0.0];
+            let (c0, c1, c2) = (c(0), c(1), c(2));
+            [c0[0], c0[1], c0[2], 0.0, c1[0], c1[1], c1[2], 0.0, c2[0], c2[1], c2[2], 0.0, t[0], t[1], t[2], 1.0]
+        })
+        .collect();
+    let general: Vec<[f32; 16]> = affine
+        .iter()
+        .map(|m| {
+            let mut m = *m;
+            (m[3], m[7], m[11]) = (f() * 0.1, f() * 0.1, f() * 0.1);
+            m
+        })
+        .collect();
+    let fq = |q: &frames::Quat| glam::Quat::from_xyzw(q.x, q.y, q.z, q.w);
+
+    if on("affine-inverse") {
+        ab(
+            "affine inverse",
+            &affine,
+            |m| {
+                black_box(frames::Mat4::from_cols_array(*m).inverse_affine().ok());
+            },
+            |m| {
+                black_box(glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(m)).inverse());
+            },
+        );
+    }
+    if on("mat4-inverse") {
+        ab(
+            "mat4 inverse",
+            &general,
+            |m| {
+                black_box(frames::Mat4::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                black_box(glam::Mat4::from_cols_array(m).inverse());
+            },
+        );
+    }
+    if on("mat3-inverse") {
+        let m3: Vec<[f32; 9]> =
+            general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+        ab(
+            "mat3 inverse",
+            &m3,
+            |m| {
+                black_box(frames::Mat3::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                black_box(glam::Mat3::from_cols_array(m).inverse());
+            },
+        );
+    }
+    if on("from-mat3") {
+        let rots: Vec<[f32; 9]> = quats.iter().map(|q| q.0.to_mat3().to_cols_array()).collect();
+        ab(
+            "quat from mat3",
+            &rots,
+            |m| {
+                black_box(frames::Quat::from_mat3(frames::Mat3::from_cols_array(*m)).ok());
+            },
+            |m| {
+                black_box(glam::Quat::from_mat3(&glam::Mat3::from_cols_array(m)));
+            },
+        );
+    }
+    if on("from-axis-angle") {
+        ab(
+            "quat from axis-angle",
+            &axes,
+            |(u, a)| {
+                black_box(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+            },
+            |(u, a)| {
+                black_box(glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a));
+            },
+        );
+    }
+    if on("slerp") {
+        ab(
+            "quat slerp",
+            &quats,
+            |(a, b, t)| {
+                black_box(a.slerp(*b, *t));
+            },
+            |(a, b, t)| {
+                black_box(fq(a).slerp(fq(b), *t));
+            },
+        );
+    }
+    if on("lecture") {
+        let params: Vec<([f32; 3], [f32; 3], f32)> =
+            axes.iter().map(|(u, a)| ([f() * 5.0, f() * 5.0, f() * 5.0], *u, *a)).collect();
+        ab(
+            "lecture C = T R T^-1",
+            &params,
+            |(p, u, a)| {
+                black_box(
+                    frames::Transform::rotation_about(*a, frames::Vec3::from_array(*u), frames::Point3::from_array(*p))
+                        .ok(),
+                );
+            },
+            |(p, u, a)| {
+                let d = glam::Vec3::from_array(*p);
+                black_box(
+                    glam::Affine3A::from_translation(d)
+                        * glam::Affine3A::from_axis_angle(glam::Vec3::from_array(*u), *a)
+                        * glam::Affine3A::from_translation(-d),
+                );
+            },
+        );
+    }
+    if on("transform") {
+        let fr: Vec<(frames::Transform, frames::Transform)> = (0..INPUTS)
+            .map(|i| {
+                let t = |m: &[f32; 16]| frames::Transform::from_matrix(frames::Mat4::from_cols_array(*m)).unwrap();
+                (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
+            })
+            .collect();
+        let gl: Vec<(glam::Affine3A, glam::Affine3A)> = (0..INPUTS)
+            .map(|i| {
+                let t = |m: &[f32; 16]| glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(m));
+                (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
+            })
+            .collect();
+        let both: Vec<_> = fr.into_iter().zip(gl).collect();
+        ab(
+            "transform inverse",
+            &both,
+            |(f, _)| {
+                black_box(f.0.inverse());
+            },
+            |(_, g)| {
+                black_box(g.0.inverse());
+            },
+        );
+        ab(
+            "transform compose",
+            &both,
+            |(f, _)| {
+                black_box(f.0 * f.1);
+            },
+            |(_, g)| {
+                black_box(g.0 * g.1);
+            },
+        );
+        let points: Vec<_> = both.iter().map(|b| (b.clone(), [f(), f(), f()])).collect();
+        ab(
+            "transform point",
+            &points,
+            |((f, _), p)| {
+                black_box(f.0 * frames::Point3::from_array(*p));
+            },
+            |((_, g), p)| {
+                black_box(g.0.transform_point3(glam::Vec3::from_array(*p)));
+            },
+        );
+    }
+}
