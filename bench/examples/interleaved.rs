@@ -227,7 +227,7 @@ fn main() {
                 black_box(g.0 * g.1);
             },
         );
-        let points: Vec<_> = both.iter().map(|b| (b.clone(), [f(), f(), f()])).collect();
+        let points: Vec<_> = both.iter().map(|b| (*b, [f(), f(), f()])).collect();
         ab(
             "transform point",
             &points,
