@@ -435,6 +435,15 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
+        let [x, y, z, w] = T::quat_from_mat3(m.m)?;
+        Ok(Self::new(w, x, y, z))
+    }
+
+    /// [`from_mat3`](Self::from_mat3) without the SIMD kernel: the reference the kernel is
+    /// tested against (they agree bit for bit, errors included).
+    #[doc(hidden)]
+    #[inline]
+    pub fn from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error> {
         let det = m.determinant();
         // Any non-finite element makes the determinant or the quaternion below non-finite,
         // so finiteness is only checked on the error paths (here and in `normalize`).

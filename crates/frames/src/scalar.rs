@@ -376,6 +376,15 @@ pub trait Real:
         [r.x, r.y, r.z, r.w]
     }
 
+    /// The unit quaternion `[x, y, z, w]` of a rotation matrix; see
+    /// [`Quaternion::from_mat3`](crate::Quaternion::from_mat3).
+    #[doc(hidden)]
+    #[inline]
+    fn quat_from_mat3(m: [[Self; 3]; 3]) -> Result<[Self; 4], crate::Error> {
+        let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
+        Ok([q.x, q.y, q.z, q.w])
+    }
+
     /// The Hamilton product of quaternions stored `[x, y, z, w]`, each component summed as
     /// `((a_w·b_i ± a_x·b_j) ± a_y·b_k) ± a_z·b_l`.
     #[doc(hidden)]

@@ -125,6 +125,12 @@ macro_rules! sse2_kernels {
             unsafe { crate::simd::mat3_inverse(m) }
         }
 
+        #[inline(always)]
+        fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::quat_from_mat3(m) }
+        }
+
         #[inline]
         fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
@@ -491,6 +497,82 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
 #[inline(never)]
 fn affine_inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
     crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
+}
+
+/// `Quaternion::from_mat3_scalar` for `f32` with SSE2, operation for operation, so the same
+/// bits: the determinant `c₀·(c₁ × c₂)` as `Vector::cross` and `dot` form it, the three
+/// differences and sums of the off-diagonal pairs in one subtraction and one addition, the
+/// same choice of candidate, and its normalisation as a vector. A determinant that is not
+/// positive (the errors) and a squared length that is not a positive normal number go to the
+/// scalar code.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the transmutes are between types of the same size.
+    unsafe {
+        // Column-major f₀…f₈: f₀ f₄ f₈ on the diagonal. Four consecutive elements each, which
+        // the compiler loads as one vector from wherever the matrix is.
+        let f: [f32; 9] = core::mem::transmute(m);
+        let (c0, c1) = (_mm_setr_ps(f[0], f[1], f[2], f[3]), _mm_setr_ps(f[3], f[4], f[5], f[6]));
+        let c2h = _mm_setr_ps(f[5], f[6], f[7], f[8]);
+        let c2 = _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2h, c2h);
+        // c₁ × c₂ = (c₁·c₂.yzx − c₁.yzx·c₂).yzx, lane for lane `Vector::cross`.
+        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        let k = yzx(_mm_sub_ps(_mm_mul_ps(c1, yzx(c2)), _mm_mul_ps(yzx(c1), c2)));
+        let dots = _mm_mul_ps(c0, k);
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
+            _mm_movehl_ps(dots, dots),
+        ));
+        // Not `det <= 0`: a NaN determinant must go to the scalar code too.
+        if det > 0.0 {
+            let (m00, m11, m22) = (f[0], f[4], f[8]);
+            let trace = m00 + m11 + m22;
+            // u = (m₂₁, m₀₂, m₁₀) = (f₅, f₆, f₁), v = (m₁₂, m₂₀, m₀₁) = (f₇, f₂, f₃).
+            let u = _mm_shuffle_ps::<{ lanes!(2, 3, 1, 1) }>(c1, c0);
+            let t = _mm_shuffle_ps::<{ lanes!(2, 2, 2, 3) }>(c2h, c0);
+            let v = _mm_shuffle_ps::<{ lanes!(0, 2, 3, 3) }>(t, t);
+            // d = (d₂₁, d₀₂, d₁₀), s = (s₁₂, s₀₂, s₀₁), lane 3 unused.
+            let (d, s) = (_mm_sub_ps(u, v), _mm_add_ps(u, v));
+            let one = 1.0f32;
+            // Each candidate [x, y, z, w] by two or three shuffles of d, s and its diagonal term.
+            let q = if trace > m00 && trace > m11 && trace > m22 {
+                let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(d, _mm_set_ss(one + trace));
+                _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(d, t)
+            } else if m00 >= m11 && m00 >= m22 {
+                let sd = _mm_shuffle_ps::<{ lanes!(1, 1, 0, 0) }>(s, d);
+                let q = _mm_shuffle_ps::<{ lanes!(0, 2, 0, 2) }>(s, sd);
+                _mm_move_ss(q, _mm_set_ss(one + m00 - m11 - m22))
+            } else if m11 >= m22 {
+                let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(s, _mm_set_ss(one + m11 - m00 - m22));
+                let sd = _mm_shuffle_ps::<{ lanes!(0, 0, 1, 1) }>(s, d);
+                _mm_shuffle_ps::<{ lanes!(0, 2, 0, 2) }>(t, sd)
+            } else {
+                let t = _mm_shuffle_ps::<{ lanes!(0, 0, 2, 2) }>(_mm_set_ss(one + m22 - m00 - m11), d);
+                _mm_shuffle_ps::<{ lanes!(1, 0, 0, 2) }>(s, t)
+            };
+            // |q|² = ((w² + x²) + y²) + z², as `Quaternion::dot`; w ≥ 0 by the sign of w.
+            let q2 = _mm_mul_ps(q, q);
+            let n = _mm_add_ss(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q2, q2), q2);
+            let n = _mm_add_ss(n, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(q2, q2));
+            let n2 = _mm_cvtss_f32(_mm_add_ss(n, _mm_movehl_ps(q2, q2)));
+            if crate::Real::is_positive_normal(n2) {
+                let w = _mm_cvtss_f32(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q, q));
+                let r = _mm_mul_ps(q, _mm_set1_ps(one.copysign(w) / n2.sqrt()));
+                return Ok(core::mem::transmute::<__m128, [f32; 4]>(r));
+            }
+        }
+        quat_from_mat3_rare(m)
+    }
+}
+
+/// The scalar code, for the matrices the kernel leaves to it.
+#[cold]
+#[inline(never)]
+fn quat_from_mat3_rare(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
+    let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
+    Ok([q.x, q.y, q.z, q.w])
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`

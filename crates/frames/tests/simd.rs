@@ -250,6 +250,35 @@ proptest! {
     }
 
     #[test]
+    fn quaternion_from_matrix_matches_the_scalar_reference(
+        axis in prop::array::uniform3(-1.0f32..1.0),
+        angle in -7.0f32..7.0,
+        noise in prop::array::uniform9(-1e-3f32..1e-3),
+        raw in prop::array::uniform9(any_f32()),
+        kind in 0u8..4,
+    ) {
+        // Rotations (every candidate of Shepperd's choice occurs), rotations with noise,
+        // reflections, and arbitrary matrices with special values.
+        let r = frames::Quat::from_axis_angle(frames::Vec3::from_array(axis), angle)
+            .map(|q| q.to_mat3().to_cols_array())
+            .unwrap_or(raw);
+        let m = match kind {
+            0 => r,
+            1 => core::array::from_fn(|i| r[i] + noise[i]),
+            2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
+            _ => raw,
+        };
+        let m = Mat3::from_cols_array(m);
+        match (frames::Quat::from_mat3(m), frames::Quat::from_mat3_scalar(m)) {
+            (Ok(g), Ok(e)) => {
+                let (g, e) = ([g.x, g.y, g.z, g.w], [e.x, e.y, e.z, e.w]);
+                prop_assert!(g.iter().zip(&e).all(|(g, e)| same(*g, *e)), "{:?} vs {:?}", g, e);
+            }
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
+    #[test]
     fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
         let m = Mat4::from_cols_array(a);
         prop_assert!(same(m.determinant(), m.determinant_scalar()));
