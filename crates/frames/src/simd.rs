@@ -354,42 +354,10 @@ unsafe fn regular<const N: usize>(det: f32, squares: core::arch::x86_64::__m128)
     crate::scalar::frobenius_regular::<f32, N>(det, unsafe { hsum(squares) })
 }
 
-/// The common case of `Matrix3::inverse_scalar` for columns `c` (w lanes ignored), operation
-/// for operation: the inverse's columns (w lanes +0), or `None` when the sufficient test
-/// [`regular`] does not pass and the scalar code must decide. Where it passes, the scalar code
-/// takes its own fast path to the same bits.
-///
-/// Works on the rows: the inverse's columns are cross products of rows, `(rⱼ₊₁ × rⱼ₊₂)/det`,
-/// the same products and differences as the scalar code's column cross products, and the
-/// columns' norms are lane sums, so after one transpose nothing is shuffled across lanes.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn inverse3(c: &[core::arch::x86_64::__m128; 3]) -> Option<[core::arch::x86_64::__m128; 3]> {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe {
-        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-        let r = transpose3(c).map(|v| _mm_and_ps(v, xyz));
-        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes stay +0.
-        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
-        let p = r.map(yzx);
-        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(r[i], p[j]), _mm_mul_ps(p[i], r[j])));
-        let k = [cross(1, 2), cross(2, 0), cross(0, 1)];
-        // c₀ · (c₁ × c₂) = (r₀₀k₀₀ + r₁₀k₁₀) + r₂₀k₂₀: lane 0.
-        let det = _mm_cvtss_f32(_mm_add_ss(
-            _mm_add_ss(_mm_mul_ss(r[0], k[0]), _mm_mul_ss(r[1], k[1])),
-            _mm_mul_ss(r[2], k[2]),
-        ));
-        let sq = |x: __m128| _mm_mul_ps(x, x);
-        if !regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2]))) {
-            return None;
-        }
-        let rv = _mm_set1_ps(1.0 / det);
-        Some(k.map(|x| _mm_mul_ps(x, rv)))
-    }
-}
-
 /// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
+///
+/// The column form, as the scalar code and glam: the inverse's rows are `(cⱼ₊₁ × cⱼ₊₂)/det`,
+/// and one transpose packs them into the result's nine floats.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
@@ -398,6 +366,7 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
     unsafe {
         // Four consecutive elements each, which the compiler loads as one vector from wherever
         // the matrix is (a pointer load would first copy a by-value matrix to the stack).
+        // Lane 3 of each column holds another element.
         let f: [f32; 9] = core::mem::transmute(m);
         let c2 = _mm_setr_ps(f[5], f[6], f[7], f[8]);
         let c = [
@@ -405,21 +374,37 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             _mm_setr_ps(f[3], f[4], f[5], f[6]),
             _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
         ];
-        // The rare path's result joins the common one in registers, not through a copy of
-        // the whole `Result` on the stack.
-        let a = match inverse3(&c) {
-            Some(a) => a,
-            None => {
-                let r = mat3_inverse_rare(m)?;
-                r.map(|v| _mm_setr_ps(v[0], v[1], v[2], 0.0))
-            }
+        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`.
+        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        let p = c.map(yzx);
+        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
+        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
+        // c₀ · (c₁ × c₂) = (x + y) + z, as `Vector::dot`.
+        let dots = _mm_mul_ps(c[0], r[0]);
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
+            _mm_movehl_ps(dots, dots),
+        ));
+        // Lane 3's squares only add to the sum, which makes the test stricter.
+        let sq = |x: __m128| _mm_mul_ps(x, x);
+        // The rare path's result joins the common one in registers (as rows), not through a
+        // copy of the whole `Result` on the stack.
+        let a = if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2]))) {
+            let rv = _mm_set1_ps(1.0 / det);
+            r.map(|x| _mm_mul_ps(x, rv))
+        } else {
+            let v = mat3_inverse_rare(m)?;
+            [0, 1, 2].map(|i| _mm_setr_ps(v[0][i], v[1][i], v[2][i], 0.0))
         };
-        // The nine floats packed into two vectors and a scalar, kept as values, so that the
-        // compiler can store them straight into the result.
-        let t = _mm_shuffle_ps::<{ lanes!(2, 2, 0, 0) }>(a[0], a[1]);
+        // Rows a₀, a₁, a₂ to the column-major nine floats, as two vectors and a scalar kept as
+        // values, so that the compiler can store them straight into the result.
+        let t = _mm_unpacklo_ps(a[0], a[1]); // a₀ₓ a₁ₓ a₀ᵧ a₁ᵧ
+        let x = _mm_shuffle_ps::<{ lanes!(0, 0, 2, 2) }>(a[2], t); // a₂ₓ a₂ₓ a₀ᵧ a₀ᵧ
+        let y = _mm_shuffle_ps::<{ lanes!(3, 3, 1, 1) }>(t, a[2]); // a₁ᵧ a₁ᵧ a₂ᵧ a₂ᵧ
+        let h = _mm_unpackhi_ps(a[0], a[1]); // a₀z a₁z …
         let v: [f32; 8] = core::mem::transmute([
-            _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(a[0], t),
-            _mm_shuffle_ps::<{ lanes!(1, 2, 0, 1) }>(a[1], a[2]),
+            _mm_shuffle_ps::<{ lanes!(0, 1, 0, 2) }>(t, x),
+            _mm_shuffle_ps::<{ lanes!(0, 2, 0, 1) }>(y, h),
         ]);
         let z = _mm_cvtss_f32(_mm_movehl_ps(a[2], a[2]));
         Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], z]])
@@ -438,7 +423,7 @@ fn mat3_inverse_rare(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
 /// product `−A⁻¹d`, so the same bits. The checks are the sufficient test [`regular`] (which
 /// implies a finite `A⁻¹`), an exact last row and a finite `−A⁻¹d`, all decided at once;
 /// when any fails, the scalar code decides, errors and all. (The same 3×3 inverse as
-/// [`inverse3`], in the column form: the compiler keeps this one in registers better.)
+/// [`mat3_inverse`].)
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
