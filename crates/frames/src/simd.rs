@@ -789,8 +789,9 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
 }
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
-/// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `Real::mat4_affine_point`, so the same bits. AVX when the
-/// CPU has it (checked at run time), else SSE2; no FMA, which would round differently.
+/// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `Real::mat4_affine_point`, so the same bits. AVX2 or AVX
+/// when the CPU has them (checked at run time), else SSE2; no FMA, which would round
+/// differently.
 ///
 /// # Safety
 /// `src` and `dst` must be valid for `n` points; they may be the same pointer (each block is
@@ -800,7 +801,11 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
 pub(crate) unsafe fn affine_points(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) {
     // SAFETY: forwarded from the caller; AVX only when detected.
     unsafe {
-        let done = if n >= 8 && std::is_x86_feature_detected!("avx") {
+        let done = if n < 8 {
+            0
+        } else if std::is_x86_feature_detected!("avx2") {
+            affine_points_avx2(m, src, dst, n)
+        } else if std::is_x86_feature_detected!("avx") {
             affine_points_avx(m, src, dst, n)
         } else {
             0
@@ -902,5 +907,112 @@ unsafe fn affine_points_avx(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n
             _mm256_storeu2_m128(d.add(20), d.add(8), o2);
         }
         8 * blocks
+    }
+}
+
+/// The AVX2 loop over blocks of eight points (24 floats, three registers `a, b, c`); returns
+/// how many points it did. Output register k's lane l is point ⌊(8k + l)/3⌋, row
+/// (8k + l) mod 3, as in [`pattern_columns`]; each point's x, y or z reaches its lanes by one
+/// `vpermps` across the whole register, after a blend where the lanes come from two or three
+/// input registers. Nine permutes and six blends per eight points, against thirteen shuffles
+/// and four lane moves for the AVX loop, and whole-register loads and stores.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn affine_points_avx2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) -> usize {
+    use core::arch::x86_64::*;
+    // SAFETY: AVX2 is enabled by the caller's detection; pointers valid for `n` points.
+    unsafe {
+        const ROWS: [[usize; 8]; 3] =
+            [[0, 1, 2, 0, 1, 2, 0, 1], [2, 0, 1, 2, 0, 1, 2, 0], [1, 2, 0, 1, 2, 0, 1, 2]];
+        let col = ROWS.map(|rows| {
+            let c: [[f32; 8]; 4] = core::array::from_fn(|j| rows.map(|r| m[j][r]));
+            c.map(|v| _mm256_loadu_ps(v.as_ptr()))
+        });
+        let idx = |i: [i32; 8]| _mm256_setr_epi32(i[0], i[1], i[2], i[3], i[4], i[5], i[6], i[7]);
+        let perm = |v: __m256, i: __m256i| _mm256_permutevar8x32_ps(v, i);
+        // a = x0 y0 z0 x1 y1 z1 x2 y2, b = z2 x3 y3 z3 x4 y4 z4 x5, c = y5 z5 x6 y6 z6 x7 y7 z7.
+        let ix0 = idx([0, 0, 0, 3, 3, 3, 6, 6]);
+        let iy0 = idx([1, 1, 1, 4, 4, 4, 7, 7]);
+        let iz0 = idx([2, 2, 2, 5, 5, 5, 0, 0]); // from (b0 a1 a2 …)
+        let ix1 = idx([6, 1, 1, 1, 4, 4, 4, 7]); // from (b0 … b5 a6 b7)
+        let iy1 = idx([7, 2, 2, 2, 5, 5, 5, 0]); // from (c0 b1 … b6 a7)
+        let iz1 = idx([0, 3, 3, 3, 6, 6, 6, 1]); // from (b0 c1 b2 …)
+        let ix2 = idx([7, 7, 2, 2, 2, 5, 5, 5]); // from (c0 … c6 b7)
+        let iy2 = idx([0, 0, 3, 3, 3, 6, 6, 6]);
+        let iz2 = idx([1, 1, 4, 4, 4, 7, 7, 7]);
+        let row = |k: usize, x: __m256, y: __m256, z: __m256| {
+            let c = &col[k];
+            _mm256_add_ps(
+                _mm256_add_ps(
+                    _mm256_add_ps(_mm256_mul_ps(c[0], x), _mm256_mul_ps(c[1], y)),
+                    _mm256_mul_ps(c[2], z),
+                ),
+                c[3],
+            )
+        };
+        let blocks = n / 8;
+        for i in 0..blocks {
+            let (s, d) = (src.add(24 * i), dst.add(24 * i));
+            let (a, b, c) = (_mm256_loadu_ps(s), _mm256_loadu_ps(s.add(8)), _mm256_loadu_ps(s.add(16)));
+            let b_a6 = _mm256_blend_ps::<0b0100_0000>(b, a);
+            let b_a7 = _mm256_blend_ps::<0b1000_0000>(b, a);
+            let o0 = row(0, perm(a, ix0), perm(a, iy0), perm(_mm256_blend_ps::<0b0000_0001>(a, b), iz0));
+            let o1 = row(
+                1,
+                perm(b_a6, ix1),
+                perm(_mm256_blend_ps::<0b0000_0001>(b_a7, c), iy1),
+                perm(_mm256_blend_ps::<0b0000_0010>(b, c), iz1),
+            );
+            let o2 = row(2, perm(_mm256_blend_ps::<0b1000_0000>(c, b), ix2), perm(c, iy2), perm(c, iz2));
+            _mm256_storeu_ps(d, o0);
+            _mm256_storeu_ps(d.add(8), o1);
+            _mm256_storeu_ps(d.add(16), o2);
+        }
+        8 * blocks
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+
+    /// Each batch loop on its own (the dispatcher picks only the best one the CPU has), against
+    /// the scalar point transform, bit for bit, for every length up to 40 and every start.
+    #[test]
+    fn every_batch_loop_matches_single_points() {
+        let m = [[0.9, 0.1, -0.2, 0.0], [0.2, -1.1, 0.3, 0.0], [-0.1, 0.4, 1.7, 0.0], [3.0, -4.0, 5.5, 1.0]];
+        let src: Vec<f32> = (0..3 * 48).map(|i| ((i * 37 % 101) as f32 - 50.0) * 0.37).collect();
+        type Loop = unsafe fn(&[[f32; 4]; 4], *const f32, *mut f32, usize) -> usize;
+        let mut loops: Vec<(&str, Loop, usize)> = vec![("sse2", affine_points_sse2, 4)];
+        if std::is_x86_feature_detected!("avx") {
+            loops.push(("avx", affine_points_avx, 8));
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            loops.push(("avx2", affine_points_avx2, 8));
+        }
+        for (name, f, block) in loops {
+            for start in 0..8 {
+                for n in 0..=40 {
+                    let s = &src[3 * start..3 * (start + n)];
+                    let mut out = vec![f32::NAN; 3 * n + 3];
+                    // SAFETY: `s` holds n points, `out` more; the loop's feature was detected.
+                    let done = unsafe { f(&m, s.as_ptr(), out.as_mut_ptr(), n) };
+                    assert_eq!(done, n / block * block, "{name}");
+                    for i in 0..done {
+                        let e = <f32 as crate::Real>::mat4_affine_point(
+                            &m,
+                            [s[3 * i], s[3 * i + 1], s[3 * i + 2]],
+                        );
+                        let g = &out[3 * i..3 * i + 3];
+                        assert_eq!(
+                            g.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                            e.map(f32::to_bits),
+                            "{name}"
+                        );
+                    }
+                    assert!(out[3 * done..].iter().all(|v| v.is_nan()), "{name} wrote past its blocks");
+                }
+            }
+        }
     }
 }
