@@ -46,13 +46,20 @@ pub fn rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<Matr
     }
     let u = unit_axis(axis)?;
     let (s, c) = angle.sin_cos();
+    Ok(rodrigues_unit(u.to_array(), s, c))
+}
+
+/// Rodrigues' matrix for the unit axis `u` and the sine and cosine of the angle: the
+/// arithmetic of [`rodrigues_matrix`], which `Real::rotation_about` kernels repeat.
+#[inline]
+pub(crate) fn rodrigues_unit<T: Real>(u: [T; 3], s: T, c: T) -> Matrix3<T> {
     let t = T::ONE - c;
-    let (x, y, z) = (u.x, u.y, u.z);
-    Ok(Matrix3::from_rows([
+    let [x, y, z] = u;
+    Matrix3::from_rows([
         [c + t * x * x, t * x * y - s * z, t * x * z + s * y],
         [t * x * y + s * z, c + t * y * y, t * y * z - s * x],
         [t * x * z - s * y, t * y * z + s * x, c + t * z * z],
-    ]))
+    ])
 }
 
 /// Rotates `p` by `angle` radians about the unit vector `v` with the lecture's closing formula,

@@ -376,6 +376,16 @@ pub trait Real:
         [r.x, r.y, r.z, r.w]
     }
 
+    /// `[[R | d − R d], [Rᵀ | d − Rᵀd]]`, the matrices of the rotation about the point `d`
+    /// (axis `u`, unit; `s`, `c` the sine and cosine of the angle) and of its inverse, with
+    /// `R` as [`axis::rodrigues_matrix`](crate::axis::rodrigues_matrix) forms it; `None` when a
+    /// translation overflows. See [`Affine::rotation_about`](crate::Affine::rotation_about).
+    #[doc(hidden)]
+    #[inline]
+    fn rotation_about(u: [Self; 3], s: Self, c: Self, d: [Self; 3]) -> Option<[[[Self; 4]; 4]; 2]> {
+        crate::transform::rotation_about_parts(u, s, c, d)
+    }
+
     /// The unit quaternion `[x, y, z, w]` of a rotation matrix; see
     /// [`Quaternion::from_mat3`](crate::Quaternion::from_mat3).
     #[doc(hidden)]

@@ -126,6 +126,12 @@ macro_rules! sse2_kernels {
         }
 
         #[inline(always)]
+        fn rotation_about(u: [f32; 3], s: f32, c: f32, d: [f32; 3]) -> Option<[[[f32; 4]; 4]; 2]> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::rotation_about(u, s, c, d) }
+        }
+
+        #[inline(always)]
         fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::quat_from_mat3(m) }
@@ -482,6 +488,68 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
 #[inline(never)]
 fn affine_inverse_rare(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
     crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
+}
+
+/// `Real::rotation_about`'s scalar code for `f32` with SSE2, operation for operation, so the
+/// same bits: Rodrigues' columns as `(t·u_j)·u + (±s·u, c)` from the same products (`t·x·y`
+/// is formed once, as `(t·x)·y`, for both entries that use it), the transpose for the inverse,
+/// the translations `d − R d` and `d − Rᵀd` summed as `Matrix3 * Vector` does, and one test
+/// of both for overflow.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn rotation_about(u: [f32; 3], s: f32, c: f32, d: [f32; 3]) -> Option<[[[f32; 4]; 4]; 2]> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let uv = _mm_setr_ps(u[0], u[1], u[2], 0.0);
+        let t = 1.0 - c;
+        let tu = _mm_mul_ps(_mm_set1_ps(t), uv); // (tx, ty, tz, 0)
+        let bc = |v: __m128, i: i32| match i {
+            0 => _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(v, v),
+            1 => _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(v, v),
+            _ => _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(v, v),
+        };
+        // The symmetric part t·uᵢ·uⱼ by columns: (tx)u, ((tx)y, (ty)y, (ty)z), (tu)z.
+        let p0 = _mm_mul_ps(bc(tu, 0), uv);
+        let p1 = _mm_mul_ps(
+            _mm_shuffle_ps::<{ lanes!(0, 1, 1, 1) }>(tu, tu),
+            _mm_shuffle_ps::<{ lanes!(1, 1, 2, 2) }>(uv, uv),
+        );
+        let p2 = _mm_mul_ps(tu, bc(uv, 2));
+        // w = (sx, sy, sz, c) by bits (an addition would turn −0 into +0); the antisymmetric
+        // part and the diagonal's c per column, with the subtracted terms negated (a − b is
+        // exactly a + (−b)).
+        let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+        let w = _mm_or_ps(_mm_and_ps(_mm_mul_ps(_mm_set1_ps(s), uv), xyz), _mm_setr_ps(0.0, 0.0, 0.0, c));
+        let neg = |lane: usize| {
+            let mut m = [0i32; 4];
+            m[lane] = i32::MIN;
+            _mm_castsi128_ps(_mm_setr_epi32(m[0], m[1], m[2], m[3]))
+        };
+        let a0 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(3, 2, 1, 0) }>(w, w), neg(2)); // (c, sz, −sy)
+        let a1 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(2, 3, 0, 0) }>(w, w), neg(0)); // (−sz, c, sx)
+        let a2 = _mm_xor_ps(_mm_shuffle_ps::<{ lanes!(1, 0, 3, 0) }>(w, w), neg(1)); // (sy, −sx, c)
+        let r = [_mm_add_ps(p0, a0), _mm_add_ps(p1, a1), _mm_add_ps(p2, a2)].map(|v| _mm_and_ps(v, xyz));
+        let rt = transpose3(&r).map(|v| _mm_and_ps(v, xyz));
+        let dv = _mm_setr_ps(d[0], d[1], d[2], 0.0);
+        // M d = ((c₀x + c₁y) + c₂z), then d − M d; w lanes 0 − 0 = 0.
+        let apply = |m: &[__m128; 3]| {
+            let s = _mm_add_ps(_mm_mul_ps(m[0], bc(dv, 0)), _mm_mul_ps(m[1], bc(dv, 1)));
+            _mm_sub_ps(dv, _mm_add_ps(s, _mm_mul_ps(m[2], bc(dv, 2))))
+        };
+        let (tr, ti) = (apply(&r), apply(&rt));
+        // x − x is 0 exactly for finite x, NaN otherwise.
+        let z = _mm_add_ps(_mm_sub_ps(tr, tr), _mm_sub_ps(ti, ti));
+        if _mm_movemask_ps(_mm_cmpunord_ps(z, z)) != 0 {
+            return None;
+        }
+        // Lane 3 of both is +0: 1 or-ed in.
+        let e3 = _mm_setr_ps(0.0, 0.0, 0.0, 1.0);
+        Some([
+            store(&[r[0], r[1], r[2], _mm_or_ps(tr, e3)]),
+            store(&[rt[0], rt[1], rt[2], _mm_or_ps(ti, e3)]),
+        ])
+    }
 }
 
 /// `Quaternion::from_mat3_scalar` for `f32` with SSE2, operation for operation, so the same

@@ -352,21 +352,49 @@ impl<T: Real, S> Affine<T, S, S> {
     /// ```
     #[inline]
     pub fn rotation_about(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
-        if !p0.is_finite() {
+        if !(p0.is_finite() && angle.is_finite()) {
             return Err(Error::NonFinite);
         }
-        let r = crate::axis::rodrigues_matrix(axis, angle)?;
-        let rt = r.transpose();
-        let d = p0.to_vector();
-        let (t, ti) = (d - r * d, d - rt * d);
-        // R is finite (a unit axis, the sine and cosine of a finite angle): only the
-        // translations can overflow, so only they are checked.
-        if !(t.is_finite() && ti.is_finite()) {
-            return Err(Error::Overflow);
+        let u = crate::axis::unit_axis(axis)?;
+        let (s, c) = angle.sin_cos();
+        match T::rotation_about(u.to_array(), s, c, p0.to_array()) {
+            Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
+            None => Err(Error::Overflow),
         }
-        let m = Matrix4::from_mat3_translation(r, t);
-        Ok(Self::from_parts(m, Matrix4::from_mat3_translation(rt, ti)))
     }
+
+    /// [`rotation_about`](Self::rotation_about) without the SIMD kernel: the reference the
+    /// kernel is tested against (they agree bit for bit, errors included).
+    #[doc(hidden)]
+    #[inline]
+    pub fn rotation_about_scalar(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
+        if !(p0.is_finite() && angle.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        let u = crate::axis::unit_axis(axis)?;
+        let (s, c) = angle.sin_cos();
+        match rotation_about_parts(u.to_array(), s, c, p0.to_array()) {
+            Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
+            None => Err(Error::Overflow),
+        }
+    }
+}
+
+/// The scalar code of `Real::rotation_about`: `[[R | d − R d], [Rᵀ | d − Rᵀd]]` with Rodrigues'
+/// `R` for the unit axis `u` and the sine and cosine `s`, `c`; `None` when a translation
+/// overflows.
+#[inline]
+pub(crate) fn rotation_about_parts<T: Real>(u: [T; 3], s: T, c: T, d: [T; 3]) -> Option<[[[T; 4]; 4]; 2]> {
+    let r = crate::axis::rodrigues_unit(u, s, c);
+    let rt = r.transpose();
+    let d = Vector::<T>::from_array(d);
+    let (t, ti) = (d - r * d, d - rt * d);
+    // R is finite (a unit axis, the sine and cosine of a finite angle): only the
+    // translations can overflow, so only they are checked.
+    if !(t.is_finite() && ti.is_finite()) {
+        return None;
+    }
+    Some([Matrix4::from_mat3_translation(r, t).m, Matrix4::from_mat3_translation(rt, ti).m])
 }
 
 impl<T: Real, Src, Dst> Affine<T, Src, Dst> {

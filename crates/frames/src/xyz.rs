@@ -72,7 +72,10 @@ macro_rules! impl_xyz_common {
             /// ```
             #[inline]
             pub fn is_finite(self) -> bool {
-                self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+                // v − v is +0 for finite v and NaN otherwise: one branch-free sum to test,
+                // which vectorises, where three `is_finite` each take an integer round trip.
+                let z = T::ZERO;
+                (self.x - self.x) + (self.y - self.y) + (self.z - self.z) == z
             }
 
             /// True if any coordinate is NaN.

@@ -279,6 +279,22 @@ proptest! {
     }
 
     #[test]
+    fn rotation_about_matches_the_scalar_reference(
+        axis in prop::array::uniform3(any_f32()),
+        angle in any_f32(),
+        p0 in prop::array::uniform3(any_f32()),
+    ) {
+        let (u, p) = (frames::Vec3::from_array(axis), frames::Point3::from_array(p0));
+        match (frames::Transform::rotation_about(angle, u, p), frames::Transform::rotation_about_scalar(angle, u, p)) {
+            (Ok(g), Ok(e)) => {
+                prop_assert_eq!(bits(g.matrix().to_cols_array()), bits(e.matrix().to_cols_array()));
+                prop_assert_eq!(bits(g.inverse_matrix().to_cols_array()), bits(e.inverse_matrix().to_cols_array()));
+            }
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
+    #[test]
     fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
         let m = Mat4::from_cols_array(a);
         prop_assert!(same(m.determinant(), m.determinant_scalar()));
