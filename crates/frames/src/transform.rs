@@ -506,8 +506,8 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     ///
     /// The batch path, with the arithmetic of [`transform_point`](Self::transform_point) (so
     /// the same bits) and no allocation. For `f32` on x86-64 it runs eight points at a time
-    /// with AVX when the CPU has it (detected at run time) and four with SSE2 otherwise; no FMA,
-    /// which would round differently. With the `rayon` feature,
+    /// with AVX2 or AVX when the CPU has them (detected at run time) and four with SSE2
+    /// otherwise; no FMA, which would round differently. With the `rayon` feature,
     /// `par_transform_points` splits it across threads.
     ///
     /// ```
