@@ -360,6 +360,30 @@ unsafe fn regular<const N: usize>(det: f32, squares: core::arch::x86_64::__m128)
     crate::scalar::frobenius_regular::<f32, N>(det, unsafe { hsum(squares) })
 }
 
+/// The adjugate's rows `[c₁ × c₂, c₂ × c₀, c₀ × c₁]` of the columns `c` (lanes x, y, z), lane
+/// for lane `Vector::cross`, and the determinant `c₀ · (c₁ × c₂)` summed `(x + y) + z` as
+/// `Vector::dot`: `Matrix3::adjugate_det`'s arithmetic. Lane 3 of each row is
+/// `a₃b₃ − a₃b₃`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn adjugate_rows(c: &[core::arch::x86_64::__m128; 3]) -> ([core::arch::x86_64::__m128; 3], f32) {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        // a × b = (a·b.yzx − a.yzx·b).yzx.
+        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        let p = c.map(yzx);
+        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
+        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
+        let dots = _mm_mul_ps(c[0], r[0]);
+        let det = _mm_cvtss_f32(_mm_add_ss(
+            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
+            _mm_movehl_ps(dots, dots),
+        ));
+        (r, det)
+    }
+}
+
 /// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
 ///
 /// The column form, as the scalar code and glam: the inverse's rows are `(cⱼ₊₁ × cⱼ₊₂)/det`,
@@ -380,17 +404,7 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             _mm_setr_ps(f[3], f[4], f[5], f[6]),
             _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
         ];
-        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`.
-        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
-        let p = c.map(yzx);
-        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
-        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
-        // c₀ · (c₁ × c₂) = (x + y) + z, as `Vector::dot`.
-        let dots = _mm_mul_ps(c[0], r[0]);
-        let det = _mm_cvtss_f32(_mm_add_ss(
-            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
-            _mm_movehl_ps(dots, dots),
-        ));
+        let (r, det) = adjugate_rows(&c);
         // Lane 3's squares only add to the sum, which makes the test stricter.
         let sq = |x: __m128| _mm_mul_ps(x, x);
         // The rare path's result joins the common one in registers (as rows), not through a
@@ -437,18 +451,10 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
         let col = load(&m);
-        // a × b = (a·b.yzx − a.yzx·b).yzx, lane for lane `Vector::cross`; the w lanes are
-        // 0·0 − 0·0 = +0 (or not, when the matrix is not affine: then the last check fails).
-        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
+        // The w lanes of r are 0·0 − 0·0 = +0 (or not, when the matrix is not affine: then the
+        // last check fails).
         let c = [col[0], col[1], col[2]];
-        let p = c.map(yzx);
-        let cross = |i: usize, j: usize| yzx(_mm_sub_ps(_mm_mul_ps(c[i], p[j]), _mm_mul_ps(p[i], c[j])));
-        let r = [cross(1, 2), cross(2, 0), cross(0, 1)];
-        let dots = _mm_mul_ps(c[0], r[0]);
-        let det = _mm_cvtss_f32(_mm_add_ss(
-            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
-            _mm_movehl_ps(dots, dots),
-        ));
+        let (r, det) = adjugate_rows(&c);
         let sq = |v: __m128| _mm_mul_ps(v, v);
         // The rare path's result joins the common one in registers, not through a copy of
         // the whole `Result` on the stack.

@@ -352,15 +352,7 @@ impl<T: Real, S> Affine<T, S, S> {
     /// ```
     #[inline]
     pub fn rotation_about(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
-        if !(p0.is_finite() && angle.is_finite()) {
-            return Err(Error::NonFinite);
-        }
-        let u = crate::axis::unit_axis(axis)?;
-        let (s, c) = angle.sin_cos();
-        match T::rotation_about(u.to_array(), s, c, p0.to_array()) {
-            Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
-            None => Err(Error::Overflow),
-        }
+        Self::rotation_about_by(angle, axis, p0, T::rotation_about)
     }
 
     /// [`rotation_about`](Self::rotation_about) without the SIMD kernel: the reference the
@@ -368,12 +360,23 @@ impl<T: Real, S> Affine<T, S, S> {
     #[doc(hidden)]
     #[inline]
     pub fn rotation_about_scalar(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
+        Self::rotation_about_by(angle, axis, p0, rotation_about_parts)
+    }
+
+    /// The checks, the unit axis and the sine and cosine, then `parts` for the matrices.
+    #[inline(always)]
+    fn rotation_about_by(
+        angle: T,
+        axis: Vector<T, S>,
+        p0: Point<T, S>,
+        parts: impl FnOnce([T; 3], T, T, [T; 3]) -> Option<[[[T; 4]; 4]; 2]>,
+    ) -> Result<Self, Error> {
         if !(p0.is_finite() && angle.is_finite()) {
             return Err(Error::NonFinite);
         }
         let u = crate::axis::unit_axis(axis)?;
         let (s, c) = angle.sin_cos();
-        match rotation_about_parts(u.to_array(), s, c, p0.to_array()) {
+        match parts(u.to_array(), s, c, p0.to_array()) {
             Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
             None => Err(Error::Overflow),
         }
