@@ -626,6 +626,9 @@ fn batches(c: &mut Criterion) {
     g.finish();
 }
 
+/// Two axis–angle pairs (the second pair's axis doubles as a point) and a parameter.
+type F64QuatInput = ([f64; 3], f64, [f64; 3], f64, f64);
+
 fn f64_ops(c: &mut Criterion) {
     let mut rng = Rng(6);
     let pairs: Vec<([f64; 16], [f64; 16])> =
@@ -643,6 +646,126 @@ fn f64_ops(c: &mut Criterion) {
     run(&mut g, "frames", &pairs, |p| frames::DMat4::from_cols_array(p.0).inverse().ok());
     run(&mut g, "glam", &pairs, |p| glam::DMat4::from_cols_array(&p.0).inverse());
     run(&mut g, "nalgebra", &pairs, |p| nalgebra::Matrix4::<f64>::from_column_slice(&p.0).try_inverse());
+    g.finish();
+
+    // The rest of the single operations in f64, against the peers with f64 types to hand
+    // (glam's D types, nalgebra's generic ones), on the f32 inputs widened.
+    let affines: Vec<[f64; 16]> = inputs!(rng, INPUTS, |r: &mut Rng| r.affine().map(f64::from));
+    let mut g = settings(c, "f64 affine inverse");
+    run(&mut g, "frames", &affines, |m| frames::DMat4::from_cols_array(*m).inverse_affine().ok());
+    run(&mut g, "glam", &affines, |m| glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)).inverse());
+    run(&mut g, "nalgebra", &affines, |m| {
+        nalgebra::Affine3::from_matrix_unchecked(nalgebra::Matrix4::<f64>::from_column_slice(m)).inverse()
+    });
+    g.finish();
+
+    let m3: Vec<[f64; 9]> = pairs.iter().map(|(m, _)| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+    let mut g = settings(c, "f64 mat3 inverse");
+    run(&mut g, "frames", &m3, |m| frames::DMat3::from_cols_array(*m).inverse().ok());
+    run(&mut g, "glam", &m3, |m| glam::DMat3::from_cols_array(m).inverse());
+    run(&mut g, "nalgebra", &m3, |m| nalgebra::Matrix3::<f64>::from_column_slice(m).try_inverse());
+    g.finish();
+
+    let points: Vec<([f64; 16], [f64; 3])> = affines.iter().map(|m| (*m, rng.v3().map(f64::from))).collect();
+    let mut g = settings(c, "f64 transform point");
+    let fr: Vec<_> = points
+        .iter()
+        .map(|(m, p)| {
+            (frames::DTransform::from_matrix(frames::DMat4::from_cols_array(*m)).unwrap(), frames::DPoint3::from_array(*p))
+        })
+        .collect();
+    run(&mut g, "frames", &fr, |(t, p)| *t * *p);
+    let gl: Vec<_> = points
+        .iter()
+        .map(|(m, p)| (glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)), glam::DVec3::from_array(*p)))
+        .collect();
+    run(&mut g, "glam", &gl, |(t, p)| t.transform_point3(*p));
+    let na: Vec<_> = points
+        .iter()
+        .map(|(m, p)| (nalgebra::Matrix4::<f64>::from_column_slice(m), nalgebra::Point3::from_slice(p)))
+        .collect();
+    run(&mut g, "nalgebra", &na, |(t, p)| t.transform_point(p));
+    g.finish();
+
+    let quats: Vec<F64QuatInput> = inputs!(rng, INPUTS, |r: &mut Rng| (
+        r.axis().map(f64::from),
+        f64::from(r.f()) * 3.0,
+        r.axis().map(f64::from),
+        f64::from(r.f()) * 3.0,
+        f64::from(r.f().abs())
+    ));
+    let fq: Vec<_> = quats
+        .iter()
+        .map(|d| {
+            let q = |u: [f64; 3], a: f64| frames::DQuat::from_axis_angle(frames::DVec3::from_array(u), a).unwrap();
+            (q(d.0, d.1), q(d.2, d.3), d.4)
+        })
+        .collect();
+    let gq: Vec<_> = quats
+        .iter()
+        .map(|d| {
+            let q = |u: [f64; 3], a: f64| glam::DQuat::from_axis_angle(glam::DVec3::from_array(u), a);
+            (q(d.0, d.1), q(d.2, d.3), d.4)
+        })
+        .collect();
+    let nq: Vec<_> = quats
+        .iter()
+        .map(|d| {
+            let q = |u: [f64; 3], a: f64| {
+                nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(nalgebra::Vector3::from(u)), a)
+            };
+            (q(d.0, d.1), q(d.2, d.3), d.4)
+        })
+        .collect();
+    let mut g = settings(c, "f64 quat from axis-angle");
+    run(&mut g, "frames", &quats, |d| frames::DQuat::from_axis_angle(frames::DVec3::from_array(d.0), d.1).ok());
+    run(&mut g, "glam", &quats, |d| glam::DQuat::from_axis_angle(glam::DVec3::from_array(d.0), d.1));
+    run(&mut g, "nalgebra", &quats, |d| {
+        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(nalgebra::Vector3::from(d.0)), d.1)
+    });
+    g.finish();
+    let mut g = settings(c, "f64 quat multiply");
+    run(&mut g, "frames", &fq, |d| d.0 * d.1);
+    run(&mut g, "glam", &gq, |d| d.0 * d.1);
+    run(&mut g, "nalgebra", &nq, |d| d.0 * d.1);
+    g.finish();
+    let mut g = settings(c, "f64 quat slerp");
+    run(&mut g, "frames", &fq, |d| d.0.slerp(d.1, d.2));
+    run(&mut g, "glam", &gq, |d| d.0.slerp(d.1, d.2));
+    run(&mut g, "nalgebra", &nq, |d| d.0.try_slerp(&d.1, d.2, 1e-9));
+    g.finish();
+    let mut g = settings(c, "f64 quat from mat3");
+    let fm: Vec<_> = fq.iter().map(|d| d.0.to_mat3()).collect();
+    let gm: Vec<_> = gq.iter().map(|d| glam::DMat3::from_quat(d.0)).collect();
+    let nm: Vec<_> = nq.iter().map(|d| d.0.to_rotation_matrix()).collect();
+    run(&mut g, "frames", &fm, |m| frames::DQuat::from_mat3(*m).ok());
+    run(&mut g, "glam", &gm, glam::DQuat::from_mat3);
+    run(&mut g, "nalgebra", &nm, nalgebra::UnitQuaternion::from_rotation_matrix);
+    g.finish();
+
+    let mut g = settings(c, "f64 vec3 normalize");
+    run(&mut g, "frames", &quats, |d| (frames::DVec3::from_array(d.0) * 3.0).normalize().ok());
+    run(&mut g, "glam", &quats, |d| (glam::DVec3::from_array(d.0) * 3.0).normalize());
+    run(&mut g, "nalgebra", &quats, |d| (nalgebra::Vector3::from(d.0) * 3.0).normalize());
+    g.finish();
+
+    let mut g = settings(c, "f64 lecture C = T R T^-1");
+    run(&mut g, "frames", &quats, |d| {
+        frames::DTransform::rotation_about(d.1, frames::DVec3::from_array(d.0), frames::DPoint3::from_array(d.2)).unwrap()
+    });
+    run(&mut g, "glam", &quats, |d| {
+        let p = glam::DVec3::from_array(d.2);
+        glam::DAffine3::from_translation(p)
+            * glam::DAffine3::from_axis_angle(glam::DVec3::from_array(d.0), d.1)
+            * glam::DAffine3::from_translation(-p)
+    });
+    run(&mut g, "nalgebra", &quats, |d| {
+        let p = nalgebra::Vector3::from(d.2);
+        let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::from(d.0));
+        nalgebra::Matrix4::new_translation(&p)
+            * nalgebra::Rotation3::from_axis_angle(&axis, d.1).to_homogeneous()
+            * nalgebra::Matrix4::new_translation(&-p)
+    });
     g.finish();
 }
 

@@ -255,13 +255,27 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     pub fn inverse_scalar(self) -> Result<Self, Error> {
         let (adj, det) = self.adjugate_det();
-        // The common case, inlined. The cheap test implies that the exact one passes, that
-        // 1/det is normal and that the inverse is finite, so this is what `inverse_checked`
-        // would return.
-        if frobenius_regular::<T, 3>(det, sum_of_squares(&self.m)) {
-            return Ok(adj * (T::ONE / det));
+        match Self::inverse_common(adj, det, &self.m) {
+            Some(inv) => Ok(inv),
+            None => self.inverse_checked(adj, det),
         }
-        self.inverse_checked(adj, det)
+    }
+
+    /// The common case of [`inverse_scalar`](Self::inverse_scalar), inlined: the inverse
+    /// when the cheap test passes, which implies that the exact one passes, that 1/det is
+    /// normal and that the inverse is finite (so it is what `inverse_checked` would return),
+    /// else `None`.
+    #[inline(always)]
+    pub(crate) fn inverse_common(adj: Self, det: T, m: &[[T; 3]; 3]) -> Option<Self> {
+        frobenius_regular::<T, 3>(det, sum_of_squares(m)).then(|| adj * (T::ONE / det))
+    }
+
+    /// The common case of [`inverse_scalar`](Self::inverse_scalar) alone; see
+    /// [`inverse_common`](Self::inverse_common).
+    #[inline(always)]
+    pub(crate) fn inverse_fast(self) -> Option<Self> {
+        let (adj, det) = self.adjugate_det();
+        Self::inverse_common(adj, det, &self.m)
     }
 
     /// The adjugate and the determinant: the adjugate's rows are the cross products of column

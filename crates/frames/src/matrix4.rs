@@ -468,7 +468,28 @@ impl<T: Real> Matrix4<T> {
     /// [`inverse_affine`](Self::inverse_affine) without the SIMD kernel: the reference the
     /// kernel is tested against (they agree bit for bit).
     #[doc(hidden)]
+    #[inline]
     pub fn inverse_affine_scalar(self) -> Result<Self, Error> {
+        // The common case first, with no test it does not need: an exact last row, a 3×3 part
+        // that passes the cheap test of `Matrix3::inverse_scalar` (so finite, with a finite
+        // inverse) and a finite translation (so the input's is finite too) give what the
+        // checks below would.
+        if self.is_affine() {
+            if let Some(a) = self.to_mat3().inverse_fast() {
+                let t = Vector::ZERO - a * self.translation();
+                if t.is_finite() {
+                    return Ok(Self::from_mat3_translation(a, t));
+                }
+            }
+        }
+        self.inverse_affine_checked()
+    }
+
+    /// [`inverse_affine_scalar`](Self::inverse_affine_scalar) for the matrices its common case
+    /// does not take: every check, in the documented order.
+    #[cold]
+    #[inline(never)]
+    fn inverse_affine_checked(self) -> Result<Self, Error> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
