@@ -474,12 +474,12 @@ impl<T: Real> Matrix4<T> {
         // that passes the cheap test of `Matrix3::inverse_scalar` (so finite, with a finite
         // inverse) and a finite translation (so the input's is finite too) give what the
         // checks below would.
-        if self.is_affine() {
-            if let Some(a) = self.to_mat3().inverse_fast() {
-                let t = Vector::ZERO - a * self.translation();
-                if t.is_finite() {
-                    return Ok(Self::from_mat3_translation(a, t));
-                }
+        if self.is_affine()
+            && let Some(a) = self.to_mat3().inverse_fast()
+        {
+            let t = Vector::ZERO - a * self.translation();
+            if t.is_finite() {
+                return Ok(Self::from_mat3_translation(a, t));
             }
         }
         self.inverse_affine_checked()
