@@ -215,6 +215,12 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::inverse_f64(m) }
         }
+
+        #[inline(always)]
+        fn mat3_inverse(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::mat3_inverse_f64(m) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1089,4 +1095,56 @@ mod tests {
             }
         }
     }
+}
+
+/// `Matrix3::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// the x and y of each adjugate row `cⱼ₊₁ × cⱼ₊₂` as one two-lane difference of products
+/// (the same products as `Vector::cross`, each lane loaded straight from the nine elements),
+/// the z's and the determinant's sum as scalars, and the scaling by `1/det`. Written out
+/// because the compiler's own code for the scalar source varied with the build (1.8× glam's
+/// time in a small program, 3.7× in the bench binary). When the sufficient test
+/// `scalar::frobenius_regular` does not pass, the scalar code decides.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the transmute is between types of the same size.
+    unsafe {
+        // Column-major f₀…f₈: c₀ = (f₀ f₁ f₂), c₁ = (f₃ f₄ f₅), c₂ = (f₆ f₇ f₈).
+        let f: [f64; 9] = core::mem::transmute(m);
+        let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
+        let p = |i: usize, j: usize| _mm_setr_pd(f[i], f[j]);
+        // (x, y) of a × b = (a.y, a.z)·(b.z, b.x) − (a.z, a.x)·(b.y, b.z).
+        let xy = |ayz: __m128d, bzx: __m128d, azx: __m128d, byz: __m128d| {
+            _mm_sub_pd(_mm_mul_pd(ayz, bzx), _mm_mul_pd(azx, byz))
+        };
+        let r0 = xy(l(4), p(8, 6), p(5, 3), l(7)); // c₁ × c₂
+        let r1 = xy(l(7), p(2, 0), p(8, 6), l(1)); // c₂ × c₀
+        let r2 = xy(l(1), p(5, 3), p(2, 0), l(4)); // c₀ × c₁
+        let z = [f[3] * f[7] - f[4] * f[6], f[6] * f[1] - f[7] * f[0], f[0] * f[4] - f[1] * f[3]];
+        // det = (c₀.x·r₀.x + c₀.y·r₀.y) + c₀.z·r₀.z, as `Vector::dot`.
+        let d = _mm_mul_pd(l(0), r0);
+        let det = (_mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) + f[2] * z[0];
+        let sq = |v: __m128d| _mm_mul_pd(v, v);
+        let s = _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(2))), _mm_add_pd(sq(l(4)), sq(l(6))));
+        let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[8] * f[8];
+        if !crate::scalar::frobenius_regular::<f64, 3>(det, squares) {
+            return mat3_inverse_f64_rare(m);
+        }
+        let r = 1.0 / det;
+        let rv = _mm_set1_pd(r);
+        // The inverse's columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.
+        let (c0, c1) = (_mm_mul_pd(_mm_unpacklo_pd(r0, r1), rv), _mm_mul_pd(_mm_unpackhi_pd(r0, r1), rv));
+        let (r2x, r2y) = (_mm_cvtsd_f64(r2) * r, _mm_cvtsd_f64(_mm_unpackhi_pd(r2, r2)) * r);
+        let lo = |v: __m128d| _mm_cvtsd_f64(v);
+        let hi = |v: __m128d| _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+        Ok([[lo(c0), hi(c0), r2x], [lo(c1), hi(c1), r2y], z.map(|v| v * r)])
+    }
+}
+
+/// The scalar code, for the matrices the `f64` kernel's sufficient test does not decide.
+#[cold]
+#[inline(never)]
+fn mat3_inverse_f64_rare(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
+    crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
 }

@@ -178,6 +178,22 @@ proptest! {
         }
     }
 
+    /// The f64 kernel: the f32 entries widened, plus f64-only magnitudes and integer ones.
+    #[test]
+    fn f64_mat3_inverse_matches_the_scalar_reference(
+        a in prop::array::uniform9(matrix_entry()),
+        scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
+        ints in prop::array::uniform9(-3i8..3),
+        use_ints in any::<bool>(),
+    ) {
+        let e = if use_ints { ints.map(f64::from) } else { a.map(|v| f64::from(v) * scale) };
+        let m = frames::DMat3::from_cols_array(e);
+        match (m.inverse(), m.inverse_scalar()) {
+            (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
+            (x, y) => prop_assert_eq!(x.err(), y.err()),
+        }
+    }
+
     /// Small integer matrices: exactly singular ones, cancellation and −0 results.
     #[test]
     fn mat3_inverse_matches_on_integer_matrices(a in prop::array::uniform9(-3i8..3)) {
