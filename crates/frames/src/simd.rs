@@ -221,12 +221,6 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::mat3_inverse_f64(m) }
         }
-
-        #[inline(always)]
-        fn mat4_affine_inverse(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
-            // SAFETY: SSE2 is part of x86-64.
-            unsafe { crate::simd::affine_inverse_f64(m) }
-        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1119,7 +1113,18 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
         // Column-major f₀…f₈: c₀ = (f₀ f₁ f₂), c₁ = (f₃ f₄ f₅), c₂ = (f₆ f₇ f₈).
         let f: [f64; 9] = core::mem::transmute(m);
         let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
-        let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 3, 6]);
+        let p = |i: usize, j: usize| _mm_setr_pd(f[i], f[j]);
+        // (x, y) of a × b = (a.y, a.z)·(b.z, b.x) − (a.z, a.x)·(b.y, b.z).
+        let xy = |ayz: __m128d, bzx: __m128d, azx: __m128d, byz: __m128d| {
+            _mm_sub_pd(_mm_mul_pd(ayz, bzx), _mm_mul_pd(azx, byz))
+        };
+        let r0 = xy(l(4), p(8, 6), p(5, 3), l(7)); // c₁ × c₂
+        let r1 = xy(l(7), p(2, 0), p(8, 6), l(1)); // c₂ × c₀
+        let r2 = xy(l(1), p(5, 3), p(2, 0), l(4)); // c₀ × c₁
+        let z = [f[3] * f[7] - f[4] * f[6], f[6] * f[1] - f[7] * f[0], f[0] * f[4] - f[1] * f[3]];
+        // det = (c₀.x·r₀.x + c₀.y·r₀.y) + c₀.z·r₀.z, as `Vector::dot`.
+        let d = _mm_mul_pd(l(0), r0);
+        let det = (_mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) + f[2] * z[0];
         let sq = |v: __m128d| _mm_mul_pd(v, v);
         let s = _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(2))), _mm_add_pd(sq(l(4)), sq(l(6))));
         let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[8] * f[8];
@@ -1135,92 +1140,6 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
         let hi = |v: __m128d| _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
         Ok([[lo(c0), hi(c0), r2x], [lo(c1), hi(c1), r2y], z.map(|v| v * r)])
     }
-}
-
-/// The adjugate rows' (x, y) pairs and z's and the determinant of the 3×3 matrix whose
-/// element (r, c) is `f[off(c) + r]`, as [`mat3_inverse_f64`] forms them: shared with
-/// [`affine_inverse_f64`].
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn adjugate_f64(f: &[f64], off: [usize; 3]) -> ([core::arch::x86_64::__m128d; 3], [f64; 3], f64) {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe {
-        // e(k) is element k of the 3×3 matrix in column-major order.
-        let e = |k: usize| f[off[k / 3] + k % 3];
-        let l = |i: usize| _mm_setr_pd(e(i), e(i + 1));
-        let p = |i: usize, j: usize| _mm_setr_pd(e(i), e(j));
-        // (x, y) of a × b = (a.y, a.z)·(b.z, b.x) − (a.z, a.x)·(b.y, b.z).
-        let xy = |ayz: __m128d, bzx: __m128d, azx: __m128d, byz: __m128d| {
-            _mm_sub_pd(_mm_mul_pd(ayz, bzx), _mm_mul_pd(azx, byz))
-        };
-        let r0 = xy(l(4), p(8, 6), p(5, 3), l(7)); // c₁ × c₂
-        let r1 = xy(l(7), p(2, 0), p(8, 6), l(1)); // c₂ × c₀
-        let r2 = xy(l(1), p(5, 3), p(2, 0), l(4)); // c₀ × c₁
-        let z = [e(3) * e(7) - e(4) * e(6), e(6) * e(1) - e(7) * e(0), e(0) * e(4) - e(1) * e(3)];
-        // det = (c₀.x·r₀.x + c₀.y·r₀.y) + c₀.z·r₀.z, as `Vector::dot`.
-        let d = _mm_mul_pd(l(0), r0);
-        let det = (_mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) + e(2) * z[0];
-        ([r0, r1, r2], z, det)
-    }
-}
-
-/// `Matrix4::inverse_affine_scalar` for `f64` with SSE2, operation for operation, so the same
-/// bits: the 3×3 inverse of [`mat3_inverse_f64`] and `0 − A⁻¹d` summed as `Matrix3 * Vector`.
-/// The checks are the sufficient test `scalar::frobenius_regular`, an exact last row and a
-/// finite translation; when any fails, the scalar code decides, errors and all.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64; the transmute is between types of the same size.
-    unsafe {
-        let f: [f64; 16] = core::mem::transmute(m);
-        if f[3] == 0.0 && f[7] == 0.0 && f[11] == 0.0 && f[15] == 1.0 {
-            let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 4, 8]);
-            let sq = |i: usize| {
-                let v = _mm_setr_pd(f[i], f[i + 1]);
-                _mm_mul_pd(v, v)
-            };
-            let s = _mm_add_pd(_mm_add_pd(sq(0), sq(4)), _mm_add_pd(sq(8), _mm_add_pd(sq(2), sq(6))));
-            let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[10] * f[10];
-            if crate::scalar::frobenius_regular::<f64, 3>(det, squares) {
-                let r = 1.0 / det;
-                let rv = _mm_set1_pd(r);
-                let hi = |v: __m128d| _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
-                // A⁻¹'s columns: (x, y) pairs and z's.
-                let a = [
-                    _mm_mul_pd(_mm_unpacklo_pd(r0, r1), rv),
-                    _mm_mul_pd(_mm_unpackhi_pd(r0, r1), rv),
-                    _mm_mul_pd(_mm_setr_pd(z[0], z[1]), rv),
-                ];
-                let az = [_mm_cvtsd_f64(r2) * r, hi(r2) * r, z[2] * r];
-                let (dx, dy, dz) = (f[12], f[13], f[14]);
-                // A⁻¹d = ((a₀·dx + a₁·dy) + a₂·dz), then 0 − A⁻¹d.
-                let s = _mm_add_pd(_mm_mul_pd(a[0], _mm_set1_pd(dx)), _mm_mul_pd(a[1], _mm_set1_pd(dy)));
-                let txy = _mm_sub_pd(_mm_setzero_pd(), _mm_add_pd(s, _mm_mul_pd(a[2], _mm_set1_pd(dz))));
-                let tz = 0.0 - ((az[0] * dx + az[1] * dy) + az[2] * dz);
-                let (tx, ty) = (_mm_cvtsd_f64(txy), hi(txy));
-                if crate::Vector::<f64>::new(tx, ty, tz).is_finite() {
-                    let lo = |v: __m128d| _mm_cvtsd_f64(v);
-                    return Ok([
-                        [lo(a[0]), hi(a[0]), az[0], 0.0],
-                        [lo(a[1]), hi(a[1]), az[1], 0.0],
-                        [lo(a[2]), hi(a[2]), az[2], 0.0],
-                        [tx, ty, tz, 1.0],
-                    ]);
-                }
-            }
-        }
-        affine_inverse_f64_rare(m)
-    }
-}
-
-/// The scalar code, for the matrices the `f64` affine kernel's checks do not decide.
-#[cold]
-#[inline(never)]
-fn affine_inverse_f64_rare(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
-    crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
 }
 
 /// The scalar code, for the matrices the `f64` kernel's sufficient test does not decide.

@@ -242,22 +242,6 @@ proptest! {
     }
 
     #[test]
-    fn f64_affine_inverse_matches_the_scalar_reference(
-        a in affine_f32(),
-        scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
-        shift in prop_oneof![Just(1.0f64), Just(1e300), Just(f64::INFINITY)],
-    ) {
-        let mut e = a.map(|v| f64::from(v) * scale);
-        e[15] = f64::from(a[15]);
-        e[12] *= shift;
-        let m = frames::DMat4::from_cols_array(e);
-        match (m.inverse_affine(), m.inverse_affine_scalar()) {
-            (Ok(g), Ok(e)) => prop_assert_eq!(g.to_cols_array().map(f64::to_bits), e.to_cols_array().map(f64::to_bits)),
-            (g, e) => prop_assert_eq!(g, e),
-        }
-    }
-
-    #[test]
     fn affine_products_match_the_scalar_order(a in affine_f32(), b in affine_f32()) {
         // Through `Transform`, the kernel's one user: composition multiplies both matrices.
         let t = |m: [f32; 16]| frames::Transform::from_matrix(Mat4::from_cols_array(m));
