@@ -1,5 +1,6 @@
-//! SSE2 kernels for `f32` on x86-64, where SSE2 is always present (no run-time detection
-//! needed). Each computes the same operations in the same order as the scalar defaults of
+//! SSE2 kernels for `f32` (and a few for `f64`) on x86-64, where SSE2 is always present (no
+//! run-time detection needed; only the batch loops also have AVX and AVX2 versions, chosen at
+//! run time). Each computes the same operations in the same order as the scalar defaults of
 //! [`Real`](crate::Real), so the results are bit-identical (tested in `tests/simd.rs`).
 
 /// The `Real` kernel overrides for `f32`, spliced into its `impl Real`.
