@@ -239,4 +239,91 @@ fn main() {
             },
         );
     }
+    // f64: the same inputs, widened.
+    let wide = |v: &[f32]| v.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
+    if on("f64-affine-inverse") {
+        let m: Vec<[f64; 16]> = affine.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        ab(
+            "f64 affine inverse",
+            &m,
+            |m| {
+                black_box(frames::DMat4::from_cols_array(*m).inverse_affine().ok());
+            },
+            |m| {
+                black_box(glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)).inverse());
+            },
+        );
+    }
+    if on("f64-mat3-inverse") {
+        let m3: Vec<[f64; 9]> = general
+            .iter()
+            .map(|m| wide(&[m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).try_into().unwrap())
+            .collect();
+        ab(
+            "f64 mat3 inverse",
+            &m3,
+            |m| {
+                black_box(frames::DMat3::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                black_box(glam::DMat3::from_cols_array(m).inverse());
+            },
+        );
+    }
+    if on("f64-from-mat3") {
+        let rots: Vec<[f64; 9]> = quats.iter().map(|q| wide(&q.0.to_mat3().to_cols_array()).try_into().unwrap()).collect();
+        ab(
+            "f64 quat from mat3",
+            &rots,
+            |m| {
+                black_box(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok());
+            },
+            |m| {
+                black_box(glam::DQuat::from_mat3(&glam::DMat3::from_cols_array(m)));
+            },
+        );
+    }
+    if on("f64-slerp") {
+        let dq = |q: &frames::Quat| q.cast::<f64>();
+        let q64: Vec<(frames::DQuat, frames::DQuat, f64)> =
+            quats.iter().map(|(a, b, t)| (dq(a), dq(b), f64::from(*t))).collect();
+        let gq = |q: &frames::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        ab(
+            "f64 quat slerp",
+            &q64,
+            |(a, b, t)| {
+                black_box(a.slerp(*b, *t));
+            },
+            |(a, b, t)| {
+                black_box(gq(a).slerp(gq(b), *t));
+            },
+        );
+    }
+    if on("f64-normalize") {
+        let v: Vec<[f64; 3]> = affine.iter().map(|m| wide(&m[12..15]).try_into().unwrap()).collect();
+        ab(
+            "f64 vec3 normalize",
+            &v,
+            |v| {
+                black_box(frames::DVec3::from_array(*v).normalize().ok());
+            },
+            |v| {
+                black_box(glam::DVec3::from_array(*v).normalize());
+            },
+        );
+    }
+    if on("f64-from-axis-angle") {
+        let a64: Vec<([f64; 3], f64)> =
+            axes.iter().map(|(u, a)| (wide(u).try_into().unwrap(), f64::from(*a))).collect();
+        ab(
+            "f64 quat from axis-angle",
+            &a64,
+            |(u, a)| {
+                black_box(frames::DQuat::from_axis_angle(frames::DVec3::from_array(*u), *a).ok());
+            },
+            |(u, a)| {
+                black_box(glam::DQuat::from_axis_angle(glam::DVec3::from_array(*u), *a));
+            },
+        );
+    }
 }

@@ -1129,17 +1129,29 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
         let sq = |v: __m128d| _mm_mul_pd(v, v);
         let s = _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(2))), _mm_add_pd(sq(l(4)), sq(l(6))));
         let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[8] * f[8];
-        if !crate::scalar::frobenius_regular::<f64, 3>(det, squares) {
-            return mat3_inverse_f64_rare(m);
-        }
-        let r = 1.0 / det;
-        let rv = _mm_set1_pd(r);
-        // The inverse's columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.
-        let (c0, c1) = (_mm_mul_pd(_mm_unpacklo_pd(r0, r1), rv), _mm_mul_pd(_mm_unpackhi_pd(r0, r1), rv));
-        let (r2x, r2y) = (_mm_cvtsd_f64(r2) * r, _mm_cvtsd_f64(_mm_unpackhi_pd(r2, r2)) * r);
+        // The result's nine elements in column-major order as four pairs and a scalar. The
+        // rare path's result joins the common one in these registers: joined through memory,
+        // the compiler stored pairs and scalars to the stack and reloaded them as pairs that
+        // straddled two stores, which the CPU cannot forward (2.5× glam's time).
+        let (v, last) = if crate::scalar::frobenius_regular::<f64, 3>(det, squares) {
+            let r = 1.0 / det;
+            let rv = _mm_set1_pd(r);
+            // The inverse's columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.
+            let v = [
+                _mm_unpacklo_pd(r0, r1),
+                _mm_shuffle_pd::<0b10>(r2, r0),
+                _mm_unpackhi_pd(r1, r2),
+                _mm_setr_pd(z[0], z[1]),
+            ];
+            (v.map(|x| _mm_mul_pd(x, rv)), z[2] * r)
+        } else {
+            let a: [f64; 9] = core::mem::transmute(mat3_inverse_f64_rare(m)?);
+            let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
+            ([p(0), p(2), p(4), p(6)], a[8])
+        };
         let lo = |v: __m128d| _mm_cvtsd_f64(v);
         let hi = |v: __m128d| _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
-        Ok([[lo(c0), hi(c0), r2x], [lo(c1), hi(c1), r2y], z.map(|v| v * r)])
+        Ok([[lo(v[0]), hi(v[0]), lo(v[1])], [hi(v[1]), lo(v[2]), hi(v[2])], [lo(v[3]), hi(v[3]), last]])
     }
 }
 
