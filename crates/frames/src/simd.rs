@@ -222,6 +222,12 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::mat3_inverse_f64(m) }
         }
+
+        #[inline(always)]
+        fn mat4_affine_inverse(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::affine_inverse_f64(m) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1098,6 +1104,104 @@ mod tests {
     }
 }
 
+/// The adjugate rows' (x, y) pairs, their z's and the determinant of the 3×3 matrix whose
+/// column c starts at `f[off[c]]`, as `Matrix3::adjugate_det` forms them: the x and y of each
+/// row `cⱼ₊₁ × cⱼ₊₂` as one two-lane difference of `Vector::cross`'s products, the z's and
+/// the determinant's sum `(x + y) + z` as scalars.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn adjugate_f64(f: &[f64], off: [usize; 3]) -> ([core::arch::x86_64::__m128d; 3], [f64; 3], f64) {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        // e(k): element k of the 3×3 matrix in column-major order.
+        let e = |k: usize| f[off[k / 3] + k % 3];
+        let l = |i: usize| _mm_setr_pd(e(i), e(i + 1));
+        let p = |i: usize, j: usize| _mm_setr_pd(e(i), e(j));
+        // (x, y) of a × b = (a.y, a.z)·(b.z, b.x) − (a.z, a.x)·(b.y, b.z).
+        let xy = |ayz: __m128d, bzx: __m128d, azx: __m128d, byz: __m128d| {
+            _mm_sub_pd(_mm_mul_pd(ayz, bzx), _mm_mul_pd(azx, byz))
+        };
+        let r0 = xy(l(4), p(8, 6), p(5, 3), l(7)); // c₁ × c₂
+        let r1 = xy(l(7), p(2, 0), p(8, 6), l(1)); // c₂ × c₀
+        let r2 = xy(l(1), p(5, 3), p(2, 0), l(4)); // c₀ × c₁
+        let z = [e(3) * e(7) - e(4) * e(6), e(6) * e(1) - e(7) * e(0), e(0) * e(4) - e(1) * e(3)];
+        let d = _mm_mul_pd(l(0), r0);
+        let det = (_mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) + e(2) * z[0];
+        ([r0, r1, r2], z, det)
+    }
+}
+
+/// `Matrix4::inverse_affine_scalar` for `f64` with SSE2, operation for operation, so the same
+/// bits: the 3×3 inverse of [`mat3_inverse_f64`] and `0 − A⁻¹d` summed as `Matrix3 * Vector`,
+/// the result as eight pairs. The checks are the sufficient test `scalar::frobenius_regular`,
+/// an exact last row and a finite translation; when any fails, the scalar code decides, errors
+/// and all.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the transmutes are between types of the same size.
+    unsafe {
+        let f: [f64; 16] = core::mem::transmute(m);
+        let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
+        let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 4, 8]);
+        let sq = |v: __m128d| _mm_mul_pd(v, v);
+        // The (z, w) pairs' w's are the last row: squares that only make the test stricter.
+        let (zw0, zw1, zw2, zw3) = (l(2), l(6), l(10), l(14));
+        let s =
+            _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(4))), _mm_add_pd(sq(l(8)), _mm_add_pd(sq(zw0), sq(zw1))));
+        let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[10] * f[10];
+        // The result's columns as (x, y) and (z, w) pairs. The rare path's result joins the
+        // common one in these registers, not through memory (see `mat3_inverse_f64`).
+        let v: [__m128d; 8] = 'fast: {
+            if crate::scalar::frobenius_regular::<f64, 3>(det, squares) {
+                let r = 1.0 / det;
+                let rv = _mm_set1_pd(r);
+                let zero = _mm_setzero_pd();
+                // A⁻¹'s columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.
+                let a = [
+                    _mm_mul_pd(_mm_unpacklo_pd(r0, r1), rv),
+                    _mm_mul_pd(_mm_unpackhi_pd(r0, r1), rv),
+                    _mm_mul_pd(_mm_setr_pd(z[0], z[1]), rv),
+                ];
+                let r2r = _mm_mul_pd(r2, rv);
+                let az = [_mm_unpacklo_pd(r2r, zero), _mm_unpackhi_pd(r2r, zero), _mm_set_sd(z[2] * r)];
+                // 0 − ((a₀·dx + a₁·dy) + a₂·dz), the z's in the low lanes of `az` (w: 0·d = 0).
+                let (dx, dy, dz) = (_mm_set1_pd(f[12]), _mm_set1_pd(f[13]), _mm_set1_pd(f[14]));
+                let sum = |c: [__m128d; 3]| {
+                    _mm_add_pd(_mm_add_pd(_mm_mul_pd(c[0], dx), _mm_mul_pd(c[1], dy)), _mm_mul_pd(c[2], dz))
+                };
+                let one = _mm_set_sd(1.0);
+                let txy = _mm_sub_pd(zero, sum(a));
+                let tzw = _mm_or_pd(_mm_sub_sd(zero, sum(az)), _mm_unpacklo_pd(zero, one));
+                // The last row [c₀w, c₁w, c₂w, c₃w] must be exactly (0, 0, 0, 1) and the
+                // translation finite (`x − x` is 0 for finite x, NaN otherwise).
+                let w = [_mm_unpackhi_pd(zw0, zw1), _mm_unpackhi_pd(zw2, zw3)];
+                let e = _mm_add_pd(_mm_sub_pd(txy, txy), _mm_sub_pd(tzw, tzw));
+                let bad = _mm_or_pd(
+                    _mm_or_pd(_mm_cmpneq_pd(w[0], zero), _mm_cmpneq_pd(w[1], _mm_unpacklo_pd(zero, one))),
+                    _mm_cmpunord_pd(e, e),
+                );
+                if _mm_movemask_pd(bad) == 0 {
+                    break 'fast [a[0], az[0], a[1], az[1], a[2], az[2], txy, tzw];
+                }
+            }
+            let a: [f64; 16] = core::mem::transmute(affine_inverse_f64_rare(m)?);
+            let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
+            [p(0), p(2), p(4), p(6), p(8), p(10), p(12), p(14)]
+        };
+        Ok(core::mem::transmute::<[__m128d; 8], [[f64; 4]; 4]>(v))
+    }
+}
+
+/// The scalar code, for the matrices the `f64` affine kernel's checks do not decide.
+#[cold]
+#[inline(never)]
+fn affine_inverse_f64_rare(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+    crate::Matrix4 { m }.inverse_affine_scalar().map(|x| x.m)
+}
+
 /// `Matrix3::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
 /// the x and y of each adjugate row `cⱼ₊₁ × cⱼ₊₂` as one two-lane difference of products
 /// (the same products as `Vector::cross`, each lane loaded straight from the nine elements),
@@ -1113,19 +1217,8 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
     unsafe {
         // Column-major f₀…f₈: c₀ = (f₀ f₁ f₂), c₁ = (f₃ f₄ f₅), c₂ = (f₆ f₇ f₈).
         let f: [f64; 9] = core::mem::transmute(m);
+        let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 3, 6]);
         let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
-        let p = |i: usize, j: usize| _mm_setr_pd(f[i], f[j]);
-        // (x, y) of a × b = (a.y, a.z)·(b.z, b.x) − (a.z, a.x)·(b.y, b.z).
-        let xy = |ayz: __m128d, bzx: __m128d, azx: __m128d, byz: __m128d| {
-            _mm_sub_pd(_mm_mul_pd(ayz, bzx), _mm_mul_pd(azx, byz))
-        };
-        let r0 = xy(l(4), p(8, 6), p(5, 3), l(7)); // c₁ × c₂
-        let r1 = xy(l(7), p(2, 0), p(8, 6), l(1)); // c₂ × c₀
-        let r2 = xy(l(1), p(5, 3), p(2, 0), l(4)); // c₀ × c₁
-        let z = [f[3] * f[7] - f[4] * f[6], f[6] * f[1] - f[7] * f[0], f[0] * f[4] - f[1] * f[3]];
-        // det = (c₀.x·r₀.x + c₀.y·r₀.y) + c₀.z·r₀.z, as `Vector::dot`.
-        let d = _mm_mul_pd(l(0), r0);
-        let det = (_mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) + f[2] * z[0];
         let sq = |v: __m128d| _mm_mul_pd(v, v);
         let s = _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(2))), _mm_add_pd(sq(l(4)), sq(l(6))));
         let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[8] * f[8];

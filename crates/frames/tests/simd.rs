@@ -241,6 +241,28 @@ proptest! {
         }
     }
 
+    /// The f64 kernel: the f32 entries widened and scaled to f64-only magnitudes, translations
+    /// that overflow, and every element of the last row off its value (or a -0 that is not).
+    #[test]
+    fn f64_affine_inverse_matches_the_scalar_reference(
+        a in affine_f32(),
+        scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
+        shift in prop_oneof![3 => Just(1.0f64), 1 => Just(1e300), 1 => Just(f64::INFINITY), 1 => Just(f64::NAN)],
+        row in prop_oneof![4 => Just(None), 1 => (0usize..4, prop_oneof![Just(-0.0f64), Just(f64::NAN), -2.0f64..2.0]).prop_map(Some)],
+    ) {
+        let mut e = a.map(|v| f64::from(v) * scale);
+        e[15] = f64::from(a[15]);
+        e[12] *= shift;
+        if let Some((k, x)) = row {
+            e[4 * k + 3] = x;
+        }
+        let m = frames::DMat4::from_cols_array(e);
+        match (m.inverse_affine(), m.inverse_affine_scalar()) {
+            (Ok(g), Ok(e)) => prop_assert_eq!(g.to_cols_array().map(f64::to_bits), e.to_cols_array().map(f64::to_bits)),
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
     #[test]
     fn affine_products_match_the_scalar_order(a in affine_f32(), b in affine_f32()) {
         // Through `Transform`, the kernel's one user: composition multiplies both matrices.
