@@ -326,4 +326,41 @@ fn main() {
             },
         );
     }
+    if on("f64-lecture") {
+        let params: Vec<([f64; 3], [f64; 3], f64)> = axes
+            .iter()
+            .map(|(u, a)| ([f() * 5.0, f() * 5.0, f() * 5.0].map(f64::from), wide(u).try_into().unwrap(), f64::from(*a)))
+            .collect();
+        ab(
+            "f64 lecture C",
+            &params,
+            |(p, u, a)| {
+                black_box(
+                    frames::DTransform::rotation_about(*a, frames::DVec3::from_array(*u), frames::DPoint3::from_array(*p))
+                        .ok(),
+                );
+            },
+            |(p, u, a)| {
+                let d = glam::DVec3::from_array(*p);
+                black_box(
+                    glam::DAffine3::from_translation(d)
+                        * glam::DAffine3::from_axis_angle(glam::DVec3::from_array(*u), *a)
+                        * glam::DAffine3::from_translation(-d),
+                );
+            },
+        );
+    }
+    if on("f64-mat4-inverse") {
+        let m: Vec<[f64; 16]> = general.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        ab(
+            "f64 mat4 inverse",
+            &m,
+            |m| {
+                black_box(frames::DMat4::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                black_box(glam::DMat4::from_cols_array(m).inverse());
+            },
+        );
+    }
 }

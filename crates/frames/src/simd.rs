@@ -830,7 +830,13 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         let sum = _mm_add_pd(lo, hi);
         let f = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
         if !crate::scalar::frobenius_regular::<f64, 4>(det, f) {
-            return inverse_rare(m);
+            // Loaded into the registers the common result is in, so that both reach the
+            // caller's result by the same eight stores (see `mat3_inverse_f64`).
+            let a: [f64; 16] = core::mem::transmute(inverse_rare(m)?);
+            let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
+            return Ok(core::mem::transmute::<[__m128d; 8], [[f64; 4]; 4]>(core::array::from_fn(|k| {
+                p(2 * k)
+            })));
         }
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), A, B, C columns with each pair's lanes
         // swapped and alternate signs flipped on the inputs; M the minors, c in the first pair
@@ -858,20 +864,18 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         ];
         // Rows to columns: column j is (rows 0–1 of lane j, rows 2–3 of lane j).
         let rv = _mm_set1_pd(1.0 / det);
-        let mut out = [[0.0f64; 4]; 4];
-        for (j, o) in out.iter_mut().enumerate() {
-            let pick = |x: __m128d, y: __m128d| {
-                if j % 2 == 0 { _mm_unpacklo_pd(x, y) } else { _mm_unpackhi_pd(x, y) }
+        let out: [__m128d; 8] = core::array::from_fn(|k| {
+            let j = k / 2;
+            let (x, y) = match (j < 2, k % 2) {
+                (true, 0) => (r[0].0, r[1].0),
+                (true, _) => (r[2].0, r[3].0),
+                (false, 0) => (r[0].1, r[1].1),
+                (false, _) => (r[2].1, r[3].1),
             };
-            let (top, bottom) = if j < 2 {
-                (pick(r[0].0, r[1].0), pick(r[2].0, r[3].0))
-            } else {
-                (pick(r[0].1, r[1].1), pick(r[2].1, r[3].1))
-            };
-            _mm_storeu_pd(o.as_mut_ptr(), _mm_mul_pd(top, rv));
-            _mm_storeu_pd(o.as_mut_ptr().add(2), _mm_mul_pd(bottom, rv));
-        }
-        Ok(out)
+            let v = if j % 2 == 0 { _mm_unpacklo_pd(x, y) } else { _mm_unpackhi_pd(x, y) };
+            _mm_mul_pd(v, rv)
+        });
+        Ok(core::mem::transmute::<[__m128d; 8], [[f64; 4]; 4]>(out))
     }
 }
 
