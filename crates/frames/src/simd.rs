@@ -1,7 +1,13 @@
-//! SSE2 kernels for `f32` (and a few for `f64`) on x86-64, where SSE2 is always present (no
-//! run-time detection needed; only the batch loops also have AVX and AVX2 versions, chosen at
-//! run time). Each computes the same operations in the same order as the scalar defaults of
-//! [`Real`](crate::Real), so the results are bit-identical (tested in `tests/simd.rs`).
+//! SSE2 kernels for `f32` (and the Mat4, Mat3 and affine inverses for `f64`) on x86-64, where
+//! SSE2 is always present (no run-time detection needed; only the batch loops also have AVX and
+//! AVX2 versions, chosen at run time). Each computes the same operations in the same order as
+//! the scalar defaults of [`Real`](crate::Real), so the results are bit-identical (tested in
+//! `tests/simd.rs`).
+//!
+//! A kernel with a rare path (the scalar code, for what its checks do not decide) brings that
+//! path's result into the registers the common result is in, and builds its return value from
+//! whole registers: returned through memory, the compiler built results on the stack in pieces
+//! and copied them out in loads that straddled those pieces, which the CPU cannot forward.
 
 /// The `Real` kernel overrides for `f32`, spliced into its `impl Real`.
 #[cfg(target_arch = "x86_64")]
