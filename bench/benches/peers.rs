@@ -208,10 +208,38 @@ fn mat3(c: &mut Criterion) {
             g.finish();
         }};
     }
-    group!("mat3 multiply", |p| fr(&p.0) * fr(&p.1), gl(&p.0) * gl(&p.1), na(&p.0) * na(&p.1), cg(&p.0) * cg(&p.1), uv(&p.0) * uv(&p.1));
-    group!("mat3 inverse", |p| fr(&p.0).inverse().ok(), gl(&p.0).inverse(), na(&p.0).try_inverse(), cgmath::SquareMatrix::invert(&cg(&p.0)), uv(&p.0).inversed());
-    group!("mat3 transpose", |p| fr(&p.0).transpose(), gl(&p.0).transpose(), na(&p.0).transpose(), cgmath::Matrix::transpose(&cg(&p.0)), uv(&p.0).transposed());
-    group!("mat3 determinant", |p| fr(&p.0).determinant(), gl(&p.0).determinant(), na(&p.0).determinant(), cgmath::SquareMatrix::determinant(&cg(&p.0)), uv(&p.0).determinant());
+    group!(
+        "mat3 multiply",
+        |p| fr(&p.0) * fr(&p.1),
+        gl(&p.0) * gl(&p.1),
+        na(&p.0) * na(&p.1),
+        cg(&p.0) * cg(&p.1),
+        uv(&p.0) * uv(&p.1)
+    );
+    group!(
+        "mat3 inverse",
+        |p| fr(&p.0).inverse().ok(),
+        gl(&p.0).inverse(),
+        na(&p.0).try_inverse(),
+        cgmath::SquareMatrix::invert(&cg(&p.0)),
+        uv(&p.0).inversed()
+    );
+    group!(
+        "mat3 transpose",
+        |p| fr(&p.0).transpose(),
+        gl(&p.0).transpose(),
+        na(&p.0).transpose(),
+        cgmath::Matrix::transpose(&cg(&p.0)),
+        uv(&p.0).transposed()
+    );
+    group!(
+        "mat3 determinant",
+        |p| fr(&p.0).determinant(),
+        gl(&p.0).determinant(),
+        na(&p.0).determinant(),
+        cgmath::SquareMatrix::determinant(&cg(&p.0)),
+        uv(&p.0).determinant()
+    );
 }
 
 fn transforms(c: &mut Criterion) {
@@ -296,7 +324,8 @@ fn transforms(c: &mut Criterion) {
         inputs!(rng, INPUTS, |r: &mut Rng| (r.v3(), r.axis(), r.f() * 3.0));
     run(&mut g, "frames", &params, |(p0, u, a)| {
         // the library's constructor for the lecture's C (closed form, with its inverse)
-        frames::Transform::rotation_about(*a, frames::Vec3::from_array(*u), frames::Point3::from_array(*p0)).unwrap()
+        frames::Transform::rotation_about(*a, frames::Vec3::from_array(*u), frames::Point3::from_array(*p0))
+            .unwrap()
     });
     run(&mut g, "glam", &params, |(p0, u, a)| {
         let d = glam::Vec3::from_array(*p0);
@@ -566,7 +595,9 @@ fn batches(c: &mut Criterion) {
             })
         });
         // ultraviolet's wide types: eight points to structure-of-arrays and back.
-        let col = |j: usize| ultraviolet::Vec3x8::splat(ultraviolet::Vec3::new(m[4 * j], m[4 * j + 1], m[4 * j + 2]));
+        let col = |j: usize| {
+            ultraviolet::Vec3x8::splat(ultraviolet::Vec3::new(m[4 * j], m[4 * j + 1], m[4 * j + 2]))
+        };
         let um = ultraviolet::Mat3x8::new(col(0), col(1), col(2));
         let ut = ultraviolet::Vec3x8::splat(ultraviolet::Vec3::new(m[12], m[13], m[14]));
         g.bench_function("ultraviolet Vec3x8", |b| {
@@ -659,7 +690,8 @@ fn f64_ops(c: &mut Criterion) {
     });
     g.finish();
 
-    let m3: Vec<[f64; 9]> = pairs.iter().map(|(m, _)| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+    let m3: Vec<[f64; 9]> =
+        pairs.iter().map(|(m, _)| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
     let mut g = settings(c, "f64 mat3 inverse");
     run(&mut g, "frames", &m3, |m| frames::DMat3::from_cols_array(*m).inverse().ok());
     run(&mut g, "glam", &m3, |m| glam::DMat3::from_cols_array(m).inverse());
@@ -671,13 +703,18 @@ fn f64_ops(c: &mut Criterion) {
     let fr: Vec<_> = points
         .iter()
         .map(|(m, p)| {
-            (frames::DTransform::from_matrix(frames::DMat4::from_cols_array(*m)).unwrap(), frames::DPoint3::from_array(*p))
+            (
+                frames::DTransform::from_matrix(frames::DMat4::from_cols_array(*m)).unwrap(),
+                frames::DPoint3::from_array(*p),
+            )
         })
         .collect();
     run(&mut g, "frames", &fr, |(t, p)| *t * *p);
     let gl: Vec<_> = points
         .iter()
-        .map(|(m, p)| (glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)), glam::DVec3::from_array(*p)))
+        .map(|(m, p)| {
+            (glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)), glam::DVec3::from_array(*p))
+        })
         .collect();
     run(&mut g, "glam", &gl, |(t, p)| t.transform_point3(*p));
     let na: Vec<_> = points
@@ -697,7 +734,9 @@ fn f64_ops(c: &mut Criterion) {
     let fq: Vec<_> = quats
         .iter()
         .map(|d| {
-            let q = |u: [f64; 3], a: f64| frames::DQuat::from_axis_angle(frames::DVec3::from_array(u), a).unwrap();
+            let q = |u: [f64; 3], a: f64| {
+                frames::DQuat::from_axis_angle(frames::DVec3::from_array(u), a).unwrap()
+            };
             (q(d.0, d.1), q(d.2, d.3), d.4)
         })
         .collect();
@@ -712,16 +751,24 @@ fn f64_ops(c: &mut Criterion) {
         .iter()
         .map(|d| {
             let q = |u: [f64; 3], a: f64| {
-                nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(nalgebra::Vector3::from(u)), a)
+                nalgebra::UnitQuaternion::from_axis_angle(
+                    &nalgebra::Unit::new_normalize(nalgebra::Vector3::from(u)),
+                    a,
+                )
             };
             (q(d.0, d.1), q(d.2, d.3), d.4)
         })
         .collect();
     let mut g = settings(c, "f64 quat from axis-angle");
-    run(&mut g, "frames", &quats, |d| frames::DQuat::from_axis_angle(frames::DVec3::from_array(d.0), d.1).ok());
+    run(&mut g, "frames", &quats, |d| {
+        frames::DQuat::from_axis_angle(frames::DVec3::from_array(d.0), d.1).ok()
+    });
     run(&mut g, "glam", &quats, |d| glam::DQuat::from_axis_angle(glam::DVec3::from_array(d.0), d.1));
     run(&mut g, "nalgebra", &quats, |d| {
-        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(nalgebra::Vector3::from(d.0)), d.1)
+        nalgebra::UnitQuaternion::from_axis_angle(
+            &nalgebra::Unit::new_normalize(nalgebra::Vector3::from(d.0)),
+            d.1,
+        )
     });
     g.finish();
     let mut g = settings(c, "f64 quat multiply");
@@ -751,7 +798,12 @@ fn f64_ops(c: &mut Criterion) {
 
     let mut g = settings(c, "f64 lecture C = T R T^-1");
     run(&mut g, "frames", &quats, |d| {
-        frames::DTransform::rotation_about(d.1, frames::DVec3::from_array(d.0), frames::DPoint3::from_array(d.2)).unwrap()
+        frames::DTransform::rotation_about(
+            d.1,
+            frames::DVec3::from_array(d.0),
+            frames::DPoint3::from_array(d.2),
+        )
+        .unwrap()
     });
     run(&mut g, "glam", &quats, |d| {
         let p = glam::DVec3::from_array(d.2);

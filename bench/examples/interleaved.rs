@@ -72,7 +72,8 @@ fn main() {
     let axes: Vec<([f32; 3], f32)> = (0..INPUTS).map(|_| (unit(), 0.0)).collect();
     let mut f = rng();
     let axes: Vec<([f32; 3], f32)> = axes.into_iter().map(|(u, _)| (u, f() * 3.0)).collect();
-    let quat = |(u, a): ([f32; 3], f32)| frames::Quat::from_axis_angle(frames::Vec3::from_array(u), a).unwrap();
+    let quat =
+        |(u, a): ([f32; 3], f32)| frames::Quat::from_axis_angle(frames::Vec3::from_array(u), a).unwrap();
     let quats: Vec<(frames::Quat, frames::Quat, f32)> =
         (0..INPUTS).map(|i| (quat(axes[i]), quat(axes[(i + 7) % INPUTS]), f().abs())).collect();
     // Affine: rotation · scale in [1, 2] + shift; general: the same with a perspective row.
@@ -83,7 +84,10 @@ fn main() {
             let t = [f() * 10.0, f() * 10.0, f() * 10.0];
             let c = |j: usize| [r[3 * j] * s[j], r[3 * j + 1] * s[j], r[3 * j + 2] * s[j], 0.0];
             let (c0, c1, c2) = (c(0), c(1), c(2));
-            [c0[0], c0[1], c0[2], 0.0, c1[0], c1[1], c1[2], 0.0, c2[0], c2[1], c2[2], 0.0, t[0], t[1], t[2], 1.0]
+            [
+                c0[0], c0[1], c0[2], 0.0, c1[0], c1[1], c1[2], 0.0, c2[0], c2[1], c2[2], 0.0, t[0], t[1],
+                t[2], 1.0,
+            ]
         })
         .collect();
     let general: Vec<[f32; 16]> = affine
@@ -179,8 +183,12 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames::Transform::rotation_about(*a, frames::Vec3::from_array(*u), frames::Point3::from_array(*p))
-                        .ok(),
+                    frames::Transform::rotation_about(
+                        *a,
+                        frames::Vec3::from_array(*u),
+                        frames::Point3::from_array(*p),
+                    )
+                    .ok(),
                 );
             },
             |(p, u, a)| {
@@ -196,7 +204,9 @@ fn main() {
     if on("transform") {
         let fr: Vec<(frames::Transform, frames::Transform)> = (0..INPUTS)
             .map(|i| {
-                let t = |m: &[f32; 16]| frames::Transform::from_matrix(frames::Mat4::from_cols_array(*m)).unwrap();
+                let t = |m: &[f32; 16]| {
+                    frames::Transform::from_matrix(frames::Mat4::from_cols_array(*m)).unwrap()
+                };
                 (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
             })
             .collect();
@@ -239,6 +249,158 @@ fn main() {
             },
         );
     }
+    // The same operations with glam given the checks frames makes, so that the two do the same
+    // work: glam's own code (its formulas, or its checked `try_normalize`) plus frames' fast-path
+    // tests, with an `Option` result. The distance from 1 here is how frames' code compares,
+    // once the checks are counted on both sides.
+    if on("checked") {
+        // `frobenius_regular` for N = 3: det² > 2·(8ε)²/27 · f³ + 2²⁶·MIN_POSITIVE.
+        let regular = |det: f32, f: f32| {
+            det * det
+                > 2.0 * (8.0 * f32::EPSILON).powi(2) / 27.0 * (f * f * f) + f32::MIN_POSITIVE * 67_108_864.0
+        };
+        let inverse3 = |x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A| {
+            let (t0, t1, t2) = (y.cross(z), z.cross(x), x.cross(y));
+            let det = z.dot(t2);
+            let f = x.length_squared() + y.length_squared() + z.length_squared();
+            regular(det, f).then(|| {
+                let r = glam::Vec3A::splat(det.recip());
+                glam::Mat3A::from_cols(t0 * r, t1 * r, t2 * r).transpose()
+            })
+        };
+        ab(
+            "checked: affine inverse",
+            &affine,
+            |m| {
+                black_box(frames::Mat4::from_cols_array(*m).inverse_affine().ok());
+            },
+            |m| {
+                let m = glam::Mat4::from_cols_array(m);
+                let last = m.row(3) == glam::Vec4::W;
+                let a = glam::Affine3A::from_mat4(m);
+                let inv =
+                    inverse3(a.matrix3.x_axis, a.matrix3.y_axis, a.matrix3.z_axis).and_then(|matrix3| {
+                        let translation = -(matrix3 * a.translation);
+                        (last && translation.is_finite()).then_some(glam::Affine3A { matrix3, translation })
+                    });
+                black_box(inv);
+            },
+        );
+        let m3: Vec<[f32; 9]> =
+            general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+        ab(
+            "checked: mat3 inverse",
+            &m3,
+            |m| {
+                black_box(frames::Mat3::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                let m = glam::Mat3::from_cols_array(m);
+                black_box(inverse3(m.x_axis.into(), m.y_axis.into(), m.z_axis.into()).map(glam::Mat3::from));
+            },
+        );
+        let rots: Vec<[f32; 9]> = quats.iter().map(|q| q.0.to_mat3().to_cols_array()).collect();
+        ab(
+            "checked: quat from mat3",
+            &rots,
+            |m| {
+                black_box(frames::Quat::from_mat3(frames::Mat3::from_cols_array(*m)).ok());
+            },
+            |m| {
+                let m = glam::Mat3::from_cols_array(m);
+                black_box((m.determinant() > 0.0).then(|| glam::Quat::from_mat3(&m)));
+            },
+        );
+        ab(
+            "checked: from axis-angle",
+            &axes,
+            |(u, a)| {
+                black_box(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+            },
+            |(u, a)| {
+                let q = glam::Vec3::from_array(*u).try_normalize().filter(|_| a.is_finite());
+                black_box(q.map(|u| glam::Quat::from_axis_angle(u, *a)));
+            },
+        );
+        let v: Vec<[f32; 3]> = affine.iter().map(|m| [m[12], m[13], m[14]]).collect();
+        ab(
+            "checked: vec3 normalize",
+            &v,
+            |v| {
+                black_box(frames::Vec3::from_array(*v).normalize().ok());
+            },
+            |v| {
+                black_box(glam::Vec3::from_array(*v).try_normalize());
+            },
+        );
+        let regular64 = |det: f64, f: f64| {
+            det * det
+                > 2.0 * (8.0 * f64::EPSILON).powi(2) / 27.0 * (f * f * f) + f64::MIN_POSITIVE * 67_108_864.0
+        };
+        let inverse64 = |m: glam::DMat3| {
+            let (x, y, z) = (m.x_axis, m.y_axis, m.z_axis);
+            let (t0, t1, t2) = (y.cross(z), z.cross(x), x.cross(y));
+            let det = z.dot(t2);
+            let f = x.length_squared() + y.length_squared() + z.length_squared();
+            regular64(det, f).then(|| {
+                let r = glam::DVec3::splat(det.recip());
+                glam::DMat3::from_cols(t0 * r, t1 * r, t2 * r).transpose()
+            })
+        };
+        let wide = |v: &[f32]| v.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
+        let a64: Vec<[f64; 16]> = affine.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        ab(
+            "checked: f64 affine inverse",
+            &a64,
+            |m| {
+                black_box(frames::DMat4::from_cols_array(*m).inverse_affine().ok());
+            },
+            |m| {
+                let m = glam::DMat4::from_cols_array(m);
+                let last = m.row(3) == glam::DVec4::W;
+                let a = glam::DAffine3::from_mat4(m);
+                let inv = inverse64(a.matrix3).and_then(|matrix3| {
+                    let translation = -(matrix3 * a.translation);
+                    (last && translation.is_finite()).then_some(glam::DAffine3 { matrix3, translation })
+                });
+                black_box(inv);
+            },
+        );
+        let m64: Vec<[f64; 9]> = m3.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        ab(
+            "checked: f64 mat3 inverse",
+            &m64,
+            |m| {
+                black_box(frames::DMat3::from_cols_array(*m).inverse().ok());
+            },
+            |m| {
+                black_box(inverse64(glam::DMat3::from_cols_array(m)));
+            },
+        );
+        let r64: Vec<[f64; 9]> = rots.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        ab(
+            "checked: f64 quat from mat3",
+            &r64,
+            |m| {
+                black_box(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok());
+            },
+            |m| {
+                let m = glam::DMat3::from_cols_array(m);
+                black_box((m.determinant() > 0.0).then(|| glam::DQuat::from_mat3(&m)));
+            },
+        );
+        let v: Vec<[f64; 3]> = v.iter().map(|v| v.map(f64::from)).collect();
+        ab(
+            "checked: f64 normalize",
+            &v,
+            |v| {
+                black_box(frames::DVec3::from_array(*v).normalize().ok());
+            },
+            |v| {
+                black_box(glam::DVec3::from_array(*v).try_normalize());
+            },
+        );
+    }
     // f64: the same inputs, widened.
     let wide = |v: &[f32]| v.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
     if on("f64-affine-inverse") {
@@ -271,7 +433,8 @@ fn main() {
         );
     }
     if on("f64-from-mat3") {
-        let rots: Vec<[f64; 9]> = quats.iter().map(|q| wide(&q.0.to_mat3().to_cols_array()).try_into().unwrap()).collect();
+        let rots: Vec<[f64; 9]> =
+            quats.iter().map(|q| wide(&q.0.to_mat3().to_cols_array()).try_into().unwrap()).collect();
         ab(
             "f64 quat from mat3",
             &rots,
@@ -329,15 +492,21 @@ fn main() {
     if on("f64-lecture") {
         let params: Vec<([f64; 3], [f64; 3], f64)> = axes
             .iter()
-            .map(|(u, a)| ([f() * 5.0, f() * 5.0, f() * 5.0].map(f64::from), wide(u).try_into().unwrap(), f64::from(*a)))
+            .map(|(u, a)| {
+                ([f() * 5.0, f() * 5.0, f() * 5.0].map(f64::from), wide(u).try_into().unwrap(), f64::from(*a))
+            })
             .collect();
         ab(
             "f64 lecture C",
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames::DTransform::rotation_about(*a, frames::DVec3::from_array(*u), frames::DPoint3::from_array(*p))
-                        .ok(),
+                    frames::DTransform::rotation_about(
+                        *a,
+                        frames::DVec3::from_array(*u),
+                        frames::DPoint3::from_array(*p),
+                    )
+                    .ok(),
                 );
             },
             |(p, u, a)| {

@@ -234,6 +234,12 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::affine_inverse_f64(m) }
         }
+
+        #[inline(always)]
+        fn quat_from_mat3(m: [[f64; 3]; 3]) -> Result<[f64; 4], crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::quat_from_mat3_f64(m) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1263,4 +1269,80 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
 #[inline(never)]
 fn mat3_inverse_f64_rare(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
     crate::Matrix3 { m }.inverse_scalar().map(|x| x.m)
+}
+
+/// `Quaternion::from_mat3_scalar` for `f64` with SSE2, operation for operation, so the same
+/// bits: the determinant as `Vector::cross` and `dot` form it (the cross product's x and y as
+/// one two-lane difference), two of the three differences and sums of the off-diagonal pairs
+/// as one two-lane subtraction and addition, the same choice of candidate, and its
+/// normalisation. A determinant that is not positive (the errors) and a squared length that is
+/// not a positive normal number go to the scalar code.
+///
+/// The matrix is read as four pairs at even indices and a scalar: reading pairs at odd indices
+/// (as the compiled scalar code did) straddles the stores of a caller that has just copied the
+/// matrix sixteen bytes at a time, which the CPU cannot forward; that made this 7.7× glam's time
+/// in the interleaved harness, against 2.2× where the compiler happened to inline it.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn quat_from_mat3_f64(m: [[f64; 3]; 3]) -> Result<[f64; 4], crate::Error> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the transmutes are between types of the same size.
+    unsafe {
+        // Column-major f₀…f₈: f₀ f₄ f₈ on the diagonal.
+        let f: [f64; 9] = core::mem::transmute(m);
+        let p = [0, 2, 4, 6].map(|i| _mm_setr_pd(f[i], f[i + 1]));
+        let f8 = _mm_set_sd(f[8]);
+        let lo = |v: __m128d| _mm_cvtsd_f64(v);
+        let hi = |v: __m128d| _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+        let (f0, f1, f2, f3) = (lo(p[0]), hi(p[0]), lo(p[1]), hi(p[1]));
+        let (f4, f6, f7) = (lo(p[2]), lo(p[3]), hi(p[3]));
+        // (c₁ × c₂)ₓ,ᵧ = (f₄f₈ − f₅f₇, f₅f₆ − f₃f₈), z = f₃f₇ − f₄f₆.
+        let k = _mm_sub_pd(
+            _mm_mul_pd(p[2], _mm_shuffle_pd::<0b00>(f8, p[3])),
+            _mm_mul_pd(_mm_unpackhi_pd(p[2], p[1]), _mm_shuffle_pd::<0b01>(p[3], f8)),
+        );
+        let kz = f3 * f7 - f4 * f6;
+        let dots = _mm_mul_pd(p[0], k);
+        let det = (lo(dots) + hi(dots)) + f2 * kz;
+        // Not `det <= 0`: a NaN determinant must go to the scalar code too.
+        if det > 0.0 {
+            let (m00, m11, m22) = (f0, f4, f[8]);
+            let trace = m00 + m11 + m22;
+            // (d₂₁, d₀₂) = (f₅ − f₇, f₆ − f₂) and (s₁₂, s₀₂) = (f₅ + f₇, f₆ + f₂).
+            let (u, v) = (_mm_shuffle_pd::<0b01>(p[2], p[3]), _mm_shuffle_pd::<0b01>(p[3], p[1]));
+            let (d, s) = (_mm_sub_pd(u, v), _mm_add_pd(u, v));
+            let (d10, s01) = (f1 - f3, f3 + f1);
+            let one = 1.0f64;
+            let pair = |a: f64, b: f64| _mm_setr_pd(a, b);
+            // Each candidate as the pairs (x, y) and (z, w).
+            let (xy, zw) = if trace > m00 && trace > m11 && trace > m22 {
+                (d, pair(d10, one + trace))
+            } else if m00 >= m11 && m00 >= m22 {
+                (pair(one + m00 - m11 - m22, s01), pair(hi(s), lo(d)))
+            } else if m11 >= m22 {
+                (pair(s01, one + m11 - m00 - m22), pair(lo(s), hi(d)))
+            } else {
+                (_mm_shuffle_pd::<0b01>(s, s), pair(one + m22 - m00 - m11, d10))
+            };
+            // |q|² = ((w² + x²) + y²) + z², as `Quaternion::dot`; w ≥ 0 by the sign of w.
+            let (a, b) = (_mm_mul_pd(xy, xy), _mm_mul_pd(zw, zw));
+            let n2 = ((hi(b) + lo(a)) + hi(a)) + lo(b);
+            if crate::Real::is_positive_normal(n2) {
+                let r = _mm_set1_pd(one.copysign(hi(zw)) / n2.sqrt());
+                return Ok(core::mem::transmute::<[__m128d; 2], [f64; 4]>([
+                    _mm_mul_pd(xy, r),
+                    _mm_mul_pd(zw, r),
+                ]));
+            }
+        }
+        quat_from_mat3_f64_rare(m)
+    }
+}
+
+/// The scalar code, for the matrices the `f64` kernel leaves to it.
+#[cold]
+#[inline(never)]
+fn quat_from_mat3_f64_rare(m: [[f64; 3]; 3]) -> Result<[f64; 4], crate::Error> {
+    let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
+    Ok([q.x, q.y, q.z, q.w])
 }

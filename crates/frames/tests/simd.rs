@@ -316,6 +316,38 @@ proptest! {
         }
     }
 
+    /// The f64 kernel: f64 rotations (every candidate), with noise below f32's resolution,
+    /// reflections, and raw matrices of f32 and f64-only magnitudes with special values.
+    #[test]
+    fn f64_quaternion_from_matrix_matches_the_scalar_reference(
+        axis in prop::array::uniform3(-1.0f64..1.0),
+        angle in -7.0f64..7.0,
+        noise in prop::array::uniform9(-1e-9f64..1e-9),
+        raw in prop::array::uniform9(any_f32()),
+        scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
+        kind in 0u8..5,
+    ) {
+        let raw = raw.map(|v| f64::from(v) * scale);
+        let r = frames::DQuat::from_axis_angle(frames::DVec3::from_array(axis), angle)
+            .map(|q| q.to_mat3().to_cols_array())
+            .unwrap_or(raw);
+        let m = match kind {
+            0 => r,
+            1 => core::array::from_fn(|i| r[i] + noise[i]),
+            2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
+            3 => r.map(|v| v * scale),
+            _ => raw,
+        };
+        let m = frames::DMat3::from_cols_array(m);
+        match (frames::DQuat::from_mat3(m), frames::DQuat::from_mat3_scalar(m)) {
+            (Ok(g), Ok(e)) => {
+                let (g, e) = ([g.x, g.y, g.z, g.w], [e.x, e.y, e.z, e.w]);
+                prop_assert_eq!(g.map(f64::to_bits), e.map(f64::to_bits), "{:?} vs {:?}", g, e);
+            }
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
     #[test]
     fn rotation_about_matches_the_scalar_reference(
         axis in prop::array::uniform3(any_f32()),
