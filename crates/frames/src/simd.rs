@@ -240,6 +240,12 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::quat_from_mat3_f64(m) }
         }
+
+        #[inline(always)]
+        fn rotation_about(u: [f64; 3], s: f64, c: f64, d: [f64; 3]) -> Option<[[[f64; 4]; 4]; 2]> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::rotation_about_f64(u, s, c, d) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1345,4 +1351,74 @@ pub(crate) unsafe fn quat_from_mat3_f64(m: [[f64; 3]; 3]) -> Result<[f64; 4], cr
 fn quat_from_mat3_f64_rare(m: [[f64; 3]; 3]) -> Result<[f64; 4], crate::Error> {
     let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
     Ok([q.x, q.y, q.z, q.w])
+}
+
+/// `Real::rotation_about`'s scalar code for `f64` with SSE2, operation for operation, so the
+/// same bits: each column's rows 0 and 1 of Rodrigues' matrix as one pair `(t·uᵢ)·uⱼ ± s·u_k`
+/// (`t·x·y` formed once, as `(t·x)·y`, for both entries that use it), row 2 as another, the
+/// transpose by unpacking, the translations `d − R d` and `d − Rᵀd` summed as `Matrix3 *
+/// Vector` does, and one test of both for overflow. The two matrices leave as sixteen pairs.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn rotation_about_f64(
+    u: [f64; 3],
+    s: f64,
+    c: f64,
+    d: [f64; 3],
+) -> Option<[[[f64; 4]; 4]; 2]> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the transmute is between types of the same size.
+    unsafe {
+        let [x, y, z] = u;
+        let t = 1.0 - c;
+        let (tx, ty, tz) = (t * x, t * y, t * z);
+        let (sx, sy, sz) = (s * x, s * y, s * z);
+        let pair = |a: f64, b: f64| _mm_setr_pd(a, b);
+        let txy = _mm_setr_pd(tx, ty);
+        // Rows 0 and 1 of R's columns, and row 2's first two entries (R₂₀, R₂₁).
+        let pz = _mm_mul_pd(txy, _mm_set1_pd(z)); // (tx·z, ty·z)
+        let c0 = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(tx), pair(x, y)), pair(c, sz));
+        let c1 = _mm_add_pd(_mm_mul_pd(txy, _mm_set1_pd(y)), pair(-sz, c));
+        let c2 = _mm_add_pd(pz, pair(sy, -sx));
+        let r2 = _mm_add_pd(pz, pair(-sy, sx));
+        let r22 = c + tz * z;
+        // Rᵀ's columns are R's rows.
+        let (t0, t1) = (_mm_unpacklo_pd(c0, c1), _mm_unpackhi_pd(c0, c1));
+        let (r02, r12) = (_mm_cvtsd_f64(c2), _mm_cvtsd_f64(_mm_unpackhi_pd(c2, c2)));
+        let (r20, r21) = (_mm_cvtsd_f64(r2), _mm_cvtsd_f64(_mm_unpackhi_pd(r2, r2)));
+        // M d = ((c₀x + c₁y) + c₂z), then d − M d: rows 0 and 1 of both, then row 2 of both.
+        let (dx, dy, dz) = (_mm_set1_pd(d[0]), _mm_set1_pd(d[1]), _mm_set1_pd(d[2]));
+        let d01 = pair(d[0], d[1]);
+        let apply = |a: __m128d, b: __m128d, c: __m128d, d: __m128d| {
+            _mm_sub_pd(d, _mm_add_pd(_mm_add_pd(_mm_mul_pd(a, dx), _mm_mul_pd(b, dy)), _mm_mul_pd(c, dz)))
+        };
+        let tr = apply(c0, c1, c2, d01);
+        let ti = apply(t0, t1, r2, d01);
+        let w = apply(pair(r20, r02), pair(r21, r12), _mm_set1_pd(r22), dz); // (t₂, ti₂)
+        // x − x is 0 exactly for finite x, NaN otherwise.
+        let e = _mm_add_pd(_mm_add_pd(_mm_sub_pd(tr, tr), _mm_sub_pd(ti, ti)), _mm_sub_pd(w, w));
+        if _mm_movemask_pd(_mm_cmpunord_pd(e, e)) != 0 {
+            return None;
+        }
+        let (zero, one) = (_mm_setzero_pd(), _mm_set_sd(1.0));
+        let low = |v: f64| _mm_set_sd(v);
+        Some(core::mem::transmute::<[__m128d; 16], [[[f64; 4]; 4]; 2]>([
+            c0,
+            _mm_unpacklo_pd(r2, zero),
+            c1,
+            _mm_unpackhi_pd(r2, zero),
+            c2,
+            low(r22),
+            tr,
+            _mm_unpacklo_pd(w, one),
+            t0,
+            _mm_unpacklo_pd(c2, zero),
+            t1,
+            _mm_unpackhi_pd(c2, zero),
+            r2,
+            low(r22),
+            ti,
+            _mm_unpackhi_pd(w, _mm_unpacklo_pd(one, one)),
+        ]))
+    }
 }

@@ -364,6 +364,37 @@ proptest! {
         }
     }
 
+    /// The f64 kernel: f32 values widened and scaled to f64-only magnitudes, ordinary axes,
+    /// angles and points, and points near the largest f64, whose translations overflow.
+    #[test]
+    fn f64_rotation_about_matches_the_scalar_reference(
+        axis in prop::array::uniform3(any_f32()),
+        angle in any_f32(),
+        p0 in prop::array::uniform3(any_f32()),
+        plain in (prop::array::uniform3(-1.0f64..1.0), -7.0f64..7.0, prop::array::uniform3(-100.0f64..100.0)),
+        scale in prop_oneof![Just(1.0f64), Just(1e-300), Just(1e300), -1e10f64..1e10],
+        huge in prop::array::uniform3(-1.7e308f64..1.7e308),
+        kind in 0u8..3,
+    ) {
+        let (axis, angle, p0) = match kind {
+            0 => (axis.map(f64::from), f64::from(angle), p0.map(|v| f64::from(v) * scale)),
+            1 => plain,
+            // Points near the largest f64, where d − R d overflows for most rotations.
+            _ => (plain.0, plain.1, huge),
+        };
+        let (u, p) = (frames::DVec3::from_array(axis), frames::DPoint3::from_array(p0));
+        match (frames::DTransform::rotation_about(angle, u, p), frames::DTransform::rotation_about_scalar(angle, u, p)) {
+            (Ok(g), Ok(e)) => {
+                prop_assert_eq!(g.matrix().to_cols_array().map(f64::to_bits), e.matrix().to_cols_array().map(f64::to_bits));
+                prop_assert_eq!(
+                    g.inverse_matrix().to_cols_array().map(f64::to_bits),
+                    e.inverse_matrix().to_cols_array().map(f64::to_bits)
+                );
+            }
+            (g, e) => prop_assert_eq!(g, e),
+        }
+    }
+
     #[test]
     fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
         let m = Mat4::from_cols_array(a);
