@@ -519,6 +519,21 @@ fn main() {
             },
         );
     }
+    if on("f64-mat4-multiply") {
+        let m: Vec<([f64; 16], [f64; 16])> = (0..INPUTS)
+            .map(|i| (wide(&general[i]).try_into().unwrap(), wide(&general[(i + 1) % INPUTS]).try_into().unwrap()))
+            .collect();
+        ab(
+            "f64 mat4 multiply",
+            &m,
+            |(a, b)| {
+                black_box(frames::DMat4::from_cols_array(*a) * frames::DMat4::from_cols_array(*b));
+            },
+            |(a, b)| {
+                black_box(glam::DMat4::from_cols_array(a) * glam::DMat4::from_cols_array(b));
+            },
+        );
+    }
     if on("f64-mat4-inverse") {
         let m: Vec<[f64; 16]> = general.iter().map(|m| wide(m).try_into().unwrap()).collect();
         ab(
