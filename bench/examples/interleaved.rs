@@ -138,6 +138,43 @@ fn main() {
             },
         );
     }
+    if on("determinant") {
+        let m3: Vec<[f32; 9]> =
+            general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+        ab(
+            "mat3 determinant",
+            &m3,
+            |m| {
+                black_box(frames::Mat3::from_cols_array(*m).determinant());
+            },
+            |m| {
+                black_box(glam::Mat3::from_cols_array(m).determinant());
+            },
+        );
+        ab(
+            "mat4 determinant",
+            &general,
+            |m| {
+                black_box(frames::Mat4::from_cols_array(*m).determinant());
+            },
+            |m| {
+                black_box(glam::Mat4::from_cols_array(m).determinant());
+            },
+        );
+    }
+    if on("mat4-vec4") {
+        let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
+        ab(
+            "mat4 x vec4",
+            &mv,
+            |(m, v)| {
+                black_box(frames::Mat4::from_cols_array(*m) * frames::Vec4::from_array(*v));
+            },
+            |(m, v)| {
+                black_box(glam::Mat4::from_cols_array(m) * glam::Vec4::from_array(*v));
+            },
+        );
+    }
     if on("from-mat3") {
         let rots: Vec<[f32; 9]> = quats.iter().map(|q| q.0.to_mat3().to_cols_array()).collect();
         ab(
