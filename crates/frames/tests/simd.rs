@@ -205,6 +205,41 @@ proptest! {
     }
 }
 
+/// The matrices the quaternion-from-matrix tests feed both paths, by `kind`: the rotation of
+/// `r` (or `raw` if `r` failed), with `noise` added, reflected, scaled, or `raw` itself.
+fn from_mat3_input<T: frames::Real>(
+    r: Result<frames::Quaternion<T>, frames::Error>,
+    noise: [T; 9],
+    raw: [T; 9],
+    scale: T,
+    kind: u8,
+) -> frames::Matrix3<T> {
+    let r = r.map(|q| q.to_mat3().to_cols_array()).unwrap_or(raw);
+    frames::Matrix3::from_cols_array(match kind {
+        0 => r,
+        1 => core::array::from_fn(|i| r[i] + noise[i]),
+        2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
+        3 => r.map(|v| v * scale),
+        _ => raw,
+    })
+}
+
+/// `Quaternion::from_mat3` (the kernel) against `from_mat3_scalar`: the same bits (any NaN
+/// counts as the same) or the same error.
+fn quat_from_mat3_agrees<T: frames::Real>(m: frames::Matrix3<T>) -> Result<(), TestCaseError> {
+    match (frames::Quaternion::from_mat3(m), frames::Quaternion::from_mat3_scalar(m)) {
+        (Ok(g), Ok(e)) => {
+            let bits = |q: frames::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
+            let (g, e) = (bits(g), bits(e));
+            let same =
+                g.iter().zip(&e).all(|(g, e)| g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()));
+            prop_assert!(same, "{:?} vs {:?}", g, e);
+        }
+        (g, e) => prop_assert_eq!(g, e),
+    }
+    Ok(())
+}
+
 fn same(g: f32, e: f32) -> bool {
     g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan())
 }
@@ -293,27 +328,12 @@ proptest! {
         angle in -7.0f32..7.0,
         noise in prop::array::uniform9(-1e-3f32..1e-3),
         raw in prop::array::uniform9(any_f32()),
-        kind in 0u8..4,
+        kind in 0u8..5,
     ) {
         // Rotations (every candidate of Shepperd's choice occurs), rotations with noise,
         // reflections, and arbitrary matrices with special values.
-        let r = frames::Quat::from_axis_angle(frames::Vec3::from_array(axis), angle)
-            .map(|q| q.to_mat3().to_cols_array())
-            .unwrap_or(raw);
-        let m = match kind {
-            0 => r,
-            1 => core::array::from_fn(|i| r[i] + noise[i]),
-            2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
-            _ => raw,
-        };
-        let m = Mat3::from_cols_array(m);
-        match (frames::Quat::from_mat3(m), frames::Quat::from_mat3_scalar(m)) {
-            (Ok(g), Ok(e)) => {
-                let (g, e) = ([g.x, g.y, g.z, g.w], [e.x, e.y, e.z, e.w]);
-                prop_assert!(g.iter().zip(&e).all(|(g, e)| same(*g, *e)), "{:?} vs {:?}", g, e);
-            }
-            (g, e) => prop_assert_eq!(g, e),
-        }
+        let r = frames::Quat::from_axis_angle(frames::Vec3::from_array(axis), angle);
+        quat_from_mat3_agrees(from_mat3_input(r, noise, raw, 1.0, kind))?;
     }
 
     /// The f64 kernel: f64 rotations (every candidate), with noise below f32's resolution,
@@ -327,25 +347,8 @@ proptest! {
         scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
         kind in 0u8..5,
     ) {
-        let raw = raw.map(|v| f64::from(v) * scale);
-        let r = frames::DQuat::from_axis_angle(frames::DVec3::from_array(axis), angle)
-            .map(|q| q.to_mat3().to_cols_array())
-            .unwrap_or(raw);
-        let m = match kind {
-            0 => r,
-            1 => core::array::from_fn(|i| r[i] + noise[i]),
-            2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
-            3 => r.map(|v| v * scale),
-            _ => raw,
-        };
-        let m = frames::DMat3::from_cols_array(m);
-        match (frames::DQuat::from_mat3(m), frames::DQuat::from_mat3_scalar(m)) {
-            (Ok(g), Ok(e)) => {
-                let (g, e) = ([g.x, g.y, g.z, g.w], [e.x, e.y, e.z, e.w]);
-                prop_assert_eq!(g.map(f64::to_bits), e.map(f64::to_bits), "{:?} vs {:?}", g, e);
-            }
-            (g, e) => prop_assert_eq!(g, e),
-        }
+        let r = frames::DQuat::from_axis_angle(frames::DVec3::from_array(axis), angle);
+        quat_from_mat3_agrees(from_mat3_input(r, noise, raw.map(|v| f64::from(v) * scale), scale, kind))?;
     }
 
     #[test]
