@@ -1,4 +1,5 @@
-//! SSE2 kernels for `f32` (and the Mat4, Mat3 and affine inverses for `f64`) on x86-64, where
+//! SSE2 kernels for `f32` (and, for `f64`, the Mat4, Mat3 and affine inverses, the quaternion
+//! from a matrix and the lecture's rotation about a point) on x86-64, where
 //! SSE2 is always present (no run-time detection needed; only the batch loops also have AVX and
 //! AVX2 versions, chosen at run time). Each computes the same operations in the same order as
 //! the scalar defaults of [`Real`](crate::Real), so the results are bit-identical (tested in
@@ -8,6 +9,8 @@
 //! path's result into the registers the common result is in, and builds its return value from
 //! whole registers: returned through memory, the compiler built results on the stack in pieces
 //! and copied them out in loads that straddled those pieces, which the CPU cannot forward.
+//! For the same reason kernels read a by-value matrix in pieces that a caller's copy of it,
+//! sixteen bytes at a time from the start, stored whole (pairs at even `f64` indices).
 
 /// The `Real` kernel overrides for `f32`, spliced into its `impl Real`.
 #[cfg(target_arch = "x86_64")]
@@ -657,10 +660,10 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
     }
 }
 
-/// The scalar code, for the matrices the kernel leaves to it.
+/// The scalar code, for the matrices the kernels (f32 and f64) leave to it.
 #[cold]
 #[inline(never)]
-fn quat_from_mat3_rare(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
+fn quat_from_mat3_rare<T: crate::Real>(m: [[T; 3]; 3]) -> Result<[T; 4], crate::Error> {
     let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
     Ok([q.x, q.y, q.z, q.w])
 }
@@ -1341,16 +1344,8 @@ pub(crate) unsafe fn quat_from_mat3_f64(m: [[f64; 3]; 3]) -> Result<[f64; 4], cr
                 ]));
             }
         }
-        quat_from_mat3_f64_rare(m)
+        quat_from_mat3_rare(m)
     }
-}
-
-/// The scalar code, for the matrices the `f64` kernel leaves to it.
-#[cold]
-#[inline(never)]
-fn quat_from_mat3_f64_rare(m: [[f64; 3]; 3]) -> Result<[f64; 4], crate::Error> {
-    let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
-    Ok([q.x, q.y, q.z, q.w])
 }
 
 /// `Real::rotation_about`'s scalar code for `f64` with SSE2, operation for operation, so the
