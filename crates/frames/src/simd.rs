@@ -9,8 +9,8 @@
 //! path's result into the registers the common result is in, and builds its return value from
 //! whole registers: returned through memory, the compiler built results on the stack in pieces
 //! and copied them out in loads that straddled those pieces, which the CPU cannot forward.
-//! For the same reason kernels read a by-value matrix in pieces that a caller's copy of it,
-//! sixteen bytes at a time from the start, stored whole (pairs at even `f64` indices).
+//! For the same reason the `f64` quaternion-from-matrix kernel reads its matrix only as pairs
+//! at even indices, which a caller's copy of it, sixteen bytes at a time, stored whole.
 
 /// The `Real` kernel overrides for `f32`, spliced into its `impl Real`.
 #[cfg(target_arch = "x86_64")]
