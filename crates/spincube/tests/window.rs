@@ -7,7 +7,6 @@
 mod support;
 
 use std::io::{BufRead, BufReader};
-use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{self, Receiver};
 use std::time::{Duration, Instant};
@@ -19,7 +18,7 @@ fn have(program: &str) -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-/// Kills the child when dropped, so a failing test leaves no Xvfb behind.
+/// Kills the child when dropped, so a failing test leaves no program running.
 struct Guard(Child);
 
 impl Drop for Guard {
@@ -29,30 +28,47 @@ impl Drop for Guard {
     }
 }
 
-fn start_xvfb() -> Option<(Guard, String)> {
-    for n in 70..99 {
-        if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-            || Path::new(&format!("/tmp/.X{n}-lock")).exists()
-        {
-            continue;
-        }
-        let display = format!(":{n}");
-        let child = Command::new("Xvfb")
-            .args([&display, "-screen", "0", "640x480x24", "-nolisten", "tcp"])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .ok()?;
-        let guard = Guard(child);
-        let deadline = Instant::now() + Duration::from_secs(10);
+/// Xvfb, stopped with SIGTERM when dropped, so that it removes its lock file and socket (a
+/// SIGKILL leaves both behind, and enough of them once used up every display this test tried).
+struct XServer(Child);
+
+impl Drop for XServer {
+    fn drop(&mut self) {
+        let _ = Command::new("kill").args(["-TERM", &self.0.id().to_string()]).status();
+        let deadline = Instant::now() + Duration::from_secs(5);
         while Instant::now() < deadline {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                return Some((guard, display));
+            if let Ok(Some(_)) = self.0.try_wait() {
+                return;
             }
-            std::thread::sleep(Duration::from_millis(50));
+            std::thread::sleep(Duration::from_millis(20));
         }
+        let _ = self.0.kill();
+        let _ = self.0.wait();
     }
-    None
+}
+
+/// Starts Xvfb on a display it chooses itself (`-displayfd`: it skips displays in use and
+/// clears stale locks) and returns it with `":N"` once it accepts connections.
+fn start_xvfb() -> Option<(XServer, String)> {
+    let mut child = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .ok()?;
+    let stdout = child.stdout.take()?;
+    let server = XServer(child);
+    let (tx, rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        let mut lines = BufReader::new(stdout).lines();
+        if let Some(Ok(line)) = lines.next() {
+            let _ = tx.send(line);
+        }
+        // Keep the pipe open and drained while the server runs.
+        for _ in lines {}
+    });
+    let n: u32 = rx.recv_timeout(Duration::from_secs(10)).ok()?.trim().parse().ok()?;
+    Some((server, format!(":{n}")))
 }
 
 fn lines_of(child: &mut Child) -> Receiver<String> {
