@@ -285,6 +285,16 @@ fn main() {
                 black_box(g.0.transform_point3(glam::Vec3::from_array(*p)));
             },
         );
+        ab(
+            "transform vector",
+            &points,
+            |((f, _), v)| {
+                black_box(f.0 * frames::Vec3::from_array(*v));
+            },
+            |((_, g), v)| {
+                black_box(g.0.transform_vector3(glam::Vec3::from_array(*v)));
+            },
+        );
     }
     // The same operations with glam given the checks frames makes, so that the two do the same
     // work: glam's own code (its formulas, or its checked `try_normalize`) plus frames' fast-path
