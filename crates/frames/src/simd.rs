@@ -156,10 +156,7 @@ macro_rules! sse2_kernels {
         #[inline]
         fn mat4_determinant(m: &[[f32; 4]; 4]) -> f32 {
             // SAFETY: SSE2 is part of x86-64.
-            unsafe {
-                let (s, c) = crate::simd::minors(&crate::simd::rows(&crate::simd::load(m)));
-                s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0]
-            }
+            unsafe { crate::simd::determinant(m) }
         }
 
         #[inline]
@@ -313,60 +310,6 @@ pub(crate) unsafe fn load(m: &[[f32; 4]; 4]) -> [core::arch::x86_64::__m128; 4] 
     }
 }
 
-/// The 4×4 transpose of four registers.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(crate) unsafe fn rows(col: &[core::arch::x86_64::__m128; 4]) -> [core::arch::x86_64::__m128; 4] {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe {
-        let t0 = _mm_unpacklo_ps(col[0], col[1]);
-        let t1 = _mm_unpacklo_ps(col[2], col[3]);
-        let t2 = _mm_unpackhi_ps(col[0], col[1]);
-        let t3 = _mm_unpackhi_ps(col[2], col[3]);
-        [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)]
-    }
-}
-
-/// The twelve 2×2 minors of the cofactor expansion, as the scalar code forms them: of rows
-/// (0, 1) `s = [p0q1 − q0p1, p0q2 − q0p2, p0q3 − q0p3, p1q2 − q1p2, p1q3 − q1p3, p2q3 − q2p3]`,
-/// and `c` the same of rows (2, 3).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(crate) unsafe fn minors(row: &[core::arch::x86_64::__m128; 4]) -> ([f32; 6], [f32; 6]) {
-    use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of x86-64; unaligned stores of [f32; 4].
-    unsafe {
-        let six = |p: __m128, q: __m128| -> [f32; 6] {
-            let lo = _mm_sub_ps(
-                _mm_mul_ps(
-                    _mm_shuffle_ps::<{ lanes!(0, 0, 0, 1) }>(p, p),
-                    _mm_shuffle_ps::<{ lanes!(1, 2, 3, 2) }>(q, q),
-                ),
-                _mm_mul_ps(
-                    _mm_shuffle_ps::<{ lanes!(0, 0, 0, 1) }>(q, q),
-                    _mm_shuffle_ps::<{ lanes!(1, 2, 3, 2) }>(p, p),
-                ),
-            );
-            let hi = _mm_sub_ps(
-                _mm_mul_ps(
-                    _mm_shuffle_ps::<{ lanes!(1, 2, 1, 2) }>(p, p),
-                    _mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q, q),
-                ),
-                _mm_mul_ps(
-                    _mm_shuffle_ps::<{ lanes!(1, 2, 1, 2) }>(q, q),
-                    _mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(p, p),
-                ),
-            );
-            let mut out = [0.0f32; 8];
-            _mm_storeu_ps(out.as_mut_ptr(), lo);
-            _mm_storeu_ps(out.as_mut_ptr().add(4), hi);
-            [out[0], out[1], out[2], out[3], out[4], out[5]]
-        };
-        (six(row[0], row[1]), six(row[2], row[3]))
-    }
-}
-
 /// The 3×3 transpose of `v`'s x, y, z lanes (lane 3 of the result holds a copy of another
 /// element of `v`).
 #[cfg(target_arch = "x86_64")]
@@ -416,6 +359,65 @@ unsafe fn adjugate_rows(c: &[core::arch::x86_64::__m128; 3]) -> ([core::arch::x8
         ));
         (r, det)
     }
+}
+
+/// The twelve 2×2 minors of `Cofactors`, from the columns and with its products and
+/// differences: `[(s₀, c₀, s₁, c₁), (s₂, c₂, s₃, c₃), (s₄, c₄, s₅, c₅)]`. Both minors of a
+/// column pair `(k, l)`, of rows 0–1 and of rows 2–3, come from one product
+/// `cₖ · (c_l.y, c_l.x, c_l.w, c_l.z)`: lane 0 minus lane 1 is `cₖ.x·c_l.y − cₖ.y·c_l.x`, lane
+/// 2 minus lane 3 the same of z and w. No transpose (glam's formula needs none either).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn column_minors(c: &[core::arch::x86_64::__m128; 4]) -> [core::arch::x86_64::__m128; 3] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let swap = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 0, 3, 2) }>(v, v);
+        let (w1, w2, w3) = (swap(c[1]), swap(c[2]), swap(c[3]));
+        // Two pairs' products to (s, c, s', c'): even lanes minus odd lanes.
+        let minors = |p: __m128, q: __m128| {
+            _mm_sub_ps(
+                _mm_shuffle_ps::<{ lanes!(0, 2, 0, 2) }>(p, q),
+                _mm_shuffle_ps::<{ lanes!(1, 3, 1, 3) }>(p, q),
+            )
+        };
+        [
+            minors(_mm_mul_ps(c[0], w1), _mm_mul_ps(c[0], w2)),
+            minors(_mm_mul_ps(c[0], w3), _mm_mul_ps(c[1], w2)),
+            minors(_mm_mul_ps(c[1], w3), _mm_mul_ps(c[2], w3)),
+        ]
+    }
+}
+
+/// `Cofactors`' determinant `s₀c₅ − s₁c₄ + s₂c₃ + s₃c₂ − s₄c₁ + s₅c₀`, left to right, from
+/// [`column_minors`]: the same products (a NaN's payload aside, as operands swap sides).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn minors_det(r: &[core::arch::x86_64::__m128; 3]) -> f32 {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let rev = |v: __m128| _mm_shuffle_ps::<{ lanes!(3, 2, 1, 0) }>(v, v);
+        // (s₀c₅, c₀s₅, s₁c₄, c₁s₄) and (s₂c₃, c₂s₃, …).
+        let t1 = _mm_mul_ps(r[0], rev(r[2]));
+        let t2 = _mm_mul_ps(r[1], rev(r[1]));
+        let lane = |v: __m128, i: i32| match i {
+            1 => _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(v, v),
+            _ => _mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(v, v),
+        };
+        let d = _mm_sub_ss(t1, _mm_movehl_ps(t1, t1));
+        let d = _mm_add_ss(_mm_add_ss(d, t2), lane(t2, 1));
+        let d = _mm_add_ss(_mm_sub_ss(d, lane(t1, 3)), lane(t1, 1));
+        _mm_cvtss_f32(d)
+    }
+}
+
+/// `Matrix4::determinant_scalar` for `f32` with SSE2: [`column_minors`] and [`minors_det`].
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn determinant(m: &[[f32; 4]; 4]) -> f32 {
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe { minors_det(&column_minors(&load(m))) }
 }
 
 /// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
@@ -777,14 +779,13 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
         let col = load(&m);
-        let row = rows(&col);
-        let (s, c) = minors(&row);
-        let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
+        let r = column_minors(&col);
+        let det = minors_det(&r);
 
         let sq = |x: __m128| _mm_mul_ps(x, x);
         if !regular::<4>(
             det,
-            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(row[0]), sq(row[1])), sq(row[2])), sq(row[3])),
+            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(col[0]), sq(col[1])), sq(col[2])), sq(col[3])),
         ) {
             // Joins the common path in registers, not through a copy of the whole `Result`.
             return Ok(store(&load(&inverse_rare(m)?)));
@@ -796,12 +797,16 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let odd = _mm_castsi128_ps(_mm_setr_epi32(0, i32::MIN, 0, i32::MIN));
         let even = _mm_castsi128_ps(_mm_setr_epi32(i32::MIN, 0, i32::MIN, 0));
         let k = [swap(col[0]), swap(col[1]), swap(col[2]), swap(col[3])];
-        let pair = |ci: usize, si: usize| _mm_setr_ps(c[ci], c[ci], s[si], s[si]);
+        // (cᵢ, cᵢ, sᵢ, sᵢ) from the minors' (s, c) lanes.
+        let pair = |i: usize| match i % 2 {
+            0 => _mm_shuffle_ps::<{ lanes!(1, 1, 0, 0) }>(r[i / 2], r[i / 2]),
+            _ => _mm_shuffle_ps::<{ lanes!(3, 3, 2, 2) }>(r[i / 2], r[i / 2]),
+        };
         let adj_row = |sign: __m128, a: usize, b: usize, cc: usize, m1: usize, m2: usize, m3: usize| {
             let (va, vb, vc) = (_mm_xor_ps(k[a], sign), _mm_xor_ps(k[b], sign), _mm_xor_ps(k[cc], sign));
             _mm_add_ps(
-                _mm_sub_ps(_mm_mul_ps(va, pair(m1, m1)), _mm_mul_ps(vb, pair(m2, m2))),
-                _mm_mul_ps(vc, pair(m3, m3)),
+                _mm_sub_ps(_mm_mul_ps(va, pair(m1)), _mm_mul_ps(vb, pair(m2))),
+                _mm_mul_ps(vc, pair(m3)),
             )
         };
         let r0 = adj_row(odd, 1, 2, 3, 5, 4, 3);
