@@ -162,6 +162,18 @@ fn main() {
             },
         );
     }
+    if on("transpose") {
+        ab(
+            "mat4 transpose",
+            &general,
+            |m| {
+                black_box(frames::Mat4::from_cols_array(*m).transpose());
+            },
+            |m| {
+                black_box(glam::Mat4::from_cols_array(m).transpose());
+            },
+        );
+    }
     if on("mat4-vec4") {
         let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
         ab(
