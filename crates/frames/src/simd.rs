@@ -1418,7 +1418,7 @@ pub(crate) unsafe fn rotation_about_f64(
             r2,
             low(r22),
             ti,
-            _mm_unpackhi_pd(w, _mm_unpacklo_pd(one, one)),
+            _mm_unpackhi_pd(w, _mm_set1_pd(1.0)),
         ]))
     }
 }
