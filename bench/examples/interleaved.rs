@@ -5,6 +5,7 @@
 //! ```sh
 //! cargo run --release --manifest-path bench/Cargo.toml --example interleaved            # all
 //! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- slerp   # one
+//! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- checked # glam given frames' checks
 //! ```
 //!
 //! It prints the ratio of the fastest rounds (min/min) and the median and quartiles of the
