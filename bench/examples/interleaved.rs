@@ -6,10 +6,12 @@
 //! cargo run --release --manifest-path bench/Cargo.toml --example interleaved            # all
 //! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- slerp   # one
 //! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- checked # glam given frames' checks
+//! cargo run --release --manifest-path bench/Cargo.toml --example interleaved -- peers   # the other peers
 //! ```
 //!
 //! It prints the ratio of the fastest rounds (min/min) and the median and quartiles of the
-//! per-round ratios (frames' time over glam's: below 1 is faster than glam).
+//! per-round ratios (frames' time over the peer's, glam's unless the row names another: below 1
+//! is faster).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -28,6 +30,16 @@ fn rng() -> impl FnMut() -> f32 {
 }
 
 fn ab<I>(name: &str, d: &[I], fr: impl Fn(&I), gl: impl Fn(&I)) {
+    versus(name, "glam", d, fr, gl);
+}
+
+/// Hands `x` to `black_box`, for closures that return `()`.
+fn sink<T>(x: T) {
+    black_box(x);
+}
+
+/// frames against `peer`, alternating; the ratio is frames' time over the peer's.
+fn versus<I>(name: &str, peer: &str, d: &[I], fr: impl Fn(&I), gl: impl Fn(&I)) {
     const N: usize = 200_000;
     let time = |f: &dyn Fn(&I)| {
         let t0 = Instant::now();
@@ -49,7 +61,7 @@ fn ab<I>(name: &str, d: &[I], fr: impl Fn(&I), gl: impl Fn(&I)) {
     let k = ratios.len();
     let ns = |t: f64| t / N as f64 * 1e9;
     println!(
-        "{name:<22} min/min {:.2}  median {:.2} (quartiles {:.2}–{:.2})  frames {:.2} ns, glam {:.2} ns",
+        "{name:<22} {peer:<12} min/min {:.2}  median {:.2} (quartiles {:.2}–{:.2})  frames {:.2} ns, {:.2} ns",
         best_fr / best_gl,
         ratios[k / 2],
         ratios[k / 4],
@@ -581,7 +593,9 @@ fn main() {
     }
     if on("f64-mat4-multiply") {
         let m: Vec<([f64; 16], [f64; 16])> = (0..INPUTS)
-            .map(|i| (wide(&general[i]).try_into().unwrap(), wide(&general[(i + 1) % INPUTS]).try_into().unwrap()))
+            .map(|i| {
+                (wide(&general[i]).try_into().unwrap(), wide(&general[(i + 1) % INPUTS]).try_into().unwrap())
+            })
             .collect();
         ab(
             "f64 mat4 multiply",
@@ -605,6 +619,124 @@ fn main() {
             |m| {
                 black_box(glam::DMat4::from_cols_array(m).inverse());
             },
+        );
+    }
+    // frames against the other peers, on the rows where one of them was ahead of frames in a
+    // criterion run: whether that is the code or the run.
+    if on("peers") {
+        let m3: Vec<[f32; 9]> =
+            general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
+        let na3 = |m: &[f32; 9]| nalgebra::Matrix3::<f32>::from_column_slice(m);
+        let cg3 = |m: &[f32; 9]| -> cgmath::Matrix3<f32> { *<&cgmath::Matrix3<f32>>::from(m) };
+        let fr3 = |m: &[f32; 9]| frames::Mat3::from_cols_array(*m);
+        let fr = |m: &[f32; 9]| sink(fr3(m).transpose());
+        versus("mat3 transpose", "nalgebra", &m3, fr, |m| sink(na3(m).transpose()));
+        versus("mat3 transpose", "cgmath", &m3, fr, |m| {
+            sink(cgmath::Matrix::transpose(&cg3(m)));
+        });
+        versus("mat3 transpose", "ultraviolet", &m3, fr, |m| {
+            sink(ultraviolet::Mat3::from(*m).transposed());
+        });
+        versus(
+            "mat3 inverse",
+            "nalgebra",
+            &m3,
+            |m| sink(fr3(m).inverse().ok()),
+            |m| sink(na3(m).try_inverse()),
+        );
+        let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
+        let cg4 = |m: &[f32; 16]| -> cgmath::Matrix4<f32> { *<&cgmath::Matrix4<f32>>::from(m) };
+        let fr = |(m, v): &([f32; 16], [f32; 4])| {
+            sink(frames::Mat4::from_cols_array(*m) * frames::Vec4::from_array(*v));
+        };
+        versus("mat4 x vec4", "cgmath", &mv, fr, |(m, v)| sink(cg4(m) * cgmath::Vector4::from(*v)));
+        versus("mat4 x vec4", "ultraviolet", &mv, fr, |(m, v)| {
+            sink(ultraviolet::Mat4::from(*m) * ultraviolet::Vec4::from(*v));
+        });
+        let pairs: Vec<([f32; 16], [f32; 16])> =
+            (0..INPUTS).map(|i| (general[i], general[(i + 1) % INPUTS])).collect();
+        versus(
+            "mat4 multiply",
+            "cgmath",
+            &pairs,
+            |(a, b)| sink(frames::Mat4::from_cols_array(*a) * frames::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(cg4(a) * cg4(b)),
+        );
+        let vv: Vec<([f32; 3], [f32; 3])> = (0..INPUTS).map(|_| ([f(), f(), f()], [f(), f(), f()])).collect();
+        let fr = |(a, b): &([f32; 3], [f32; 3])| {
+            sink(frames::Vec3::from_array(*a).dot(frames::Vec3::from_array(*b)));
+        };
+        versus("vec3 dot", "ultraviolet", &vv, fr, |(a, b)| {
+            sink(ultraviolet::Vec3::from(*a).dot(ultraviolet::Vec3::from(*b)));
+        });
+        let eu3 = |v: &[f32; 3]| euclid::default::Vector3D::new(v[0], v[1], v[2]);
+        versus("vec3 dot", "euclid", &vv, fr, |(a, b)| sink(eu3(a).dot(eu3(b))));
+        let qv: Vec<(frames::Quat, [f32; 3])> = quats.iter().map(|q| (q.0, [f(), f(), f()])).collect();
+        let euq = |q: &frames::Quat| euclid::default::Rotation3D::quaternion(q.x, q.y, q.z, q.w);
+        versus(
+            "quat x vec3",
+            "euclid",
+            &qv,
+            |(q, v)| sink(*q * frames::Vec3::from_array(*v)),
+            |(q, v)| sink(euq(q).transform_vector3d(eu3(v))),
+        );
+        let fr = |(u, a): &([f32; 3], f32)| {
+            sink(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+        };
+        versus("quat from axis-angle", "cgmath", &axes, fr, |(u, a)| {
+            sink(<cgmath::Quaternion<f32> as cgmath::Rotation3>::from_axis_angle(
+                cgmath::Vector3::from(*u),
+                cgmath::Rad(*a),
+            ));
+        });
+        versus("quat from axis-angle", "euclid", &axes, fr, |(u, a)| {
+            sink(euclid::default::Rotation3D::around_axis(eu3(u), euclid::Angle::radians(*a)));
+        });
+        let naq = |q: &frames::Quat| {
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+        };
+        let uvq = |q: &frames::Quat| ultraviolet::Rotor3::from_quaternion_array([q.x, q.y, q.z, q.w]);
+        let fr = |(a, b, t): &(frames::Quat, frames::Quat, f32)| sink(a.slerp(*b, *t));
+        versus("quat slerp", "nalgebra", &quats, fr, |(a, b, t)| {
+            sink(naq(a).try_slerp(&naq(b), *t, 1e-6));
+        });
+        versus("quat slerp", "ultraviolet", &quats, fr, |(a, b, t)| {
+            sink(ultraviolet::Slerp::slerp(&uvq(a), uvq(b), *t));
+        });
+        versus("quat slerp", "euclid", &quats, fr, |(a, b, t)| sink(euq(a).slerp(&euq(b), *t)));
+        let m64: Vec<[f64; 9]> = m3.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        versus(
+            "f64 mat3 inverse",
+            "nalgebra",
+            &m64,
+            |m| sink(frames::DMat3::from_cols_array(*m).inverse().ok()),
+            |m| sink(nalgebra::Matrix3::<f64>::from_column_slice(m).try_inverse()),
+        );
+        let r64: Vec<[f64; 9]> =
+            quats.iter().map(|q| wide(&q.0.to_mat3().to_cols_array()).try_into().unwrap()).collect();
+        versus(
+            "f64 quat from mat3",
+            "nalgebra",
+            &r64,
+            |m| sink(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok()),
+            |m| {
+                let r = nalgebra::Rotation3::from_matrix_unchecked(
+                    nalgebra::Matrix3::<f64>::from_column_slice(m),
+                );
+                sink(nalgebra::UnitQuaternion::from_rotation_matrix(&r));
+            },
+        );
+        let q64: Vec<(frames::DQuat, frames::DQuat, f64)> =
+            quats.iter().map(|(a, b, t)| (a.cast::<f64>(), b.cast::<f64>(), f64::from(*t))).collect();
+        let naq = |q: &frames::DQuat| {
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+        };
+        versus(
+            "f64 quat slerp",
+            "nalgebra",
+            &q64,
+            |(a, b, t)| sink(a.slerp(*b, *t)),
+            |(a, b, t)| sink(naq(a).try_slerp(&naq(b), *t, 1e-6)),
         );
     }
 }
