@@ -583,18 +583,20 @@ const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 /// `atan2(√y2, √x2)` for `0 ≤ y2 ≲ x2`, the half angle slerp needs (in `[0, π/4]`, a little
 /// more when rounding makes `y2` exceed `x2`), from the two squared lengths.
 ///
-/// `f64` keeps the platform's `atan2`. `f32` evaluates in `f64`: both square roots (exact
-/// enough that the lengths are not rounded to `f32` first), then one reduction,
-/// `atan z = π/4 + atan((z − 1)/(z + 1))` for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`,
-/// where `atan u = u·P(u²)` with `P` the degree-6 interpolant of `atan(√s)/√s` at Chebyshev
-/// nodes on `s ∈ [0, 1.02·tan²(π/8)]` (error below 1e-11, far under an `f32` ulp). Zeros,
-/// infinities and NaN go to `atan2`.
+/// Evaluated in `f64`, after both square roots (for `f32`, exact enough that the lengths are
+/// not rounded to `f32` first). `f32`: one reduction, `atan z = π/4 + atan((z − 1)/(z + 1))`
+/// for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`, where `atan u = u·P(u²)` with `P` the
+/// degree-6 interpolant of `atan(√s)/√s` at Chebyshev nodes on `s ∈ [0, 1.02·tan²(π/8)]`
+/// (error below 1e-11, far under an `f32` ulp; [`atan_octant`]). `f64`: its own reduction and
+/// polynomial ([`atan_octant_f64`], within 1.5 ulps, at a fraction of the time of the
+/// platform's `atan2`). Zeros, infinities and NaN go to `atan2`.
 #[inline]
 fn half_angle<T: Real>(y2: T, x2: T) -> T {
-    if T::EPSILON < T::from_f64(1e-10) || !(x2.is_positive_normal() && y2 < T::INFINITY) {
+    if !(x2.is_positive_normal() && y2 < T::INFINITY) {
         return y2.sqrt().atan2(x2.sqrt());
     }
-    T::from_f64(atan_octant(y2.to_f64().sqrt(), x2.to_f64().sqrt()))
+    let (y, x) = (y2.to_f64().sqrt(), x2.to_f64().sqrt());
+    T::from_f64(if T::EPSILON > T::from_f64(1e-10) { atan_octant(y, x) } else { atan_octant_f64(y, x) })
 }
 
 /// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
@@ -606,6 +608,41 @@ pub(crate) fn atan_octant(y: f64, x: f64) -> f64 {
     let k = f64::from(u8::from(y > TAN_PI_8 * x));
     let u = (y - k * x) / (x + k * y);
     k * core::f64::consts::FRAC_PI_4 + u * estrin(&P, u * u)
+}
+
+/// `(atan(√s)/√s − 1)/s ≈ Q(s)` on `[0, 1/4]`, lowest degree first: the degree-11
+/// interpolant at Chebyshev nodes, fitted in 60-digit arithmetic and rounded to `f64`
+/// (`scripts/atan_fit.py`); its error in `atan u = u + u·s·Q(s)` is below 1.5e-17 relative.
+const Q: [f64; 12] = [
+    -0.333_333_333_333_333_26,
+    0.199_999_999_999_916,
+    -0.142_857_142_841_062_85,
+    0.111_111_109_901_395_33,
+    -0.090_909_043_703_113_48,
+    0.076_921_984_512_579_41,
+    -0.066_650_528_567_940_13,
+    0.058_664_967_492_257_074,
+    -0.051_575_162_255_529_72,
+    0.042_835_787_055_734_22,
+    -0.028_953_521_232_526_25,
+    0.011_152_908_092_096_216,
+];
+
+/// `atan(y/x)` for finite `y ≥ 0`, `x > 0`, `y ≲ x`, in `f64`: within 1.5 ulps of the exact
+/// value (worst 1.48 over 200,000 arguments, `scripts/atan_fit.py`), against the 25 ns of
+/// the platform's `atan2` here a polynomial and one division. Above `z = y/x = 1/2`,
+/// `atan z = π/4 + atan((y − x)/(x + y))` (the difference exact there, by Sterbenz's lemma),
+/// which leaves `u ∈ [−1/3, 1/2]`; then `u + u·s·Q(s)`, the leading term exact, and `π/4` in
+/// two parts so that the constant adds no rounding of its own.
+#[inline]
+pub(crate) fn atan_octant_f64(y: f64, x: f64) -> f64 {
+    // π/4 − FRAC_PI_4, the part of π/4 that FRAC_PI_4 rounds off.
+    const PI_4_LO: f64 = 3.061_616_997_868_383e-17;
+    // As in `atan_octant`, the reduction by arithmetic with k ∈ {0, 1}, not a branch.
+    let k = f64::from(u8::from(y > 0.5 * x));
+    let u = (y - k * x) / (x + k * y);
+    let s = u * u;
+    k * core::f64::consts::FRAC_PI_4 + (u + (u * s * estrin(&Q, s) + k * PI_4_LO))
 }
 
 /// (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x² (the first eight for `f32`).
@@ -635,7 +672,7 @@ fn sinc<T: Real>(x: T) -> T {
         if T::EPSILON > T::from_f64(1e-10) {
             estrin(&core::array::from_fn::<f64, 8, _>(|i| SINC[i]), x2)
         } else {
-            SINC.iter().rev().fold(T::ZERO, |acc, &c| acc * x2 + T::from_f64(c))
+            estrin(&SINC, x2)
         }
     } else {
         x.sin() / x
@@ -643,19 +680,29 @@ fn sinc<T: Real>(x: T) -> T {
 }
 
 /// `c₀ + c₁x + c₂x² + …` by Estrin's scheme: pairs `cᵢ + cᵢ₊₁x`, then pairs of those with
-/// `x²`, then with `x⁴`, so the chain of dependent operations is three deep for up to eight
-/// coefficients (Horner's would be eight; these polynomials sit on slerp's critical path).
-/// Written out, not looped, so that it compiles to straight-line code. `N ≤ 8`.
+/// `x²`, then with `x⁴` and `x⁸`, so the chain of dependent operations is three deep for up to
+/// eight coefficients and four for up to sixteen (Horner's would be eight or sixteen; these
+/// polynomials sit on slerp's critical path). Written out, not looped, so that it compiles to
+/// straight-line code. `N ≤ 16`.
 #[inline(always)]
 fn estrin<T: Real, const N: usize>(c: &[f64; N], x: T) -> T {
-    const { assert!(N <= 8) };
-    let k = |i: usize| if i < N { T::from_f64(c[i]) } else { T::ZERO };
-    let (x2, pair) = (x * x, |i: usize| k(i) + k(i + 1) * x);
-    let lo = pair(0) + pair(2) * x2;
+    const { assert!(N >= 1 && N <= 16) };
+    // Terms past the end are left out, not added as zeros: `0·x` is not foldable (it is NaN
+    // for an infinite x), so the compiler would keep them. Called only with i < N.
+    let k = |i: usize| T::from_f64(c[i]);
+    let pair = |i: usize| if i + 1 < N { k(i) + k(i + 1) * x } else { k(i) };
+    let x2 = x * x;
+    let quad = |i: usize| if i + 2 < N { pair(i) + pair(i + 2) * x2 } else { pair(i) };
     if N <= 4 {
+        return quad(0);
+    }
+    let x4 = x2 * x2;
+    let lo = quad(0) + quad(4) * x4;
+    if N <= 8 {
         return lo;
     }
-    lo + (pair(4) + pair(6) * x2) * (x2 * x2)
+    let hi = if N > 12 { quad(8) + quad(12) * x4 } else { quad(8) };
+    lo + hi * (x4 * x4)
 }
 
 impl<T: Real> Default for Quaternion<T> {
@@ -740,7 +787,37 @@ mod tests {
         assert_eq!(half_angle(0.0f32, 0.0), 0.0);
         assert_eq!(half_angle(f32::INFINITY, f32::INFINITY), core::f32::consts::FRAC_PI_4);
         assert!(half_angle(f32::NAN, 1.0).is_nan());
-        assert_eq!(half_angle(0.25f64, 1.0), 0.5f64.atan2(1.0));
         assert_eq!(half_angle(0.25f32, 1.0), 0.5f32.atan2(1.0));
+        assert_eq!(half_angle(0.0f64, 0.0), 0.0);
+        assert_eq!(half_angle(f64::INFINITY, f64::INFINITY), core::f64::consts::FRAC_PI_4);
+        assert!(half_angle(1.0, f64::NAN).is_nan());
+    }
+
+    /// The f64 polynomial against `atan2` over the octant and a little past it, at scales from
+    /// 2⁻⁶⁰ to 2⁶⁰: within 1.5 ulps (measured 1.00; against the exact arctangent, worst 1.48
+    /// ulps by `scripts/atan_fit.py`).
+    #[test]
+    fn the_f64_octant_arctangent_is_within_one_and_a_half_ulps() {
+        let mut worst = 0.0f64;
+        let mut s = 1u64;
+        for i in 0..=400_000u32 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let z = 1.02
+                * if i % 2 == 0 { f64::from(i) / 400_000.0 } else { (s >> 11) as f64 / (1u64 << 53) as f64 };
+            let x = 2f64.powi((s % 121) as i32 - 60);
+            let (got, want) = (atan_octant_f64(z * x, x), (z * x).atan2(x));
+            if want > 0.0 {
+                worst = worst.max((got - want).abs() / ulp(want));
+            }
+        }
+        println!("f64 octant arctangent: worst {worst:.2} ulps from atan2");
+        assert!(worst <= 1.5, "{worst} ulps");
+        assert_eq!(half_angle(0.25f64, 1.0), 0.463_647_609_000_806_15); // atan(1/2), 0.59 ulps off
+    }
+
+    fn ulp(v: f64) -> f64 {
+        f64::from_bits(v.to_bits() + 1) - v
     }
 }

@@ -77,6 +77,37 @@ fn slerp_is_within_two_ulps() {
     assert!(worst <= 2.0, "slerp error {worst} ulps");
 }
 
+/// `DQuat::slerp` (its own f64 arctangent and the sinc series) against the same formula
+/// with the platform's `atan2` and `sin`, `(sin((1−t)θ) a + sin(tθ) b) / sin θ` normalised with
+/// `θ = 2·atan2(|a − b|, |a + b|)`: within 3 ulps of 1 in f64 (measured 2.00, the same as
+/// with the platform's `atan2` and Horner's scheme, which slerp used before), angles 1e-6 to 180°.
+#[test]
+fn f64_slerp_agrees_with_the_libm_formula() {
+    let mut rng = Rng(13);
+    let mut worst = 0.0f64;
+    for i in 0..100_000 {
+        let a = rng.unit_quat();
+        let angle =
+            if i % 2 == 0 { 10f64.powf(-6.0 * rng.f().abs()) } else { rng.f().abs() * std::f64::consts::PI };
+        let Ok(step) = DQuat::from_axis_angle(DVec3::new(rng.f(), rng.f(), rng.f()), angle) else { continue };
+        let b = step * a;
+        let t = rng.f().abs();
+        let (lm, lp) = ((a - b).length(), (a + b).length());
+        let (b, (lm, lp)) = if lm <= lp { (b, (lm, lp)) } else { (-b, (lp, lm)) };
+        let theta = 2.0 * lm.atan2(lp);
+        let exact = if theta == 0.0 {
+            a
+        } else {
+            (a * ((1.0 - t) * theta).sin() + b * (t * theta).sin()).normalize().unwrap()
+        };
+        let got = a.slerp(b, t);
+        let d = [got.w - exact.w, got.x - exact.x, got.y - exact.y, got.z - exact.z];
+        worst = worst.max(d.iter().fold(0.0f64, |m, x| m.max(x.abs())) / f64::EPSILON);
+    }
+    println!("f64 slerp: worst {worst:.2} ulps of 1 from the libm formula");
+    assert!(worst <= 3.0, "f64 slerp differs by {worst} ulps");
+}
+
 /// The lecture's C in closed form agrees with the product T(p0) R T(−p0) to a few ulps of
 /// the translation's size.
 #[test]
