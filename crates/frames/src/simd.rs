@@ -246,6 +246,12 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::rotation_about_f64(u, s, c, d) }
         }
+
+        #[inline]
+        fn quat_slerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::simd::quat_slerp_f64(a, b, t) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -759,11 +765,70 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     }
 }
 
-/// The scalar code, for the inputs the kernel leaves to it.
+/// `Quaternion::slerp_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// [`quat_slerp`]'s steps on pairs. `|a ∓ b|²` side by side in one register (each summed
+/// `((w² + x²) + y²) + z²`), the arctangent by the same scalar code, both `sinc` polynomials
+/// (Estrin's scheme on twelve terms, as `quat::estrin`) in the two lanes of one register, and
+/// the weighted sum and its normalisation as two pairs. Inputs the scalar code sends
+/// elsewhere (an infinite or tiny length, `sinc` arguments beyond π/2) go to the scalar code.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f64; 2].
+    unsafe {
+        let ld = |v: &[f64; 4], i: usize| _mm_loadu_pd(v[i..].as_ptr());
+        let (a0, a1, b0, b1) = (ld(&a, 0), ld(&a, 2), ld(&b, 0), ld(&b, 2)); // (x, y), (z, w)
+        let sq = |v: __m128d| _mm_mul_pd(v, v);
+        let (d0, d1) = (sq(_mm_sub_pd(a0, b0)), sq(_mm_sub_pd(a1, b1)));
+        let (s0, s1) = (sq(_mm_add_pd(a0, b0)), sq(_mm_add_pd(a1, b1)));
+        // [x²₋, x²₊] and so on: the two sums side by side, in the scalar code's order.
+        let l = _mm_add_pd(_mm_unpackhi_pd(d1, s1), _mm_unpacklo_pd(d0, s0));
+        let l = _mm_add_pd(_mm_add_pd(l, _mm_unpackhi_pd(d0, s0)), _mm_unpacklo_pd(d1, s1));
+        let (lm, lp) = (_mm_cvtsd_f64(l), _mm_cvtsd_f64(_mm_unpackhi_pd(l, l)));
+        // `f64::min` and `max` are `Real`'s (a NaN loses), so NaN input follows the scalar
+        // code's path; an infinite length fails the test below, as in `half_angle`.
+        let (y2, x2) = (lm.min(lp), lm.max(lp));
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        if crate::Real::is_positive_normal(x2) {
+            let theta = 2.0 * crate::quat::atan_octant_f64(y2.sqrt(), x2.sqrt());
+            let (k0, k1) = (1.0 - t, t);
+            let (x0, x1) = (k0 * theta, k1 * theta);
+            if x0.abs() <= half_pi && x1.abs() <= half_pi {
+                let c = |i: usize| _mm_set1_pd(crate::quat::SINC[i]);
+                let xv = _mm_setr_pd(x0, x1);
+                let x = _mm_mul_pd(xv, xv);
+                let pair = |i: usize| _mm_add_pd(c(i), _mm_mul_pd(c(i + 1), x));
+                let x2v = _mm_mul_pd(x, x);
+                let quad = |i: usize| _mm_add_pd(pair(i), _mm_mul_pd(pair(i + 2), x2v));
+                let x4v = _mm_mul_pd(x2v, x2v);
+                let lo = _mm_add_pd(quad(0), _mm_mul_pd(quad(4), x4v));
+                let sinc = _mm_add_pd(lo, _mm_mul_pd(quad(8), _mm_mul_pd(x4v, x4v)));
+                // [(1 − t)·sinc₀, (t·sinc₁)·(±1)]: b's sign for the shorter arc on its weight.
+                let sign = _mm_setr_pd(1.0, 1.0f64.copysign(lp - lm));
+                let w = _mm_mul_pd(_mm_mul_pd(_mm_setr_pd(k0, k1), sinc), sign);
+                let (wa, wb) = (_mm_unpacklo_pd(w, w), _mm_unpackhi_pd(w, w));
+                let q0 = _mm_add_pd(_mm_mul_pd(a0, wa), _mm_mul_pd(b0, wb));
+                let q1 = _mm_add_pd(_mm_mul_pd(a1, wa), _mm_mul_pd(b1, wb));
+                // |q|² = ((w² + x²) + y²) + z², then q·(1/|q|).
+                let (p0, p1) = (sq(q0), sq(q1));
+                let n = _mm_add_sd(_mm_add_sd(_mm_unpackhi_pd(p1, p1), p0), _mm_unpackhi_pd(p0, p0));
+                let r = _mm_set1_pd(1.0 / _mm_cvtsd_f64(_mm_add_sd(n, p1)).sqrt());
+                let mut out = [0.0f64; 4];
+                _mm_storeu_pd(out.as_mut_ptr(), _mm_mul_pd(q0, r));
+                _mm_storeu_pd(out[2..].as_mut_ptr(), _mm_mul_pd(q1, r));
+                return out;
+            }
+        }
+        quat_slerp_rare(a, b, t)
+    }
+}
+
+/// The scalar code, for the inputs the kernels leave to it.
 #[cold]
 #[inline(never)]
-fn quat_slerp_rare(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
-    let q = |v: [f32; 4]| crate::Quaternion { x: v[0], y: v[1], z: v[2], w: v[3] };
+fn quat_slerp_rare<T: crate::Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
+    let q = |v: [T; 4]| crate::Quaternion { x: v[0], y: v[1], z: v[2], w: v[3] };
     let r = q(a).slerp_scalar(q(b), t);
     [r.x, r.y, r.z, r.w]
 }

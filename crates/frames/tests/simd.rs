@@ -65,17 +65,20 @@ proptest! {
         t in prop_oneof![4 => 0.0f32..=1.0, 1 => -0.5f32..1.5, 1 => any_f32()],
         near in -1e-3f32..1e-3,
     ) {
-        let q = |v: [f32; 4]| frames::Quat::new(v[3], v[0], v[1], v[2]);
-        let unit = |v: [f32; 4]| q(v).normalize().unwrap_or(frames::Quat::IDENTITY);
-        let (ua, ub) = (unit(a), unit(b));
-        // Unit pairs at any angle, nearly equal and nearly opposite ones, and raw components.
-        let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
-        for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
-            let (got, expected) = (x.slerp(y, t), x.slerp_scalar(y, t));
-            for (g, e) in [(got.x, expected.x), (got.y, expected.y), (got.z, expected.z), (got.w, expected.w)] {
-                prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{x:?} {y:?} {t}: {got:?} vs {expected:?}");
-            }
-        }
+        slerp_agrees(a, b, raw, t, near)?;
+    }
+
+    /// The f64 kernel: the same cases, with raw components also at f64-only magnitudes.
+    #[test]
+    fn f64_slerp_matches_the_scalar_reference(
+        a in prop::array::uniform4(-1.0f64..1.0),
+        b in prop::array::uniform4(-1.0f64..1.0),
+        raw in prop::array::uniform4(any_f32()),
+        scale in prop_oneof![Just(1.0f64), Just(1e-300), Just(1e300), Just(1e154)],
+        t in prop_oneof![4 => 0.0f64..=1.0, 1 => -0.5f64..1.5, 1 => any_f32().prop_map(f64::from)],
+        near in prop_oneof![-1e-3f64..1e-3, -1e-9f64..1e-9],
+    ) {
+        slerp_agrees(a, b, raw.map(|v| f64::from(v) * scale), t, near)?;
     }
 
     #[test]
@@ -203,6 +206,32 @@ proptest! {
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
     }
+}
+
+/// `Quaternion::slerp` (the kernel) against `slerp_scalar`, the same bits (any NaN counts as
+/// the same): unit pairs at any angle, nearly equal and nearly opposite ones, and raw
+/// components.
+fn slerp_agrees<T: frames::Real>(
+    a: [T; 4],
+    b: [T; 4],
+    raw: [T; 4],
+    t: T,
+    near: T,
+) -> Result<(), TestCaseError> {
+    let q = |v: [T; 4]| frames::Quaternion::new(v[3], v[0], v[1], v[2]);
+    let unit = |v: [T; 4]| q(v).normalize().unwrap_or(frames::Quaternion::IDENTITY);
+    let (ua, ub) = (unit(a), unit(b));
+    let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
+    for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
+        let (got, expected) = (x.slerp(y, t), x.slerp_scalar(y, t));
+        let bits = |q: frames::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
+        let same = bits(got)
+            .iter()
+            .zip(&bits(expected))
+            .all(|(g, e)| g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()));
+        prop_assert!(same, "{x:?} {y:?} {t:?}: {got:?} vs {expected:?}");
+    }
+    Ok(())
 }
 
 /// The matrices the quaternion-from-matrix tests feed both paths, by `kind`: the rotation of
