@@ -321,6 +321,52 @@ fn main() {
             },
         );
     }
+    if on("model") {
+        // One model matrix from translation, axis-angle rotation and scale (the criterion
+        // batch row composes 100,000), and the matrix alone from a ready quaternion.
+        let params: Vec<([f32; 3], [f32; 3], f32, f32)> =
+            axes.iter().map(|(u, a)| ([f() * 5.0, f() * 5.0, f() * 5.0], *u, *a, 1.0 + f().abs())).collect();
+        ab(
+            "model matrix",
+            &params,
+            |(t, u, a, s)| {
+                let q = frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).unwrap_or_default();
+                sink(frames::Mat4::from_scale_rotation_translation(
+                    frames::Vec3::splat(*s),
+                    q,
+                    frames::Vec3::from_array(*t),
+                ));
+            },
+            |(t, u, a, s)| {
+                let q = glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a);
+                sink(glam::Mat4::from_scale_rotation_translation(
+                    glam::Vec3::splat(*s),
+                    q,
+                    glam::Vec3::from_array(*t),
+                ));
+            },
+        );
+        let srt: Vec<(frames::Quat, [f32; 3], f32)> =
+            quats.iter().zip(&params).map(|(q, p)| (q.0, p.0, p.3)).collect();
+        ab(
+            "scale-rotation-shift",
+            &srt,
+            |(q, t, s)| {
+                sink(frames::Mat4::from_scale_rotation_translation(
+                    frames::Vec3::splat(*s),
+                    *q,
+                    frames::Vec3::from_array(*t),
+                ));
+            },
+            |(q, t, s)| {
+                sink(glam::Mat4::from_scale_rotation_translation(
+                    glam::Vec3::splat(*s),
+                    fq(q),
+                    glam::Vec3::from_array(*t),
+                ));
+            },
+        );
+    }
     // The same operations with glam given the checks frames makes, so that the two do the same
     // work: glam's own code (its formulas, or its checked `try_normalize`) plus frames' fast-path
     // tests, with an `Option` result. The distance from 1 here is how frames' code compares,
