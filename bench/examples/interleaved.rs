@@ -187,6 +187,16 @@ fn main() {
             },
         );
     }
+    if on("mat4-multiply") {
+        let pairs: Vec<([f32; 16], [f32; 16])> =
+            (0..INPUTS).map(|i| (general[i], general[(i + 1) % INPUTS])).collect();
+        ab(
+            "mat4 multiply",
+            &pairs,
+            |(a, b)| sink(frames::Mat4::from_cols_array(*a) * frames::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(glam::Mat4::from_cols_array(a) * glam::Mat4::from_cols_array(b)),
+        );
+    }
     if on("mat4-vec4") {
         let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
         ab(
