@@ -516,12 +516,14 @@ impl<T: Real> Quaternion<T> {
     ///
     /// Inputs should be unit quaternions; the result is normalised. The angle between the two
     /// is taken as `2·atan2(|a − b|, |a + b|)`, which is accurate at every angle (in `f32`, by
-    /// a polynomial evaluated in `f64` within 1e-11 of the exact arctangent), and the
+    /// a polynomial evaluated in `f64` within 1e-11 of the exact arctangent; in `f64`, by one
+    /// within 1.5 ulps), and the
     /// weights `sin((1−t)θ)/sin θ` are evaluated through `sinc` (their common `1/sin θ` is left
     /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when
     /// `|a + b| < |a − b|`, that is when `a·b < 0` (same rotation, shorter way). `sinc` is its
     /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
-    /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`).
+    /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`), in
+    /// `f64` within 3·ε of that formula with the platform's `atan2` and `sin` (worst 2.00·ε).
     ///
     /// ```
     /// use frames::Quat;
@@ -629,8 +631,8 @@ const Q: [f64; 12] = [
 ];
 
 /// `atan(y/x)` for finite `y ≥ 0`, `x > 0`, `y ≲ x`, in `f64`: within 1.5 ulps of the exact
-/// value (worst 1.48 over 200,000 arguments, `scripts/atan_fit.py`), against the 25 ns of
-/// the platform's `atan2` here a polynomial and one division. Above `z = y/x = 1/2`,
+/// value (worst 1.48 over 200,000 arguments, `scripts/atan_fit.py`), by one division and a
+/// polynomial, in place of the platform's `atan2` (25 ns a call here). Above `z = y/x = 1/2`,
 /// `atan z = π/4 + atan((y − x)/(x + y))` (the difference exact there, by Sterbenz's lemma),
 /// which leaves `u ∈ [−1/3, 1/2]`; then `u + u·s·Q(s)`, the leading term exact, and `π/4` in
 /// two parts so that the constant adds no rounding of its own.
