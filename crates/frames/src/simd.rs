@@ -252,6 +252,20 @@ macro_rules! sse2_f64_kernels {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::simd::quat_slerp_f64(a, b, t) }
         }
+
+        #[inline]
+        fn mat4_affine_points(m: &[[f64; 4]; 4], src: &[[f64; 3]], dst: &mut [[f64; 3]]) {
+            let n = src.len().min(dst.len());
+            // SAFETY: both slices hold at least `n` points, and a `&mut` cannot overlap `src`.
+            unsafe { crate::simd::affine_points_f64(m, src.as_ptr().cast(), dst.as_mut_ptr().cast(), n) }
+        }
+
+        #[inline]
+        fn mat4_affine_points_in_place(m: &[[f64; 4]; 4], points: &mut [[f64; 3]]) {
+            let p: *mut f64 = points.as_mut_ptr().cast();
+            // SAFETY: one slice, read block by block before each block is written.
+            unsafe { crate::simd::affine_points_f64(m, p, p, points.len()) }
+        }
     };
 }
 #[cfg(target_arch = "x86_64")]
@@ -1040,11 +1054,20 @@ macro_rules! four_points {
     }};
 }
 
-/// The matrix entries for the three output patterns: `[pattern][column]`, lanes by row.
+/// The matrix entries for output registers whose lanes hold the rows `rows`: `[register]
+/// [column]`, lanes by row.
 #[cfg(target_arch = "x86_64")]
-fn pattern_columns(m: &[[f32; 4]; 4]) -> [[[f32; 4]; 4]; 3] {
-    const ROWS: [[usize; 4]; 3] = [[0, 1, 2, 0], [1, 2, 0, 1], [2, 0, 1, 2]];
-    ROWS.map(|rows| core::array::from_fn(|j| rows.map(|r| m[j][r])))
+fn row_columns<T: Copy, const L: usize, const K: usize>(
+    m: &[[T; 4]; 4],
+    rows: [[usize; L]; K],
+) -> [[[T; L]; 4]; K] {
+    rows.map(|rows| core::array::from_fn(|j| rows.map(|r| m[j][r])))
+}
+
+/// The matrix entries for the three output patterns of four lanes: `[pattern][column]`.
+#[cfg(target_arch = "x86_64")]
+fn pattern_columns<T: Copy>(m: &[[T; 4]; 4]) -> [[[T; 4]; 4]; 3] {
+    row_columns(m, [[0, 1, 2, 0], [1, 2, 0, 1], [2, 0, 1, 2]])
 }
 
 /// The SSE2 loop over blocks of four points; returns how many points it did.
@@ -1106,10 +1129,7 @@ unsafe fn affine_points_avx2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, 
     unsafe {
         const ROWS: [[usize; 8]; 3] =
             [[0, 1, 2, 0, 1, 2, 0, 1], [2, 0, 1, 2, 0, 1, 2, 0], [1, 2, 0, 1, 2, 0, 1, 2]];
-        let col = ROWS.map(|rows| {
-            let c: [[f32; 8]; 4] = core::array::from_fn(|j| rows.map(|r| m[j][r]));
-            c.map(|v| _mm256_loadu_ps(v.as_ptr()))
-        });
+        let col = row_columns(m, ROWS).map(|c| c.map(|v| _mm256_loadu_ps(v.as_ptr())));
         let idx = |i: [i32; 8]| _mm256_setr_epi32(i[0], i[1], i[2], i[3], i[4], i[5], i[6], i[7]);
         let perm = |v: __m256, i: __m256i| _mm256_permutevar8x32_ps(v, i);
         // a = x0 y0 z0 x1 y1 z1 x2 y2, b = z2 x3 y3 z3 x4 y4 z4 x5, c = y5 z5 x6 y6 z6 x7 y7 z7.
@@ -1154,47 +1174,139 @@ unsafe fn affine_points_avx2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, 
     }
 }
 
+/// [`affine_points`] for `f64`: the same order of operations, so the same bits as
+/// `Real::mat4_affine_point`. AVX2 when the CPU has it (checked at run time), else point by
+/// point: an SSE2 loop (two points in three registers, nine shuffles) measured slower than
+/// the scalar code (2.6 against 2.2 ns a point), so there is none.
+///
+/// # Safety
+/// As for [`affine_points`].
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) unsafe fn affine_points_f64(m: &[[f64; 4]; 4], src: *const f64, dst: *mut f64, n: usize) {
+    // SAFETY: forwarded from the caller; AVX2 only when detected.
+    unsafe {
+        let done = if n >= 4 && std::is_x86_feature_detected!("avx2") {
+            affine_points_f64_avx2(m, src, dst, n)
+        } else {
+            0
+        };
+        for i in done..n {
+            let p = [*src.add(3 * i), *src.add(3 * i + 1), *src.add(3 * i + 2)];
+            let [x, y, z] = <f64 as crate::Real>::mat4_affine_point(m, p);
+            *dst.add(3 * i) = x;
+            *dst.add(3 * i + 1) = y;
+            *dst.add(3 * i + 2) = z;
+        }
+    }
+}
+
+/// The AVX2 loop over blocks of four points: output register k holds doubles 4k to 4k + 3,
+/// rows (0, 1, 2, 0), (1, 2, 0, 1), (2, 0, 1, 2) of points (0, 0, 0, 1), (1, 1, 2, 2),
+/// (2, 3, 3, 3). Each coordinate is broadcast from memory (a load, no shuffle unit) and the
+/// lanes of two points are joined by a blend: twelve broadcasts and nine blends per four
+/// points. (Whole-register loads and `vpermpd`s, as the f32 loop does, were rewritten by the
+/// compiler into fourteen shuffles per block, all on the one shuffle port: 1.4 ns a point
+/// against 0.9.) Returns how many points it did.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn affine_points_f64_avx2(m: &[[f64; 4]; 4], src: *const f64, dst: *mut f64, n: usize) -> usize {
+    use core::arch::x86_64::*;
+    // SAFETY: AVX2 is enabled by the caller's detection; pointers valid for `n` points, and
+    // each block is read before it is written.
+    unsafe {
+        let col = pattern_columns(m).map(|c| c.map(|v| _mm256_loadu_pd(v.as_ptr())));
+        let row = |k: usize, x: __m256d, y: __m256d, z: __m256d| {
+            let c = &col[k];
+            _mm256_add_pd(
+                _mm256_add_pd(
+                    _mm256_add_pd(_mm256_mul_pd(c[0], x), _mm256_mul_pd(c[1], y)),
+                    _mm256_mul_pd(c[2], z),
+                ),
+                c[3],
+            )
+        };
+        let blocks = n / 4;
+        for i in 0..blocks {
+            let (s, d) = (src.add(12 * i), dst.add(12 * i));
+            // b[c][p]: coordinate c of point p in every lane.
+            let b: [[__m256d; 4]; 3] =
+                core::array::from_fn(|c| core::array::from_fn(|p| _mm256_broadcast_sd(&*s.add(3 * p + c))));
+            let o0 = row(
+                0,
+                _mm256_blend_pd::<0b1000>(b[0][0], b[0][1]),
+                _mm256_blend_pd::<0b1000>(b[1][0], b[1][1]),
+                _mm256_blend_pd::<0b1000>(b[2][0], b[2][1]),
+            );
+            let o1 = row(
+                1,
+                _mm256_blend_pd::<0b1100>(b[0][1], b[0][2]),
+                _mm256_blend_pd::<0b1100>(b[1][1], b[1][2]),
+                _mm256_blend_pd::<0b1100>(b[2][1], b[2][2]),
+            );
+            let o2 = row(
+                2,
+                _mm256_blend_pd::<0b1110>(b[0][2], b[0][3]),
+                _mm256_blend_pd::<0b1110>(b[1][2], b[1][3]),
+                _mm256_blend_pd::<0b1110>(b[2][2], b[2][3]),
+            );
+            _mm256_storeu_pd(d, o0);
+            _mm256_storeu_pd(d.add(4), o1);
+            _mm256_storeu_pd(d.add(8), o2);
+        }
+        4 * blocks
+    }
+}
+
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
 
-    /// Each batch loop on its own (the dispatcher picks only the best one the CPU has), against
-    /// the scalar point transform, bit for bit, for every length up to 40 and every start.
+    type Loop<T> = unsafe fn(&[[T; 4]; 4], *const T, *mut T, usize) -> usize;
+
+    /// Each loop (name, function, block size) on its own against the scalar point transform,
+    /// bit for bit, for every length up to 40 and every start; nothing written past its blocks.
+    fn loops_match_single_points<T: crate::Real>(loops: &[(&str, Loop<T>, usize)]) {
+        let m = [[0.9, 0.1, -0.2, 0.0], [0.2, -1.1, 0.3, 0.0], [-0.1, 0.4, 1.7, 0.0], [3.0, -4.0, 5.5, 1.0]]
+            .map(|c| c.map(T::from_f64));
+        let src: Vec<T> = (0..3 * 48).map(|i| T::from_f64(((i * 37 % 101) as f64 - 50.0) * 0.37)).collect();
+        let bits = |v: &[T]| v.iter().map(|x| x.to_f64().to_bits()).collect::<Vec<_>>();
+        for &(name, f, block) in loops {
+            for start in 0..8 {
+                for n in 0..=40 {
+                    let s = &src[3 * start..3 * (start + n)];
+                    let mut out = vec![T::NAN; 3 * n + 3];
+                    // SAFETY: `s` holds n points, `out` more; the loop's feature was detected.
+                    let done = unsafe { f(&m, s.as_ptr(), out.as_mut_ptr(), n) };
+                    assert_eq!(done, n / block * block, "{name}");
+                    for i in 0..done {
+                        let e = T::mat4_affine_point(&m, [s[3 * i], s[3 * i + 1], s[3 * i + 2]]);
+                        assert_eq!(bits(&out[3 * i..3 * i + 3]), bits(&e), "{name}");
+                    }
+                    assert!(out[3 * done..].iter().all(|v| v.is_nan()), "{name} wrote past its blocks");
+                }
+            }
+        }
+    }
+
+    /// Each f32 batch loop on its own (the dispatcher picks only the best one the CPU has).
     #[test]
     fn every_batch_loop_matches_single_points() {
-        let m = [[0.9, 0.1, -0.2, 0.0], [0.2, -1.1, 0.3, 0.0], [-0.1, 0.4, 1.7, 0.0], [3.0, -4.0, 5.5, 1.0]];
-        let src: Vec<f32> = (0..3 * 48).map(|i| ((i * 37 % 101) as f32 - 50.0) * 0.37).collect();
-        type Loop = unsafe fn(&[[f32; 4]; 4], *const f32, *mut f32, usize) -> usize;
-        let mut loops: Vec<(&str, Loop, usize)> = vec![("sse2", affine_points_sse2, 4)];
+        let mut loops: Vec<(&str, Loop<f32>, usize)> = vec![("sse2", affine_points_sse2, 4)];
         if std::is_x86_feature_detected!("avx") {
             loops.push(("avx", affine_points_avx, 8));
         }
         if std::is_x86_feature_detected!("avx2") {
             loops.push(("avx2", affine_points_avx2, 8));
         }
-        for (name, f, block) in loops {
-            for start in 0..8 {
-                for n in 0..=40 {
-                    let s = &src[3 * start..3 * (start + n)];
-                    let mut out = vec![f32::NAN; 3 * n + 3];
-                    // SAFETY: `s` holds n points, `out` more; the loop's feature was detected.
-                    let done = unsafe { f(&m, s.as_ptr(), out.as_mut_ptr(), n) };
-                    assert_eq!(done, n / block * block, "{name}");
-                    for i in 0..done {
-                        let e = <f32 as crate::Real>::mat4_affine_point(
-                            &m,
-                            [s[3 * i], s[3 * i + 1], s[3 * i + 2]],
-                        );
-                        let g = &out[3 * i..3 * i + 3];
-                        assert_eq!(
-                            g.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
-                            e.map(f32::to_bits),
-                            "{name}"
-                        );
-                    }
-                    assert!(out[3 * done..].iter().all(|v| v.is_nan()), "{name} wrote past its blocks");
-                }
-            }
+        loops_match_single_points(&loops);
+    }
+
+    /// The same for the f64 loop.
+    #[test]
+    fn every_f64_batch_loop_matches_single_points() {
+        if std::is_x86_feature_detected!("avx2") {
+            loops_match_single_points::<f64>(&[("avx2", affine_points_f64_avx2, 4)]);
         }
     }
 }

@@ -96,21 +96,45 @@ proptest! {
     #[test]
     fn batch_transform_matches_single_points(pts in prop::collection::vec(prop::array::uniform3(any_f32()), 0..40),
                                              s in 0.5..2.0f32, d in prop::array::uniform3(-10.0..10.0f32)) {
-        let t = frames::Transform::translation(frames::Vec3::from_array(d))
-            * frames::Transform::rotation_axis(0.7, frames::Vec3::new(1.0, 2.0, 3.0)).unwrap()
-            * frames::Transform::uniform_scaling(s).unwrap();
-        let mut out = vec![[0.0f32; 3]; pts.len()];
-        prop_assert_eq!(t.transform_points(&pts, &mut out), pts.len());
-        let mut in_place = pts.clone();
-        t.transform_points_in_place(&mut in_place);
-        for ((p, o), q) in pts.iter().zip(&out).zip(&in_place) {
-            let single = (t * frames::Point3::from_array(*p)).to_array();
-            for k in 0..3 {
-                prop_assert!(single[k].to_bits() == o[k].to_bits() || (single[k].is_nan() && o[k].is_nan()));
-                prop_assert!(single[k].to_bits() == q[k].to_bits() || (single[k].is_nan() && q[k].is_nan()));
-            }
+        batch_agrees(&pts, s, d)?;
+    }
+
+    /// The f64 loop, on the same points widened and some scaled to f64-only magnitudes.
+    #[test]
+    fn f64_batch_transform_matches_single_points(pts in prop::collection::vec(prop::array::uniform3(any_f32()), 0..40),
+                                                 s in 0.5..2.0f64, d in prop::array::uniform3(-10.0..10.0f64),
+                                                 scale in prop_oneof![Just(1.0f64), Just(1e-300), Just(1e300)]) {
+        let pts: Vec<[f64; 3]> = pts.iter().map(|p| p.map(|v| f64::from(v) * scale)).collect();
+        batch_agrees(&pts, s, d)?;
+    }
+}
+
+/// `transform_points` and `transform_points_in_place` against single points, bit for bit (any
+/// NaN counts as the same), for a translation · rotation · scaling.
+fn batch_agrees<T: frames::Real>(pts: &[[T; 3]], s: T, d: [T; 3]) -> Result<(), TestCaseError> {
+    let axis = frames::Vector::<T>::new(T::from_f64(1.0), T::from_f64(2.0), T::from_f64(3.0));
+    let t = frames::Affine::<T>::translation(frames::Vector::from_array(d))
+        * frames::Affine::<T>::rotation_axis(T::from_f64(0.7), axis).unwrap()
+        * frames::Affine::<T>::uniform_scaling(s).unwrap();
+    let mut out = vec![[T::ZERO; 3]; pts.len()];
+    prop_assert_eq!(t.transform_points(pts, &mut out), pts.len());
+    let mut in_place = pts.to_vec();
+    t.transform_points_in_place(&mut in_place);
+    let same = |a: T, b: T| a.to_f64().to_bits() == b.to_f64().to_bits() || (a.is_nan() && b.is_nan());
+    for ((p, o), q) in pts.iter().zip(&out).zip(&in_place) {
+        let single = (t * frames::Point::<T>::from_array(*p)).to_array();
+        for k in 0..3 {
+            prop_assert!(
+                same(single[k], o[k]) && same(single[k], q[k]),
+                "{:?}: {:?} {:?} {:?}",
+                p,
+                single,
+                o,
+                q
+            );
         }
     }
+    Ok(())
 }
 
 fn matrix_entry() -> impl Strategy<Value = f32> {
