@@ -11,7 +11,7 @@ import os
 import sys
 
 CRATES = ["frames", "frames, point by point", "frames, rayon (2 threads)", "glam", "nalgebra", "cgmath", "ultraviolet",
-          "ultraviolet Vec3x8", "euclid", "memcpy (bandwidth)"]
+          "ultraviolet Vec3x8", "ultraviolet DVec3x4", "euclid", "memcpy (bandwidth)"]
 COLOURS = {"frames": "#d62728", "frames, point by point": "#e377c2", "glam": "#1f77b4", "nalgebra": "#2ca02c", "cgmath": "#9467bd",
            "ultraviolet": "#ff7f0e", "euclid": "#8c564b", "memcpy (bandwidth)": "#7f7f7f"}
 
@@ -105,12 +105,15 @@ def main():
     results = load(a.criterion)
     if not results:
         sys.exit(f"no criterion results under {a.criterion}: run cargo bench first")
-    singles = [g for g in results if not g.startswith(("transform 1", "compose"))]
-    batches = [g for g in results if g.startswith(("transform 1", "compose"))]
-    order = sorted(singles, key=lambda g: (g.startswith("f64"), g)) + sorted(batches)
+    def is_batch(g):
+        return g.removeprefix("f64 ").startswith(("transform 1", "compose"))
+
+    singles = [g for g in results if not is_batch(g)]
+    batches = [g for g in results if is_batch(g)]
+    order = sorted(singles, key=lambda g: (g.startswith("f64"), g)) + sorted(batches, key=lambda g: (g.startswith("f64"), g))
     print(table(results, sorted(singles, key=lambda g: (g.startswith("f64"), g))))
     print()
-    print(table(results, sorted(batches)))
+    print(table(results, sorted(batches, key=lambda g: (g.startswith("f64"), g))))
     if a.svg:
         svg(results, [g for g in order if "glam" in results[g]], a.svg)
 
