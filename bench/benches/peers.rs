@@ -149,7 +149,6 @@ fn batches(c: &mut Criterion) {
     g.finish();
 }
 
-
 /// The f32 single operations (`suite.rs`).
 mod single {
     #![allow(clippy::useless_conversion)]
@@ -183,15 +182,20 @@ mod double {
     type R = f64;
     const PREFIX: &str = "f64 ";
     mod fr {
-        pub use frames::{DMat3 as Mat3, DMat4 as Mat4, DPoint3 as Point3, DQuat as Quat, DTransform as Transform, DVec3 as Vec3, DVec4 as Vec4};
+        pub use frames::{
+            DMat3 as Mat3, DMat4 as Mat4, DPoint3 as Point3, DQuat as Quat, DTransform as Transform,
+            DVec3 as Vec3, DVec4 as Vec4,
+        };
     }
     mod gl {
-        pub use glam::{DAffine3 as Affine, DMat3 as Mat3, DMat4 as Mat4, DQuat as Quat, DVec3 as Vec3, DVec4 as Vec4};
+        pub use glam::{
+            DAffine3 as Affine, DMat3 as Mat3, DMat4 as Mat4, DQuat as Quat, DVec3 as Vec3, DVec4 as Vec4,
+        };
     }
     mod uv {
         pub use ultraviolet::{
-            DBivec3 as Bivec3, DMat3 as Mat3, DMat3x4 as Mat3x, DMat4 as Mat4, DRotor3 as Rotor3, DVec3 as Vec3,
-            DVec3x4 as Vec3x, DVec4 as Vec4,
+            DBivec3 as Bivec3, DMat3 as Mat3, DMat3x4 as Mat3x, DMat4 as Mat4, DRotor3 as Rotor3,
+            DVec3 as Vec3, DVec3x4 as Vec3x, DVec4 as Vec4,
         };
     }
     const LANES: usize = 4;

@@ -795,4 +795,64 @@ fn main() {
             |(a, b, t)| sink(naq(a).try_slerp(&naq(b), *t, 1e-6)),
         );
     }
+    // The f64 rows where a criterion run put glam or another peer ahead of frames.
+    if on("f64-more") {
+        let m64: Vec<([f64; 16], [f64; 16])> = (0..INPUTS)
+            .map(|i| {
+                (wide(&general[i]).try_into().unwrap(), wide(&general[(i + 1) % INPUTS]).try_into().unwrap())
+            })
+            .collect();
+        let cg = |m: &[f64; 16]| -> cgmath::Matrix4<f64> { *<&cgmath::Matrix4<f64>>::from(m) };
+        let fr = |(a, b): &([f64; 16], [f64; 16])| {
+            sink(frames::DMat4::from_cols_array(*a) * frames::DMat4::from_cols_array(*b))
+        };
+        versus("f64 mat4 multiply", "cgmath", &m64, fr, |(a, b)| sink(cg(a) * cg(b)));
+        ab(
+            "f64 mat4 determinant",
+            &m64,
+            |(a, _)| sink(frames::DMat4::from_cols_array(*a).determinant()),
+            |(a, _)| sink(glam::DMat4::from_cols_array(a).determinant()),
+        );
+        ab(
+            "f64 mat4 x vec4",
+            &m64,
+            |(a, b)| sink(frames::DMat4::from_cols_array(*a) * frames::DVec4::new(b[0], b[1], b[2], b[3])),
+            |(a, b)| sink(glam::DMat4::from_cols_array(a) * glam::DVec4::new(b[0], b[1], b[2], b[3])),
+        );
+        let a64: Vec<[f64; 16]> = affine.iter().map(|m| wide(m).try_into().unwrap()).collect();
+        let tr: Vec<((frames::DTransform, glam::DAffine3), [f64; 3])> = a64
+            .iter()
+            .map(|m| {
+                let f = frames::DTransform::from_matrix(frames::DMat4::from_cols_array(*m)).unwrap();
+                let g = glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m));
+                ((f, g), [m[12] * 0.1, m[13] * 0.2, m[14] * 0.3])
+            })
+            .collect();
+        ab("f64 transform inverse", &tr, |((f, _), _)| sink(f.inverse()), |((_, g), _)| sink(g.inverse()));
+        ab(
+            "f64 transform point",
+            &tr,
+            |((f, _), p)| sink(*f * frames::DPoint3::from_array(*p)),
+            |((_, g), p)| sink(g.transform_point3(glam::DVec3::from_array(*p))),
+        );
+        let q64: Vec<(frames::DQuat, frames::DQuat)> =
+            quats.iter().map(|(a, b, _)| (a.cast::<f64>(), b.cast::<f64>())).collect();
+        let gq = |q: &frames::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        let cq = |q: &frames::DQuat| cgmath::Quaternion::new(q.w, q.x, q.y, q.z);
+        ab(
+            "f64 quat to mat3",
+            &q64,
+            |(a, _)| sink(a.to_mat3()),
+            |(a, _)| sink(glam::DMat3::from_quat(gq(a))),
+        );
+        versus(
+            "f64 quat to mat3",
+            "cgmath",
+            &q64,
+            |(a, _)| sink(a.to_mat3()),
+            |(a, _)| sink(cgmath::Matrix3::from(cq(a))),
+        );
+        ab("f64 quat multiply", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(gq(a) * gq(b)));
+        versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));
+    }
 }

@@ -40,9 +40,7 @@ pub fn points(c: &mut Criterion, rng: &mut Rng) {
             })
         });
         // ultraviolet's wide types: LANES points to structure-of-arrays and back.
-        let col = |j: usize| {
-            uv::Vec3x::splat(uv::Vec3::new(m[4 * j], m[4 * j + 1], m[4 * j + 2]))
-        };
+        let col = |j: usize| uv::Vec3x::splat(uv::Vec3::new(m[4 * j], m[4 * j + 1], m[4 * j + 2]));
         let um = uv::Mat3x::new(col(0), col(1), col(2));
         let ut = uv::Vec3x::splat(uv::Vec3::new(m[12], m[13], m[14]));
         g.bench_function(UV_WIDE, |b| {

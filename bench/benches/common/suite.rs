@@ -142,10 +142,7 @@ pub fn transforms(c: &mut Criterion) {
     let fr: Vec<(fr::Transform, fr::Point3)> = data
         .iter()
         .map(|(m, p)| {
-            (
-                fr::Transform::from_matrix(fr::Mat4::from_cols_array(*m)).unwrap(),
-                fr::Point3::from_array(*p),
-            )
+            (fr::Transform::from_matrix(fr::Mat4::from_cols_array(*m)).unwrap(), fr::Point3::from_array(*p))
         })
         .collect();
     run(&mut g, "frames", &fr, |(t, p)| *t * *p);
@@ -217,8 +214,7 @@ pub fn transforms(c: &mut Criterion) {
         inputs!(rng, INPUTS, |r: &mut Rng| (w(r.v3()), w(r.axis()), wf(r.f()) * 3.0));
     run(&mut g, "frames", &params, |(p0, u, a)| {
         // the library's constructor for the lecture's C (closed form, with its inverse)
-        fr::Transform::rotation_about(*a, fr::Vec3::from_array(*u), fr::Point3::from_array(*p0))
-            .unwrap()
+        fr::Transform::rotation_about(*a, fr::Vec3::from_array(*u), fr::Point3::from_array(*p0)).unwrap()
     });
     run(&mut g, "glam", &params, |(p0, u, a)| {
         let d = gl::Vec3::from_array(*p0);
@@ -241,13 +237,8 @@ pub fn transforms(c: &mut Criterion) {
     });
     run(&mut g, "ultraviolet", &params, |(p0, u, a)| {
         let d = uv::Vec3::from(*p0);
-        let r = uv::Rotor3::from_angle_plane(
-            *a,
-            uv::Bivec3::from_normalized_axis(uv::Vec3::from(*u)),
-        );
-        uv::Mat4::from_translation(d)
-            * r.into_matrix().into_homogeneous()
-            * uv::Mat4::from_translation(-d)
+        let r = uv::Rotor3::from_angle_plane(*a, uv::Bivec3::from_normalized_axis(uv::Vec3::from(*u)));
+        uv::Mat4::from_translation(d) * r.into_matrix().into_homogeneous() * uv::Mat4::from_translation(-d)
     });
     run(&mut g, "euclid", &params, |(p0, u, a)| {
         let d = euclid::default::Vector3D::new(p0[0], p0[1], p0[2]);
@@ -310,10 +301,7 @@ pub fn quats(c: &mut Criterion) {
         .iter()
         .map(|d| {
             let r = |v: [R; 3], t: R| {
-                uv::Rotor3::from_angle_plane(
-                    t,
-                    uv::Bivec3::from_normalized_axis(uv::Vec3::from(v)),
-                )
+                uv::Rotor3::from_angle_plane(t, uv::Bivec3::from_normalized_axis(uv::Vec3::from(v)))
             };
             let a = r(d.0, d.1);
             (a, r(d.2, d.3), uv::Vec3::from(d.4), d.5, a.into_matrix())
@@ -366,10 +354,7 @@ pub fn quats(c: &mut Criterion) {
         )
     });
     run(&mut g, "ultraviolet", &data, |d| {
-        uv::Rotor3::from_angle_plane(
-            d.1,
-            uv::Bivec3::from_normalized_axis(uv::Vec3::from(d.0)),
-        )
+        uv::Rotor3::from_angle_plane(d.1, uv::Bivec3::from_normalized_axis(uv::Vec3::from(d.0)))
     });
     run(&mut g, "euclid", &data, |d| {
         euclid::default::Rotation3D::around_axis(
@@ -409,18 +394,15 @@ pub fn quats(c: &mut Criterion) {
 pub fn vectors(c: &mut Criterion) {
     let mut rng = Rng(4);
     let data: Vec<([R; 3], [R; 3])> = inputs!(rng, INPUTS, |r: &mut Rng| (w(r.v3()), w(r.v3())));
-    let fr: Vec<_> =
-        data.iter().map(|(a, b)| (fr::Vec3::from_array(*a), fr::Vec3::from_array(*b))).collect();
-    let gl: Vec<_> =
-        data.iter().map(|(a, b)| (gl::Vec3::from_array(*a), gl::Vec3::from_array(*b))).collect();
+    let fr: Vec<_> = data.iter().map(|(a, b)| (fr::Vec3::from_array(*a), fr::Vec3::from_array(*b))).collect();
+    let gl: Vec<_> = data.iter().map(|(a, b)| (gl::Vec3::from_array(*a), gl::Vec3::from_array(*b))).collect();
     let na: Vec<_> = data
         .iter()
         .map(|(a, b)| (nalgebra::Vector3::from_column_slice(a), nalgebra::Vector3::from_column_slice(b)))
         .collect();
     let cg: Vec<_> =
         data.iter().map(|(a, b)| (cgmath::Vector3::from(*a), cgmath::Vector3::from(*b))).collect();
-    let uv: Vec<_> =
-        data.iter().map(|(a, b)| (uv::Vec3::from(*a), uv::Vec3::from(*b))).collect();
+    let uv: Vec<_> = data.iter().map(|(a, b)| (uv::Vec3::from(*a), uv::Vec3::from(*b))).collect();
     let eu: Vec<_> = data
         .iter()
         .map(|(a, b)| {

@@ -457,6 +457,17 @@ proptest! {
         prop_assert!(same(m.determinant(), m.determinant_scalar()));
     }
 
+    /// The f64 kernel, on f32 values widened and scaled to f64-only magnitudes.
+    #[test]
+    fn f64_determinant_matches_the_scalar_reference(
+        a in prop::array::uniform16(any_f32()),
+        scale in prop_oneof![Just(1.0f64), Just(1e-100), Just(1e100), -1e10f64..1e10],
+    ) {
+        let m = frames::DMat4::from_cols_array(a.map(|v| f64::from(v) * scale));
+        let (g, e) = (m.determinant(), m.determinant_scalar());
+        prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
+    }
+
     #[test]
     fn quaternion_product_matches_the_scalar_order(a in prop::array::uniform4(any_f32()), b in prop::array::uniform4(any_f32())) {
         let (p, q) = (frames::Quat::new(a[3], a[0], a[1], a[2]), frames::Quat::new(b[3], b[0], b[1], b[2]));
