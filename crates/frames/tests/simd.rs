@@ -1,11 +1,33 @@
 //! The SIMD kernels agree with the scalar arithmetic bit for bit: same operations, same
 //! order. (On targets without the SSE2 kernels this tests the scalar code against itself.)
 
-use frames::{Mat3, Mat4, Vec4};
+use frames::{Mat3, Mat4};
 use proptest::prelude::*;
 
-fn scalar_mul_vec4(m: &[[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
+fn scalar_mul_vec4<T: frames::Real>(m: &[[T; 4]; 4], v: [T; 4]) -> [T; 4] {
     core::array::from_fn(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2] + m[3][i] * v[3])
+}
+
+/// The same bits, or both NaN (payloads may differ), in either precision.
+fn same_bits<T: frames::Real>(g: T, e: T) -> bool {
+    g.to_f64().to_bits() == e.to_f64().to_bits() || (g.is_nan() && e.is_nan())
+}
+
+/// `Matrix4 * Matrix4` and `Matrix4 * Vector4` (the kernels) against the scalar order.
+fn products_agree<T: frames::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
+    let (ma, mb) = (frames::Matrix4::from_cols_array(a), frames::Matrix4::from_cols_array(b));
+    let expected: [[T; 4]; 4] = mb.m.map(|col| scalar_mul_vec4(&ma.m, col));
+    let got = (ma * mb).m;
+    for (g, e) in got.iter().flatten().zip(expected.iter().flatten()) {
+        prop_assert!(same_bits(*g, *e), "{:?} vs {:?}", g, e);
+    }
+    let v = [b[0], b[5], b[10], b[15]];
+    let got = (ma * frames::Vector4::from_array(v)).to_array();
+    let expected = scalar_mul_vec4(&ma.m, v);
+    for (g, e) in got.iter().zip(&expected) {
+        prop_assert!(same_bits(*g, *e), "{:?} vs {:?}", g, e);
+    }
+    Ok(())
 }
 
 fn any_f32() -> impl Strategy<Value = f32> {
@@ -21,19 +43,18 @@ proptest! {
 
     #[test]
     fn mat4_products_match_the_scalar_order(a in prop::array::uniform16(any_f32()), b in prop::array::uniform16(any_f32())) {
-        let (ma, mb) = (Mat4::from_cols_array(a), Mat4::from_cols_array(b));
-        let expected: [[f32; 4]; 4] = mb.m.map(|col| scalar_mul_vec4(&ma.m, col));
-        let got = (ma * mb).m;
-        // NaN payloads may differ; compare NaN-ness, and bits elsewhere (including the sign of 0).
-        for (g, e) in got.iter().flatten().zip(expected.iter().flatten()) {
-            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
-        }
-        let v = [b[0], b[5], b[10], b[15]];
-        let got = (ma * Vec4::from_array(v)).to_array();
-        let expected = scalar_mul_vec4(&ma.m, v);
-        for (g, e) in got.iter().zip(&expected) {
-            prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()));
-        }
+        products_agree(a, b)?;
+    }
+
+    /// In f64 (the generic code: an SSE2 kernel measured slower than it), on f32 values
+    /// widened and scaled to f64-only magnitudes.
+    #[test]
+    fn f64_mat4_products_match_the_scalar_order(
+        a in prop::array::uniform16(any_f32()),
+        b in prop::array::uniform16(any_f32()),
+        scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200)],
+    ) {
+        products_agree(a.map(|v| f64::from(v) * scale), b.map(f64::from))?;
     }
 
     #[test]
@@ -107,6 +128,33 @@ proptest! {
         let pts: Vec<[f64; 3]> = pts.iter().map(|p| p.map(|v| f64::from(v) * scale)).collect();
         batch_agrees(&pts, s, d)?;
     }
+}
+
+/// Composition of transforms (the affine-product kernel's one user: it multiplies both
+/// matrices) against the scalar order: columns A·bⱼ for j < 3 and A·b₃ + a₃, each
+/// ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
+fn affine_products_agree<T: frames::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
+    let t = |m: [T; 16]| frames::Affine::<T>::from_matrix(frames::Matrix4::from_cols_array(m));
+    let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
+    let product = |a: [[T; 4]; 4], b: [[T; 4]; 4]| -> [T; 16] {
+        let mut m = [T::ZERO; 16];
+        for j in 0..4 {
+            for i in 0..3 {
+                let s = a[0][i] * b[j][0] + a[1][i] * b[j][1] + a[2][i] * b[j][2];
+                m[4 * j + i] = if j == 3 { s + a[3][i] } else { s };
+            }
+        }
+        m[15] = T::ONE;
+        m
+    };
+    let c = ta * tb;
+    let expected =
+        [product(ta.matrix().m, tb.matrix().m), product(tb.inverse_matrix().m, ta.inverse_matrix().m)];
+    for (got, e) in [c.matrix(), c.inverse_matrix()].iter().zip(&expected) {
+        let g = got.to_cols_array();
+        prop_assert!(g.iter().zip(e).all(|(g, e)| same_bits(*g, *e)), "{:?} vs {:?}", g, e);
+    }
+    Ok(())
 }
 
 /// `transform_points` and `transform_points_in_place` against single points, bit for bit (any
@@ -353,26 +401,18 @@ proptest! {
 
     #[test]
     fn affine_products_match_the_scalar_order(a in affine_f32(), b in affine_f32()) {
-        // Through `Transform`, the kernel's one user: composition multiplies both matrices.
-        let t = |m: [f32; 16]| frames::Transform::from_matrix(Mat4::from_cols_array(m));
-        let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
-        // Columns A·bⱼ for j < 3 and A·b₃ + a₃, each ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
-        let product = |a: [[f32; 4]; 4], b: [[f32; 4]; 4]| -> [f32; 16] {
-            let mut m = [0.0f32; 16];
-            for j in 0..4 {
-                for i in 0..3 {
-                    let s = a[0][i] * b[j][0] + a[1][i] * b[j][1] + a[2][i] * b[j][2];
-                    m[4 * j + i] = if j == 3 { s + a[3][i] } else { s };
-                }
-            }
-            m[15] = 1.0;
-            m
-        };
-        let c = ta * tb;
-        let expected = [product(ta.matrix().m, tb.matrix().m), product(tb.inverse_matrix().m, ta.inverse_matrix().m)];
-        for (got, e) in [c.matrix(), c.inverse_matrix()].iter().zip(&expected) {
-            prop_assert_eq!(bits(got.to_cols_array()), bits(*e));
+        affine_products_agree(a, b)?;
+    }
+
+    /// In f64 (the generic code), on the same matrices widened, some scaled to f64-only
+    /// magnitudes.
+    #[test]
+    fn f64_affine_products_match_the_scalar_order(a in affine_f32(), b in affine_f32(), scale in prop_oneof![Just(1.0f64), Just(1e-150), Just(1e150)]) {
+        let mut a = a.map(f64::from);
+        for v in &mut a[..15] {
+            *v *= scale;
         }
+        affine_products_agree(a, b.map(f64::from))?;
     }
 
     #[test]
