@@ -853,6 +853,18 @@ fn main() {
             |(a, _)| sink(cgmath::Matrix3::from(cq(a))),
         );
         ab("f64 quat multiply", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(gq(a) * gq(b)));
+        let ax64: Vec<([f64; 3], f64)> =
+            axes.iter().map(|(u, a)| (wide(u).try_into().unwrap(), f64::from(*a))).collect();
+        versus(
+            "f64 quat from axis-angle",
+            "nalgebra",
+            &ax64,
+            |(u, a)| sink(frames::DQuat::from_axis_angle(frames::DVec3::from_array(*u), *a).ok()),
+            |(u, a)| {
+                let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::from(*u));
+                sink(nalgebra::UnitQuaternion::from_axis_angle(&axis, *a))
+            },
+        );
         versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));
     }
 }
