@@ -41,7 +41,7 @@ impl Rng {
     }
     /// A well-conditioned affine matrix: rotation · scale + shift, column-major.
     fn affine(&mut self) -> [f32; 16] {
-        let q = frames::Quat::from_axis_angle(frames::Vec3::from_array(self.axis()), self.f() * 3.0).unwrap();
+        let q = frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(self.axis()), self.f() * 3.0).unwrap();
         let r = q.to_mat3().to_cols_array();
         let s = [1.0 + self.f().abs(), 1.0 + self.f().abs(), 1.0 + self.f().abs()];
         let t = self.v3().map(|c| c * 10.0);
@@ -118,15 +118,15 @@ fn batches(c: &mut Criterion) {
         (0..100_000).map(|_| (rng.v3(), rng.axis(), rng.f() * 3.0, 1.0 + rng.f().abs())).collect();
     let mut g = settings(c, "compose 100000 model matrices");
     g.throughput(Throughput::Elements(100_000));
-    let mut out_fr = vec![frames::Mat4::IDENTITY; params.len()];
+    let mut out_fr = vec![frames3d::Mat4::IDENTITY; params.len()];
     g.bench_function("frames", |b| {
         b.iter(|| {
             for (o, (t, u, a, s)) in out_fr.iter_mut().zip(&params) {
-                let q = frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).unwrap_or_default();
-                *o = frames::Mat4::from_scale_rotation_translation(
-                    frames::Vec3::splat(*s),
+                let q = frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
+                *o = frames3d::Mat4::from_scale_rotation_translation(
+                    frames3d::Vec3::splat(*s),
                     q,
-                    frames::Vec3::from_array(*t),
+                    frames3d::Vec3::from_array(*t),
                 );
             }
             black_box(&out_fr);
@@ -156,7 +156,7 @@ mod single {
     type R = f32;
     const PREFIX: &str = "";
     mod fr {
-        pub use frames::{Mat3, Mat4, Point3, Quat, Transform, Vec3, Vec4};
+        pub use frames3d::{Mat3, Mat4, Point3, Quat, Transform, Vec3, Vec4};
     }
     mod gl {
         pub use glam::{Affine3A as Affine, Mat3, Mat4, Quat, Vec3, Vec4};
@@ -182,7 +182,7 @@ mod double {
     type R = f64;
     const PREFIX: &str = "f64 ";
     mod fr {
-        pub use frames::{
+        pub use frames3d::{
             DMat3 as Mat3, DMat4 as Mat4, DPoint3 as Point3, DQuat as Quat, DTransform as Transform,
             DVec3 as Vec3, DVec4 as Vec4,
         };

@@ -86,8 +86,8 @@ fn main() {
     let mut f = rng();
     let axes: Vec<([f32; 3], f32)> = axes.into_iter().map(|(u, _)| (u, f() * 3.0)).collect();
     let quat =
-        |(u, a): ([f32; 3], f32)| frames::Quat::from_axis_angle(frames::Vec3::from_array(u), a).unwrap();
-    let quats: Vec<(frames::Quat, frames::Quat, f32)> =
+        |(u, a): ([f32; 3], f32)| frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(u), a).unwrap();
+    let quats: Vec<(frames3d::Quat, frames3d::Quat, f32)> =
         (0..INPUTS).map(|i| (quat(axes[i]), quat(axes[(i + 7) % INPUTS]), f().abs())).collect();
     // Affine: rotation · scale in [1, 2] + shift; general: the same with a perspective row.
     let affine: Vec<[f32; 16]> = (0..INPUTS)
@@ -111,14 +111,14 @@ fn main() {
             m
         })
         .collect();
-    let fq = |q: &frames::Quat| glam::Quat::from_xyzw(q.x, q.y, q.z, q.w);
+    let fq = |q: &frames3d::Quat| glam::Quat::from_xyzw(q.x, q.y, q.z, q.w);
 
     if on("affine-inverse") {
         ab(
             "affine inverse",
             &affine,
             |m| {
-                black_box(frames::Mat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(*m).inverse_affine().ok());
             },
             |m| {
                 black_box(glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(m)).inverse());
@@ -130,7 +130,7 @@ fn main() {
             "mat4 inverse",
             &general,
             |m| {
-                black_box(frames::Mat4::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat4::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).inverse());
@@ -144,7 +144,7 @@ fn main() {
             "mat3 inverse",
             &m3,
             |m| {
-                black_box(frames::Mat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 black_box(glam::Mat3::from_cols_array(m).inverse());
@@ -158,7 +158,7 @@ fn main() {
             "mat3 determinant",
             &m3,
             |m| {
-                black_box(frames::Mat3::from_cols_array(*m).determinant());
+                black_box(frames3d::Mat3::from_cols_array(*m).determinant());
             },
             |m| {
                 black_box(glam::Mat3::from_cols_array(m).determinant());
@@ -168,7 +168,7 @@ fn main() {
             "mat4 determinant",
             &general,
             |m| {
-                black_box(frames::Mat4::from_cols_array(*m).determinant());
+                black_box(frames3d::Mat4::from_cols_array(*m).determinant());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).determinant());
@@ -180,7 +180,7 @@ fn main() {
             "mat4 transpose",
             &general,
             |m| {
-                black_box(frames::Mat4::from_cols_array(*m).transpose());
+                black_box(frames3d::Mat4::from_cols_array(*m).transpose());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).transpose());
@@ -193,7 +193,7 @@ fn main() {
         ab(
             "mat4 multiply",
             &pairs,
-            |(a, b)| sink(frames::Mat4::from_cols_array(*a) * frames::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(frames3d::Mat4::from_cols_array(*a) * frames3d::Mat4::from_cols_array(*b)),
             |(a, b)| sink(glam::Mat4::from_cols_array(a) * glam::Mat4::from_cols_array(b)),
         );
     }
@@ -203,7 +203,7 @@ fn main() {
             "mat4 x vec4",
             &mv,
             |(m, v)| {
-                black_box(frames::Mat4::from_cols_array(*m) * frames::Vec4::from_array(*v));
+                black_box(frames3d::Mat4::from_cols_array(*m) * frames3d::Vec4::from_array(*v));
             },
             |(m, v)| {
                 black_box(glam::Mat4::from_cols_array(m) * glam::Vec4::from_array(*v));
@@ -216,7 +216,7 @@ fn main() {
             "quat from mat3",
             &rots,
             |m| {
-                black_box(frames::Quat::from_mat3(frames::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
             },
             |m| {
                 black_box(glam::Quat::from_mat3(&glam::Mat3::from_cols_array(m)));
@@ -228,7 +228,7 @@ fn main() {
             "quat from axis-angle",
             &axes,
             |(u, a)| {
-                black_box(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+                black_box(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
                 black_box(glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a));
@@ -255,10 +255,10 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames::Transform::rotation_about(
+                    frames3d::Transform::rotation_about(
                         *a,
-                        frames::Vec3::from_array(*u),
-                        frames::Point3::from_array(*p),
+                        frames3d::Vec3::from_array(*u),
+                        frames3d::Point3::from_array(*p),
                     )
                     .ok(),
                 );
@@ -274,10 +274,10 @@ fn main() {
         );
     }
     if on("transform") {
-        let fr: Vec<(frames::Transform, frames::Transform)> = (0..INPUTS)
+        let fr: Vec<(frames3d::Transform, frames3d::Transform)> = (0..INPUTS)
             .map(|i| {
                 let t = |m: &[f32; 16]| {
-                    frames::Transform::from_matrix(frames::Mat4::from_cols_array(*m)).unwrap()
+                    frames3d::Transform::from_matrix(frames3d::Mat4::from_cols_array(*m)).unwrap()
                 };
                 (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
             })
@@ -314,7 +314,7 @@ fn main() {
             "transform point",
             &points,
             |((f, _), p)| {
-                black_box(f.0 * frames::Point3::from_array(*p));
+                black_box(f.0 * frames3d::Point3::from_array(*p));
             },
             |((_, g), p)| {
                 black_box(g.0.transform_point3(glam::Vec3::from_array(*p)));
@@ -324,7 +324,7 @@ fn main() {
             "transform vector",
             &points,
             |((f, _), v)| {
-                black_box(f.0 * frames::Vec3::from_array(*v));
+                black_box(f.0 * frames3d::Vec3::from_array(*v));
             },
             |((_, g), v)| {
                 black_box(g.0.transform_vector3(glam::Vec3::from_array(*v)));
@@ -340,11 +340,11 @@ fn main() {
             "model matrix",
             &params,
             |(t, u, a, s)| {
-                let q = frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).unwrap_or_default();
-                sink(frames::Mat4::from_scale_rotation_translation(
-                    frames::Vec3::splat(*s),
+                let q = frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
+                sink(frames3d::Mat4::from_scale_rotation_translation(
+                    frames3d::Vec3::splat(*s),
                     q,
-                    frames::Vec3::from_array(*t),
+                    frames3d::Vec3::from_array(*t),
                 ));
             },
             |(t, u, a, s)| {
@@ -356,16 +356,16 @@ fn main() {
                 ));
             },
         );
-        let srt: Vec<(frames::Quat, [f32; 3], f32)> =
+        let srt: Vec<(frames3d::Quat, [f32; 3], f32)> =
             quats.iter().zip(&params).map(|(q, p)| (q.0, p.0, p.3)).collect();
         ab(
             "scale-rotation-shift",
             &srt,
             |(q, t, s)| {
-                sink(frames::Mat4::from_scale_rotation_translation(
-                    frames::Vec3::splat(*s),
+                sink(frames3d::Mat4::from_scale_rotation_translation(
+                    frames3d::Vec3::splat(*s),
                     *q,
-                    frames::Vec3::from_array(*t),
+                    frames3d::Vec3::from_array(*t),
                 ));
             },
             |(q, t, s)| {
@@ -400,7 +400,7 @@ fn main() {
             "checked: affine inverse",
             &affine,
             |m| {
-                black_box(frames::Mat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(*m).inverse_affine().ok());
             },
             |m| {
                 let m = glam::Mat4::from_cols_array(m);
@@ -420,7 +420,7 @@ fn main() {
             "checked: mat3 inverse",
             &m3,
             |m| {
-                black_box(frames::Mat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
@@ -432,7 +432,7 @@ fn main() {
             "checked: quat from mat3",
             &rots,
             |m| {
-                black_box(frames::Quat::from_mat3(frames::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
@@ -443,7 +443,7 @@ fn main() {
             "checked: from axis-angle",
             &axes,
             |(u, a)| {
-                black_box(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+                black_box(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
                 let q = glam::Vec3::from_array(*u).try_normalize().filter(|_| a.is_finite());
@@ -455,7 +455,7 @@ fn main() {
             "checked: vec3 normalize",
             &v,
             |v| {
-                black_box(frames::Vec3::from_array(*v).normalize().ok());
+                black_box(frames3d::Vec3::from_array(*v).normalize().ok());
             },
             |v| {
                 black_box(glam::Vec3::from_array(*v).try_normalize());
@@ -481,7 +481,7 @@ fn main() {
             "checked: f64 affine inverse",
             &a64,
             |m| {
-                black_box(frames::DMat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(*m).inverse_affine().ok());
             },
             |m| {
                 let m = glam::DMat4::from_cols_array(m);
@@ -499,7 +499,7 @@ fn main() {
             "checked: f64 mat3 inverse",
             &m64,
             |m| {
-                black_box(frames::DMat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 black_box(inverse64(glam::DMat3::from_cols_array(m)));
@@ -510,7 +510,7 @@ fn main() {
             "checked: f64 quat from mat3",
             &r64,
             |m| {
-                black_box(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
             },
             |m| {
                 let m = glam::DMat3::from_cols_array(m);
@@ -522,7 +522,7 @@ fn main() {
             "checked: f64 normalize",
             &v,
             |v| {
-                black_box(frames::DVec3::from_array(*v).normalize().ok());
+                black_box(frames3d::DVec3::from_array(*v).normalize().ok());
             },
             |v| {
                 black_box(glam::DVec3::from_array(*v).try_normalize());
@@ -537,7 +537,7 @@ fn main() {
             "f64 affine inverse",
             &m,
             |m| {
-                black_box(frames::DMat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(*m).inverse_affine().ok());
             },
             |m| {
                 black_box(glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)).inverse());
@@ -553,7 +553,7 @@ fn main() {
             "f64 mat3 inverse",
             &m3,
             |m| {
-                black_box(frames::DMat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 black_box(glam::DMat3::from_cols_array(m).inverse());
@@ -567,7 +567,7 @@ fn main() {
             "f64 quat from mat3",
             &rots,
             |m| {
-                black_box(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
             },
             |m| {
                 black_box(glam::DQuat::from_mat3(&glam::DMat3::from_cols_array(m)));
@@ -575,10 +575,10 @@ fn main() {
         );
     }
     if on("f64-slerp") {
-        let dq = |q: &frames::Quat| q.cast::<f64>();
-        let q64: Vec<(frames::DQuat, frames::DQuat, f64)> =
+        let dq = |q: &frames3d::Quat| q.cast::<f64>();
+        let q64: Vec<(frames3d::DQuat, frames3d::DQuat, f64)> =
             quats.iter().map(|(a, b, t)| (dq(a), dq(b), f64::from(*t))).collect();
-        let gq = |q: &frames::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        let gq = |q: &frames3d::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
         ab(
             "f64 quat slerp",
             &q64,
@@ -596,7 +596,7 @@ fn main() {
             "f64 vec3 normalize",
             &v,
             |v| {
-                black_box(frames::DVec3::from_array(*v).normalize().ok());
+                black_box(frames3d::DVec3::from_array(*v).normalize().ok());
             },
             |v| {
                 black_box(glam::DVec3::from_array(*v).normalize());
@@ -610,7 +610,7 @@ fn main() {
             "f64 quat from axis-angle",
             &a64,
             |(u, a)| {
-                black_box(frames::DQuat::from_axis_angle(frames::DVec3::from_array(*u), *a).ok());
+                black_box(frames3d::DQuat::from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
                 black_box(glam::DQuat::from_axis_angle(glam::DVec3::from_array(*u), *a));
@@ -629,10 +629,10 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames::DTransform::rotation_about(
+                    frames3d::DTransform::rotation_about(
                         *a,
-                        frames::DVec3::from_array(*u),
-                        frames::DPoint3::from_array(*p),
+                        frames3d::DVec3::from_array(*u),
+                        frames3d::DPoint3::from_array(*p),
                     )
                     .ok(),
                 );
@@ -657,7 +657,7 @@ fn main() {
             "f64 mat4 multiply",
             &m,
             |(a, b)| {
-                black_box(frames::DMat4::from_cols_array(*a) * frames::DMat4::from_cols_array(*b));
+                black_box(frames3d::DMat4::from_cols_array(*a) * frames3d::DMat4::from_cols_array(*b));
             },
             |(a, b)| {
                 black_box(glam::DMat4::from_cols_array(a) * glam::DMat4::from_cols_array(b));
@@ -670,7 +670,7 @@ fn main() {
             "f64 mat4 inverse",
             &m,
             |m| {
-                black_box(frames::DMat4::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat4::from_cols_array(*m).inverse().ok());
             },
             |m| {
                 black_box(glam::DMat4::from_cols_array(m).inverse());
@@ -684,7 +684,7 @@ fn main() {
             general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
         let na3 = |m: &[f32; 9]| nalgebra::Matrix3::<f32>::from_column_slice(m);
         let cg3 = |m: &[f32; 9]| -> cgmath::Matrix3<f32> { *<&cgmath::Matrix3<f32>>::from(m) };
-        let fr3 = |m: &[f32; 9]| frames::Mat3::from_cols_array(*m);
+        let fr3 = |m: &[f32; 9]| frames3d::Mat3::from_cols_array(*m);
         let fr = |m: &[f32; 9]| sink(fr3(m).transpose());
         versus("mat3 transpose", "nalgebra", &m3, fr, |m| sink(na3(m).transpose()));
         versus("mat3 transpose", "cgmath", &m3, fr, |m| {
@@ -703,7 +703,7 @@ fn main() {
         let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
         let cg4 = |m: &[f32; 16]| -> cgmath::Matrix4<f32> { *<&cgmath::Matrix4<f32>>::from(m) };
         let fr = |(m, v): &([f32; 16], [f32; 4])| {
-            sink(frames::Mat4::from_cols_array(*m) * frames::Vec4::from_array(*v));
+            sink(frames3d::Mat4::from_cols_array(*m) * frames3d::Vec4::from_array(*v));
         };
         versus("mat4 x vec4", "cgmath", &mv, fr, |(m, v)| sink(cg4(m) * cgmath::Vector4::from(*v)));
         versus("mat4 x vec4", "ultraviolet", &mv, fr, |(m, v)| {
@@ -715,29 +715,29 @@ fn main() {
             "mat4 multiply",
             "cgmath",
             &pairs,
-            |(a, b)| sink(frames::Mat4::from_cols_array(*a) * frames::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(frames3d::Mat4::from_cols_array(*a) * frames3d::Mat4::from_cols_array(*b)),
             |(a, b)| sink(cg4(a) * cg4(b)),
         );
         let vv: Vec<([f32; 3], [f32; 3])> = (0..INPUTS).map(|_| ([f(), f(), f()], [f(), f(), f()])).collect();
         let fr = |(a, b): &([f32; 3], [f32; 3])| {
-            sink(frames::Vec3::from_array(*a).dot(frames::Vec3::from_array(*b)));
+            sink(frames3d::Vec3::from_array(*a).dot(frames3d::Vec3::from_array(*b)));
         };
         versus("vec3 dot", "ultraviolet", &vv, fr, |(a, b)| {
             sink(ultraviolet::Vec3::from(*a).dot(ultraviolet::Vec3::from(*b)));
         });
         let eu3 = |v: &[f32; 3]| euclid::default::Vector3D::new(v[0], v[1], v[2]);
         versus("vec3 dot", "euclid", &vv, fr, |(a, b)| sink(eu3(a).dot(eu3(b))));
-        let qv: Vec<(frames::Quat, [f32; 3])> = quats.iter().map(|q| (q.0, [f(), f(), f()])).collect();
-        let euq = |q: &frames::Quat| euclid::default::Rotation3D::quaternion(q.x, q.y, q.z, q.w);
+        let qv: Vec<(frames3d::Quat, [f32; 3])> = quats.iter().map(|q| (q.0, [f(), f(), f()])).collect();
+        let euq = |q: &frames3d::Quat| euclid::default::Rotation3D::quaternion(q.x, q.y, q.z, q.w);
         versus(
             "quat x vec3",
             "euclid",
             &qv,
-            |(q, v)| sink(*q * frames::Vec3::from_array(*v)),
+            |(q, v)| sink(*q * frames3d::Vec3::from_array(*v)),
             |(q, v)| sink(euq(q).transform_vector3d(eu3(v))),
         );
         let fr = |(u, a): &([f32; 3], f32)| {
-            sink(frames::Quat::from_axis_angle(frames::Vec3::from_array(*u), *a).ok());
+            sink(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
         };
         versus("quat from axis-angle", "cgmath", &axes, fr, |(u, a)| {
             sink(<cgmath::Quaternion<f32> as cgmath::Rotation3>::from_axis_angle(
@@ -748,11 +748,11 @@ fn main() {
         versus("quat from axis-angle", "euclid", &axes, fr, |(u, a)| {
             sink(euclid::default::Rotation3D::around_axis(eu3(u), euclid::Angle::radians(*a)));
         });
-        let naq = |q: &frames::Quat| {
+        let naq = |q: &frames3d::Quat| {
             nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
         };
-        let uvq = |q: &frames::Quat| ultraviolet::Rotor3::from_quaternion_array([q.x, q.y, q.z, q.w]);
-        let fr = |(a, b, t): &(frames::Quat, frames::Quat, f32)| sink(a.slerp(*b, *t));
+        let uvq = |q: &frames3d::Quat| ultraviolet::Rotor3::from_quaternion_array([q.x, q.y, q.z, q.w]);
+        let fr = |(a, b, t): &(frames3d::Quat, frames3d::Quat, f32)| sink(a.slerp(*b, *t));
         versus("quat slerp", "nalgebra", &quats, fr, |(a, b, t)| {
             sink(naq(a).try_slerp(&naq(b), *t, 1e-6));
         });
@@ -765,7 +765,7 @@ fn main() {
             "f64 mat3 inverse",
             "nalgebra",
             &m64,
-            |m| sink(frames::DMat3::from_cols_array(*m).inverse().ok()),
+            |m| sink(frames3d::DMat3::from_cols_array(*m).inverse().ok()),
             |m| sink(nalgebra::Matrix3::<f64>::from_column_slice(m).try_inverse()),
         );
         let r64: Vec<[f64; 9]> =
@@ -774,7 +774,7 @@ fn main() {
             "f64 quat from mat3",
             "nalgebra",
             &r64,
-            |m| sink(frames::DQuat::from_mat3(frames::DMat3::from_cols_array(*m)).ok()),
+            |m| sink(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok()),
             |m| {
                 let r = nalgebra::Rotation3::from_matrix_unchecked(
                     nalgebra::Matrix3::<f64>::from_column_slice(m),
@@ -782,9 +782,9 @@ fn main() {
                 sink(nalgebra::UnitQuaternion::from_rotation_matrix(&r));
             },
         );
-        let q64: Vec<(frames::DQuat, frames::DQuat, f64)> =
+        let q64: Vec<(frames3d::DQuat, frames3d::DQuat, f64)> =
             quats.iter().map(|(a, b, t)| (a.cast::<f64>(), b.cast::<f64>(), f64::from(*t))).collect();
-        let naq = |q: &frames::DQuat| {
+        let naq = |q: &frames3d::DQuat| {
             nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
         };
         versus(
@@ -804,26 +804,26 @@ fn main() {
             .collect();
         let cg = |m: &[f64; 16]| -> cgmath::Matrix4<f64> { *<&cgmath::Matrix4<f64>>::from(m) };
         let fr = |(a, b): &([f64; 16], [f64; 16])| {
-            sink(frames::DMat4::from_cols_array(*a) * frames::DMat4::from_cols_array(*b))
+            sink(frames3d::DMat4::from_cols_array(*a) * frames3d::DMat4::from_cols_array(*b))
         };
         versus("f64 mat4 multiply", "cgmath", &m64, fr, |(a, b)| sink(cg(a) * cg(b)));
         ab(
             "f64 mat4 determinant",
             &m64,
-            |(a, _)| sink(frames::DMat4::from_cols_array(*a).determinant()),
+            |(a, _)| sink(frames3d::DMat4::from_cols_array(*a).determinant()),
             |(a, _)| sink(glam::DMat4::from_cols_array(a).determinant()),
         );
         ab(
             "f64 mat4 x vec4",
             &m64,
-            |(a, b)| sink(frames::DMat4::from_cols_array(*a) * frames::DVec4::new(b[0], b[1], b[2], b[3])),
+            |(a, b)| sink(frames3d::DMat4::from_cols_array(*a) * frames3d::DVec4::new(b[0], b[1], b[2], b[3])),
             |(a, b)| sink(glam::DMat4::from_cols_array(a) * glam::DVec4::new(b[0], b[1], b[2], b[3])),
         );
         let a64: Vec<[f64; 16]> = affine.iter().map(|m| wide(m).try_into().unwrap()).collect();
-        let tr: Vec<((frames::DTransform, glam::DAffine3), [f64; 3])> = a64
+        let tr: Vec<((frames3d::DTransform, glam::DAffine3), [f64; 3])> = a64
             .iter()
             .map(|m| {
-                let f = frames::DTransform::from_matrix(frames::DMat4::from_cols_array(*m)).unwrap();
+                let f = frames3d::DTransform::from_matrix(frames3d::DMat4::from_cols_array(*m)).unwrap();
                 let g = glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m));
                 ((f, g), [m[12] * 0.1, m[13] * 0.2, m[14] * 0.3])
             })
@@ -832,13 +832,13 @@ fn main() {
         ab(
             "f64 transform point",
             &tr,
-            |((f, _), p)| sink(*f * frames::DPoint3::from_array(*p)),
+            |((f, _), p)| sink(*f * frames3d::DPoint3::from_array(*p)),
             |((_, g), p)| sink(g.transform_point3(glam::DVec3::from_array(*p))),
         );
-        let q64: Vec<(frames::DQuat, frames::DQuat)> =
+        let q64: Vec<(frames3d::DQuat, frames3d::DQuat)> =
             quats.iter().map(|(a, b, _)| (a.cast::<f64>(), b.cast::<f64>())).collect();
-        let gq = |q: &frames::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-        let cq = |q: &frames::DQuat| cgmath::Quaternion::new(q.w, q.x, q.y, q.z);
+        let gq = |q: &frames3d::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        let cq = |q: &frames3d::DQuat| cgmath::Quaternion::new(q.w, q.x, q.y, q.z);
         ab(
             "f64 quat to mat3",
             &q64,
@@ -859,7 +859,7 @@ fn main() {
             "f64 quat from axis-angle",
             "nalgebra",
             &ax64,
-            |(u, a)| sink(frames::DQuat::from_axis_angle(frames::DVec3::from_array(*u), *a).ok()),
+            |(u, a)| sink(frames3d::DQuat::from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok()),
             |(u, a)| {
                 let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::from(*u));
                 sink(nalgebra::UnitQuaternion::from_axis_angle(&axis, *a))

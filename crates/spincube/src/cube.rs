@@ -1,7 +1,7 @@
 //! The colour cube of the book (section 4.4, `colorcube`) and the matrices of the lecture's
-//! `reshape` and `display` callbacks, computed through `frames::gl`.
+//! `reshape` and `display` callbacks, computed through `frames3d::gl`.
 
-use frames::gl::{self, Context, MatrixMode};
+use frames3d::gl::{self, Context, MatrixMode};
 
 /// The eight vertices, numbered as in the book.
 pub const VERTICES: [[f32; 3]; 8] = [
@@ -97,7 +97,7 @@ mod tests {
         // Each face's vertices run counter-clockwise seen from outside: the normal by the
         // right-hand rule points away from the centre.
         for f in FACES {
-            let p = f.map(|v| frames::Vec3::from_array(VERTICES[v]));
+            let p = f.map(|v| frames3d::Vec3::from_array(VERTICES[v]));
             let n = (p[1] - p[0]).cross(p[2] - p[1]);
             let centre = (p[0] + p[1] + p[2] + p[3]) * 0.25;
             assert!(n.dot(centre) > 0.0, "face {f:?}");

@@ -1,0 +1,274 @@
+//! `frames gl`: replay a script of OpenGL matrix calls against a fresh [`gl::Context`].
+//!
+//! One command per line, `#` starts a comment:
+//!
+//! ```text
+//! mode modelview|projection|texture|matrix0…matrix7|<enum in decimal or 0x hex>
+//! identity        push        pop
+//! translate x y z     rotate angle x y z     scale x y z         (glTranslatef …, f32)
+//! translated x y z    rotated angle x y z    scaled x y z        (glTranslated …, f64)
+//! mult m0 … m15   load m0 … m15   (f32, column-major)   multd …  loadd …  (f64)
+//! frustum l r b t n f     ortho l r b t n f                      (f64, as glFrustum)
+//! perspective fovy aspect near far                               (gluPerspective)
+//! lookat ex ey ez cx cy cz ux uy uz                              (gluLookAt)
+//! print   → "M <mode> m0 … m15" and "E 0x<code> <name>" (the pending error, then cleared)
+//! error   → the "E …" line alone
+//! depth   → "D <mode> depth=<n> max=<n>"
+//! reset   → start again with a fresh context
+//! ```
+//!
+//! Numbers print as Rust's `{}` prints an `f32`, which reads back to the same bits.
+
+use std::fmt::Write as _;
+use std::io::{BufRead, Write};
+
+use frames3d::gl::{self, Context};
+
+/// A line that does not parse: its number (from 1), the reason and the text.
+#[derive(Debug, PartialEq, Eq)]
+pub struct ParseError {
+    pub line: usize,
+    pub reason: &'static str,
+    pub text: String,
+}
+
+impl std::fmt::Display for ParseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "line {}: {}: {}", self.line, self.reason, self.text)
+    }
+}
+
+/// One parsed command.
+#[derive(Debug, Clone, PartialEq)]
+enum Command {
+    Mode(u32),
+    Identity,
+    Push,
+    Pop,
+    Print,
+    Error,
+    Depth,
+    Reset,
+    Translate([f32; 3]),
+    TranslateD([f64; 3]),
+    Rotate([f32; 4]),
+    RotateD([f64; 4]),
+    Scale([f32; 3]),
+    ScaleD([f64; 3]),
+    Mult([f32; 16]),
+    MultD([f64; 16]),
+    Load([f32; 16]),
+    LoadD([f64; 16]),
+    Frustum([f64; 6]),
+    Ortho([f64; 6]),
+    Perspective([f64; 4]),
+    LookAt([f64; 9]),
+}
+
+fn parse_mode(word: &str) -> Option<u32> {
+    match word {
+        "modelview" => return Some(gl::MODELVIEW),
+        "projection" => return Some(gl::PROJECTION),
+        "texture" => return Some(gl::TEXTURE),
+        _ => {}
+    }
+    if let Some(i) = word.strip_prefix("matrix") {
+        return match i.as_bytes() {
+            [d @ b'0'..=b'7'] => Some(gl::MATRIX0_ARB + u32::from(d - b'0')),
+            _ => None,
+        };
+    }
+    if let Some(hex) = word.strip_prefix("0x").or_else(|| word.strip_prefix("0X")) {
+        if hex.is_empty() || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+            return None;
+        }
+        return u32::from_str_radix(hex, 16).ok();
+    }
+    if word.is_empty() || !word.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    word.parse().ok()
+}
+
+fn numbers<T: std::str::FromStr, const N: usize>(args: &[&str]) -> Result<[T; N], &'static str> {
+    if args.len() != N {
+        return Err("wrong number of arguments");
+    }
+    let mut out = Vec::with_capacity(N);
+    for a in args {
+        out.push(a.parse::<T>().map_err(|_| "not a number")?);
+    }
+    out.try_into().map_err(|_| "wrong number of arguments")
+}
+
+/// Parses one line; `Ok(None)` for a blank or comment line.
+fn parse_line(line: &str) -> Result<Option<Command>, &'static str> {
+    let code = line.split('#').next().unwrap_or("");
+    let words: Vec<&str> = code.split_whitespace().collect();
+    let Some((&cmd, args)) = words.split_first() else {
+        return Ok(None);
+    };
+    let none = |c: Command| if args.is_empty() { Ok(c) } else { Err("wrong number of arguments") };
+    let c = match cmd {
+        "mode" => match args {
+            [m] => Command::Mode(parse_mode(m).ok_or("not a matrix mode")?),
+            _ => return Err("mode takes one argument"),
+        },
+        "identity" => none(Command::Identity)?,
+        "push" => none(Command::Push)?,
+        "pop" => none(Command::Pop)?,
+        "print" => none(Command::Print)?,
+        "error" => none(Command::Error)?,
+        "depth" => none(Command::Depth)?,
+        "reset" => none(Command::Reset)?,
+        "translate" => Command::Translate(numbers(args)?),
+        "translated" => Command::TranslateD(numbers(args)?),
+        "rotate" => Command::Rotate(numbers(args)?),
+        "rotated" => Command::RotateD(numbers(args)?),
+        "scale" => Command::Scale(numbers(args)?),
+        "scaled" => Command::ScaleD(numbers(args)?),
+        "mult" => Command::Mult(numbers(args)?),
+        "multd" => Command::MultD(numbers(args)?),
+        "load" => Command::Load(numbers(args)?),
+        "loadd" => Command::LoadD(numbers(args)?),
+        "frustum" => Command::Frustum(numbers(args)?),
+        "ortho" => Command::Ortho(numbers(args)?),
+        "perspective" => Command::Perspective(numbers(args)?),
+        "lookat" => Command::LookAt(numbers(args)?),
+        _ => return Err("unknown command"),
+    };
+    Ok(Some(c))
+}
+
+fn error_line(out: &mut String, code: u32) {
+    let _ = writeln!(out, "E 0x{code:04X} {}", gl::error_name(code));
+}
+
+/// Runs one command, appending what it prints to `out`.
+///
+/// GL errors are not script errors: the context records them, and `print`/`error` show them.
+fn run(ctx: &mut Context, c: &Command, out: &mut String) {
+    match *c {
+        Command::Mode(m) => ctx.matrix_mode(m).unwrap_or(()),
+        Command::Identity => ctx.load_identity(),
+        Command::Push => ctx.push_matrix().unwrap_or(()),
+        Command::Pop => ctx.pop_matrix().unwrap_or(()),
+        Command::Print => {
+            let _ = write!(out, "M {}", ctx.current_mode().name());
+            for v in ctx.current_matrix() {
+                let _ = write!(out, " {v}");
+            }
+            out.push('\n');
+            error_line(out, ctx.get_error());
+        }
+        Command::Error => error_line(out, ctx.get_error()),
+        Command::Depth => {
+            let mode = ctx.current_mode();
+            let (depth, max) = (ctx.stack_depth(mode), ctx.max_stack_depth(mode));
+            let _ = writeln!(out, "D {} depth={depth} max={max}", mode.name());
+        }
+        Command::Reset => *ctx = Context::new(),
+        Command::Translate([x, y, z]) => ctx.translate(x, y, z),
+        Command::TranslateD([x, y, z]) => ctx.translate_d(x, y, z),
+        Command::Rotate([a, x, y, z]) => ctx.rotate(a, x, y, z),
+        Command::RotateD([a, x, y, z]) => ctx.rotate_d(a, x, y, z),
+        Command::Scale([x, y, z]) => ctx.scale(x, y, z),
+        Command::ScaleD([x, y, z]) => ctx.scale_d(x, y, z),
+        Command::Mult(ref m) => ctx.mult_matrix(m),
+        Command::MultD(ref m) => ctx.mult_matrix_d(m),
+        Command::Load(ref m) => ctx.load_matrix(m),
+        Command::LoadD(ref m) => ctx.load_matrix_d(m),
+        Command::Frustum([l, r, b, t, n, f]) => ctx.frustum(l, r, b, t, n, f).unwrap_or(()),
+        Command::Ortho([l, r, b, t, n, f]) => ctx.ortho(l, r, b, t, n, f).unwrap_or(()),
+        Command::Perspective([fovy, aspect, near, far]) => ctx.perspective(fovy, aspect, near, far),
+        Command::LookAt([ex, ey, ez, cx, cy, cz, ux, uy, uz]) => {
+            ctx.look_at([ex, ey, ez], [cx, cy, cz], [ux, uy, uz])
+        }
+    }
+}
+
+/// Replays a whole script, writing results as they come; stops at the first line that does
+/// not parse (after writing what came before it).
+pub fn replay(input: impl BufRead, mut output: impl Write) -> Result<std::io::Result<()>, ParseError> {
+    let mut ctx = Context::new();
+    let mut out = String::new();
+    for (i, line) in input.lines().enumerate() {
+        let line = match line {
+            Ok(l) => l,
+            Err(e) => return Ok(Err(e)),
+        };
+        match parse_line(&line) {
+            Ok(Some(c)) => run(&mut ctx, &c, &mut out),
+            Ok(None) => {}
+            Err(reason) => {
+                let _ = output.write_all(out.as_bytes()).and_then(|_| output.flush());
+                return Err(ParseError { line: i + 1, reason, text: line });
+            }
+        }
+        if out.len() > 1 << 16 {
+            if let Err(e) = output.write_all(out.as_bytes()) {
+                return Ok(Err(e));
+            }
+            out.clear();
+        }
+    }
+    Ok(output.write_all(out.as_bytes()).and_then(|_| output.flush()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn replay_str(s: &str) -> (String, Option<ParseError>) {
+        let mut out = Vec::new();
+        let r = replay(s.as_bytes(), &mut out);
+        (String::from_utf8(out).unwrap(), r.err())
+    }
+
+    #[test]
+    fn lecture_example() {
+        let (out, err) = replay_str(
+            "mode modelview\nidentity\ntranslate 4 5 6\nrotate 45 1 2 3\ntranslate -4 -5 -6\nprint\n",
+        );
+        assert!(err.is_none());
+        let lines: Vec<&str> = out.lines().collect();
+        assert_eq!(lines.len(), 2);
+        assert!(lines[0].starts_with("M modelview 0.72802"), "{}", lines[0]);
+        assert_eq!(lines[1], "E 0x0000 GL_NO_ERROR");
+    }
+
+    #[test]
+    fn errors_and_depth() {
+        let (out, _) =
+            replay_str("pop\nerror\nerror\nmode 0x1701\ndepth\nmode 5888\ndepth\nmode 1234\nerror\n");
+        assert_eq!(
+            out,
+            "E 0x0504 GL_STACK_UNDERFLOW\nE 0x0000 GL_NO_ERROR\nD projection depth=1 max=32\n\
+             D modelview depth=1 max=32\nE 0x0500 GL_INVALID_ENUM\n"
+        );
+    }
+
+    #[test]
+    fn numbers_print_so_they_read_back() {
+        let (out, _) = replay_str("rotate 33 1 1 0\nprint\n");
+        let m: Vec<f32> =
+            out.lines().next().unwrap().split(' ').skip(2).map(|v| v.parse().unwrap()).collect();
+        let mut ctx = Context::new();
+        ctx.rotate(33.0, 1.0, 1.0, 0.0);
+        let expected = ctx.current_matrix();
+        assert_eq!(m.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), expected.map(f32::to_bits).to_vec());
+    }
+
+    #[test]
+    fn parse_errors_name_the_line_and_stop() {
+        let (out, err) = replay_str("print\n# fine\n\nrotate 1 2\nprint\n");
+        assert_eq!(out.lines().count(), 2); // the first print only
+        let err = err.unwrap();
+        assert_eq!((err.line, err.reason), (4, "wrong number of arguments"));
+        for bad in
+            ["frobnicate", "mode sideways", "mode -1", "mode 0x", "translate 1 2 x", "push 1", "mode matrix8"]
+        {
+            assert!(replay_str(bad).1.is_some(), "{bad} should not parse");
+        }
+    }
+}

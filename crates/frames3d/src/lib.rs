@@ -1,0 +1,125 @@
+//! # frames
+//!
+//! Points, vectors and normals, homogeneous coordinates, frames and change of frames,
+//! affine transforms with exact inverses, rotation about an arbitrary axis, quaternions,
+//! Euler angles and the OpenGL projections — the mathematics of the lecture
+//! "Coordinate Systems and Transformations", done right, in `f32` and `f64`.
+//!
+//! ```
+//! use frames3d::{Point3, Transform, Vec3};
+//! use approx::assert_abs_diff_eq;
+//!
+//! // The lecture's example: a 45° rotation about the line through the origin and (1, 2, 3),
+//! // with the fixed point (4, 5, 6).
+//! let p0 = Vec3::new(4.0, 5.0, 6.0);
+//! let c = Transform::translation(p0)
+//!     * Transform::rotation_axis(45f32.to_radians(), Vec3::new(1.0, 2.0, 3.0))?
+//!     * Transform::translation(-p0);
+//! let q = c * Point3::new(5.0, 7.0, 9.0); // a point on the axis through (4, 5, 6) stays put
+//! assert_abs_diff_eq!(q, Point3::new(5.0, 7.0, 9.0), epsilon = 1e-5);
+//! assert_abs_diff_eq!(c.inverse() * (c * Point3::ORIGIN), Point3::ORIGIN, epsilon = 1e-5);
+//! # Ok::<(), frames3d::Error>(())
+//! ```
+//!
+//! ## Conventions
+//!
+//! - **Column vectors**, `p' = M p`. In a product `A * B` the right factor acts first, so
+//!   `T(p0) * R * T(−p0)` reads like the lecture's `M = T(p₀) R T(−p₀)`.
+//! - **Column-major storage**, `m[col][row]`: the layout OpenGL reads
+//!   ([`Matrix4::to_cols_array`] is what `glLoadMatrixf` takes). For reading the lecture,
+//!   [`Matrix4::from_rows`] takes a matrix as printed and `m[(row, col)]` indexes it that way.
+//! - **Right-handed**; a positive angle turns counter-clockwise about an axis that points at
+//!   the viewer (the right-hand rule, as `glRotatef`).
+//! - **Radians** everywhere in this crate.
+//! - **`f32` and `f64`** are both first-class: each type is generic over [`Real`] and has an
+//!   `f32` alias ([`Vec3`], [`Point3`], [`Mat4`], [`Quat`], [`Transform`], [`Frame`], …) and an
+//!   `f64` alias with a `D` ([`DVec3`], [`DPoint3`], [`DMat4`], [`DQuat`], [`DTransform`], …).
+//!
+//! ## Points, vectors, normals
+//!
+//! Three types, three algebras: `point − point = vector`, `point ± vector = point`, vectors
+//! form a vector space, and normals transform by the inverse transpose. A point is `(x, y, z, 1)`
+//! in homogeneous coordinates and a vector `(x, y, z, 0)`, which is why a translation moves the
+//! one and not the other. Weighted sums of points are only meaningful as affine combinations:
+//! [`Point::lerp`], [`Point::barycentric`], [`Point::affine_combination`].
+//!
+//! ## Typed spaces
+//!
+//! Each point, vector, normal, transform and frame carries the coordinate space it lives in as
+//! a zero-sized type parameter (see [`space`]). `Transform<Body, World> * Point3<Body>` is a
+//! `Point3<World>`; applying it to a `Point3<World>` does not compile. Code that does not care
+//! never writes a space: the default is [`Untyped`].
+//!
+//! ## Errors, not NaNs
+//!
+//! Operations that can fail for some input — normalising a zero vector, inverting a singular
+//! matrix, a dependent basis, a zero scale, a zero rotation axis, degenerate projection
+//! parameters — return `Result<_, `[`Error`]`>`. Plain arithmetic follows IEEE-754 (NaN in,
+//! NaN out) and every type has `is_finite`.
+//!
+//! ## OpenGL's matrix calls
+//!
+//! The [`gl`] module is the fixed-function matrix state of OpenGL 1.x — `glMatrixMode`,
+//! `glLoadIdentity`, `glTranslatef`, `glRotatef`, the stacks and the errors — computed in
+//! `f32` exactly as Mesa computes it, so the matrices agree with a real OpenGL bit for bit
+//! (degrees there, as in OpenGL). The lecture's example program, written against it:
+//!
+//! ```
+//! use frames3d::gl::{self, Context};
+//! let mut ctx = Context::new();
+//! ctx.matrix_mode(gl::MODELVIEW)?;
+//! ctx.load_identity();
+//! ctx.translate(4.0, 5.0, 6.0);
+//! ctx.rotate(45.0, 1.0, 2.0, 3.0);
+//! ctx.translate(-4.0, -5.0, -6.0);
+//! let c: [f32; 16] = ctx.get_matrix(gl::MatrixMode::ModelView); // glGetFloatv(GL_MODELVIEW_MATRIX)
+//! assert_eq!(c[12], 1.0690494);
+//! # Ok::<(), gl::GlError>(())
+//! ```
+//!
+//! ## Where the lecture is wrong
+//!
+//! `docs/lecture-notes.md` in the repository maps every section of the lecture to this API and
+//! lists its mistakes, each with the test that shows it. In short: the printed `Ry(θy)` of the
+//! arbitrary-axis construction has its signs swapped; the quaternion inverse is `a*/|a|²`, not
+//! `a*/|a|`; the rotation is `r p r⁻¹`, not `r⁻¹ p r`; the case `d = 0` (axis along x) is never
+//! mentioned; and `glClear` is missing its `|`.
+
+#![deny(missing_docs)]
+#![warn(clippy::all)]
+
+#[cfg(feature = "approx")]
+mod approx_impls;
+pub mod axis;
+mod display;
+mod error;
+mod euler;
+mod frame;
+pub mod gl;
+mod matrix3;
+mod matrix4;
+mod normal;
+mod point;
+mod projection;
+mod quat;
+mod scalar;
+mod simd;
+pub mod space;
+mod transform;
+mod vector;
+mod vector4;
+mod xyz;
+
+pub use error::Error;
+pub use euler::EulerOrder;
+pub use frame::{Basis, Basis3, CoordFrame, DBasis3, DFrame, Frame};
+pub use matrix3::{DMat3, Mat3, Matrix3};
+pub use matrix4::{DMat4, Mat4, Matrix4};
+pub use normal::{DNormal3, Normal, Normal3};
+pub use point::{DPoint3, Point, Point3};
+pub use quat::{DQuat, Quat, Quaternion};
+pub use scalar::Real;
+pub use space::Untyped;
+pub use transform::{Affine, DTransform, ShearAxes, Transform};
+pub use vector::{DVec3, Vec3, Vector};
+pub use vector4::{DVec4, Vec4, Vector4};

@@ -1,0 +1,432 @@
+//! 3×3 matrices: linear maps, change of basis, rotation parts.
+
+use core::ops::{Add, Index, Mul, Neg, Sub};
+
+use crate::display::write_rows;
+use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
+use crate::{Error, Real, Vector};
+
+/// A 3×3 matrix, stored column-major: `m[col][row]`.
+///
+/// Vectors are columns and `v' = M v`. [`from_rows`](Self::from_rows) takes the matrix as it is
+/// written on paper; indexing with `(row, col)` reads it back that way.
+///
+/// Use the aliases [`Mat3`] (`f32`) and [`DMat3`] (`f64`).
+///
+/// ```
+/// use frames3d::{Mat3, Vec3};
+/// let m = Mat3::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]); // Rz(90°)
+/// assert_eq!(m * Vec3::X, Vec3::Y);
+/// assert_eq!(m[(0, 1)], -1.0);
+/// assert_eq!(m.m[1][0], -1.0); // column 1, row 0
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct Matrix3<T> {
+    /// The columns: `m[col][row]`.
+    pub m: [[T; 3]; 3],
+}
+
+/// An `f32` 3×3 matrix; see [`Matrix3`].
+///
+/// ```
+/// assert_eq!(frames3d::Mat3::IDENTITY.determinant(), 1.0);
+/// ```
+pub type Mat3 = Matrix3<f32>;
+
+/// An `f64` 3×3 matrix; see [`Matrix3`].
+///
+/// ```
+/// assert_eq!(frames3d::DMat3::IDENTITY.determinant(), 1.0);
+/// ```
+pub type DMat3 = Matrix3<f64>;
+
+impl<T: Real> Matrix3<T> {
+    /// The identity matrix.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// assert_eq!(Mat3::IDENTITY * Vec3::new(1.0, 2.0, 3.0), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub const IDENTITY: Self =
+        Self { m: [[T::ONE, T::ZERO, T::ZERO], [T::ZERO, T::ONE, T::ZERO], [T::ZERO, T::ZERO, T::ONE]] };
+
+    /// The zero matrix.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Mat3::ZERO.m, [[0.0; 3]; 3]);
+    /// ```
+    pub const ZERO: Self = Self { m: [[T::ZERO; 3]; 3] };
+
+    /// From columns.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// let m = Mat3::from_cols(Vec3::X, Vec3::Y, Vec3::Z);
+    /// assert_eq!(m, Mat3::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn from_cols<S>(c0: Vector<T, S>, c1: Vector<T, S>, c2: Vector<T, S>) -> Self {
+        Self { m: [c0.to_array(), c1.to_array(), c2.to_array()] }
+    }
+
+    /// From rows, as the matrix is written on paper.
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::from_rows([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);
+    /// assert_eq!(m[(0, 2)], 3.0);
+    /// ```
+    #[inline]
+    pub fn from_rows(r: [[T; 3]; 3]) -> Self {
+        Self { m: r }.transpose()
+    }
+
+    /// The rows, as the matrix is written on paper.
+    ///
+    /// ```
+    /// let r = [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]];
+    /// assert_eq!(frames3d::Mat3::from_rows(r).to_rows(), r);
+    /// ```
+    #[inline]
+    pub fn to_rows(self) -> [[T; 3]; 3] {
+        self.transpose().m
+    }
+
+    /// From 9 numbers in column-major order.
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::from_cols_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    /// assert_eq!(m[(1, 0)], 2.0);
+    /// ```
+    #[inline]
+    pub fn from_cols_array(a: [T; 9]) -> Self {
+        Self { m: [[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]] }
+    }
+
+    /// The 9 numbers in column-major order.
+    ///
+    /// ```
+    /// let a = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0];
+    /// assert_eq!(frames3d::Mat3::from_cols_array(a).to_cols_array(), a);
+    /// ```
+    #[inline]
+    pub fn to_cols_array(self) -> [T; 9] {
+        let m = self.m;
+        [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]]
+    }
+
+    /// Column `j` as a vector.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// assert_eq!(Mat3::IDENTITY.col(2), Vec3::Z);
+    /// ```
+    #[inline]
+    pub fn col(self, j: usize) -> Vector<T> {
+        Vector::from_array(self.m[j])
+    }
+
+    /// Row `i` as a vector.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [0.0; 3], [0.0; 3]]).row(0), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    pub fn row(self, i: usize) -> Vector<T> {
+        Vector::new(self.m[0][i], self.m[1][i], self.m[2][i])
+    }
+
+    /// The element at `(row, col)`, or `None` outside the matrix.
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::IDENTITY;
+    /// assert_eq!(m.get(1, 1), Some(1.0));
+    /// assert_eq!(m.get(3, 0), None);
+    /// ```
+    #[inline]
+    pub fn get(self, row: usize, col: usize) -> Option<T> {
+        self.m.get(col).and_then(|c| c.get(row)).copied()
+    }
+
+    /// Diagonal matrix with `d` on the diagonal.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// assert_eq!(Mat3::from_diagonal(Vec3::new(1.0, 2.0, 3.0)) * Vec3::splat(1.0), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    pub fn from_diagonal<S>(d: Vector<T, S>) -> Self {
+        let z = T::ZERO;
+        Self { m: [[d.x, z, z], [z, d.y, z], [z, z, d.z]] }
+    }
+
+    /// Rotation by `theta` radians about x (the lecture's `Rx`).
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Mat3::from_rotation_x(std::f32::consts::FRAC_PI_2) * Vec3::Y, Vec3::Z, epsilon = 1e-7);
+    /// ```
+    #[inline]
+    pub fn from_rotation_x(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        let (o, z) = (T::ONE, T::ZERO);
+        Self::from_rows([[o, z, z], [z, c, -s], [z, s, c]])
+    }
+
+    /// Rotation by `theta` radians about y (the lecture's `Ry`).
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Mat3::from_rotation_y(std::f32::consts::FRAC_PI_2) * Vec3::Z, Vec3::X, epsilon = 1e-7);
+    /// ```
+    #[inline]
+    pub fn from_rotation_y(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        let (o, z) = (T::ONE, T::ZERO);
+        Self::from_rows([[c, z, s], [z, o, z], [-s, z, c]])
+    }
+
+    /// Rotation by `theta` radians about z (the lecture's `Rz`).
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Mat3::from_rotation_z(std::f32::consts::FRAC_PI_2) * Vec3::X, Vec3::Y, epsilon = 1e-7);
+    /// ```
+    #[inline]
+    pub fn from_rotation_z(theta: T) -> Self {
+        let (s, c) = theta.sin_cos();
+        let (o, z) = (T::ONE, T::ZERO);
+        Self::from_rows([[c, -s, z], [s, c, z], [z, z, o]])
+    }
+
+    /// The transpose (for a rotation, its inverse).
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::from_rows([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);
+    /// assert_eq!(m.transpose()[(0, 1)], 4.0);
+    /// ```
+    #[inline]
+    pub fn transpose(self) -> Self {
+        let m = self.m;
+        Self { m: [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]] }
+    }
+
+    /// The determinant.
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::from_rows([[2.0, 0.0, 0.0], [0.0, 3.0, 0.0], [1.0, 0.0, 4.0]]);
+    /// assert_eq!(m.determinant(), 24.0);
+    /// ```
+    #[inline]
+    pub fn determinant(self) -> T {
+        let [c0, c1, c2] = self.m;
+        let c0 = Vector::<T>::from_array(c0);
+        c0.dot(Vector::from_array(c1).cross(Vector::from_array(c2)))
+    }
+
+    /// The inverse, or [`Error::Singular`].
+    ///
+    /// A matrix counts as singular when `|det| ≤ 8·ε·‖c₀‖‖c₁‖‖c₂‖`: Hadamard's bound on the
+    /// determinant, scaled by a few roundings, so the test does not depend on the matrix's scale
+    /// and catches dependent columns whose determinant rounded to a tiny non-zero value. The
+    /// bound is evaluated in `f64`, so an `f32` matrix with columns of any finite length is
+    /// judged by it (usually through a cheaper test that implies it).
+    /// Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
+    /// [`Error::Overflow`].
+    ///
+    /// ```
+    /// use frames3d::{Error, Mat3};
+    /// let m = Mat3::from_rows([[2.0, 0.0, 0.0], [0.0, 4.0, 0.0], [0.0, 0.0, 8.0]]);
+    /// assert_eq!(m.inverse().unwrap() * m, Mat3::IDENTITY);
+    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).inverse(), Err(Error::Singular));
+    /// ```
+    #[inline(always)]
+    pub fn inverse(self) -> Result<Self, Error> {
+        T::mat3_inverse(self.m).map(|m| Self { m })
+    }
+
+    /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
+    /// against (they agree bit for bit).
+    #[doc(hidden)]
+    #[inline]
+    pub fn inverse_scalar(self) -> Result<Self, Error> {
+        let (adj, det) = self.adjugate_det();
+        match Self::inverse_common(adj, det, &self.m) {
+            Some(inv) => Ok(inv),
+            None => self.inverse_checked(adj, det),
+        }
+    }
+
+    /// The common case of [`inverse_scalar`](Self::inverse_scalar), inlined: the inverse
+    /// when the cheap test passes, which implies that the exact one passes, that 1/det is
+    /// normal and that the inverse is finite (so it is what `inverse_checked` would return),
+    /// else `None`.
+    #[inline(always)]
+    pub(crate) fn inverse_common(adj: Self, det: T, m: &[[T; 3]; 3]) -> Option<Self> {
+        frobenius_regular::<T, 3>(det, sum_of_squares(m)).then(|| adj * (T::ONE / det))
+    }
+
+    /// The common case of [`inverse_scalar`](Self::inverse_scalar) alone; see
+    /// [`inverse_common`](Self::inverse_common).
+    #[inline(always)]
+    pub(crate) fn inverse_fast(self) -> Option<Self> {
+        let (adj, det) = self.adjugate_det();
+        Self::inverse_common(adj, det, &self.m)
+    }
+
+    /// The adjugate and the determinant: the adjugate's rows are the cross products of column
+    /// pairs, the determinant is `c₀ · (c₁ × c₂)`.
+    #[inline(always)]
+    fn adjugate_det(self) -> (Self, T) {
+        let [c0, c1, c2] = self.m.map(Vector::<T>::from_array);
+        let r0 = c1.cross(c2);
+        let det = c0.dot(r0);
+        (Self::from_rows([r0.to_array(), c2.cross(c0).to_array(), c0.cross(c1).to_array()]), det)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn inverse_checked(self, adj: Self, det: T) -> Result<Self, Error> {
+        if hadamard_singular(det, &self.m) {
+            // Non-finite input always lands here, so it is looked for only here.
+            return Err(if self.is_finite() { Error::Singular } else { Error::NonFinite });
+        }
+        let r = T::ONE / det;
+        let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
+            adj * r
+        } else {
+            // 1/det over- or underflows although the inverse may not: divide instead.
+            Self { m: adj.m.map(|col| col.map(|v| v / det)) }
+        };
+        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
+    }
+
+    /// True if no element is infinite or NaN.
+    ///
+    /// ```
+    /// assert!(frames3d::Mat3::IDENTITY.is_finite());
+    /// ```
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.m.iter().flatten().all(|v| v.is_finite())
+    }
+
+    /// Converted to another precision.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Mat3::IDENTITY.cast::<f64>(), frames3d::DMat3::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn cast<U: Real>(self) -> Matrix3<U> {
+        Matrix3 { m: self.m.map(|c| c.map(|v| U::from_f64(v.to_f64()))) }
+    }
+}
+
+impl<T: Real> Default for Matrix3<T> {
+    /// The identity.
+    #[inline]
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl<T: Real> Index<(usize, usize)> for Matrix3<T> {
+    type Output = T;
+    /// The element at `(row, col)`, as the matrix is written on paper.
+    ///
+    /// # Panics
+    /// If `row` or `col` is greater than 2; [`get`](Matrix3::get) does not panic.
+    #[inline]
+    fn index(&self, (row, col): (usize, usize)) -> &T {
+        &self.m[col][row]
+    }
+}
+
+impl<T: Real> Mul for Matrix3<T> {
+    type Output = Self;
+    /// Matrix product: `(A * B) v = A (B v)`.
+    #[inline]
+    fn mul(self, b: Self) -> Self {
+        Self { m: b.m.map(|c| (self * Vector::<T>::from_array(c)).to_array()) }
+    }
+}
+
+impl<T: Real, S> Mul<Vector<T, S>> for Matrix3<T> {
+    type Output = Vector<T, S>;
+    #[inline]
+    fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
+        let m = self.m;
+        Vector::new_in(
+            m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
+            m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+            m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z,
+        )
+    }
+}
+
+impl<T: Real> Mul<T> for Matrix3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self { m: self.m.map(|c| c.map(|v| v * s)) }
+    }
+}
+
+impl<T: Real> Add for Matrix3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self { m: core::array::from_fn(|j| core::array::from_fn(|i| self.m[j][i] + o.m[j][i])) }
+    }
+}
+
+impl<T: Real> Sub for Matrix3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self { m: core::array::from_fn(|j| core::array::from_fn(|i| self.m[j][i] - o.m[j][i])) }
+    }
+}
+
+impl<T: Real> Neg for Matrix3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        self * -T::ONE
+    }
+}
+
+impl<T: Real> From<[[T; 3]; 3]> for Matrix3<T> {
+    /// From columns (column-major, like `m`).
+    #[inline]
+    fn from(m: [[T; 3]; 3]) -> Self {
+        Self { m }
+    }
+}
+
+impl<T: Real> From<Matrix3<T>> for [[T; 3]; 3] {
+    /// The columns.
+    #[inline]
+    fn from(m: Matrix3<T>) -> Self {
+        m.m
+    }
+}
+
+impl<T: Real> From<[T; 9]> for Matrix3<T> {
+    /// From 9 numbers in column-major order.
+    #[inline]
+    fn from(a: [T; 9]) -> Self {
+        Self::from_cols_array(a)
+    }
+}
+
+impl<T: Real> core::fmt::Display for Matrix3<T> {
+    /// Row by row, as in the lecture; `{:.3}` sets the digits.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write_rows(f, self.to_rows())
+    }
+}

@@ -1,0 +1,272 @@
+//! Points: positions, `(x, y, z, 1)` in homogeneous coordinates.
+
+use core::marker::PhantomData;
+use core::ops::{Add, AddAssign, Sub, SubAssign};
+
+use crate::space::impl_phantom_traits;
+use crate::xyz::impl_xyz_common;
+use crate::{Error, Real, Untyped, Vector, Vector4};
+
+/// A point in 3-D: a position, living in the space `S`.
+///
+/// The algebra is the affine one of the lecture: `point − point = vector`,
+/// `point ± vector = point`, and `point + point` does not compile. Weighted sums of points are
+/// meaningful only when the weights sum to 1; they are the explicit operations
+/// [`lerp`](Self::lerp), [`midpoint`](Self::midpoint), [`barycentric`](Self::barycentric) and
+/// [`affine_combination`](Self::affine_combination).
+///
+/// Use the aliases [`Point3`] (`f32`) and [`DPoint3`] (`f64`).
+///
+/// ```
+/// use frames3d::{Point3, Vec3};
+/// let p = Point3::new(1.0, 1.0, 1.0);
+/// let q = p + Vec3::new(1.0, 0.0, 0.0);
+/// assert_eq!(q - p, Vec3::X);
+/// ```
+///
+/// ```compile_fail
+/// let p = frames3d::Point3::new(1.0, 1.0, 1.0);
+/// let _ = p + p; // a sum of points means nothing
+/// ```
+#[repr(C)]
+pub struct Point<T, S = Untyped> {
+    /// x coordinate.
+    pub x: T,
+    /// y coordinate.
+    pub y: T,
+    /// z coordinate.
+    pub z: T,
+    space: PhantomData<fn() -> S>,
+}
+
+/// An `f32` point; see [`Point`].
+///
+/// ```
+/// let p = frames3d::Point3::new(1.0, 2.0, 3.0);
+/// assert_eq!(p.y, 2.0);
+/// ```
+pub type Point3<S = Untyped> = Point<f32, S>;
+
+/// An `f64` point; see [`Point`].
+///
+/// ```
+/// let p = frames3d::DPoint3::new(1.0, 2.0, 3.0);
+/// assert_eq!(p.z, 3.0);
+/// ```
+pub type DPoint3<S = Untyped> = Point<f64, S>;
+
+impl_phantom_traits!(Point<T, S> { x, y, z });
+impl_xyz_common!(Point, "Point3", "point");
+
+impl<T: Real> Point<T, Untyped> {
+    /// The origin (0, 0, 0).
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Point3::ORIGIN.to_array(), [0.0; 3]);
+    /// ```
+    pub const ORIGIN: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
+
+    /// The point of homogeneous coordinates `(x, y, z, w)`: `(x/w, y/w, z/w)`.
+    ///
+    /// `w = 0` is a direction, not a point, and is an error.
+    ///
+    /// ```
+    /// use frames3d::{Error, Point3, Vec4};
+    /// assert_eq!(Point3::from_homogeneous(Vec4::new(2.0, 4.0, 6.0, 2.0)), Ok(Point3::new(1.0, 2.0, 3.0)));
+    /// assert_eq!(Point3::from_homogeneous(Vec4::new(1.0, 0.0, 0.0, 0.0)), Err(Error::PointAtInfinity));
+    /// ```
+    #[inline]
+    pub fn from_homogeneous(h: Vector4<T>) -> Result<Self, Error> {
+        Self::from_homogeneous_in(h)
+    }
+}
+
+impl<T: Real, S> Point<T, S> {
+    /// The origin of the space `S`.
+    ///
+    /// ```
+    /// enum World {}
+    /// assert_eq!(frames3d::Point3::<World>::origin().to_array(), [0.0; 3]);
+    /// ```
+    #[inline]
+    pub const fn origin() -> Self {
+        Self::new_in(T::ZERO, T::ZERO, T::ZERO)
+    }
+
+    /// The vector from the origin to this point: its coordinates, as a vector.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Vec3};
+    /// assert_eq!(Point3::new(1.0, 2.0, 3.0).to_vector(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    pub const fn to_vector(self) -> Vector<T, S> {
+        Vector::new_in(self.x, self.y, self.z)
+    }
+
+    /// The point `origin + v`.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Vec3};
+    /// assert_eq!(Point3::from_vector(Vec3::X), Point3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub const fn from_vector(v: Vector<T, S>) -> Self {
+        Self::new_in(v.x, v.y, v.z)
+    }
+
+    /// The point `(1 − α)·self + α·o` on the line through both (the lecture's `P(α)`).
+    ///
+    /// ```
+    /// use frames3d::Point3;
+    /// let p0 = Point3::new(0.0, 0.0, 0.0);
+    /// let p1 = Point3::new(4.0, 0.0, 0.0);
+    /// assert_eq!(p0.lerp(p1, 0.25), Point3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn lerp(self, o: Self, alpha: T) -> Self {
+        // Each coordinate as (1 − α)·a + α·b, so α = 0 and α = 1 give the end points exactly.
+        let l = |a: T, b: T| (T::ONE - alpha) * a + alpha * b;
+        Self::new_in(l(self.x, o.x), l(self.y, o.y), l(self.z, o.z))
+    }
+
+    /// The midpoint of the segment from `self` to `o`.
+    ///
+    /// ```
+    /// use frames3d::Point3;
+    /// assert_eq!(Point3::new(0.0, 2.0, 4.0).midpoint(Point3::new(2.0, 2.0, 0.0)), Point3::new(1.0, 2.0, 2.0));
+    /// ```
+    #[inline]
+    pub fn midpoint(self, o: Self) -> Self {
+        self.lerp(o, T::HALF)
+    }
+
+    /// The point `u·a + v·b + w·c` of barycentric coordinates `(u, v, w)` in triangle `a b c`.
+    ///
+    /// The weights must sum to 1 (within a few ulps); otherwise the sum is not a point.
+    ///
+    /// ```
+    /// use frames3d::{Error, Point3};
+    /// let (a, b, c) = (Point3::new(0.0, 0.0, 0.0), Point3::new(3.0, 0.0, 0.0), Point3::new(0.0, 3.0, 0.0));
+    /// assert_eq!(Point3::barycentric(a, b, c, [1.0 / 3.0; 3]).unwrap(), Point3::new(1.0, 1.0, 0.0));
+    /// assert_eq!(Point3::barycentric(a, b, c, [1.0, 1.0, 1.0]), Err(Error::WeightsNotAffine));
+    /// ```
+    #[inline]
+    pub fn barycentric(a: Self, b: Self, c: Self, weights: [T; 3]) -> Result<Self, Error> {
+        Self::affine_combination(&[(weights[0], a), (weights[1], b), (weights[2], c)])
+    }
+
+    /// The affine combination `Σ wᵢ·pᵢ` of points whose weights sum to 1.
+    ///
+    /// Computed as `p₀ + Σ wᵢ·(pᵢ − p₀)`, which is exact in the weights' sum and stays in the
+    /// affine algebra. An empty list, non-finite input or weights that do not sum to 1 (within
+    /// `4·n·ε`) are errors.
+    ///
+    /// ```
+    /// use frames3d::Point3;
+    /// let pts = [(0.5, Point3::new(0.0, 0.0, 0.0)), (0.25, Point3::new(4.0, 0.0, 0.0)), (0.25, Point3::new(0.0, 4.0, 0.0))];
+    /// assert_eq!(Point3::affine_combination(&pts).unwrap(), Point3::new(1.0, 1.0, 0.0));
+    /// ```
+    pub fn affine_combination(points: &[(T, Self)]) -> Result<Self, Error> {
+        let Some(&(_, p0)) = points.first() else {
+            return Err(Error::WeightsNotAffine);
+        };
+        let mut sum = T::ZERO;
+        let mut offset = Vector::<T, S>::default();
+        for &(w, p) in points {
+            if !w.is_finite() || !p.is_finite() {
+                return Err(Error::NonFinite);
+            }
+            sum += w;
+            offset += (p - p0) * w;
+        }
+        let n = T::from_f64(points.len() as f64);
+        if (sum - T::ONE).abs() > T::from_f64(4.0) * n * T::EPSILON {
+            return Err(Error::WeightsNotAffine);
+        }
+        Ok(p0 + offset)
+    }
+
+    /// Euclidean distance to `o`.
+    ///
+    /// ```
+    /// use frames3d::Point3;
+    /// assert_eq!(Point3::new(1.0, 1.0, 1.0).distance(Point3::new(1.0, 4.0, 5.0)), 5.0);
+    /// ```
+    #[inline]
+    pub fn distance(self, o: Self) -> T {
+        (self - o).length()
+    }
+
+    /// Homogeneous coordinates `(x, y, z, 1)`.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Point3::new(1.0, 2.0, 3.0).to_homogeneous().to_array(), [1.0, 2.0, 3.0, 1.0]);
+    /// ```
+    #[inline]
+    pub const fn to_homogeneous(self) -> Vector4<T> {
+        Vector4::new(self.x, self.y, self.z, T::ONE)
+    }
+
+    /// The point of homogeneous coordinates `(x, y, z, w)` in the space `S`; see
+    /// [`Point::from_homogeneous`].
+    ///
+    /// `w = 0` is a direction, not a point, and is an error.
+    ///
+    /// ```
+    /// enum World {}
+    /// let p = frames3d::Point3::<World>::from_homogeneous_in(frames3d::Vec4::new(2.0, 4.0, 6.0, 2.0)).unwrap();
+    /// assert_eq!(p.to_array(), [1.0, 2.0, 3.0]);
+    /// ```
+    #[inline]
+    pub fn from_homogeneous_in(h: Vector4<T>) -> Result<Self, Error> {
+        if h.w == T::ZERO {
+            return Err(Error::PointAtInfinity);
+        }
+        if h.w == T::ONE {
+            return Ok(Self::new_in(h.x, h.y, h.z));
+        }
+        Ok(Self::new_in(h.x / h.w, h.y / h.w, h.z / h.w))
+    }
+}
+
+impl<T: Real, S> Sub for Point<T, S> {
+    type Output = Vector<T, S>;
+    /// `point − point = vector`.
+    #[inline]
+    fn sub(self, o: Self) -> Vector<T, S> {
+        Vector::new_in(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl<T: Real, S> Add<Vector<T, S>> for Point<T, S> {
+    type Output = Self;
+    /// `point + vector = point`.
+    #[inline]
+    fn add(self, v: Vector<T, S>) -> Self {
+        Self::new_in(self.x + v.x, self.y + v.y, self.z + v.z)
+    }
+}
+
+impl<T: Real, S> Sub<Vector<T, S>> for Point<T, S> {
+    type Output = Self;
+    /// `point − vector = point`.
+    #[inline]
+    fn sub(self, v: Vector<T, S>) -> Self {
+        Self::new_in(self.x - v.x, self.y - v.y, self.z - v.z)
+    }
+}
+
+impl<T: Real, S> AddAssign<Vector<T, S>> for Point<T, S> {
+    #[inline]
+    fn add_assign(&mut self, v: Vector<T, S>) {
+        *self = *self + v;
+    }
+}
+
+impl<T: Real, S> SubAssign<Vector<T, S>> for Point<T, S> {
+    #[inline]
+    fn sub_assign(&mut self, v: Vector<T, S>) {
+        *self = *self - v;
+    }
+}

@@ -1,0 +1,670 @@
+//! Affine transforms that carry their exact inverse.
+
+use core::marker::PhantomData;
+use core::ops::Mul;
+
+use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, Vector, Vector4};
+
+/// An affine transform from the space `Src` to the space `Dst`, with its inverse.
+///
+/// An affine map has 12 degrees of freedom: a 3×3 linear part and a shift, the lecture's
+/// `Mᵀ` with last row `(0, 0, 0, 1)`. Like pbrt's `Transform`, this type stores the matrix and
+/// its inverse side by side. Each elementary constructor knows its exact inverse — `T(−d)`,
+/// `Rᵀ`, `S(1/β)`, `Hx(−θ)` — and composition multiplies the inverses in reverse order, so
+/// [`inverse`](Self::inverse) is free and never goes through a general 4×4 inversion (that is
+/// there too: [`from_matrix`](Self::from_matrix)).
+///
+/// It applies to points (`w = 1`), vectors (`w = 0`, no translation) and normals (by the
+/// inverse transpose). Composition reads like the lecture: in `a * b`, `b` acts first.
+///
+/// Use the aliases [`Transform`] (`f32`) and [`DTransform`] (`f64`).
+///
+/// ```
+/// use frames3d::{Point3, Transform, Vec3};
+/// use approx::assert_abs_diff_eq;
+/// let p0 = frames3d::Point3::new(4.0, 5.0, 6.0);
+/// let c = Transform::translation(p0.to_vector())
+///     * Transform::rotation_axis(45f32.to_radians(), Vec3::new(1.0, 2.0, 3.0)).unwrap()
+///     * Transform::translation(-p0.to_vector());
+/// assert_abs_diff_eq!(c * p0, p0, epsilon = 1e-5); // the fixed point stays
+/// let q = c * Point3::new(1.0, 0.0, 0.0);
+/// assert_abs_diff_eq!(c.inverse() * q, Point3::new(1.0, 0.0, 0.0), epsilon = 1e-5);
+/// ```
+pub struct Affine<T, Src = Untyped, Dst = Untyped> {
+    m: Matrix4<T>,
+    inv: Matrix4<T>,
+    spaces: PhantomData<fn(Src) -> Dst>,
+}
+
+/// An `f32` affine transform; see [`Affine`].
+///
+/// ```
+/// let t = frames3d::Transform::translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(t * frames3d::Point3::ORIGIN, frames3d::Point3::new(1.0, 2.0, 3.0));
+/// ```
+pub type Transform<Src = Untyped, Dst = Untyped> = Affine<f32, Src, Dst>;
+
+/// An `f64` affine transform; see [`Affine`].
+///
+/// ```
+/// let t = frames3d::DTransform::translation(frames3d::DVec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(t.inverse() * frames3d::DPoint3::new(1.0, 2.0, 3.0), frames3d::DPoint3::ORIGIN);
+/// ```
+pub type DTransform<Src = Untyped, Dst = Untyped> = Affine<f64, Src, Dst>;
+
+impl<T: Copy, Src, Dst> Clone for Affine<T, Src, Dst> {
+    #[inline]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Copy, Src, Dst> Copy for Affine<T, Src, Dst> {}
+impl<T: PartialEq, Src, Dst> PartialEq for Affine<T, Src, Dst> {
+    /// Equal matrices (the inverses then agree up to how they were computed).
+    #[inline]
+    fn eq(&self, o: &Self) -> bool {
+        self.m == o.m
+    }
+}
+impl<T: core::fmt::Debug, Src, Dst> core::fmt::Debug for Affine<T, Src, Dst> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Affine").field("m", &self.m).field("inv", &self.inv).finish()
+    }
+}
+impl<T: Real, Src, Dst> core::fmt::Display for Affine<T, Src, Dst> {
+    /// The matrix, row by row.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        core::fmt::Display::fmt(&self.m, f)
+    }
+}
+impl<T: Real, Src, Dst> Default for Affine<T, Src, Dst> {
+    /// The identity.
+    #[inline]
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+/// Which coordinate a shear moves, and by which other coordinate.
+///
+/// `XByY` is `x' = x + k·y` (the lecture's `Hx` with `k = cot θ`), and so on.
+///
+/// ```
+/// use frames3d::{Point3, ShearAxes, Transform};
+/// let h = Transform::shear(ShearAxes::XByY, 2.0).unwrap();
+/// assert_eq!(h * Point3::new(0.0, 1.0, 0.0), Point3::new(2.0, 1.0, 0.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ShearAxes {
+    /// `x' = x + k·y`.
+    XByY,
+    /// `x' = x + k·z`.
+    XByZ,
+    /// `y' = y + k·x`.
+    YByX,
+    /// `y' = y + k·z`.
+    YByZ,
+    /// `z' = z + k·x`.
+    ZByX,
+    /// `z' = z + k·y`.
+    ZByY,
+}
+
+impl ShearAxes {
+    /// `(row, col)` of the off-diagonal element that holds `k`.
+    fn position(self) -> (usize, usize) {
+        match self {
+            ShearAxes::XByY => (0, 1),
+            ShearAxes::XByZ => (0, 2),
+            ShearAxes::YByX => (1, 0),
+            ShearAxes::YByZ => (1, 2),
+            ShearAxes::ZByX => (2, 0),
+            ShearAxes::ZByY => (2, 1),
+        }
+    }
+}
+
+impl<T: Real> Affine<T, Untyped, Untyped> {
+    /// The identity transform.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform};
+    /// assert_eq!(Transform::IDENTITY * Point3::new(1.0, 2.0, 3.0), Point3::new(1.0, 2.0, 3.0));
+    /// ```
+    pub const IDENTITY: Self = Self { m: Matrix4::IDENTITY, inv: Matrix4::IDENTITY, spaces: PhantomData };
+
+    /// `Rx(θ)`: rotation by `theta` radians about x; the inverse is the transpose.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Transform::rotation_x(std::f32::consts::FRAC_PI_2);
+    /// assert_abs_diff_eq!(r * Vec3::Y, Vec3::Z, epsilon = 1e-7);
+    /// assert_eq!(r.inverse_matrix(), r.matrix().transpose());
+    /// ```
+    #[inline]
+    pub fn rotation_x(theta: T) -> Self {
+        Self::rotation_from_mat3(Matrix3::from_rotation_x(theta))
+    }
+
+    /// `Ry(θ)`: rotation by `theta` radians about y; the inverse is the transpose.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Transform::rotation_y(std::f32::consts::FRAC_PI_2) * Vec3::Z, Vec3::X, epsilon = 1e-7);
+    /// ```
+    #[inline]
+    pub fn rotation_y(theta: T) -> Self {
+        Self::rotation_from_mat3(Matrix3::from_rotation_y(theta))
+    }
+
+    /// `Rz(θ)`: rotation by `theta` radians about z; the inverse is the transpose.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Transform::rotation_z(std::f32::consts::FRAC_PI_2) * Vec3::X, Vec3::Y, epsilon = 1e-7);
+    /// ```
+    #[inline]
+    pub fn rotation_z(theta: T) -> Self {
+        Self::rotation_from_mat3(Matrix3::from_rotation_z(theta))
+    }
+
+    /// `S(βx, βy, βz)`, with inverse `S(1/βx, 1/βy, 1/βz)`.
+    ///
+    /// A zero factor has no inverse: [`Error::ZeroScale`]. Non-finite factors are
+    /// [`Error::NonFinite`]; so is a factor so small that its reciprocal overflows.
+    ///
+    /// ```
+    /// use frames3d::{Error, Point3, Transform};
+    /// let s = Transform::scaling(2.0, 4.0, 0.5).unwrap();
+    /// assert_eq!(s * Point3::new(1.0, 1.0, 1.0), Point3::new(2.0, 4.0, 0.5));
+    /// assert_eq!(s.inverse() * Point3::new(2.0, 4.0, 0.5), Point3::new(1.0, 1.0, 1.0));
+    /// assert_eq!(Transform::scaling(1.0, 0.0, 1.0), Err(Error::ZeroScale));
+    /// ```
+    #[inline]
+    pub fn scaling(bx: T, by: T, bz: T) -> Result<Self, Error> {
+        let b = Vector::<T>::new(bx, by, bz);
+        if !b.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        if bx == T::ZERO || by == T::ZERO || bz == T::ZERO {
+            return Err(Error::ZeroScale);
+        }
+        let r = Vector::<T>::new(T::ONE / bx, T::ONE / by, T::ONE / bz);
+        if !r.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        Ok(Self::from_parts(Matrix4::from_scale(b), Matrix4::from_scale(r)))
+    }
+
+    /// Uniform scaling `S(β, β, β)`: objects keep their shape.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// assert_eq!(Transform::uniform_scaling(3.0).unwrap() * Vec3::X, Vec3::new(3.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn uniform_scaling(b: T) -> Result<Self, Error> {
+        Self::scaling(b, b, b)
+    }
+
+    /// The lecture's shear `Hx(θ)`: `x' = x + cot θ · y`, with inverse `Hx(−θ)`.
+    ///
+    /// At multiples of π the cotangent is infinite: [`Error::InfiniteShear`] (in floating
+    /// point only `θ = 0` has `sin θ = 0`; near it the shear is huge but finite).
+    ///
+    /// ```
+    /// use frames3d::{Error, Point3, Transform};
+    /// use approx::assert_abs_diff_eq;
+    /// let h = Transform::shear_x(std::f32::consts::FRAC_PI_4).unwrap(); // cot 45° = 1
+    /// assert_abs_diff_eq!(h * Point3::new(0.0, 1.0, 0.0), Point3::new(1.0, 1.0, 0.0), epsilon = 1e-6);
+    /// assert_eq!(Transform::shear_x(0.0), Err(Error::InfiniteShear));
+    /// ```
+    #[inline]
+    pub fn shear_x(theta: T) -> Result<Self, Error> {
+        if !theta.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let (s, c) = theta.sin_cos();
+        let k = c / s;
+        if s == T::ZERO || !k.is_finite() {
+            return Err(Error::InfiniteShear);
+        }
+        Self::shear(ShearAxes::XByY, k)
+    }
+
+    /// An elementary shear: the coordinate named first moves by `k` times the second; the
+    /// inverse is the same shear by `−k`. Non-finite `k` is [`Error::NonFinite`].
+    ///
+    /// ```
+    /// use frames3d::{Point3, ShearAxes, Transform};
+    /// let h = Transform::shear(ShearAxes::ZByX, 0.5).unwrap();
+    /// let p = Point3::new(2.0, 0.0, 0.0);
+    /// assert_eq!(h * p, Point3::new(2.0, 0.0, 1.0));
+    /// assert_eq!(h.inverse() * (h * p), p);
+    /// ```
+    #[inline]
+    pub fn shear(axes: ShearAxes, k: T) -> Result<Self, Error> {
+        if !k.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let (r, c) = axes.position();
+        let mut m = Matrix4::IDENTITY;
+        let mut inv = Matrix4::IDENTITY;
+        m.m[c][r] = k;
+        inv.m[c][r] = -k;
+        Ok(Self::from_parts(m, inv))
+    }
+
+    /// The rotation of a unit quaternion (normalised first); the inverse is the transpose.
+    ///
+    /// ```
+    /// use frames3d::{Quat, Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let t = Transform::from_quat(Quat::from_rotation_z(0.5)).unwrap();
+    /// assert_abs_diff_eq!(t.matrix(), Transform::rotation_z(0.5).matrix(), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn from_quat(q: Quaternion<T>) -> Result<Self, Error> {
+        Ok(Self::rotation_from_mat3(q.normalize()?.to_mat3()))
+    }
+
+    /// The transform of an affine 4×4 matrix, inverted by [`Matrix4::inverse`].
+    ///
+    /// The last row must be exactly `(0, 0, 0, 1)` ([`Error::NotAffine`]); a singular matrix is
+    /// [`Error::Singular`].
+    ///
+    /// ```
+    /// use frames3d::{Error, Mat4, Transform};
+    /// let m = Mat4::from_rows([[2.0, 1.0, 0.0, 1.0], [0.0, 1.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0.0, 0.0, 0.0, 1.0]]);
+    /// let t = Transform::from_matrix(m).unwrap();
+    /// assert_eq!(t.inverse_matrix() * m, Mat4::IDENTITY);
+    /// assert_eq!(Transform::from_matrix(Mat4::ZERO), Err(Error::NotAffine));
+    /// ```
+    #[inline]
+    pub fn from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
+        Ok(Self::from_parts(m, m.inverse_affine()?))
+    }
+
+    /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Point3, Transform, Vec3};
+    /// let t = Transform::from_mat3_translation(Mat3::from_diagonal(Vec3::splat(2.0)), Vec3::X).unwrap();
+    /// assert_eq!(t * Point3::ORIGIN, Point3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn from_mat3_translation(a: Matrix3<T>, d: Vector<T>) -> Result<Self, Error> {
+        Self::from_matrix(Matrix4::from_mat3_translation(a, d))
+    }
+
+    #[inline]
+    fn rotation_from_mat3(r: Matrix3<T>) -> Self {
+        Self::from_parts(Matrix4::from_mat3(r), Matrix4::from_mat3(r.transpose()))
+    }
+}
+
+impl<T: Real, S> Affine<T, S, S> {
+    /// `T(d)`: translation by `d`, with inverse `T(−d)`. The space is that of `d`.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(t * Point3::ORIGIN, Point3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(t * Vec3::X, Vec3::X); // vectors do not move
+    /// assert_eq!(t.inverse_matrix(), Transform::translation(Vec3::new(-1.0, -2.0, -3.0)).matrix());
+    /// ```
+    #[inline]
+    pub fn translation(d: Vector<T, S>) -> Self {
+        Self::from_parts(Matrix4::from_translation(d), Matrix4::from_translation(-d))
+    }
+
+    /// Rotation by `angle` radians about `axis` through the origin (right-hand rule).
+    ///
+    /// The axis need not be unit length (it is normalised, as `glRotatef` does); a zero axis
+    /// is [`Error::ZeroAxis`]. Computed by Rodrigues' formula; the inverse is the transpose.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Transform::rotation_axis(std::f32::consts::FRAC_PI_2, Vec3::new(0.0, 0.0, 3.0)).unwrap();
+    /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6);
+    /// assert_eq!(Transform::rotation_axis(1.0, Vec3::ZERO), Err(frames3d::Error::ZeroAxis));
+    /// ```
+    #[inline]
+    pub fn rotation_axis(angle: T, axis: Vector<T, S>) -> Result<Self, Error> {
+        let r = crate::axis::rodrigues_matrix(axis, angle)?;
+        Ok(Self::from_parts(Matrix4::from_mat3(r), Matrix4::from_mat3(r.transpose())))
+    }
+
+    /// Rotation by `angle` radians about the line through `p0` along `axis`:
+    /// `M = T(p0) R T(−p0)`, formed in closed form as `[R | p0 − R p0]` with inverse
+    /// `[Rᵀ | p0 − Rᵀ p0]` (no matrix products).
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let p0 = Point3::new(1.0, 1.0, 0.0);
+    /// let m = Transform::rotation_about(std::f32::consts::PI, Vec3::Z, p0).unwrap();
+    /// assert_abs_diff_eq!(m * Point3::new(2.0, 1.0, 0.0), Point3::new(0.0, 1.0, 0.0), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    pub fn rotation_about(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
+        Self::rotation_about_by(angle, axis, p0, T::rotation_about)
+    }
+
+    /// [`rotation_about`](Self::rotation_about) without the SIMD kernel: the reference the
+    /// kernel is tested against (they agree bit for bit, errors included).
+    #[doc(hidden)]
+    #[inline]
+    pub fn rotation_about_scalar(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
+        Self::rotation_about_by(angle, axis, p0, rotation_about_parts)
+    }
+
+    /// The checks, the unit axis and the sine and cosine, then `parts` for the matrices.
+    #[inline(always)]
+    fn rotation_about_by(
+        angle: T,
+        axis: Vector<T, S>,
+        p0: Point<T, S>,
+        parts: impl FnOnce([T; 3], T, T, [T; 3]) -> Option<[[[T; 4]; 4]; 2]>,
+    ) -> Result<Self, Error> {
+        if !(p0.is_finite() && angle.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        let u = crate::axis::unit_axis(axis)?;
+        let (s, c) = angle.sin_cos();
+        match parts(u.to_array(), s, c, p0.to_array()) {
+            Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
+            None => Err(Error::Overflow),
+        }
+    }
+}
+
+/// The scalar code of `Real::rotation_about`: `[[R | d − R d], [Rᵀ | d − Rᵀd]]` with Rodrigues'
+/// `R` for the unit axis `u` and the sine and cosine `s`, `c`; `None` when a translation
+/// overflows.
+#[inline]
+pub(crate) fn rotation_about_parts<T: Real>(u: [T; 3], s: T, c: T, d: [T; 3]) -> Option<[[[T; 4]; 4]; 2]> {
+    let r = crate::axis::rodrigues_unit(u, s, c);
+    let rt = r.transpose();
+    let d = Vector::<T>::from_array(d);
+    let (t, ti) = (d - r * d, d - rt * d);
+    // R is finite (a unit axis, the sine and cosine of a finite angle): only the
+    // translations can overflow, so only they are checked.
+    if !(t.is_finite() && ti.is_finite()) {
+        return None;
+    }
+    Some([Matrix4::from_mat3_translation(r, t).m, Matrix4::from_mat3_translation(rt, ti).m])
+}
+
+impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
+    /// The identity, between any two spaces (for a map that changes only the space's name).
+    ///
+    /// ```
+    /// enum A {}
+    /// enum B {}
+    /// let t = frames3d::Transform::<A, B>::identity();
+    /// assert_eq!(t.matrix(), frames3d::Mat4::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn identity() -> Self {
+        Self::from_parts(Matrix4::IDENTITY, Matrix4::IDENTITY)
+    }
+
+    /// A matrix and its inverse, trusted without a check; the crate builds every transform
+    /// through here once it knows the inverse exactly.
+    #[inline]
+    pub(crate) fn from_parts(m: Matrix4<T>, inv: Matrix4<T>) -> Self {
+        Self { m, inv, spaces: PhantomData }
+    }
+
+    /// The 4×4 matrix (column-major, last row `(0, 0, 0, 1)`).
+    ///
+    /// ```
+    /// use frames3d::{Mat4, Transform, Vec3};
+    /// assert_eq!(Transform::translation(Vec3::X).matrix(), Mat4::from_translation(Vec3::X));
+    /// ```
+    #[inline]
+    pub fn matrix(&self) -> Matrix4<T> {
+        self.m
+    }
+
+    /// The 4×4 matrix of the inverse transform.
+    ///
+    /// ```
+    /// use frames3d::{Mat4, Transform, Vec3};
+    /// assert_eq!(Transform::translation(Vec3::X).inverse_matrix(), Mat4::from_translation(-Vec3::X));
+    /// ```
+    #[inline]
+    pub fn inverse_matrix(&self) -> Matrix4<T> {
+        self.inv
+    }
+
+    /// The inverse transform, from `Dst` back to `Src`; no arithmetic is done.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform};
+    /// let r = Transform::rotation_x(0.3);
+    /// assert_eq!(r.inverse().matrix(), r.matrix().transpose());
+    /// ```
+    #[inline]
+    pub fn inverse(&self) -> Affine<T, Dst, Src> {
+        Affine::from_parts(self.inv, self.m)
+    }
+
+    /// `self` followed by `next`: the same as `next * self`.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// let t = Transform::translation(Vec3::X).then(Transform::uniform_scaling(2.0).unwrap());
+    /// assert_eq!(t * Point3::ORIGIN, Point3::new(2.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn then<D2>(&self, next: Affine<T, Dst, D2>) -> Affine<T, Src, D2> {
+        next * *self
+    }
+
+    /// Applies the transform to a point (`w = 1`).
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// assert_eq!(Transform::translation(Vec3::X).transform_point(Point3::ORIGIN), Point3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn transform_point(&self, p: Point<T, Src>) -> Point<T, Dst> {
+        self.m.transform_point(p).cast_space()
+    }
+
+    /// Applies the transform to a vector (`w = 0`: translation does not apply).
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// assert_eq!(Transform::translation(Vec3::X).transform_vector(Vec3::Y), Vec3::Y);
+    /// ```
+    #[inline]
+    pub fn transform_vector(&self, v: Vector<T, Src>) -> Vector<T, Dst> {
+        self.m.transform_vector(v).cast_space()
+    }
+
+    /// Applies the transform to a normal: by the transpose of the inverse's linear part, so
+    /// the normal stays perpendicular to transformed tangents. The result is not renormalised.
+    ///
+    /// ```
+    /// use frames3d::{Normal3, Transform};
+    /// let s = Transform::scaling(2.0, 1.0, 1.0).unwrap();
+    /// assert_eq!(s.transform_normal(Normal3::new(1.0, 0.0, 0.0)), Normal3::new(0.5, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn transform_normal(&self, n: Normal<T, Src>) -> Normal<T, Dst> {
+        let i = self.inv.m;
+        let col = |j: usize| i[j][0] * n.x + i[j][1] * n.y + i[j][2] * n.z;
+        Normal::new_in(col(0), col(1), col(2))
+    }
+
+    /// Transforms a slice of points given as `[x, y, z]` into `dst`, and returns how many were
+    /// written (the shorter of the two lengths).
+    ///
+    /// The batch path, with the arithmetic of [`transform_point`](Self::transform_point) (so
+    /// the same bits) and no allocation. For `f32` on x86-64 it runs eight points at a time
+    /// with AVX2 or AVX when the CPU has them (detected at run time) and four with SSE2
+    /// otherwise; no FMA, which would round differently. With the `rayon` feature,
+    /// `par_transform_points` splits it across threads.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
+    /// let src = [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]];
+    /// let mut dst = [[0.0; 3]; 2];
+    /// assert_eq!(t.transform_points(&src, &mut dst), 2);
+    /// assert_eq!(dst, [[1.0, 2.0, 3.0], [2.0, 3.0, 4.0]]);
+    /// ```
+    #[inline]
+    pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
+        let n = src.len().min(dst.len());
+        T::mat4_affine_points(&self.m.m, &src[..n], &mut dst[..n]);
+        n
+    }
+
+    /// Transforms points given as `[x, y, z]` in place; see
+    /// [`transform_points`](Self::transform_points).
+    ///
+    /// ```
+    /// use frames3d::Transform;
+    /// let mut pts = [[1.0, 0.0, 0.0]];
+    /// Transform::uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
+    /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
+    /// ```
+    #[inline]
+    pub fn transform_points_in_place(&self, points: &mut [[T; 3]]) {
+        T::mat4_affine_points_in_place(&self.m.m, points);
+    }
+
+    /// [`transform_points`](Self::transform_points) split across rayon's threads, in chunks
+    /// of 16,384 points (the same bits as the single-threaded path). Needs the `rayon`
+    /// feature.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 0.0, 0.0));
+    /// let src = vec![[0.0f32; 3]; 100_000];
+    /// let mut dst = vec![[0.0f32; 3]; 100_000];
+    /// assert_eq!(t.par_transform_points(&src, &mut dst), 100_000);
+    /// assert!(dst.iter().all(|p| *p == [1.0, 0.0, 0.0]));
+    /// ```
+    #[cfg(feature = "rayon")]
+    pub fn par_transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
+        use rayon::prelude::*;
+        let n = src.len().min(dst.len());
+        let m = self.m.m;
+        dst[..n]
+            .par_chunks_mut(PAR_CHUNK)
+            .zip(src[..n].par_chunks(PAR_CHUNK))
+            .for_each(|(d, s)| T::mat4_affine_points(&m, s, d));
+        n
+    }
+
+    /// [`transform_points_in_place`](Self::transform_points_in_place) split across rayon's
+    /// threads; see [`par_transform_points`](Self::par_transform_points).
+    ///
+    /// ```
+    /// use frames3d::Transform;
+    /// let mut pts = vec![[1.0f32, 2.0, 3.0]; 50_000];
+    /// Transform::uniform_scaling(2.0).unwrap().par_transform_points_in_place(&mut pts);
+    /// assert!(pts.iter().all(|p| *p == [2.0, 4.0, 6.0]));
+    /// ```
+    #[cfg(feature = "rayon")]
+    pub fn par_transform_points_in_place(&self, points: &mut [[T; 3]]) {
+        use rayon::prelude::*;
+        let m = self.m.m;
+        points.par_chunks_mut(PAR_CHUNK).for_each(|p| T::mat4_affine_points_in_place(&m, p));
+    }
+
+    /// Applies the matrix to homogeneous coordinates.
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3, Vec4};
+    /// let t = Transform::translation(Vec3::X);
+    /// assert_eq!(t.transform_homogeneous(Vec4::new(0.0, 0.0, 0.0, 1.0)), Vec4::new(1.0, 0.0, 0.0, 1.0));
+    /// ```
+    #[inline]
+    pub fn transform_homogeneous(&self, h: Vector4<T>) -> Vector4<T> {
+        self.m * h
+    }
+
+    /// The same transform between other spaces: the escape hatch of the typed spaces.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// enum Body {}
+    /// enum World {}
+    /// let t: Transform<Body, World> = Transform::translation(Vec3::X).cast_spaces();
+    /// let p: Point3<World> = t * Point3::<Body>::origin();
+    /// assert_eq!(p.x, 1.0);
+    /// ```
+    #[inline]
+    pub fn cast_spaces<S2, D2>(&self) -> Affine<T, S2, D2> {
+        Affine::from_parts(self.m, self.inv)
+    }
+
+    /// Converted to another precision (matrix and inverse each rounded).
+    ///
+    /// ```
+    /// let t = frames3d::Transform::rotation_x(0.5).cast::<f64>();
+    /// assert_eq!(t.matrix(), frames3d::Transform::rotation_x(0.5).matrix().cast::<f64>());
+    /// ```
+    #[inline]
+    pub fn cast<U: Real>(&self) -> Affine<U, Src, Dst> {
+        Affine::from_parts(self.m.cast(), self.inv.cast())
+    }
+
+    /// True if neither matrix has an infinite or NaN element.
+    ///
+    /// ```
+    /// assert!(frames3d::Transform::rotation_x(1.0).is_finite());
+    /// ```
+    #[inline]
+    pub fn is_finite(&self) -> bool {
+        self.m.is_finite() && self.inv.is_finite()
+    }
+}
+
+/// Points per rayon task: 192 KiB of `f32` input, enough to dwarf the cost of a task.
+#[cfg(feature = "rayon")]
+const PAR_CHUNK: usize = 16_384;
+
+impl<T: Real, A, B, C> Mul<Affine<T, A, B>> for Affine<T, B, C> {
+    type Output = Affine<T, A, C>;
+    /// Composition: `(self * rhs) p = self (rhs p)`; the inverse is `rhs⁻¹ self⁻¹`.
+    #[inline]
+    fn mul(self, rhs: Affine<T, A, B>) -> Affine<T, A, C> {
+        let mul = |a: &Matrix4<T>, b: &Matrix4<T>| Matrix4 { m: T::mat4_affine_mul(&a.m, &b.m) };
+        Affine::from_parts(mul(&self.m, &rhs.m), mul(&rhs.inv, &self.inv))
+    }
+}
+
+impl<T: Real, Src, Dst> Mul<Point<T, Src>> for Affine<T, Src, Dst> {
+    type Output = Point<T, Dst>;
+    #[inline]
+    fn mul(self, p: Point<T, Src>) -> Point<T, Dst> {
+        self.transform_point(p)
+    }
+}
+
+impl<T: Real, Src, Dst> Mul<Vector<T, Src>> for Affine<T, Src, Dst> {
+    type Output = Vector<T, Dst>;
+    #[inline]
+    fn mul(self, v: Vector<T, Src>) -> Vector<T, Dst> {
+        self.transform_vector(v)
+    }
+}
+
+impl<T: Real, Src, Dst> Mul<Normal<T, Src>> for Affine<T, Src, Dst> {
+    type Output = Normal<T, Dst>;
+    #[inline]
+    fn mul(self, n: Normal<T, Src>) -> Normal<T, Dst> {
+        self.transform_normal(n)
+    }
+}

@@ -1,0 +1,284 @@
+//! Vectors: directions and displacements, `(x, y, z, 0)` in homogeneous coordinates.
+
+use core::marker::PhantomData;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use crate::space::impl_phantom_traits;
+use crate::xyz::impl_xyz_common;
+use crate::{Error, Real, Untyped, Vector4};
+
+/// A vector in 3-D: a direction with a length, living in the space `S`.
+///
+/// Vectors add, subtract and scale; they are not points (see [`Point`](crate::Point)). In
+/// homogeneous coordinates a vector is `(x, y, z, 0)`, so a translation leaves it unchanged.
+///
+/// Use the aliases [`Vec3`] (`f32`) and [`DVec3`] (`f64`).
+///
+/// ```
+/// use frames3d::Vec3;
+/// let a = Vec3::new(1.0, 0.0, 0.0);
+/// let b = Vec3::new(0.0, 1.0, 0.0);
+/// assert_eq!(a.cross(b), Vec3::Z);
+/// assert_eq!((a + b) * 2.0, Vec3::new(2.0, 2.0, 0.0));
+/// ```
+#[repr(C)]
+pub struct Vector<T, S = Untyped> {
+    /// x coordinate.
+    pub x: T,
+    /// y coordinate.
+    pub y: T,
+    /// z coordinate.
+    pub z: T,
+    space: PhantomData<fn() -> S>,
+}
+
+/// An `f32` vector; see [`Vector`].
+///
+/// ```
+/// let v = frames3d::Vec3::new(3.0, 4.0, 0.0);
+/// assert_eq!(v.length(), 5.0);
+/// ```
+pub type Vec3<S = Untyped> = Vector<f32, S>;
+
+/// An `f64` vector; see [`Vector`].
+///
+/// ```
+/// let v = frames3d::DVec3::new(3.0, 4.0, 0.0);
+/// assert_eq!(v.length(), 5.0);
+/// ```
+pub type DVec3<S = Untyped> = Vector<f64, S>;
+
+impl_phantom_traits!(Vector<T, S> { x, y, z });
+impl_xyz_common!(Vector, "Vec3", "vector");
+
+impl<T: Real> Vector<T, Untyped> {
+    /// The zero vector.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::ZERO.length(), 0.0);
+    /// ```
+    pub const ZERO: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
+    /// The unit vector along x, `v1` of the standard basis.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::X.to_array(), [1.0, 0.0, 0.0]);
+    /// ```
+    pub const X: Self = Self::new(T::ONE, T::ZERO, T::ZERO);
+    /// The unit vector along y, `v2` of the standard basis.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::Y.to_array(), [0.0, 1.0, 0.0]);
+    /// ```
+    pub const Y: Self = Self::new(T::ZERO, T::ONE, T::ZERO);
+    /// The unit vector along z, `v3` of the standard basis.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::Z.to_array(), [0.0, 0.0, 1.0]);
+    /// ```
+    pub const Z: Self = Self::new(T::ZERO, T::ZERO, T::ONE);
+
+    /// All three coordinates equal to `v`.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::splat(2.0), frames3d::Vec3::new(2.0, 2.0, 2.0));
+    /// ```
+    #[inline]
+    pub const fn splat(v: T) -> Self {
+        Self::new(v, v, v)
+    }
+}
+
+impl<T: Real, S> Vector<T, S> {
+    /// Dot product.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).dot(Vec3::new(4.0, 5.0, 6.0)), 32.0);
+    /// ```
+    #[inline]
+    pub fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Cross product, right-handed: `X × Y = Z`.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::Y.cross(Vec3::Z), Vec3::X);
+    /// ```
+    #[inline]
+    pub fn cross(self, o: Self) -> Self {
+        Self::new_in(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
+    }
+
+    /// Squared length.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 2.0).length_squared(), 9.0);
+    /// ```
+    #[inline]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// Euclidean length.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 2.0).length(), 3.0);
+    /// ```
+    #[inline]
+    pub fn length(self) -> T {
+        self.length_squared().sqrt()
+    }
+
+    /// The unit vector in the same direction, or an error for a zero or non-finite vector.
+    ///
+    /// ```
+    /// use frames3d::{Error, Vec3};
+    /// assert_eq!(Vec3::new(0.0, 3.0, 4.0).normalize(), Ok(Vec3::new(0.0, 0.6, 0.8)));
+    /// assert_eq!(Vec3::ZERO.normalize(), Err(Error::ZeroLength));
+    /// ```
+    #[inline]
+    pub fn normalize(self) -> Result<Self, Error> {
+        let ls = self.length_squared();
+        // The common case first: a normal, finite |v|².
+        if ls.is_positive_normal() {
+            return Ok(self / ls.sqrt());
+        }
+        if !self.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let m = self.max_abs();
+        if m == T::ZERO {
+            return Err(Error::ZeroLength);
+        }
+        // |v|² under- or overflowed: scale the largest coordinate to 1 first.
+        let s = self / m;
+        Ok(s / s.length())
+    }
+
+    /// Linear interpolation `(1 − t)·self + t·o`.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::ZERO.lerp(Vec3::X, 0.25), Vec3::new(0.25, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn lerp(self, o: Self, t: T) -> Self {
+        self * (T::ONE - t) + o * t
+    }
+
+    /// Component-wise product.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).mul_elementwise(Vec3::splat(2.0)), Vec3::new(2.0, 4.0, 6.0));
+    /// ```
+    #[inline]
+    pub fn mul_elementwise(self, o: Self) -> Self {
+        Self::new_in(self.x * o.x, self.y * o.y, self.z * o.z)
+    }
+
+    /// The largest absolute coordinate.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::new(1.0, -5.0, 3.0).max_abs(), 5.0);
+    /// ```
+    #[inline]
+    pub fn max_abs(self) -> T {
+        self.x.abs().max(self.y.abs()).max(self.z.abs())
+    }
+
+    /// Homogeneous coordinates `(x, y, z, 0)`.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 3.0).to_homogeneous().to_array(), [1.0, 2.0, 3.0, 0.0]);
+    /// ```
+    #[inline]
+    pub const fn to_homogeneous(self) -> Vector4<T> {
+        Vector4::new(self.x, self.y, self.z, T::ZERO)
+    }
+}
+
+impl<T: Real, S> Add for Vector<T, S> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::new_in(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl<T: Real, S> Sub for Vector<T, S> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::new_in(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl<T: Real, S> Neg for Vector<T, S> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new_in(-self.x, -self.y, -self.z)
+    }
+}
+
+impl<T: Real, S> Mul<T> for Vector<T, S> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::new_in(self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl<T: Real, S> Div<T> for Vector<T, S> {
+    type Output = Self;
+    #[inline]
+    fn div(self, s: T) -> Self {
+        let [x, y, z] = T::vec3_div([self.x, self.y, self.z], s);
+        Self::new_in(x, y, z)
+    }
+}
+
+impl<T: Real, S> AddAssign for Vector<T, S> {
+    #[inline]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+
+impl<T: Real, S> SubAssign for Vector<T, S> {
+    #[inline]
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl<T: Real, S> MulAssign<T> for Vector<T, S> {
+    #[inline]
+    fn mul_assign(&mut self, s: T) {
+        *self = *self * s;
+    }
+}
+
+impl<T: Real, S> DivAssign<T> for Vector<T, S> {
+    #[inline]
+    fn div_assign(&mut self, s: T) {
+        *self = *self / s;
+    }
+}
+
+macro_rules! scalar_times_vector {
+    ($t:ty) => {
+        impl<S> Mul<Vector<$t, S>> for $t {
+            type Output = Vector<$t, S>;
+            #[inline]
+            fn mul(self, v: Vector<$t, S>) -> Vector<$t, S> {
+                v * self
+            }
+        }
+    };
+}
+scalar_times_vector!(f32);
+scalar_times_vector!(f64);
