@@ -22,7 +22,7 @@
 use std::fmt::Write as _;
 use std::io::{BufRead, Write};
 
-use frames3d::gl::{self, Context};
+use frames3d_gl::{self as gl, Context};
 
 /// A line that does not parse: its number (from 1), the reason and the text.
 #[derive(Debug, PartialEq, Eq)]

@@ -59,23 +59,10 @@
 //!
 //! ## OpenGL's matrix calls
 //!
-//! The [`gl`] module is the fixed-function matrix state of OpenGL 1.x — `glMatrixMode`,
-//! `glLoadIdentity`, `glTranslatef`, `glRotatef`, the stacks and the errors — computed in
-//! `f32` exactly as Mesa computes it, so the matrices agree with a real OpenGL bit for bit
-//! (degrees there, as in OpenGL). The lecture's example program, written against it:
-//!
-//! ```
-//! use frames3d::gl::{self, Context};
-//! let mut ctx = Context::new();
-//! ctx.matrix_mode(gl::MODELVIEW)?;
-//! ctx.load_identity();
-//! ctx.translate(4.0, 5.0, 6.0);
-//! ctx.rotate(45.0, 1.0, 2.0, 3.0);
-//! ctx.translate(-4.0, -5.0, -6.0);
-//! let c: [f32; 16] = ctx.get_matrix(gl::MatrixMode::ModelView); // glGetFloatv(GL_MODELVIEW_MATRIX)
-//! assert_eq!(c[12], 1.0690494);
-//! # Ok::<(), gl::GlError>(())
-//! ```
+//! The fixed-function matrix state of OpenGL 1.x — `glMatrixMode`, `glLoadIdentity`,
+//! `glTranslatef`, `glRotatef`, the stacks and the errors, computed in `f32` exactly as Mesa
+//! computes it — is the crate `frames3d-gl`, built on this one, so that a program that needs
+//! only the mathematics does not compile it.
 //!
 //! ## Where the lecture is wrong
 //!
@@ -95,7 +82,6 @@ mod display;
 mod error;
 mod euler;
 mod frame;
-pub mod gl;
 mod matrix3;
 mod matrix4;
 mod normal;

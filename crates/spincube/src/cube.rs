@@ -1,7 +1,7 @@
 //! The colour cube of the book (section 4.4, `colorcube`) and the matrices of the lecture's
-//! `reshape` and `display` callbacks, computed through `frames3d::gl`.
+//! `reshape` and `display` callbacks, computed through `frames3d_gl`.
 
-use frames3d::gl::{self, Context, MatrixMode};
+use frames3d_gl::{self as gl, Context, MatrixMode};
 
 /// The eight vertices, numbered as in the book.
 pub const VERTICES: [[f32; 3]; 8] = [

@@ -1,6 +1,6 @@
 //! The spinning cube of the lecture: three callbacks (display, idle, mouse) turned into a
 //! program. The left, middle and right mouse buttons choose the axis; the cube spins 2° per
-//! tick about it; the model-view matrix is set through `frames3d::gl` exactly as the lecture's
+//! tick about it; the model-view matrix is set through `frames3d_gl` exactly as the lecture's
 //! display callback sets it.
 //!
 //! `spincube --headless …` renders offscreen (EGL, no display) to a PNG or an animated GIF.

@@ -1,10 +1,10 @@
 //! The renderer, shared by the window and the offscreen mode: a core-profile (or GLES 3)
-//! shader program drawing the colour cube with the matrices the `frames3d::gl` context holds —
-//! the fixed-function program ported the way `frames3d::gl` documents.
+//! shader program drawing the colour cube with the matrices the `frames3d_gl` context holds —
+//! the fixed-function program ported the way `frames3d_gl` documents.
 
 use glow::HasContext;
 
-use frames3d::gl::Context;
+use frames3d_gl::Context;
 
 use crate::cube;
 

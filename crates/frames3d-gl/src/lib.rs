@@ -1,4 +1,7 @@
-//! The fixed-function matrix state of OpenGL 1.x/2.1, bit for bit with Mesa.
+//! # frames3d-gl
+//!
+//! The fixed-function matrix state of OpenGL 1.x/2.1, bit for bit with Mesa, on top of
+//! [`frames3d`]'s matrices.
 //!
 //! A [`Context`] holds what `glMatrixMode`, `glLoadIdentity`, `glTranslatef`, `glRotatef`,
 //! `glPushMatrix` … act on: the model-view, projection and texture matrix stacks (and the eight
@@ -15,7 +18,7 @@
 //! ## The lecture's example program
 //!
 //! ```
-//! use frames3d::gl::{self, Context};
+//! use frames3d_gl::{self as gl, Context};
 //!
 //! let mut ctx = Context::new();
 //! ctx.matrix_mode(gl::MODELVIEW)?;
@@ -37,7 +40,7 @@
 //! call changes nothing.
 //!
 //! ```
-//! use frames3d::gl::{self, Context, GlError};
+//! use frames3d_gl::{self as gl, Context, GlError};
 //! let mut ctx = Context::new();
 //! assert_eq!(ctx.pop_matrix(), Err(GlError::StackUnderflow));
 //! assert_eq!(ctx.matrix_mode(0x1234), Err(GlError::InvalidEnum)); // not recorded: one is pending
@@ -51,7 +54,7 @@
 //! pointed at a [`Context`], and hand the result to your shader as a uniform:
 //!
 //! ```
-//! use frames3d::gl::{self, Context};
+//! use frames3d_gl::{self as gl, Context};
 //! let mut ctx = Context::new();
 //! ctx.matrix_mode(gl::PROJECTION)?;
 //! ctx.load_identity();
@@ -72,9 +75,12 @@
 //!
 //! Three things to keep in mind: angles here are in degrees, as in OpenGL (the rest of the
 //! crate uses radians); the array is column-major, so pass `GL_FALSE` for `transpose` (or use
-//! [`Mat4::to_cols_array`](crate::Matrix4::to_cols_array) on your own matrices); and normals
+//! [`Mat4::to_cols_array`](frames3d::Matrix4::to_cols_array) on your own matrices); and normals
 //! want the inverse transpose of the model-view's upper 3×3, which
-//! [`Affine::transform_normal`](crate::Affine::transform_normal) computes for you.
+//! [`Affine::transform_normal`](frames3d::Affine::transform_normal) computes for you.
+
+#![deny(missing_docs)]
+#![warn(clippy::all)]
 
 mod glu;
 mod mesa;
@@ -83,66 +89,66 @@ use core::fmt;
 
 use mesa::GlMatrix;
 
-use crate::Mat4;
+use frames3d::Mat4;
 
 /// `GL_NO_ERROR`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::NO_ERROR, 0);
+/// assert_eq!(frames3d_gl::NO_ERROR, 0);
 /// ```
 pub const NO_ERROR: u32 = 0;
 /// `GL_INVALID_ENUM`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::INVALID_ENUM, 0x0500);
+/// assert_eq!(frames3d_gl::INVALID_ENUM, 0x0500);
 /// ```
 pub const INVALID_ENUM: u32 = 0x0500;
 /// `GL_INVALID_VALUE`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::INVALID_VALUE, 0x0501);
+/// assert_eq!(frames3d_gl::INVALID_VALUE, 0x0501);
 /// ```
 pub const INVALID_VALUE: u32 = 0x0501;
 /// `GL_STACK_OVERFLOW`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::STACK_OVERFLOW, 0x0503);
+/// assert_eq!(frames3d_gl::STACK_OVERFLOW, 0x0503);
 /// ```
 pub const STACK_OVERFLOW: u32 = 0x0503;
 /// `GL_STACK_UNDERFLOW`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::STACK_UNDERFLOW, 0x0504);
+/// assert_eq!(frames3d_gl::STACK_UNDERFLOW, 0x0504);
 /// ```
 pub const STACK_UNDERFLOW: u32 = 0x0504;
 /// `GL_MODELVIEW`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::MODELVIEW, 0x1700);
+/// assert_eq!(frames3d_gl::MODELVIEW, 0x1700);
 /// ```
 pub const MODELVIEW: u32 = 0x1700;
 /// `GL_PROJECTION`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::PROJECTION, 0x1701);
+/// assert_eq!(frames3d_gl::PROJECTION, 0x1701);
 /// ```
 pub const PROJECTION: u32 = 0x1701;
 /// `GL_TEXTURE`.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::TEXTURE, 0x1702);
+/// assert_eq!(frames3d_gl::TEXTURE, 0x1702);
 /// ```
 pub const TEXTURE: u32 = 0x1702;
 /// `GL_TEXTURE0`; `glMatrixMode(GL_TEXTUREi)` is accepted and ignored by Mesa.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::TEXTURE0, 0x84C0);
+/// assert_eq!(frames3d_gl::TEXTURE0, 0x84C0);
 /// ```
 pub const TEXTURE0: u32 = 0x84C0;
 /// `GL_MATRIX0_ARB`, the first of the eight program matrices.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::MATRIX0_ARB, 0x88C0);
+/// assert_eq!(frames3d_gl::MATRIX0_ARB, 0x88C0);
 /// ```
 pub const MATRIX0_ARB: u32 = 0x88C0;
 
@@ -154,7 +160,7 @@ const PROGRAM_MATRICES: usize = 8;
 /// An OpenGL error.
 ///
 /// ```
-/// use frames3d::gl::GlError;
+/// use frames3d_gl::GlError;
 /// assert_eq!(GlError::StackOverflow.code(), 0x0503);
 /// assert_eq!(GlError::StackOverflow.to_string(), "GL_STACK_OVERFLOW");
 /// ```
@@ -174,7 +180,7 @@ impl GlError {
     /// The GL enum value.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::GlError::InvalidEnum.code(), frames3d::gl::INVALID_ENUM);
+    /// assert_eq!(frames3d_gl::GlError::InvalidEnum.code(), frames3d_gl::INVALID_ENUM);
     /// ```
     pub const fn code(self) -> u32 {
         match self {
@@ -188,7 +194,7 @@ impl GlError {
     /// The GL name, such as `"GL_INVALID_VALUE"`.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::GlError::InvalidValue.name(), "GL_INVALID_VALUE");
+    /// assert_eq!(frames3d_gl::GlError::InvalidValue.name(), "GL_INVALID_VALUE");
     /// ```
     pub const fn name(self) -> &'static str {
         match self {
@@ -202,7 +208,7 @@ impl GlError {
     /// The error of a GL code, or `None` for `GL_NO_ERROR` and unknown codes.
     ///
     /// ```
-    /// use frames3d::gl::GlError;
+    /// use frames3d_gl::GlError;
     /// assert_eq!(GlError::from_code(0x0504), Some(GlError::StackUnderflow));
     /// assert_eq!(GlError::from_code(0), None);
     /// ```
@@ -228,8 +234,8 @@ impl std::error::Error for GlError {}
 /// The name of a GL error code, `"GL_NO_ERROR"` for 0.
 ///
 /// ```
-/// assert_eq!(frames3d::gl::error_name(0), "GL_NO_ERROR");
-/// assert_eq!(frames3d::gl::error_name(0x0500), "GL_INVALID_ENUM");
+/// assert_eq!(frames3d_gl::error_name(0), "GL_NO_ERROR");
+/// assert_eq!(frames3d_gl::error_name(0x0500), "GL_INVALID_ENUM");
 /// ```
 pub fn error_name(code: u32) -> &'static str {
     GlError::from_code(code).map_or(if code == 0 { "GL_NO_ERROR" } else { "GL_UNKNOWN_ERROR" }, GlError::name)
@@ -238,7 +244,7 @@ pub fn error_name(code: u32) -> &'static str {
 /// A matrix stack of the context.
 ///
 /// ```
-/// use frames3d::gl::{self, MatrixMode};
+/// use frames3d_gl::{self as gl, MatrixMode};
 /// assert_eq!(MatrixMode::from_enum(gl::PROJECTION), Some(MatrixMode::Projection));
 /// assert_eq!(MatrixMode::Program(3).to_enum(), gl::MATRIX0_ARB + 3);
 /// assert_eq!(MatrixMode::ModelView.name(), "modelview");
@@ -259,8 +265,8 @@ impl MatrixMode {
     /// The mode of a `glMatrixMode` enum, or `None` if the enum names no stack.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::MatrixMode::from_enum(0x1700), Some(frames3d::gl::MatrixMode::ModelView));
-    /// assert_eq!(frames3d::gl::MatrixMode::from_enum(0x1703), None);
+    /// assert_eq!(frames3d_gl::MatrixMode::from_enum(0x1700), Some(frames3d_gl::MatrixMode::ModelView));
+    /// assert_eq!(frames3d_gl::MatrixMode::from_enum(0x1703), None);
     /// ```
     pub const fn from_enum(mode: u32) -> Option<Self> {
         match mode {
@@ -277,7 +283,7 @@ impl MatrixMode {
     /// The GL enum.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::MatrixMode::Texture.to_enum(), frames3d::gl::TEXTURE);
+    /// assert_eq!(frames3d_gl::MatrixMode::Texture.to_enum(), frames3d_gl::TEXTURE);
     /// ```
     pub const fn to_enum(self) -> u32 {
         match self {
@@ -291,7 +297,7 @@ impl MatrixMode {
     /// A short lower-case name: `modelview`, `projection`, `texture`, `matrix0` … `matrix7`.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::MatrixMode::Program(7).name(), "matrix7");
+    /// assert_eq!(frames3d_gl::MatrixMode::Program(7).name(), "matrix7");
     /// ```
     pub const fn name(self) -> &'static str {
         const PROGRAM: [&str; PROGRAM_MATRICES] =
@@ -311,10 +317,10 @@ impl MatrixMode {
 /// matrices 4. The specification's minimums are 32, 2, 2 and 1.
 ///
 /// ```
-/// use frames3d::gl::{Context, StackLimits};
+/// use frames3d_gl::{Context, StackLimits};
 /// let small = StackLimits { projection: 2, ..StackLimits::default() };
 /// let ctx = Context::with_limits(small).unwrap();
-/// assert_eq!(ctx.max_stack_depth(frames3d::gl::MatrixMode::Projection), 2);
+/// assert_eq!(ctx.max_stack_depth(frames3d_gl::MatrixMode::Projection), 2);
 /// assert!(Context::with_limits(StackLimits { modelview: 16, ..StackLimits::default() }).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -333,13 +339,13 @@ impl StackLimits {
     /// The specification's minimums: 32, 2, 2, 1.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::StackLimits::MINIMUM.projection, 2);
+    /// assert_eq!(frames3d_gl::StackLimits::MINIMUM.projection, 2);
     /// ```
     pub const MINIMUM: Self = Self { modelview: 32, projection: 2, texture: 2, program: 1 };
     /// Mesa's depths: 32, 32, 10, 4.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::StackLimits::MESA.texture, 10);
+    /// assert_eq!(frames3d_gl::StackLimits::MESA.texture, 10);
     /// ```
     pub const MESA: Self = Self { modelview: 32, projection: 32, texture: 10, program: 4 };
 }
@@ -353,7 +359,7 @@ impl Default for StackLimits {
 /// A stack limit below the specification's minimum.
 ///
 /// ```
-/// use frames3d::gl::{Context, StackLimits};
+/// use frames3d_gl::{Context, StackLimits};
 /// let err = Context::with_limits(StackLimits { texture: 1, ..StackLimits::MESA }).unwrap_err();
 /// assert_eq!(err.to_string(), "texture stack depth 1 is below the minimum 2");
 /// ```
@@ -405,7 +411,7 @@ impl Stack {
 /// GLU's `gluPerspective` and `gluLookAt`.
 ///
 /// ```
-/// use frames3d::gl::{self, Context, MatrixMode};
+/// use frames3d_gl::{self as gl, Context, MatrixMode};
 /// let mut ctx = Context::new();
 /// ctx.translate(1.0, 2.0, 3.0);
 /// ctx.push_matrix()?;
@@ -438,7 +444,7 @@ impl Context {
     /// stack depths.
     ///
     /// ```
-    /// let ctx = frames3d::gl::Context::new();
+    /// let ctx = frames3d_gl::Context::new();
     /// assert_eq!(ctx.current_matrix(), frames3d::Mat4::IDENTITY.to_cols_array());
     /// ```
     pub fn new() -> Self {
@@ -448,7 +454,7 @@ impl Context {
     /// A fresh context with other stack depths, each at least the specification's minimum.
     ///
     /// ```
-    /// use frames3d::gl::{Context, MatrixMode, StackLimits};
+    /// use frames3d_gl::{Context, MatrixMode, StackLimits};
     /// let ctx = Context::with_limits(StackLimits::MINIMUM).unwrap();
     /// assert_eq!(ctx.max_stack_depth(MatrixMode::Texture), 2);
     /// ```
@@ -512,8 +518,8 @@ impl Context {
     /// `glGetError`: the pending error's code (`NO_ERROR` if none), which is then cleared.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
-    /// assert_eq!(ctx.get_error(), frames3d::gl::NO_ERROR);
+    /// let mut ctx = frames3d_gl::Context::new();
+    /// assert_eq!(ctx.get_error(), frames3d_gl::NO_ERROR);
     /// ```
     pub fn get_error(&mut self) -> u32 {
         self.error.take().map_or(NO_ERROR, GlError::code)
@@ -522,9 +528,9 @@ impl Context {
     /// The pending error, without clearing it.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// let _ = ctx.pop_matrix();
-    /// assert_eq!(ctx.pending_error(), Some(frames3d::gl::GlError::StackUnderflow));
+    /// assert_eq!(ctx.pending_error(), Some(frames3d_gl::GlError::StackUnderflow));
     /// ```
     pub fn pending_error(&self) -> Option<GlError> {
         self.error
@@ -538,7 +544,7 @@ impl Context {
     /// again is a no-op.
     ///
     /// ```
-    /// use frames3d::gl::{self, Context, GlError};
+    /// use frames3d_gl::{self as gl, Context, GlError};
     /// let mut ctx = Context::new();
     /// ctx.matrix_mode(gl::PROJECTION)?;
     /// assert_eq!(ctx.matrix_mode_enum(), gl::PROJECTION);
@@ -566,7 +572,7 @@ impl Context {
     /// The current mode (`glGetIntegerv(GL_MATRIX_MODE)`), as a [`MatrixMode`].
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::Context::new().current_mode(), frames3d::gl::MatrixMode::ModelView);
+    /// assert_eq!(frames3d_gl::Context::new().current_mode(), frames3d_gl::MatrixMode::ModelView);
     /// ```
     pub fn current_mode(&self) -> MatrixMode {
         self.mode
@@ -575,7 +581,7 @@ impl Context {
     /// The current mode as its GL enum.
     ///
     /// ```
-    /// assert_eq!(frames3d::gl::Context::new().matrix_mode_enum(), frames3d::gl::MODELVIEW);
+    /// assert_eq!(frames3d_gl::Context::new().matrix_mode_enum(), frames3d_gl::MODELVIEW);
     /// ```
     pub fn matrix_mode_enum(&self) -> u32 {
         self.mode_enum
@@ -584,7 +590,7 @@ impl Context {
     /// `glLoadIdentity()`.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.translate(1.0, 0.0, 0.0);
     /// ctx.load_identity();
     /// assert_eq!(ctx.current_mat4(), frames3d::Mat4::IDENTITY);
@@ -596,7 +602,7 @@ impl Context {
     /// `glLoadMatrixf(m)`, `m` column-major. Loading the matrix already there changes nothing.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// let m: [f32; 16] = core::array::from_fn(|i| i as f32);
     /// ctx.load_matrix(&m);
     /// assert_eq!(ctx.current_matrix(), m);
@@ -612,7 +618,7 @@ impl Context {
     /// `glLoadMatrixd(m)`: each element cast to `f32`, then [`load_matrix`](Self::load_matrix).
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.load_matrix_d(&[0.1; 16]);
     /// assert_eq!(ctx.current_matrix(), [0.1f32; 16]);
     /// ```
@@ -624,7 +630,7 @@ impl Context {
     /// identity changes nothing (not even Mesa's internal flags).
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// let t = frames3d::Mat4::from_translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
     /// ctx.mult_matrix(&t.to_cols_array());
     /// assert_eq!(ctx.current_mat4(), t);
@@ -639,7 +645,7 @@ impl Context {
     /// `glMultMatrixd(m)`: each element cast to `f32`, then [`mult_matrix`](Self::mult_matrix).
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.mult_matrix_d(&frames3d::DMat4::from_scale(frames3d::DVec3::splat(2.0)).to_cols_array());
     /// assert_eq!(ctx.current_matrix()[0], 2.0);
     /// ```
@@ -650,7 +656,7 @@ impl Context {
     /// `glTranslatef(x, y, z)`.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.translate(1.0, 2.0, 3.0);
     /// assert_eq!(ctx.current_matrix()[12..15], [1.0, 2.0, 3.0]);
     /// ```
@@ -661,7 +667,7 @@ impl Context {
     /// `glTranslated(x, y, z)`: cast to `f32`.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.translate_d(0.1, 0.0, 0.0);
     /// assert_eq!(ctx.current_matrix()[12], 0.1f32);
     /// ```
@@ -674,7 +680,7 @@ impl Context {
     /// than `1e-4` (Mesa's threshold), leaves the matrix as it is.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.rotate(90.0, 0.0, 0.0, 1.0);
     /// let m = ctx.current_matrix();
     /// assert_eq!((m[1], m[4]), (1.0, -1.0)); // x → y
@@ -688,8 +694,8 @@ impl Context {
     /// `glRotated(angle, x, y, z)`: cast to `f32`.
     ///
     /// ```
-    /// let mut a = frames3d::gl::Context::new();
-    /// let mut b = frames3d::gl::Context::new();
+    /// let mut a = frames3d_gl::Context::new();
+    /// let mut b = frames3d_gl::Context::new();
     /// a.rotate_d(30.0, 1.0, 1.0, 0.0);
     /// b.rotate(30.0, 1.0, 1.0, 0.0);
     /// assert_eq!(a.current_matrix(), b.current_matrix());
@@ -701,7 +707,7 @@ impl Context {
     /// `glScalef(x, y, z)`.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.scale(2.0, 3.0, 4.0);
     /// let m = ctx.current_matrix();
     /// assert_eq!((m[0], m[5], m[10]), (2.0, 3.0, 4.0));
@@ -713,7 +719,7 @@ impl Context {
     /// `glScaled(x, y, z)`: cast to `f32`.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.scale_d(0.5, 0.5, 0.5);
     /// assert_eq!(ctx.current_matrix()[0], 0.5);
     /// ```
@@ -725,7 +731,7 @@ impl Context {
     /// stack is full.
     ///
     /// ```
-    /// use frames3d::gl::{Context, GlError};
+    /// use frames3d_gl::{Context, GlError};
     /// let mut ctx = Context::new();
     /// for _ in 1..32 { ctx.push_matrix()?; }
     /// assert_eq!(ctx.push_matrix(), Err(GlError::StackOverflow));
@@ -745,7 +751,7 @@ impl Context {
     /// only one matrix.
     ///
     /// ```
-    /// use frames3d::gl::{Context, GlError};
+    /// use frames3d_gl::{Context, GlError};
     /// let mut ctx = Context::new();
     /// assert_eq!(ctx.pop_matrix(), Err(GlError::StackUnderflow));
     /// ```
@@ -762,7 +768,7 @@ impl Context {
     /// then `n ≤ 0`, `f ≤ 0`, `n = f`, `l = r` or `b = t` is `GL_INVALID_VALUE`.
     ///
     /// ```
-    /// use frames3d::gl::{Context, GlError};
+    /// use frames3d_gl::{Context, GlError};
     /// let mut ctx = Context::new();
     /// ctx.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)?;
     /// assert_eq!(ctx.current_matrix()[11], -1.0);
@@ -782,7 +788,7 @@ impl Context {
     /// `b = t` or `n = f` is `GL_INVALID_VALUE`.
     ///
     /// ```
-    /// use frames3d::gl::{Context, GlError};
+    /// use frames3d_gl::{Context, GlError};
     /// let mut ctx = Context::new();
     /// ctx.ortho(-2.0, 2.0, -2.0, 2.0, -10.0, 10.0)?;
     /// assert_eq!(ctx.current_matrix()[0], 0.5);
@@ -806,7 +812,7 @@ impl Context {
     /// `sin(fovy/2) = 0` — GLU raises no GL error.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.perspective(90.0, 1.0, 1.0, 3.0);
     /// let m = ctx.current_matrix();
     /// assert_eq!((m[10], m[11], m[14]), (-2.0, -1.0, -3.0));
@@ -827,7 +833,7 @@ impl Context {
     /// is what you get here too.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.look_at([0.0, 0.0, 5.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
     /// assert_eq!(ctx.current_matrix()[14], -5.0);
     /// ```
@@ -841,7 +847,7 @@ impl Context {
     /// return it.
     ///
     /// ```
-    /// use frames3d::gl::{Context, MatrixMode};
+    /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().get_matrix(MatrixMode::Texture), frames3d::Mat4::IDENTITY.to_cols_array());
     /// ```
     pub fn get_matrix(&self, mode: MatrixMode) -> [f32; 16] {
@@ -851,7 +857,7 @@ impl Context {
     /// The top matrix of the current stack, column-major.
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.scale(2.0, 2.0, 2.0);
     /// assert_eq!(ctx.current_matrix()[0], 2.0);
     /// ```
@@ -862,7 +868,7 @@ impl Context {
     /// The top matrix of the current stack as a [`Mat4`].
     ///
     /// ```
-    /// let mut ctx = frames3d::gl::Context::new();
+    /// let mut ctx = frames3d_gl::Context::new();
     /// ctx.translate(1.0, 2.0, 3.0);
     /// assert_eq!(ctx.current_mat4(), frames3d::Mat4::from_translation(frames3d::Vec3::new(1.0, 2.0, 3.0)));
     /// ```
@@ -873,7 +879,7 @@ impl Context {
     /// How many matrices a stack holds (`GL_MODELVIEW_STACK_DEPTH` etc.), at least 1.
     ///
     /// ```
-    /// use frames3d::gl::{Context, MatrixMode};
+    /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().stack_depth(MatrixMode::Projection), 1);
     /// ```
     pub fn stack_depth(&self, mode: MatrixMode) -> usize {
@@ -883,7 +889,7 @@ impl Context {
     /// The most matrices a stack can hold (`GL_MAX_MODELVIEW_STACK_DEPTH` etc.).
     ///
     /// ```
-    /// use frames3d::gl::{Context, MatrixMode};
+    /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().max_stack_depth(MatrixMode::ModelView), 32);
     /// ```
     pub fn max_stack_depth(&self, mode: MatrixMode) -> usize {
@@ -897,7 +903,7 @@ impl Context {
 /// ```
 /// let i = frames3d::Mat4::IDENTITY.to_cols_array();
 /// let t = frames3d::Mat4::from_translation(frames3d::Vec3::X).to_cols_array();
-/// assert_eq!(frames3d::gl::multiply(&i, &t), t);
+/// assert_eq!(frames3d_gl::multiply(&i, &t), t);
 /// ```
 pub fn multiply(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
     mesa::matmul4(a, b)
