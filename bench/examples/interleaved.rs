@@ -86,7 +86,7 @@ fn main() {
     let mut f = rng();
     let axes: Vec<([f32; 3], f32)> = axes.into_iter().map(|(u, _)| (u, f() * 3.0)).collect();
     let quat =
-        |(u, a): ([f32; 3], f32)| frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(u), a).unwrap();
+        |(u, a): ([f32; 3], f32)| frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(u), a).unwrap();
     let quats: Vec<(frames3d::Quat, frames3d::Quat, f32)> =
         (0..INPUTS).map(|i| (quat(axes[i]), quat(axes[(i + 7) % INPUTS]), f().abs())).collect();
     // Affine: rotation · scale in [1, 2] + shift; general: the same with a perspective row.
@@ -118,7 +118,7 @@ fn main() {
             "affine inverse",
             &affine,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(*m).try_inverse_affine().ok());
             },
             |m| {
                 black_box(glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(m)).inverse());
@@ -216,10 +216,10 @@ fn main() {
             "quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::Quat::from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
             },
             |m| {
-                black_box(glam::Quat::from_mat3(&glam::Mat3::from_cols_array(m)));
+                black_box(glam::Quat::try_from_mat3(&glam::Mat3::from_cols_array(m)));
             },
         );
     }
@@ -228,10 +228,10 @@ fn main() {
             "quat from axis-angle",
             &axes,
             |(u, a)| {
-                black_box(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
+                black_box(frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
-                black_box(glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a));
+                black_box(glam::Quat::try_from_axis_angle(glam::Vec3::from_array(*u), *a));
             },
         );
     }
@@ -255,11 +255,7 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames3d::Transform::rotation_about(
-                        *a,
-                        frames3d::Vec3::from_array(*u),
-                        frames3d::Point3::from_array(*p),
-                    )
+                    frames3d::Transform::try_rotation_about(frames3d::Vec3::from_array(*u), *a, frames3d::Point3::from_array(*p), )
                     .ok(),
                 );
             },
@@ -277,7 +273,7 @@ fn main() {
         let fr: Vec<(frames3d::Transform, frames3d::Transform)> = (0..INPUTS)
             .map(|i| {
                 let t = |m: &[f32; 16]| {
-                    frames3d::Transform::from_matrix(frames3d::Mat4::from_cols_array(*m)).unwrap()
+                    frames3d::Transform::try_from_matrix(frames3d::Mat4::from_cols_array(*m)).unwrap()
                 };
                 (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
             })
@@ -340,7 +336,7 @@ fn main() {
             "model matrix",
             &params,
             |(t, u, a, s)| {
-                let q = frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
+                let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
                 sink(frames3d::Mat4::from_scale_rotation_translation(
                     frames3d::Vec3::splat(*s),
                     q,
@@ -348,7 +344,7 @@ fn main() {
                 ));
             },
             |(t, u, a, s)| {
-                let q = glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a);
+                let q = glam::Quat::try_from_axis_angle(glam::Vec3::from_array(*u), *a);
                 sink(glam::Mat4::from_scale_rotation_translation(
                     glam::Vec3::splat(*s),
                     q,
@@ -400,7 +396,7 @@ fn main() {
             "checked: affine inverse",
             &affine,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(*m).try_inverse_affine().ok());
             },
             |m| {
                 let m = glam::Mat4::from_cols_array(m);
@@ -432,22 +428,22 @@ fn main() {
             "checked: quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::Quat::from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
-                black_box((m.determinant() > 0.0).then(|| glam::Quat::from_mat3(&m)));
+                black_box((m.determinant() > 0.0).then(|| glam::Quat::try_from_mat3(&m)));
             },
         );
         ab(
             "checked: from axis-angle",
             &axes,
             |(u, a)| {
-                black_box(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
+                black_box(frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
                 let q = glam::Vec3::from_array(*u).try_normalize().filter(|_| a.is_finite());
-                black_box(q.map(|u| glam::Quat::from_axis_angle(u, *a)));
+                black_box(q.map(|u| glam::Quat::try_from_axis_angle(u, *a)));
             },
         );
         let v: Vec<[f32; 3]> = affine.iter().map(|m| [m[12], m[13], m[14]]).collect();
@@ -455,7 +451,7 @@ fn main() {
             "checked: vec3 normalize",
             &v,
             |v| {
-                black_box(frames3d::Vec3::from_array(*v).normalize().ok());
+                black_box(frames3d::Vec3::from_array(*v).try_normalize().ok());
             },
             |v| {
                 black_box(glam::Vec3::from_array(*v).try_normalize());
@@ -481,7 +477,7 @@ fn main() {
             "checked: f64 affine inverse",
             &a64,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(*m).try_inverse_affine().ok());
             },
             |m| {
                 let m = glam::DMat4::from_cols_array(m);
@@ -510,11 +506,11 @@ fn main() {
             "checked: f64 quat from mat3",
             &r64,
             |m| {
-                black_box(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
             },
             |m| {
                 let m = glam::DMat3::from_cols_array(m);
-                black_box((m.determinant() > 0.0).then(|| glam::DQuat::from_mat3(&m)));
+                black_box((m.determinant() > 0.0).then(|| glam::DQuat::try_from_mat3(&m)));
             },
         );
         let v: Vec<[f64; 3]> = v.iter().map(|v| v.map(f64::from)).collect();
@@ -522,7 +518,7 @@ fn main() {
             "checked: f64 normalize",
             &v,
             |v| {
-                black_box(frames3d::DVec3::from_array(*v).normalize().ok());
+                black_box(frames3d::DVec3::from_array(*v).try_normalize().ok());
             },
             |v| {
                 black_box(glam::DVec3::from_array(*v).try_normalize());
@@ -537,7 +533,7 @@ fn main() {
             "f64 affine inverse",
             &m,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(*m).inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(*m).try_inverse_affine().ok());
             },
             |m| {
                 black_box(glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)).inverse());
@@ -567,10 +563,10 @@ fn main() {
             "f64 quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
             },
             |m| {
-                black_box(glam::DQuat::from_mat3(&glam::DMat3::from_cols_array(m)));
+                black_box(glam::DQuat::try_from_mat3(&glam::DMat3::from_cols_array(m)));
             },
         );
     }
@@ -596,10 +592,10 @@ fn main() {
             "f64 vec3 normalize",
             &v,
             |v| {
-                black_box(frames3d::DVec3::from_array(*v).normalize().ok());
+                black_box(frames3d::DVec3::from_array(*v).try_normalize().ok());
             },
             |v| {
-                black_box(glam::DVec3::from_array(*v).normalize());
+                black_box(glam::DVec3::from_array(*v).try_normalize());
             },
         );
     }
@@ -610,10 +606,10 @@ fn main() {
             "f64 quat from axis-angle",
             &a64,
             |(u, a)| {
-                black_box(frames3d::DQuat::from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok());
+                black_box(frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
-                black_box(glam::DQuat::from_axis_angle(glam::DVec3::from_array(*u), *a));
+                black_box(glam::DQuat::try_from_axis_angle(glam::DVec3::from_array(*u), *a));
             },
         );
     }
@@ -629,11 +625,7 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames3d::DTransform::rotation_about(
-                        *a,
-                        frames3d::DVec3::from_array(*u),
-                        frames3d::DPoint3::from_array(*p),
-                    )
+                    frames3d::DTransform::try_rotation_about(frames3d::DVec3::from_array(*u), *a, frames3d::DPoint3::from_array(*p), )
                     .ok(),
                 );
             },
@@ -737,7 +729,7 @@ fn main() {
             |(q, v)| sink(euq(q).transform_vector3d(eu3(v))),
         );
         let fr = |(u, a): &([f32; 3], f32)| {
-            sink(frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
+            sink(frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
         };
         versus("quat from axis-angle", "cgmath", &axes, fr, |(u, a)| {
             sink(<cgmath::Quaternion<f32> as cgmath::Rotation3>::from_axis_angle(
@@ -749,7 +741,7 @@ fn main() {
             sink(euclid::default::Rotation3D::around_axis(eu3(u), euclid::Angle::radians(*a)));
         });
         let naq = |q: &frames3d::Quat| {
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::from_wxyz(q.w, q.x, q.y, q.z))
         };
         let uvq = |q: &frames3d::Quat| ultraviolet::Rotor3::from_quaternion_array([q.x, q.y, q.z, q.w]);
         let fr = |(a, b, t): &(frames3d::Quat, frames3d::Quat, f32)| sink(a.slerp(*b, *t));
@@ -774,7 +766,7 @@ fn main() {
             "f64 quat from mat3",
             "nalgebra",
             &r64,
-            |m| sink(frames3d::DQuat::from_mat3(frames3d::DMat3::from_cols_array(*m)).ok()),
+            |m| sink(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok()),
             |m| {
                 let r = nalgebra::Rotation3::from_matrix_unchecked(
                     nalgebra::Matrix3::<f64>::from_column_slice(m),
@@ -785,7 +777,7 @@ fn main() {
         let q64: Vec<(frames3d::DQuat, frames3d::DQuat, f64)> =
             quats.iter().map(|(a, b, t)| (a.cast::<f64>(), b.cast::<f64>(), f64::from(*t))).collect();
         let naq = |q: &frames3d::DQuat| {
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::from_wxyz(q.w, q.x, q.y, q.z))
         };
         versus(
             "f64 quat slerp",
@@ -823,7 +815,7 @@ fn main() {
         let tr: Vec<((frames3d::DTransform, glam::DAffine3), [f64; 3])> = a64
             .iter()
             .map(|m| {
-                let f = frames3d::DTransform::from_matrix(frames3d::DMat4::from_cols_array(*m)).unwrap();
+                let f = frames3d::DTransform::try_from_matrix(frames3d::DMat4::from_cols_array(*m)).unwrap();
                 let g = glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m));
                 ((f, g), [m[12] * 0.1, m[13] * 0.2, m[14] * 0.3])
             })
@@ -838,7 +830,7 @@ fn main() {
         let q64: Vec<(frames3d::DQuat, frames3d::DQuat)> =
             quats.iter().map(|(a, b, _)| (a.cast::<f64>(), b.cast::<f64>())).collect();
         let gq = |q: &frames3d::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-        let cq = |q: &frames3d::DQuat| cgmath::Quaternion::new(q.w, q.x, q.y, q.z);
+        let cq = |q: &frames3d::DQuat| cgmath::Quaternion::from_wxyz(q.w, q.x, q.y, q.z);
         ab(
             "f64 quat to mat3",
             &q64,
@@ -859,10 +851,10 @@ fn main() {
             "f64 quat from axis-angle",
             "nalgebra",
             &ax64,
-            |(u, a)| sink(frames3d::DQuat::from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok()),
+            |(u, a)| sink(frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok()),
             |(u, a)| {
                 let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::from(*u));
-                sink(nalgebra::UnitQuaternion::from_axis_angle(&axis, *a))
+                sink(nalgebra::UnitQuaternion::try_from_axis_angle(&axis, *a))
             },
         );
         versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));

@@ -69,7 +69,7 @@ pub fn mat4(c: &mut Criterion) {
         "ultraviolet" => uv(&p.0) * uv::Vec4::from(p.1),
     );
     each!("affine inverse", affines.clone(), |m|
-        "frames" => fr(m).inverse_affine().ok(),
+        "frames" => fr(m).try_inverse_affine().ok(),
         "glam" => gl::Affine::from_mat4(gl(m)).inverse(),
         "nalgebra" => nalgebra::Affine3::from_matrix_unchecked(na(m)).inverse(),
         "cgmath" => cgmath::SquareMatrix::invert(&cg(m)),
@@ -142,7 +142,7 @@ pub fn transforms(c: &mut Criterion) {
     let fr: Vec<(fr::Transform, fr::Point3)> = data
         .iter()
         .map(|(m, p)| {
-            (fr::Transform::from_matrix(fr::Mat4::from_cols_array(*m)).unwrap(), fr::Point3::from_array(*p))
+            (fr::Transform::try_from_matrix(fr::Mat4::from_cols_array(*m)).unwrap(), fr::Point3::from_array(*p))
         })
         .collect();
     run(&mut g, "frames", &fr, |(t, p)| *t * *p);
@@ -214,7 +214,7 @@ pub fn transforms(c: &mut Criterion) {
         inputs!(rng, INPUTS, |r: &mut Rng| (w(r.v3()), w(r.axis()), wf(r.f()) * 3.0));
     run(&mut g, "frames", &params, |(p0, u, a)| {
         // the library's constructor for the lecture's C (closed form, with its inverse)
-        fr::Transform::rotation_about(*a, fr::Vec3::from_array(*u), fr::Point3::from_array(*p0)).unwrap()
+        fr::Transform::try_rotation_about(fr::Vec3::from_array(*u), *a, fr::Point3::from_array(*p0)).unwrap()
     });
     run(&mut g, "glam", &params, |(p0, u, a)| {
         let d = gl::Vec3::from_array(*p0);
@@ -266,16 +266,16 @@ pub fn quats(c: &mut Criterion) {
     let fr: Vec<_> = data
         .iter()
         .map(|d| {
-            let a = fr::Quat::from_axis_angle(fr::Vec3::from_array(d.0), d.1).unwrap();
-            let b = fr::Quat::from_axis_angle(fr::Vec3::from_array(d.2), d.3).unwrap();
+            let a = fr::Quat::try_from_axis_angle(fr::Vec3::from_array(d.0), d.1).unwrap();
+            let b = fr::Quat::try_from_axis_angle(fr::Vec3::from_array(d.2), d.3).unwrap();
             (a, b, fr::Vec3::from_array(d.4), d.5, a.to_mat3())
         })
         .collect();
     let gl: Vec<_> = data
         .iter()
         .map(|d| {
-            let a = gl::Quat::from_axis_angle(gl::Vec3::from_array(d.0), d.1);
-            let b = gl::Quat::from_axis_angle(gl::Vec3::from_array(d.2), d.3);
+            let a = gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.0), d.1);
+            let b = gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.2), d.3);
             (a, b, gl::Vec3::from_array(d.4), d.5, gl::Mat3::from_quat(a))
         })
         .collect();
@@ -283,8 +283,8 @@ pub fn quats(c: &mut Criterion) {
         .iter()
         .map(|d| {
             let ax = |v: [R; 3]| nalgebra::Unit::new_normalize(nalgebra::Vector3::from_column_slice(&v));
-            let a = nalgebra::UnitQuaternion::from_axis_angle(&ax(d.0), d.1);
-            let b = nalgebra::UnitQuaternion::from_axis_angle(&ax(d.2), d.3);
+            let a = nalgebra::UnitQuaternion::try_from_axis_angle(&ax(d.0), d.1);
+            let b = nalgebra::UnitQuaternion::try_from_axis_angle(&ax(d.2), d.3);
             (a, b, nalgebra::Vector3::from_column_slice(&d.4), d.5, a.to_rotation_matrix())
         })
         .collect();
@@ -292,8 +292,8 @@ pub fn quats(c: &mut Criterion) {
         .iter()
         .map(|d| {
             use cgmath::Rotation3;
-            let a = cgmath::Quaternion::from_axis_angle(cgmath::Vector3::from(d.0), cgmath::Rad(d.1));
-            let b = cgmath::Quaternion::from_axis_angle(cgmath::Vector3::from(d.2), cgmath::Rad(d.3));
+            let a = cgmath::Quaternion::try_from_axis_angle(cgmath::Vector3::from(d.0), cgmath::Rad(d.1));
+            let b = cgmath::Quaternion::try_from_axis_angle(cgmath::Vector3::from(d.2), cgmath::Rad(d.3));
             (a, b, cgmath::Vector3::from(d.4), d.5, cgmath::Matrix3::from(a))
         })
         .collect();
@@ -339,10 +339,10 @@ pub fn quats(c: &mut Criterion) {
     g.finish();
 
     let mut g = settings(c, &format!("{PREFIX}quat from axis-angle"));
-    run(&mut g, "frames", &data, |d| fr::Quat::from_axis_angle(fr::Vec3::from_array(d.0), d.1).ok());
-    run(&mut g, "glam", &data, |d| gl::Quat::from_axis_angle(gl::Vec3::from_array(d.0), d.1));
+    run(&mut g, "frames", &data, |d| fr::Quat::try_from_axis_angle(fr::Vec3::from_array(d.0), d.1).ok());
+    run(&mut g, "glam", &data, |d| gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.0), d.1));
     run(&mut g, "nalgebra", &data, |d| {
-        nalgebra::UnitQuaternion::from_axis_angle(
+        nalgebra::UnitQuaternion::try_from_axis_angle(
             &nalgebra::Unit::new_normalize(nalgebra::Vector3::from_column_slice(&d.0)),
             d.1,
         )
@@ -374,8 +374,8 @@ pub fn quats(c: &mut Criterion) {
     g.finish();
 
     let mut g = settings(c, &format!("{PREFIX}quat from mat3"));
-    run(&mut g, "frames", &fr, |d| fr::Quat::from_mat3(d.4).ok());
-    run(&mut g, "glam", &gl, |d| gl::Quat::from_mat3(&d.4));
+    run(&mut g, "frames", &fr, |d| fr::Quat::try_from_mat3(d.4).ok());
+    run(&mut g, "glam", &gl, |d| gl::Quat::try_from_mat3(&d.4));
     run(&mut g, "nalgebra", &na, |d| nalgebra::UnitQuaternion::from_rotation_matrix(&d.4));
     run(&mut g, "cgmath", &cg, |d| cgmath::Quaternion::from(d.4));
     run(&mut g, "ultraviolet", &uv, |d| d.4.into_rotor3());
@@ -428,5 +428,5 @@ pub fn vectors(c: &mut Criterion) {
     vec_group!("vec3 dot", |a, b| fr: a.dot(b), gl: a.dot(b), na: a.dot(b), cg: a.dot(b), uv: a.dot(b), eu: a.dot(b));
     vec_group!("vec3 cross", |a, b| fr: a.cross(b), gl: a.cross(b), na: a.cross(b), cg: a.cross(b), uv: a.cross(b), eu: a.cross(b));
     vec_group!("vec3 length", |a, _b| fr: a.length(), gl: a.length(), na: a.norm(), cg: a.magnitude(), uv: a.mag(), eu: a.length());
-    vec_group!("vec3 normalize", |a, _b| fr: a.normalize().ok(), gl: a.normalize(), na: a.normalize(), cg: a.normalize(), uv: a.normalized(), eu: a.normalize());
+    vec_group!("vec3 normalize", |a, _b| fr: a.try_normalize().ok(), gl: a.try_normalize(), na: a.try_normalize(), cg: a.try_normalize(), uv: a.normalized(), eu: a.try_normalize());
 }

@@ -31,24 +31,24 @@ fn lecture() -> Result<(), frames3d::Error> {
     let p0 = Vec3::new(4.0, 5.0, 6.0);
     let axis = Vec3::new(1.0, 2.0, 3.0);
     let c = Transform::translation(p0)
-        * Transform::rotation_axis(45f32.to_radians(), axis)?
+        * Transform::try_from_axis_angle(axis, 45f32.to_radians())?
         * Transform::translation(-p0);
     println!("C = T(4,5,6) R(45°, (1,2,3)) T(-4,-5,-6), f32:\n{c:.6}\n");
 
     let p0d = DVec3::new(4.0, 5.0, 6.0);
     let axisd = DVec3::new(1.0, 2.0, 3.0);
     let cd = DTransform::translation(p0d)
-        * DTransform::rotation_axis(45f64.to_radians(), axisd)?
+        * DTransform::try_from_axis_angle(axisd, 45f64.to_radians())?
         * DTransform::translation(-p0d);
     println!("the same in f64:\n{cd:.15}\n");
 
-    let align = AxisAlignment::new(axisd)?;
+    let align = AxisAlignment::try_new(axisd)?;
     let r_lecture = align.rotation(45f64.to_radians());
-    let r_quat = frames3d::DQuat::from_axis_angle(axisd, 45f64.to_radians())?.to_mat4();
+    let r_quat = frames3d::DQuat::try_from_axis_angle(axisd, 45f64.to_radians())?.to_mat4();
     let diff = |a: frames3d::DMat4, b: frames3d::DMat4| {
         a.to_cols_array().iter().zip(b.to_cols_array()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
     };
-    let r = DTransform::rotation_axis(45f64.to_radians(), axisd)?.matrix();
+    let r = DTransform::try_from_axis_angle(axisd, 45f64.to_radians())?.matrix();
     println!("the three routes to R agree (largest difference from Rodrigues):");
     println!("  lecture's alignment product Rx(-θx) Ry(-θy) Rz(θ) Ry(θy) Rx(θx): {:.1e}", diff(r_lecture, r));
     println!("  unit quaternion (cos θ/2, sin θ/2 u):                            {:.1e}", diff(r_quat, r));

@@ -6,9 +6,9 @@
 //! use frames3d::{axis, Quat, Vec3};
 //! use approx::assert_abs_diff_eq;
 //! let (u, theta) = (Vec3::new(1.0, 2.0, 3.0), 0.5);
-//! let lecture = axis::AxisAlignment::new(u)?.rotation(theta).to_mat3();
-//! let rodrigues = axis::rodrigues_matrix(u, theta)?;
-//! let quaternion = Quat::from_axis_angle(u, theta)?.to_mat3();
+//! let lecture = axis::AxisAlignment::try_new(u)?.rotation(theta).to_mat3();
+//! let rodrigues = axis::try_rodrigues_matrix(u, theta)?;
+//! let quaternion = Quat::try_from_axis_angle(u, theta)?.to_mat3();
 //! assert_abs_diff_eq!(lecture, rodrigues, epsilon = 1e-6);
 //! assert_abs_diff_eq!(quaternion, rodrigues, epsilon = 1e-6);
 //! # Ok::<(), frames3d::Error>(())
@@ -21,7 +21,7 @@ use crate::{Error, Matrix3, Matrix4, Real, Vector};
 /// `axis / |axis|`, or [`Error::ZeroAxis`] / [`Error::NonFinite`].
 #[inline]
 pub(crate) fn unit_axis<T: Real, S>(axis: Vector<T, S>) -> Result<Vector<T, S>, Error> {
-    match axis.normalize() {
+    match axis.try_normalize() {
         Ok(u) => Ok(u),
         Err(Error::ZeroLength) => Err(Error::ZeroAxis),
         Err(e) => Err(e),
@@ -36,11 +36,11 @@ pub(crate) fn unit_axis<T: Real, S>(axis: Vector<T, S>) -> Result<Vector<T, S>, 
 /// ```
 /// use frames3d::{axis, Mat3, Vec3};
 /// use approx::assert_abs_diff_eq;
-/// let r = axis::rodrigues_matrix(Vec3::new(0.0, 0.0, 5.0), 0.7).unwrap();
+/// let r = axis::try_rodrigues_matrix(Vec3::new(0.0, 0.0, 5.0), 0.7).unwrap();
 /// assert_abs_diff_eq!(r, Mat3::from_rotation_z(0.7), epsilon = 1e-6);
 /// ```
 #[inline]
-pub fn rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<Matrix3<T>, Error> {
+pub fn try_rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<Matrix3<T>, Error> {
     if !angle.is_finite() {
         return Err(Error::NonFinite);
     }
@@ -97,7 +97,7 @@ pub fn rodrigues_rotate<T: Real, S>(p: Vector<T, S>, v: Vector<T, S>, angle: T) 
 /// ```
 /// use frames3d::{axis::AxisAlignment, Mat4, Vec3, Vec4};
 /// use approx::assert_abs_diff_eq;
-/// let a = AxisAlignment::new(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+/// let a = AxisAlignment::try_new(Vec3::new(1.0, 2.0, 3.0)).unwrap();
 /// // The two alignments take the axis onto z …
 /// let u = a.axis.to_homogeneous();
 /// assert_abs_diff_eq!(a.ry * a.rx * u, Vec4::new(0.0, 0.0, 1.0, 0.0), epsilon = 1e-6);
@@ -123,12 +123,12 @@ impl<T: Real> AxisAlignment<T> {
     /// ```
     /// use frames3d::{axis::AxisAlignment, Mat4, Vec3};
     /// // The degenerate case d = 0: the axis is x itself.
-    /// let a = AxisAlignment::new(Vec3::new(-2.0, 0.0, 0.0)).unwrap();
+    /// let a = AxisAlignment::try_new(Vec3::new(-2.0, 0.0, 0.0)).unwrap();
     /// assert_eq!(a.d, 0.0);
     /// assert_eq!(a.rx, Mat4::IDENTITY);
     /// ```
     #[inline]
-    pub fn new<S>(axis: Vector<T, S>) -> Result<Self, Error> {
+    pub fn try_new<S>(axis: Vector<T, S>) -> Result<Self, Error> {
         let u = unit_axis(axis)?.to_untyped();
         let d = (u.y * u.y + u.z * u.z).sqrt();
         let (o, z) = (T::ONE, T::ZERO);
@@ -149,7 +149,7 @@ impl<T: Real> AxisAlignment<T> {
     ///
     /// ```
     /// use frames3d::{axis::AxisAlignment, Vec3};
-    /// let a = AxisAlignment::new(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+    /// let a = AxisAlignment::try_new(Vec3::new(1.0, 2.0, 3.0)).unwrap();
     /// let [rx_inv, ry_inv, rz, ry, rx] = a.factors(0.5);
     /// assert_eq!(rx_inv * ry_inv * rz * ry * rx, a.rotation(0.5));
     /// ```
@@ -162,11 +162,11 @@ impl<T: Real> AxisAlignment<T> {
     /// the axis.
     ///
     /// ```
-    /// use frames3d::{axis::{rodrigues_matrix, AxisAlignment}, Mat4, Vec3};
+    /// use frames3d::{axis::{try_rodrigues_matrix, AxisAlignment}, Mat4, Vec3};
     /// use approx::assert_abs_diff_eq;
     /// let u = Vec3::new(1.0, 2.0, 3.0);
-    /// let r = AxisAlignment::new(u).unwrap().rotation(0.5);
-    /// assert_abs_diff_eq!(r, Mat4::from_mat3(rodrigues_matrix(u, 0.5).unwrap()), epsilon = 1e-6);
+    /// let r = AxisAlignment::try_new(u).unwrap().rotation(0.5);
+    /// assert_abs_diff_eq!(r, Mat4::from_mat3(try_rodrigues_matrix(u, 0.5).unwrap()), epsilon = 1e-6);
     /// ```
     #[inline]
     pub fn rotation(&self, angle: T) -> Matrix4<T> {

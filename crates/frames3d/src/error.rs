@@ -8,7 +8,7 @@ use core::fmt;
 ///
 /// ```
 /// use frames3d::{Error, Transform, Vec3};
-/// let err = Transform::rotation_axis(1.0, Vec3::ZERO).unwrap_err();
+/// let err = Transform::try_from_axis_angle(Vec3::ZERO, 1.0).unwrap_err();
 /// assert_eq!(err, Error::ZeroAxis);
 /// assert_eq!(err.to_string(), "rotation axis has zero length");
 /// ```

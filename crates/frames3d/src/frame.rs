@@ -14,7 +14,7 @@ use crate::{Affine, Error, Matrix3, Matrix4, Point, Real, Untyped, Vector, Vecto
 ///
 /// ```
 /// use frames3d::{Basis3, Vec3};
-/// let b = Basis3::new(Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0), Vec3::Z).unwrap();
+/// let b = Basis3::try_new(Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0), Vec3::Z).unwrap();
 /// let v = b.vector([1.0, 1.0, 0.0]); // u₁ + u₂
 /// assert_eq!(v, Vec3::new(0.0, 2.0, 0.0));
 /// assert_eq!(b.coordinates(v), [1.0, 1.0, 0.0]);
@@ -32,14 +32,14 @@ pub struct Basis<T, Local = Untyped, Parent = Untyped> {
 /// ```
 /// assert_eq!(frames3d::Basis3::standard().matrix(), frames3d::Mat3::IDENTITY);
 /// ```
-pub type Basis3<Local = Untyped, Parent = Untyped> = Basis<f32, Local, Parent>;
+pub type Basis3 = Basis<f32, Untyped, Untyped>;
 
 /// An `f64` basis; see [`Basis`].
 ///
 /// ```
 /// assert_eq!(frames3d::DBasis3::standard().matrix(), frames3d::DMat3::IDENTITY);
 /// ```
-pub type DBasis3<Local = Untyped, Parent = Untyped> = Basis<f64, Local, Parent>;
+pub type DBasis3 = Basis<f64, Untyped, Untyped>;
 
 impl<T: Copy, L, P> Clone for Basis<T, L, P> {
     #[inline]
@@ -60,61 +60,45 @@ impl<T: core::fmt::Debug, L, P> core::fmt::Debug for Basis<T, L, P> {
     }
 }
 
-impl<T: Real> Basis<T, Untyped, Untyped> {
-    /// The basis `u₁, u₂, u₃`, given in the parent's coordinates.
+impl<T: Real, L, P> Basis<T, L, P> {
+    /// The basis `u₁, u₂, u₃` of the space `P` (the parent), defining the space `L`.
     ///
     /// Linearly dependent vectors are [`Error::DependentBasis`] (numerically, as for
-    /// [`Matrix3::inverse`]); non-finite ones [`Error::NonFinite`].
+    /// [`Matrix3::try_inverse`]); non-finite ones [`Error::NonFinite`].
     ///
     /// ```
     /// use frames3d::{Basis3, Error, Vec3};
-    /// let dependent = Basis3::new(Vec3::new(1.0, 2.0, 3.0), Vec3::new(2.0, 4.0, 6.0), Vec3::Z);
+    /// let dependent = Basis3::try_new(Vec3::new(1.0, 2.0, 3.0), Vec3::new(2.0, 4.0, 6.0), Vec3::Z);
     /// assert_eq!(dependent.unwrap_err(), Error::DependentBasis);
+    ///
+    /// use frames3d::typed;
+    /// enum Local {}
+    /// enum Parent {}
+    /// let b = typed::Basis3::<Local, Parent>::try_new(Vec3::new(2.0, 0.0, 0.0).with_space(), Vec3::Y.with_space(), Vec3::Z.with_space())?;
+    /// assert_eq!(b.to_parent(typed::Vec3::<Local>::new(1.0, 0.0, 0.0)).x, 2.0);
+    /// # Ok::<(), Error>(())
     /// ```
     #[inline]
-    pub fn new(u1: Vector<T>, u2: Vector<T>, u3: Vector<T>) -> Result<Self, Error> {
-        Self::new_in(u1, u2, u3)
+    pub fn try_new(u1: Vector<T, P>, u2: Vector<T, P>, u3: Vector<T, P>) -> Result<Self, Error> {
+        let a = Matrix3::from_cols(u1, u2, u3);
+        let inv =
+            a.try_inverse().map_err(|e| if e == Error::Singular { Error::DependentBasis } else { e })?;
+        Ok(Self { to_parent: a, to_local: inv, spaces: PhantomData })
     }
 
-    /// The standard basis `(1,0,0), (0,1,0), (0,0,1)`.
+    /// The standard basis `(1,0,0), (0,1,0), (0,0,1)` (between the spaces `L` and `P`).
     ///
     /// ```
     /// use frames3d::{Basis3, Vec3};
     /// assert_eq!(Basis3::standard().vector([1.0, 2.0, 3.0]), Vec3::new(1.0, 2.0, 3.0));
-    /// ```
-    #[inline]
-    pub fn standard() -> Self {
-        Self::standard_in()
-    }
-}
-
-impl<T: Real, L, P> Basis<T, L, P> {
-    /// The basis `u₁, u₂, u₃` of the space `P`, defining the space `L`; see [`Basis::new`].
-    ///
-    /// ```
-    /// use frames3d::{Basis3, Vec3};
     /// enum Local {}
     /// enum Parent {}
-    /// let b = Basis3::<Local, Parent>::new_in(Vec3::new_in(2.0, 0.0, 0.0), Vec3::new_in(0.0, 1.0, 0.0), Vec3::new_in(0.0, 0.0, 1.0)).unwrap();
-    /// assert_eq!(b.to_parent(Vec3::<Local>::new_in(1.0, 0.0, 0.0)).x, 2.0);
-    /// ```
-    #[inline]
-    pub fn new_in(u1: Vector<T, P>, u2: Vector<T, P>, u3: Vector<T, P>) -> Result<Self, Error> {
-        let a = Matrix3::from_cols(u1, u2, u3);
-        let inv = a.inverse().map_err(|e| if e == Error::Singular { Error::DependentBasis } else { e })?;
-        Ok(Self { to_parent: a, to_local: inv, spaces: PhantomData })
-    }
-
-    /// The standard basis between the spaces `L` and `P`.
-    ///
-    /// ```
-    /// enum Local {}
-    /// enum Parent {}
-    /// let b = frames3d::Basis3::<Local, Parent>::standard_in();
+    /// let b = frames3d::typed::Basis3::<Local, Parent>::standard();
     /// assert_eq!(b.matrix(), frames3d::Mat3::IDENTITY);
     /// ```
     #[inline]
-    pub fn standard_in() -> Self {
+    #[must_use]
+    pub fn standard() -> Self {
         Self { to_parent: Matrix3::IDENTITY, to_local: Matrix3::IDENTITY, spaces: PhantomData }
     }
 
@@ -126,14 +110,14 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// ```
     #[inline]
     pub fn vectors(&self) -> [Vector<T, P>; 3] {
-        self.to_parent.m.map(Vector::from_array_in)
+        self.to_parent.m.map(Vector::from_array)
     }
 
     /// The lecture's change-of-basis matrix `M`: row `i` holds the coordinates of `uᵢ`.
     ///
     /// ```
     /// use frames3d::{Basis3, Vec3};
-    /// let b = Basis3::new(Vec3::new(1.0, 2.0, 3.0), Vec3::Y, Vec3::Z).unwrap();
+    /// let b = Basis3::try_new(Vec3::new(1.0, 2.0, 3.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.matrix().row(0), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
@@ -146,19 +130,19 @@ impl<T: Real, L, P> Basis<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Basis3, Vec3};
-    /// let b = Basis3::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
+    /// let b = Basis3::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.vector([1.0, 1.0, 1.0]), Vec3::new(2.0, 1.0, 1.0));
     /// ```
     #[inline]
     pub fn vector(&self, b: [T; 3]) -> Vector<T, P> {
-        self.to_parent * Vector::from_array_in(b)
+        self.to_parent * Vector::from_array(b)
     }
 
     /// The coordinates `b = (Mᵀ)⁻¹ a` of a vector given in the parent's coordinates `a`.
     ///
     /// ```
     /// use frames3d::{Basis3, Vec3};
-    /// let b = Basis3::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
+    /// let b = Basis3::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z).unwrap();
     /// assert_eq!(b.coordinates(Vec3::new(2.0, 1.0, 1.0)), [1.0, 1.0, 1.0]);
     /// ```
     #[inline]
@@ -172,25 +156,25 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// use frames3d::{Basis3, Vec3};
     /// enum Local {}
     /// enum Parent {}
-    /// let b = Basis3::<Local, Parent>::new_in(Vec3::Y.cast_space(), (-Vec3::X).cast_space(), Vec3::Z.cast_space()).unwrap();
-    /// let v: Vec3<Parent> = b.to_parent(Vec3::<Local>::new_in(1.0, 0.0, 0.0));
+    /// let b = frames3d::typed::Basis3::<Local, Parent>::try_new(Vec3::Y.with_space(), (-Vec3::X).with_space(), Vec3::Z.with_space()).unwrap();
+    /// let v: frames3d::typed::Vec3<Parent> = b.to_parent(frames3d::typed::Vec3::<Local>::new(1.0, 0.0, 0.0));
     /// assert_eq!(v.to_array(), [0.0, 1.0, 0.0]);
     /// ```
     #[inline]
     pub fn to_parent(&self, b: Vector<T, L>) -> Vector<T, P> {
-        self.to_parent * b.cast_space()
+        self.to_parent * b.with_space()
     }
 
     /// A vector of the parent space, expressed in the local one: `b = (Mᵀ)⁻¹ a`.
     ///
     /// ```
     /// use frames3d::{Basis3, Vec3};
-    /// let b = Basis3::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(-1.0, 0.0, 0.0), Vec3::Z).unwrap();
+    /// let b = Basis3::try_new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(-1.0, 0.0, 0.0), Vec3::Z).unwrap();
     /// assert_eq!(b.to_local(Vec3::Y), Vec3::X);
     /// ```
     #[inline]
     pub fn to_local(&self, a: Vector<T, P>) -> Vector<T, L> {
-        (self.to_local * a).cast_space()
+        (self.to_local * a).with_space()
     }
 }
 
@@ -207,7 +191,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
 /// ```
 /// use frames3d::{Frame, Point3, Vec3};
 /// // A frame turned 90° about z, with its origin at (1, 0, 0).
-/// let f = Frame::new(Vec3::Y, -Vec3::X, Vec3::Z, Point3::new(1.0, 0.0, 0.0)).unwrap();
+/// let f = Frame::try_new(Vec3::Y, -Vec3::X, Vec3::Z, Point3::new(1.0, 0.0, 0.0)).unwrap();
 /// let p = f.point([1.0, 0.0, 0.0]); // Q₀ + u₁
 /// assert_eq!(p, Point3::new(1.0, 1.0, 0.0));
 /// assert_eq!(f.point_coordinates(p), [1.0, 0.0, 0.0]);
@@ -222,14 +206,14 @@ pub struct CoordFrame<T, Local = Untyped, Parent = Untyped> {
 /// ```
 /// assert_eq!(frames3d::Frame::standard().origin(), frames3d::Point3::ORIGIN);
 /// ```
-pub type Frame<Local = Untyped, Parent = Untyped> = CoordFrame<f32, Local, Parent>;
+pub type Frame = CoordFrame<f32, Untyped, Untyped>;
 
 /// An `f64` frame; see [`CoordFrame`].
 ///
 /// ```
 /// assert_eq!(frames3d::DFrame::standard().origin(), frames3d::DPoint3::ORIGIN);
 /// ```
-pub type DFrame<Local = Untyped, Parent = Untyped> = CoordFrame<f64, Local, Parent>;
+pub type DFrame = CoordFrame<f64, Untyped, Untyped>;
 
 impl<T: Copy, L, P> Clone for CoordFrame<T, L, P> {
     #[inline]
@@ -250,46 +234,27 @@ impl<T: core::fmt::Debug, L, P> core::fmt::Debug for CoordFrame<T, L, P> {
     }
 }
 
-impl<T: Real> CoordFrame<T, Untyped, Untyped> {
-    /// The frame of basis `u₁, u₂, u₃` and origin `q0`, all in the parent's coordinates.
+impl<T: Real, L, P> CoordFrame<T, L, P> {
+    /// The frame of basis `u₁, u₂, u₃` and origin `q0`, all in the parent's coordinates: the
+    /// frame of the space `L` inside the space `P`.
     ///
     /// A dependent basis is [`Error::DependentBasis`]; non-finite input [`Error::NonFinite`].
     ///
     /// ```
     /// use frames3d::{Error, Frame, Point3, Vec3};
-    /// let flat = Frame::new(Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.0), Point3::ORIGIN);
+    /// let flat = Frame::try_new(Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.0), Point3::ORIGIN);
     /// assert_eq!(flat.unwrap_err(), Error::DependentBasis);
-    /// ```
-    #[inline]
-    pub fn new(u1: Vector<T>, u2: Vector<T>, u3: Vector<T>, q0: Point<T>) -> Result<Self, Error> {
-        Self::new_in(u1, u2, u3, q0)
-    }
-
-    /// The standard frame: the standard basis at the origin.
     ///
-    /// ```
-    /// use frames3d::{Frame, Point3};
-    /// assert_eq!(Frame::standard().point([1.0, 2.0, 3.0]), Point3::new(1.0, 2.0, 3.0));
-    /// ```
-    #[inline]
-    pub fn standard() -> Self {
-        Self::standard_in()
-    }
-}
-
-impl<T: Real, L, P> CoordFrame<T, L, P> {
-    /// The frame of the space `L` inside the space `P`; see [`CoordFrame::new`].
-    ///
-    /// ```
-    /// use frames3d::{Frame, Point3, Vec3};
+    /// use frames3d::typed;
     /// enum Body {}
     /// enum World {}
-    /// let f = Frame::<Body, World>::new_in(Vec3::new_in(1.0, 0.0, 0.0), Vec3::new_in(0.0, 1.0, 0.0), Vec3::new_in(0.0, 0.0, 1.0), Point3::new_in(1.0, 0.0, 0.0)).unwrap();
-    /// let p: Point3<World> = f.to_parent() * Point3::<Body>::origin();
+    /// let f = typed::Frame::<Body, World>::try_new(Vec3::X.with_space(), Vec3::Y.with_space(), Vec3::Z.with_space(), Point3::new(1.0, 0.0, 0.0).with_space())?;
+    /// let p: typed::Point3<World> = f.to_parent() * typed::Point3::<Body>::ORIGIN;
     /// assert_eq!(p.x, 1.0);
+    /// # Ok::<(), Error>(())
     /// ```
     #[inline]
-    pub fn new_in(
+    pub fn try_new(
         u1: Vector<T, P>,
         u2: Vector<T, P>,
         u3: Vector<T, P>,
@@ -298,22 +263,25 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
         if !q0.is_finite() {
             return Err(Error::NonFinite);
         }
-        let frame = Self { basis: Basis::new_in(u1, u2, u3)?, origin: q0 };
+        let frame = Self { basis: Basis::try_new(u1, u2, u3)?, origin: q0 };
         // The inverse's shift −(Mᵀ)⁻¹Q₀ must be representable too.
         if frame.to_parent().is_finite() { Ok(frame) } else { Err(Error::Overflow) }
     }
 
-    /// The standard frame between the spaces `L` and `P`.
+    /// The standard frame: the standard basis at the origin (between the spaces `L` and `P`).
     ///
     /// ```
+    /// use frames3d::{Frame, Point3};
+    /// assert_eq!(Frame::standard().point([1.0, 2.0, 3.0]), Point3::new(1.0, 2.0, 3.0));
     /// enum Body {}
     /// enum World {}
-    /// let f = frames3d::Frame::<Body, World>::standard_in();
+    /// let f = frames3d::typed::Frame::<Body, World>::standard();
     /// assert_eq!(f.matrix(), frames3d::Mat4::IDENTITY);
     /// ```
     #[inline]
-    pub fn standard_in() -> Self {
-        Self { basis: Basis::standard_in(), origin: Point::origin() }
+    #[must_use]
+    pub fn standard() -> Self {
+        Self { basis: Basis::standard(), origin: Point::ORIGIN }
     }
 
     /// The frame whose basis is the columns of `t`'s linear part and whose origin is `t`
@@ -329,14 +297,14 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     pub fn from_transform(t: &Affine<T, L, P>) -> Self {
         let (m, inv) = (t.matrix(), t.inverse_matrix());
         let basis = Basis { to_parent: m.to_mat3(), to_local: inv.to_mat3(), spaces: PhantomData };
-        Self { basis, origin: Point::from_vector(m.translation().cast_space()) }
+        Self { basis, origin: Point::from_vector(m.translation_part().with_space()) }
     }
 
     /// The origin `Q₀`, in the parent's coordinates.
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
     /// assert_eq!(f.origin(), Point3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
@@ -359,7 +327,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(4.0, 5.0, 6.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(4.0, 5.0, 6.0)).unwrap();
     /// assert_eq!(f.matrix().to_rows()[3], [4.0, 5.0, 6.0, 1.0]);
     /// assert_eq!(f.matrix().transpose(), f.to_parent().matrix()); // Mᵀ
     /// ```
@@ -378,8 +346,8 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// use frames3d::{Frame, Point3, Vec3};
     /// enum Body {}
     /// enum World {}
-    /// let f = Frame::<Body, World>::standard_in();
-    /// let p: Point3<World> = f.to_parent() * Point3::<Body>::new_in(1.0, 0.0, 0.0);
+    /// let f = frames3d::typed::Frame::<Body, World>::standard();
+    /// let p: frames3d::typed::Point3<World> = f.to_parent() * frames3d::typed::Point3::<Body>::new(1.0, 0.0, 0.0);
     /// assert_eq!(p.x, 1.0);
     /// ```
     #[inline]
@@ -393,7 +361,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 0.0, 0.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 0.0, 0.0)).unwrap();
     /// assert_eq!(f.from_parent() * Point3::new(1.0, 0.0, 0.0), Point3::ORIGIN);
     /// ```
     #[inline]
@@ -405,7 +373,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.point([1.0, 0.0, 0.0]), Point3::new(3.0, 1.0, 1.0));
     /// ```
     #[inline]
@@ -417,7 +385,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.vector([1.0, 0.0, 0.0]), Vec3::new(2.0, 0.0, 0.0));
     /// ```
     #[inline]
@@ -429,7 +397,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.point_coordinates(Point3::new(3.0, 1.0, 1.0)), [1.0, 0.0, 0.0]);
     /// ```
     #[inline]
@@ -441,7 +409,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3};
-    /// let f = Frame::new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::new(2.0, 0.0, 0.0), Vec3::Y, Vec3::Z, Point3::new(1.0, 1.0, 1.0)).unwrap();
     /// assert_eq!(f.vector_coordinates(Vec3::new(2.0, 0.0, 0.0)), [1.0, 0.0, 0.0]);
     /// ```
     #[inline]
@@ -454,7 +422,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3, Vec4};
-    /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
     /// assert_eq!(f.change_to_parent(Vec4::new(0.0, 0.0, 0.0, 1.0)), Vec4::new(1.0, 2.0, 3.0, 1.0));
     /// assert_eq!(f.change_to_parent(Vec4::new(1.0, 0.0, 0.0, 0.0)), Vec4::new(1.0, 0.0, 0.0, 0.0));
     /// ```
@@ -467,7 +435,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     ///
     /// ```
     /// use frames3d::{Frame, Point3, Vec3, Vec4};
-    /// let f = Frame::new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
+    /// let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(1.0, 2.0, 3.0)).unwrap();
     /// assert_eq!(f.change_to_local(Vec4::new(1.0, 2.0, 3.0, 1.0)), Vec4::new(0.0, 0.0, 0.0, 1.0));
     /// ```
     #[inline]

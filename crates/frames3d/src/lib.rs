@@ -13,7 +13,7 @@
 //! // with the fixed point (4, 5, 6).
 //! let p0 = Vec3::new(4.0, 5.0, 6.0);
 //! let c = Transform::translation(p0)
-//!     * Transform::rotation_axis(45f32.to_radians(), Vec3::new(1.0, 2.0, 3.0))?
+//!     * Transform::try_from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 45f32.to_radians())?
 //!     * Transform::translation(-p0);
 //! let q = c * Point3::new(5.0, 7.0, 9.0); // a point on the axis through (4, 5, 6) stays put
 //! assert_abs_diff_eq!(q, Point3::new(5.0, 7.0, 9.0), epsilon = 1e-5);
@@ -92,6 +92,7 @@ mod scalar;
 mod simd;
 pub mod space;
 mod transform;
+pub mod typed;
 mod vector;
 mod vector4;
 mod xyz;

@@ -1,6 +1,6 @@
 //! 3×3 matrices: linear maps, change of basis, rotation parts.
 
-use core::ops::{Add, Index, Mul, Neg, Sub};
+use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::display::write_rows;
 use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
@@ -241,12 +241,39 @@ impl<T: Real> Matrix3<T> {
     /// ```
     /// use frames3d::{Error, Mat3};
     /// let m = Mat3::from_rows([[2.0, 0.0, 0.0], [0.0, 4.0, 0.0], [0.0, 0.0, 8.0]]);
-    /// assert_eq!(m.inverse().unwrap() * m, Mat3::IDENTITY);
-    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).inverse(), Err(Error::Singular));
+    /// assert_eq!(m.try_inverse().unwrap() * m, Mat3::IDENTITY);
+    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).try_inverse(), Err(Error::Singular));
     /// ```
     #[inline(always)]
-    pub fn inverse(self) -> Result<Self, Error> {
+    pub fn try_inverse(self) -> Result<Self, Error> {
         T::mat3_inverse(self.m).map(|m| Self { m })
+    }
+
+    /// The inverse, or `fallback` where [`try_inverse`](Self::try_inverse) fails.
+    ///
+    /// ```
+    /// use frames3d::{Mat3};
+    /// assert_eq!(Mat3::IDENTITY.inverse_or(Mat3::ZERO), Mat3::IDENTITY);
+    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).inverse_or(Mat3::ZERO), Mat3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse_or(self, fallback: Self) -> Self {
+        self.try_inverse().unwrap_or(fallback)
+    }
+
+    /// The rotation matrix of a quaternion, normalised first (as [`Quaternion::to_mat3`]
+    /// does); the zero quaternion gives the identity.
+    ///
+    /// ```
+    /// use frames3d::{Mat3, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Mat3::from_quat(Quat::from_rotation_x(0.5)), Mat3::from_rotation_x(0.5), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_quat(q: crate::Quaternion<T>) -> Self {
+        q.try_normalize().map_or(Self::IDENTITY, |u| u.to_mat3())
     }
 
     /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
@@ -346,6 +373,36 @@ impl<T: Real> Index<(usize, usize)> for Matrix3<T> {
     }
 }
 
+impl<T: Real> IndexMut<(usize, usize)> for Matrix3<T> {
+    /// The element at `(row, col)`, to change it.
+    ///
+    /// ```
+    /// let mut m = frames3d::Mat3::IDENTITY;
+    /// m[(0, 1)] = 5.0;
+    /// assert_eq!(m.col(1).x, 5.0);
+    /// ```
+    ///
+    /// # Panics
+    /// If `row` or `col` is greater than 2, as an array does.
+    #[inline]
+    fn index_mut(&mut self, (row, col): (usize, usize)) -> &mut T {
+        &mut self.m[col][row]
+    }
+}
+
+impl<T: Real> core::iter::Product for Matrix3<T> {
+    /// The product, left to right from the identity.
+    ///
+    /// ```
+    /// use frames3d::Mat3;
+    /// let p: Mat3 = [Mat3::from_rotation_x(0.5), Mat3::from_rotation_x(-0.5)].into_iter().product();
+    /// assert!((p.col(1).y - 1.0).abs() < 1e-6);
+    /// ```
+    fn product<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::IDENTITY, |a, b| a * b)
+    }
+}
+
 impl<T: Real> Mul for Matrix3<T> {
     type Output = Self;
     /// Matrix product: `(A * B) v = A (B v)`.
@@ -360,7 +417,7 @@ impl<T: Real, S> Mul<Vector<T, S>> for Matrix3<T> {
     #[inline]
     fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
         let m = self.m;
-        Vector::new_in(
+        Vector::new(
             m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
             m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
             m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z,

@@ -1,6 +1,6 @@
 //! 4×4 matrices over homogeneous coordinates.
 
-use core::ops::{Add, Index, Mul, Neg, Sub};
+use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::display::write_rows;
 use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
@@ -249,7 +249,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn from_mat3(a: Matrix3<T>) -> Self {
-        Self::from_mat3_translation(a, Vector::new(T::ZERO, T::ZERO, T::ZERO))
+        Self::from_mat3_translation(a, Vector::<T>::new(T::ZERO, T::ZERO, T::ZERO))
     }
 
     /// The affine map `p ↦ a p + d`: the lecture's 3×3 matrix plus a shift.
@@ -322,10 +322,10 @@ impl<T: Real> Matrix4<T> {
     ///
     /// ```
     /// use frames3d::{Mat4, Vec3};
-    /// assert_eq!(Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)).translation(), Vec3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)).translation_part(), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
-    pub fn translation(self) -> Vector<T> {
+    pub fn translation_part(self) -> Vector<T> {
         Vector::new(self.m[3][0], self.m[3][1], self.m[3][2])
     }
 
@@ -334,7 +334,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::Mat4;
     /// assert!(Mat4::from_rotation_x(1.0).is_affine());
-    /// assert!(!Mat4::perspective(1.0, 1.0, 0.1, 10.0).unwrap().is_affine());
+    /// assert!(!Mat4::try_perspective(1.0, 1.0, 0.1, 10.0).unwrap().is_affine());
     /// ```
     #[inline]
     pub fn is_affine(self) -> bool {
@@ -385,12 +385,39 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::{Error, Mat4, Vec3};
     /// let t = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
-    /// assert_eq!(t.inverse(), Ok(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
-    /// assert_eq!(Mat4::ZERO.inverse(), Err(Error::Singular));
+    /// assert_eq!(t.try_inverse(), Ok(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
+    /// assert_eq!(Mat4::ZERO.try_inverse(), Err(Error::Singular));
     /// ```
     #[inline(always)]
-    pub fn inverse(self) -> Result<Self, Error> {
+    pub fn try_inverse(self) -> Result<Self, Error> {
         T::mat4_inverse(self.m).map(|m| Self { m })
+    }
+
+    /// The inverse, or `fallback` where [`try_inverse`](Self::try_inverse) fails.
+    ///
+    /// ```
+    /// use frames3d::{Mat4};
+    /// assert_eq!(Mat4::IDENTITY.inverse_or(Mat4::ZERO), Mat4::IDENTITY);
+    /// assert_eq!(Mat4::ZERO.inverse_or(Mat4::ZERO), Mat4::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse_or(self, fallback: Self) -> Self {
+        self.try_inverse().unwrap_or(fallback)
+    }
+
+    /// The rotation matrix of a quaternion, normalised first (as [`Quaternion::to_mat4`]
+    /// does); the zero quaternion gives the identity.
+    ///
+    /// ```
+    /// use frames3d::{Mat4, Quat};
+    /// use approx::assert_abs_diff_eq;
+    /// assert_abs_diff_eq!(Mat4::from_quat(Quat::from_rotation_x(0.5)), Mat4::from_rotation_x(0.5), epsilon = 1e-6);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_quat(q: crate::Quaternion<T>) -> Self {
+        q.try_normalize().map_or(Self::IDENTITY, |u| u.to_mat4())
     }
 
     /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
@@ -456,12 +483,12 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::{Error, Mat4, Vec3};
     /// let m = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(2.0));
-    /// let inv = m.inverse_affine().unwrap();
+    /// let inv = m.try_inverse_affine().unwrap();
     /// assert_eq!(inv * m, Mat4::IDENTITY);
-    /// assert_eq!(Mat4::perspective(1.0, 1.0, 0.1, 10.0).unwrap().inverse_affine(), Err(Error::NotAffine));
+    /// assert_eq!(Mat4::try_perspective(1.0, 1.0, 0.1, 10.0).unwrap().try_inverse_affine(), Err(Error::NotAffine));
     /// ```
     #[inline]
-    pub fn inverse_affine(self) -> Result<Self, Error> {
+    pub fn try_inverse_affine(self) -> Result<Self, Error> {
         T::mat4_affine_inverse(self.m).map(|m| Self { m })
     }
 
@@ -477,7 +504,7 @@ impl<T: Real> Matrix4<T> {
         if self.is_affine()
             && let Some(a) = self.to_mat3().inverse_fast()
         {
-            let t = Vector::ZERO - a * self.translation();
+            let t = Vector::ZERO - a * self.translation_part();
             if t.is_finite() {
                 return Ok(Self::from_mat3_translation(a, t));
             }
@@ -498,7 +525,7 @@ impl<T: Real> Matrix4<T> {
         }
         let a = self.to_mat3().inverse_scalar()?;
         // 0 − A⁻¹d rather than −(A⁻¹d): a zero component comes out +0, not −0.
-        let inv = Self::from_mat3_translation(a, Vector::ZERO - a * self.translation());
+        let inv = Self::from_mat3_translation(a, Vector::ZERO - a * self.translation_part());
         if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 
@@ -511,7 +538,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn transform_point<S>(self, p: Point<T, S>) -> Point<T, S> {
-        Point::from_array_in(T::mat4_affine_point(&self.m, p.to_array()))
+        Point::from_array(T::mat4_affine_point(&self.m, p.to_array()))
     }
 
     /// `M v` for a vector (w = 0): translation does not apply.
@@ -522,7 +549,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn transform_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
-        Vector::from_array_in(T::mat4_linear(&self.m, v.to_array()))
+        Vector::from_array(T::mat4_linear(&self.m, v.to_array()))
     }
 
     /// `M p` followed by the division by w: the projected point.
@@ -532,13 +559,13 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::{Mat4, Point3};
     /// use approx::assert_abs_diff_eq;
-    /// let p = Mat4::perspective(std::f32::consts::FRAC_PI_2, 1.0, 1.0, 10.0).unwrap();
-    /// let ndc = p.project_point(Point3::new(0.0, 0.0, -1.0)).unwrap();
+    /// let p = Mat4::try_perspective(std::f32::consts::FRAC_PI_2, 1.0, 1.0, 10.0).unwrap();
+    /// let ndc = p.try_project_point(Point3::new(0.0, 0.0, -1.0)).unwrap();
     /// assert_abs_diff_eq!(ndc.z, -1.0, epsilon = 1e-6); // the near plane maps to -1
     /// ```
     #[inline]
-    pub fn project_point<S>(self, p: Point<T, S>) -> Result<Point<T, S>, Error> {
-        Point::from_homogeneous_in(self * p.to_homogeneous())
+    pub fn try_project_point<S>(self, p: Point<T, S>) -> Result<Point<T, S>, Error> {
+        Point::try_from_homogeneous(self * p.to_homogeneous())
     }
 
     /// True if no element is infinite or NaN.
@@ -647,6 +674,36 @@ impl<T: Real> Index<(usize, usize)> for Matrix4<T> {
     }
 }
 
+impl<T: Real> IndexMut<(usize, usize)> for Matrix4<T> {
+    /// The element at `(row, col)`, to change it.
+    ///
+    /// ```
+    /// let mut m = frames3d::Mat4::IDENTITY;
+    /// m[(0, 1)] = 5.0;
+    /// assert_eq!(m.col(1).x, 5.0);
+    /// ```
+    ///
+    /// # Panics
+    /// If `row` or `col` is greater than 3, as an array does.
+    #[inline]
+    fn index_mut(&mut self, (row, col): (usize, usize)) -> &mut T {
+        &mut self.m[col][row]
+    }
+}
+
+impl<T: Real> core::iter::Product for Matrix4<T> {
+    /// The product, left to right from the identity.
+    ///
+    /// ```
+    /// use frames3d::Mat4;
+    /// let p: Mat4 = [Mat4::from_rotation_x(0.5), Mat4::from_rotation_x(-0.5)].into_iter().product();
+    /// assert!((p.col(1).y - 1.0).abs() < 1e-6);
+    /// ```
+    fn product<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::IDENTITY, |a, b| a * b)
+    }
+}
+
 impl<T: Real> Mul for Matrix4<T> {
     type Output = Self;
     /// Matrix product: `(A * B) v = A (B v)`.
@@ -661,6 +718,37 @@ impl<T: Real> Mul<Vector4<T>> for Matrix4<T> {
     #[inline]
     fn mul(self, v: Vector4<T>) -> Vector4<T> {
         Vector4::from_array(T::mat4_mul_vec4(&self.m, v.to_array()))
+    }
+}
+
+impl<T: Real, S> Mul<Point<T, S>> for Matrix4<T> {
+    type Output = Point<T, S>;
+    /// `M p` for a point (`w = 1`), assuming `M` is affine: the last row is ignored, as
+    /// [`transform_point`](Matrix4::transform_point) (glam's `transform_point3`); for a
+    /// projection use [`try_project_point`](Matrix4::try_project_point). The space is kept.
+    ///
+    /// ```
+    /// use frames3d::{Mat4, Point3, Vec3};
+    /// assert_eq!(Mat4::from_translation(Vec3::X) * Point3::ORIGIN, Point3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    fn mul(self, p: Point<T, S>) -> Point<T, S> {
+        self.transform_point(p)
+    }
+}
+
+impl<T: Real, S> Mul<Vector<T, S>> for Matrix4<T> {
+    type Output = Vector<T, S>;
+    /// `M v` for a vector (`w = 0`): translation does not apply, as
+    /// [`transform_vector`](Matrix4::transform_vector) (glam's `transform_vector3`).
+    ///
+    /// ```
+    /// use frames3d::{Mat4, Vec3};
+    /// assert_eq!(Mat4::from_translation(Vec3::X) * Vec3::Y, Vec3::Y);
+    /// ```
+    #[inline]
+    fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
+        self.transform_vector(v)
     }
 }
 

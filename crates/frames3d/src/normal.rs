@@ -18,7 +18,7 @@ use crate::{Error, Real, Untyped, Vector};
 /// ```
 /// use frames3d::{Normal3, Point3, Transform, Vec3};
 /// // The plane x + y = 0 contains (1, -1, 0); stretch x by 2.
-/// let s = Transform::scaling(2.0, 1.0, 1.0).unwrap();
+/// let s = Transform::try_scaling(2.0, 1.0, 1.0).unwrap();
 /// let n = s * Normal3::new(1.0, 1.0, 0.0);
 /// let t = s * Vec3::new(1.0, -1.0, 0.0);
 /// assert_eq!(n.dot(t), 0.0); // still perpendicular
@@ -38,9 +38,9 @@ pub struct Normal<T, S = Untyped> {
 ///
 /// ```
 /// let n = frames3d::Normal3::new(0.0, 0.0, 2.0);
-/// assert_eq!(n.normalize().unwrap(), frames3d::Normal3::new(0.0, 0.0, 1.0));
+/// assert_eq!(n.try_normalize().unwrap(), frames3d::Normal3::new(0.0, 0.0, 1.0));
 /// ```
-pub type Normal3<S = Untyped> = Normal<f32, S>;
+pub type Normal3 = Normal<f32, Untyped>;
 
 /// An `f64` normal; see [`Normal`].
 ///
@@ -48,7 +48,7 @@ pub type Normal3<S = Untyped> = Normal<f32, S>;
 /// let n = frames3d::DNormal3::new(0.0, 2.0, 0.0);
 /// assert_eq!(n.length(), 2.0);
 /// ```
-pub type DNormal3<S = Untyped> = Normal<f64, S>;
+pub type DNormal3 = Normal<f64, Untyped>;
 
 impl_phantom_traits!(Normal<T, S> { x, y, z });
 impl_xyz_common!(Normal, "Normal3", "normal");
@@ -62,7 +62,7 @@ impl<T: Real, S> Normal<T, S> {
     /// ```
     #[inline]
     pub const fn from_vector(v: Vector<T, S>) -> Self {
-        Self::new_in(v.x, v.y, v.z)
+        Self::new(v.x, v.y, v.z)
     }
 
     /// The coordinates as a vector.
@@ -73,7 +73,7 @@ impl<T: Real, S> Normal<T, S> {
     /// ```
     #[inline]
     pub const fn to_vector(self) -> Vector<T, S> {
-        Vector::new_in(self.x, self.y, self.z)
+        Vector::new(self.x, self.y, self.z)
     }
 
     /// The dot product with a vector (zero when the vector lies in the surface).
@@ -101,11 +101,11 @@ impl<T: Real, S> Normal<T, S> {
     ///
     /// ```
     /// use frames3d::{Error, Normal3};
-    /// assert_eq!(Normal3::new(0.0, 0.0, 0.0).normalize(), Err(Error::ZeroLength));
+    /// assert_eq!(Normal3::new(0.0, 0.0, 0.0).try_normalize(), Err(Error::ZeroLength));
     /// ```
     #[inline]
-    pub fn normalize(self) -> Result<Self, Error> {
-        self.to_vector().normalize().map(Self::from_vector)
+    pub fn try_normalize(self) -> Result<Self, Error> {
+        self.to_vector().try_normalize().map(Self::from_vector)
     }
 
     /// This normal, flipped if needed to lie in the same half-space as `v`.
@@ -125,7 +125,7 @@ impl<T: Real, S> Add for Normal<T, S> {
     /// Sum, as when averaging the normals of adjacent faces.
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self::new_in(self.x + o.x, self.y + o.y, self.z + o.z)
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
     }
 }
 
@@ -133,7 +133,7 @@ impl<T: Real, S> Sub for Normal<T, S> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self::new_in(self.x - o.x, self.y - o.y, self.z - o.z)
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
     }
 }
 
@@ -141,7 +141,7 @@ impl<T: Real, S> Neg for Normal<T, S> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
-        Self::new_in(-self.x, -self.y, -self.z)
+        Self::new(-self.x, -self.y, -self.z)
     }
 }
 
@@ -149,6 +149,6 @@ impl<T: Real, S> Mul<T> for Normal<T, S> {
     type Output = Self;
     #[inline]
     fn mul(self, s: T) -> Self {
-        Self::new_in(self.x * s, self.y * s, self.z * s)
+        Self::new(self.x * s, self.y * s, self.z * s)
     }
 }

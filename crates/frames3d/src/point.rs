@@ -45,7 +45,7 @@ pub struct Point<T, S = Untyped> {
 /// let p = frames3d::Point3::new(1.0, 2.0, 3.0);
 /// assert_eq!(p.y, 2.0);
 /// ```
-pub type Point3<S = Untyped> = Point<f32, S>;
+pub type Point3 = Point<f32, Untyped>;
 
 /// An `f64` point; see [`Point`].
 ///
@@ -53,45 +53,20 @@ pub type Point3<S = Untyped> = Point<f32, S>;
 /// let p = frames3d::DPoint3::new(1.0, 2.0, 3.0);
 /// assert_eq!(p.z, 3.0);
 /// ```
-pub type DPoint3<S = Untyped> = Point<f64, S>;
+pub type DPoint3 = Point<f64, Untyped>;
 
 impl_phantom_traits!(Point<T, S> { x, y, z });
 impl_xyz_common!(Point, "Point3", "point");
 
-impl<T: Real> Point<T, Untyped> {
-    /// The origin (0, 0, 0).
+impl<T: Real, S> Point<T, S> {
+    /// The origin (0, 0, 0) (of the space `S`).
     ///
     /// ```
     /// assert_eq!(frames3d::Point3::ORIGIN.to_array(), [0.0; 3]);
+    /// enum World {}
+    /// assert_eq!(frames3d::typed::Point3::<World>::ORIGIN.to_array(), [0.0; 3]);
     /// ```
     pub const ORIGIN: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
-
-    /// The point of homogeneous coordinates `(x, y, z, w)`: `(x/w, y/w, z/w)`.
-    ///
-    /// `w = 0` is a direction, not a point, and is an error.
-    ///
-    /// ```
-    /// use frames3d::{Error, Point3, Vec4};
-    /// assert_eq!(Point3::from_homogeneous(Vec4::new(2.0, 4.0, 6.0, 2.0)), Ok(Point3::new(1.0, 2.0, 3.0)));
-    /// assert_eq!(Point3::from_homogeneous(Vec4::new(1.0, 0.0, 0.0, 0.0)), Err(Error::PointAtInfinity));
-    /// ```
-    #[inline]
-    pub fn from_homogeneous(h: Vector4<T>) -> Result<Self, Error> {
-        Self::from_homogeneous_in(h)
-    }
-}
-
-impl<T: Real, S> Point<T, S> {
-    /// The origin of the space `S`.
-    ///
-    /// ```
-    /// enum World {}
-    /// assert_eq!(frames3d::Point3::<World>::origin().to_array(), [0.0; 3]);
-    /// ```
-    #[inline]
-    pub const fn origin() -> Self {
-        Self::new_in(T::ZERO, T::ZERO, T::ZERO)
-    }
 
     /// The vector from the origin to this point: its coordinates, as a vector.
     ///
@@ -101,7 +76,7 @@ impl<T: Real, S> Point<T, S> {
     /// ```
     #[inline]
     pub const fn to_vector(self) -> Vector<T, S> {
-        Vector::new_in(self.x, self.y, self.z)
+        Vector::new(self.x, self.y, self.z)
     }
 
     /// The point `origin + v`.
@@ -112,7 +87,7 @@ impl<T: Real, S> Point<T, S> {
     /// ```
     #[inline]
     pub const fn from_vector(v: Vector<T, S>) -> Self {
-        Self::new_in(v.x, v.y, v.z)
+        Self::new(v.x, v.y, v.z)
     }
 
     /// The point `(1 − α)·self + α·o` on the line through both (the lecture's `P(α)`).
@@ -127,7 +102,7 @@ impl<T: Real, S> Point<T, S> {
     pub fn lerp(self, o: Self, alpha: T) -> Self {
         // Each coordinate as (1 − α)·a + α·b, so α = 0 and α = 1 give the end points exactly.
         let l = |a: T, b: T| (T::ONE - alpha) * a + alpha * b;
-        Self::new_in(l(self.x, o.x), l(self.y, o.y), l(self.z, o.z))
+        Self::new(l(self.x, o.x), l(self.y, o.y), l(self.z, o.z))
     }
 
     /// The midpoint of the segment from `self` to `o`.
@@ -148,12 +123,12 @@ impl<T: Real, S> Point<T, S> {
     /// ```
     /// use frames3d::{Error, Point3};
     /// let (a, b, c) = (Point3::new(0.0, 0.0, 0.0), Point3::new(3.0, 0.0, 0.0), Point3::new(0.0, 3.0, 0.0));
-    /// assert_eq!(Point3::barycentric(a, b, c, [1.0 / 3.0; 3]).unwrap(), Point3::new(1.0, 1.0, 0.0));
-    /// assert_eq!(Point3::barycentric(a, b, c, [1.0, 1.0, 1.0]), Err(Error::WeightsNotAffine));
+    /// assert_eq!(Point3::try_barycentric(a, b, c, [1.0 / 3.0; 3]).unwrap(), Point3::new(1.0, 1.0, 0.0));
+    /// assert_eq!(Point3::try_barycentric(a, b, c, [1.0, 1.0, 1.0]), Err(Error::WeightsNotAffine));
     /// ```
     #[inline]
-    pub fn barycentric(a: Self, b: Self, c: Self, weights: [T; 3]) -> Result<Self, Error> {
-        Self::affine_combination(&[(weights[0], a), (weights[1], b), (weights[2], c)])
+    pub fn try_barycentric(a: Self, b: Self, c: Self, weights: [T; 3]) -> Result<Self, Error> {
+        Self::try_affine_combination(&[(weights[0], a), (weights[1], b), (weights[2], c)])
     }
 
     /// The affine combination `Σ wᵢ·pᵢ` of points whose weights sum to 1.
@@ -165,9 +140,9 @@ impl<T: Real, S> Point<T, S> {
     /// ```
     /// use frames3d::Point3;
     /// let pts = [(0.5, Point3::new(0.0, 0.0, 0.0)), (0.25, Point3::new(4.0, 0.0, 0.0)), (0.25, Point3::new(0.0, 4.0, 0.0))];
-    /// assert_eq!(Point3::affine_combination(&pts).unwrap(), Point3::new(1.0, 1.0, 0.0));
+    /// assert_eq!(Point3::try_affine_combination(&pts).unwrap(), Point3::new(1.0, 1.0, 0.0));
     /// ```
-    pub fn affine_combination(points: &[(T, Self)]) -> Result<Self, Error> {
+    pub fn try_affine_combination(points: &[(T, Self)]) -> Result<Self, Error> {
         let Some(&(_, p0)) = points.first() else {
             return Err(Error::WeightsNotAffine);
         };
@@ -208,25 +183,24 @@ impl<T: Real, S> Point<T, S> {
         Vector4::new(self.x, self.y, self.z, T::ONE)
     }
 
-    /// The point of homogeneous coordinates `(x, y, z, w)` in the space `S`; see
-    /// [`Point::from_homogeneous`].
+    /// The point of homogeneous coordinates `(x, y, z, w)`: `(x/w, y/w, z/w)`.
     ///
-    /// `w = 0` is a direction, not a point, and is an error.
+    /// `w = 0` is a direction, not a point, and is [`Error::PointAtInfinity`].
     ///
     /// ```
-    /// enum World {}
-    /// let p = frames3d::Point3::<World>::from_homogeneous_in(frames3d::Vec4::new(2.0, 4.0, 6.0, 2.0)).unwrap();
-    /// assert_eq!(p.to_array(), [1.0, 2.0, 3.0]);
+    /// use frames3d::{Error, Point3, Vec4};
+    /// assert_eq!(Point3::try_from_homogeneous(Vec4::new(2.0, 4.0, 6.0, 2.0)), Ok(Point3::new(1.0, 2.0, 3.0)));
+    /// assert_eq!(Point3::try_from_homogeneous(Vec4::new(1.0, 0.0, 0.0, 0.0)), Err(Error::PointAtInfinity));
     /// ```
     #[inline]
-    pub fn from_homogeneous_in(h: Vector4<T>) -> Result<Self, Error> {
+    pub fn try_from_homogeneous(h: Vector4<T>) -> Result<Self, Error> {
         if h.w == T::ZERO {
             return Err(Error::PointAtInfinity);
         }
         if h.w == T::ONE {
-            return Ok(Self::new_in(h.x, h.y, h.z));
+            return Ok(Self::new(h.x, h.y, h.z));
         }
-        Ok(Self::new_in(h.x / h.w, h.y / h.w, h.z / h.w))
+        Ok(Self::new(h.x / h.w, h.y / h.w, h.z / h.w))
     }
 }
 
@@ -235,7 +209,7 @@ impl<T: Real, S> Sub for Point<T, S> {
     /// `point − point = vector`.
     #[inline]
     fn sub(self, o: Self) -> Vector<T, S> {
-        Vector::new_in(self.x - o.x, self.y - o.y, self.z - o.z)
+        Vector::new(self.x - o.x, self.y - o.y, self.z - o.z)
     }
 }
 
@@ -244,7 +218,7 @@ impl<T: Real, S> Add<Vector<T, S>> for Point<T, S> {
     /// `point + vector = point`.
     #[inline]
     fn add(self, v: Vector<T, S>) -> Self {
-        Self::new_in(self.x + v.x, self.y + v.y, self.z + v.z)
+        Self::new(self.x + v.x, self.y + v.y, self.z + v.z)
     }
 }
 
@@ -253,7 +227,7 @@ impl<T: Real, S> Sub<Vector<T, S>> for Point<T, S> {
     /// `point − vector = point`.
     #[inline]
     fn sub(self, v: Vector<T, S>) -> Self {
-        Self::new_in(self.x - v.x, self.y - v.y, self.z - v.z)
+        Self::new(self.x - v.x, self.y - v.y, self.z - v.z)
     }
 }
 

@@ -16,13 +16,13 @@ impl<T: Real> Matrix4<T> {
     ///
     /// ```
     /// use frames3d::{Mat4, Point3};
-    /// let p = Mat4::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 3.0).unwrap();
-    /// assert_eq!(p.project_point(Point3::new(1.0, 1.0, -1.0)).unwrap(), Point3::new(1.0, 1.0, -1.0));
-    /// assert_eq!(p.project_point(Point3::new(0.0, 0.0, -3.0)).unwrap().z, 1.0);
-    /// assert!(Mat4::frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 3.0).is_err());
+    /// let p = Mat4::try_frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 3.0).unwrap();
+    /// assert_eq!(p.try_project_point(Point3::new(1.0, 1.0, -1.0)).unwrap(), Point3::new(1.0, 1.0, -1.0));
+    /// assert_eq!(p.try_project_point(Point3::new(0.0, 0.0, -3.0)).unwrap().z, 1.0);
+    /// assert!(Mat4::try_frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 3.0).is_err());
     /// ```
     #[inline]
-    pub fn frustum(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
+    pub fn try_frustum(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
         all_finite(&[l, r, b, t, n, f])?;
         if l == r {
             return Err(Error::DegenerateProjection("left equals right"));
@@ -53,11 +53,11 @@ impl<T: Real> Matrix4<T> {
     ///
     /// ```
     /// use frames3d::{Mat4, Point3};
-    /// let o = Mat4::ortho(-2.0, 2.0, -2.0, 2.0, -10.0, 10.0).unwrap();
-    /// assert_eq!(o.project_point(Point3::new(2.0, -2.0, -10.0)).unwrap(), Point3::new(1.0, -1.0, 1.0));
+    /// let o = Mat4::try_ortho(-2.0, 2.0, -2.0, 2.0, -10.0, 10.0).unwrap();
+    /// assert_eq!(o.try_project_point(Point3::new(2.0, -2.0, -10.0)).unwrap(), Point3::new(1.0, -1.0, 1.0));
     /// ```
     #[inline]
-    pub fn ortho(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
+    pub fn try_ortho(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<Self, Error> {
         all_finite(&[l, r, b, t, n, f])?;
         if l == r {
             return Err(Error::DegenerateProjection("left equals right"));
@@ -88,13 +88,13 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::{Mat4, Point3};
     /// use approx::assert_abs_diff_eq;
-    /// let p = Mat4::perspective(std::f32::consts::FRAC_PI_2, 2.0, 1.0, 100.0).unwrap();
-    /// let q = p.project_point(Point3::new(2.0, 1.0, -1.0)).unwrap();
+    /// let p = Mat4::try_perspective(std::f32::consts::FRAC_PI_2, 2.0, 1.0, 100.0).unwrap();
+    /// let q = p.try_project_point(Point3::new(2.0, 1.0, -1.0)).unwrap();
     /// assert_abs_diff_eq!(q, Point3::new(1.0, 1.0, -1.0), epsilon = 1e-6);
-    /// assert!(Mat4::perspective(0.0, 1.0, 1.0, 100.0).is_err());
+    /// assert!(Mat4::try_perspective(0.0, 1.0, 1.0, 100.0).is_err());
     /// ```
     #[inline]
-    pub fn perspective(fovy: T, aspect: T, near: T, far: T) -> Result<Self, Error> {
+    pub fn try_perspective(fovy: T, aspect: T, near: T, far: T) -> Result<Self, Error> {
         all_finite(&[fovy, aspect, near, far])?;
         if fovy <= T::ZERO || fovy >= T::PI {
             return Err(Error::DegenerateProjection("field of view must be in (0, pi)"));
@@ -130,17 +130,18 @@ impl<T: Real> Matrix4<T> {
     /// ```
     /// use frames3d::{Mat4, Point3, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let v = Mat4::look_at(Point3::new(0.0, 0.0, 5.0), Point3::ORIGIN, Vec3::Y).unwrap();
+    /// let v = Mat4::try_look_at(Point3::new(0.0, 0.0, 5.0), Point3::ORIGIN, Vec3::Y).unwrap();
     /// assert_abs_diff_eq!(v.transform_point(Point3::ORIGIN), Point3::new(0.0, 0.0, -5.0), epsilon = 1e-6);
-    /// assert!(Mat4::look_at(Point3::ORIGIN, Point3::ORIGIN, Vec3::Y).is_err());
+    /// assert!(Mat4::try_look_at(Point3::ORIGIN, Point3::ORIGIN, Vec3::Y).is_err());
     /// ```
     #[inline]
-    pub fn look_at<S>(eye: Point<T, S>, center: Point<T, S>, up: Vector<T, S>) -> Result<Self, Error> {
+    pub fn try_look_at<S>(eye: Point<T, S>, center: Point<T, S>, up: Vector<T, S>) -> Result<Self, Error> {
         if !eye.is_finite() || !center.is_finite() || !up.is_finite() {
             return Err(Error::NonFinite);
         }
-        let f = (center - eye).normalize().map_err(|_| Error::DegenerateProjection("eye equals center"))?;
-        let s = f.cross(up).normalize().map_err(|e| {
+        let f =
+            (center - eye).try_normalize().map_err(|_| Error::DegenerateProjection("eye equals center"))?;
+        let s = f.cross(up).try_normalize().map_err(|e| {
             if e == Error::ZeroLength {
                 Error::DegenerateProjection("up is zero or parallel to the view direction")
             } else {

@@ -19,7 +19,7 @@ use crate::{Error, Matrix3, Matrix4, Point, Real, Vector};
 /// ```
 /// use frames3d::{Quat, Vec3};
 /// use approx::assert_abs_diff_eq;
-/// let r = Quat::from_axis_angle(Vec3::Z, std::f32::consts::FRAC_PI_2).unwrap();
+/// let r = Quat::try_from_axis_angle(Vec3::Z, std::f32::consts::FRAC_PI_2).unwrap();
 /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6); // counter-clockwise about z
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,32 +58,80 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub const IDENTITY: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO, w: T::ONE };
 
-    /// From the scalar part `w` and the vector part `(x, y, z)`.
+    /// From the components in storage order, the vector part first: `x, y, z`, then `w`
+    /// (glam's and scipy's order).
     ///
     /// ```
-    /// let q = frames3d::Quat::new(1.0, 2.0, 3.0, 4.0);
+    /// let q = frames3d::Quat::from_xyzw(2.0, 3.0, 4.0, 1.0);
     /// assert_eq!((q.w, q.x, q.y, q.z), (1.0, 2.0, 3.0, 4.0));
     /// ```
     #[inline]
-    pub const fn new(w: T, x: T, y: T, z: T) -> Self {
+    #[must_use]
+    pub const fn from_xyzw(x: T, y: T, z: T, w: T) -> Self {
         Self { x, y, z, w }
+    }
+
+    /// From the scalar part `w` first, then the vector part `(x, y, z)` (the lecture's and
+    /// nalgebra's order).
+    ///
+    /// ```
+    /// let q = frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!((q.w, q.x, q.y, q.z), (1.0, 2.0, 3.0, 4.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_wxyz(w: T, x: T, y: T, z: T) -> Self {
+        Self { x, y, z, w }
+    }
+
+    /// From an array `[x, y, z, w]` (storage order).
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Quat::from_array([0.0, 0.0, 0.0, 1.0]), frames3d::Quat::IDENTITY);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_array(a: [T; 4]) -> Self {
+        Self::from_xyzw(a[0], a[1], a[2], a[3])
+    }
+
+    /// The four components as `[x, y, z, w]` (storage order).
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Quat::IDENTITY.to_array(), [0.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_array(self) -> [T; 4] {
+        [self.x, self.y, self.z, self.w]
+    }
+
+    /// The four components as `[x, y, z, w]`; the same as [`to_array`](Self::to_array).
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Quat::from_xyzw(1.0, 2.0, 3.0, 4.0).to_xyzw(), [1.0, 2.0, 3.0, 4.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_xyzw(self) -> [T; 4] {
+        self.to_array()
     }
 
     /// From the scalar part and the vector part, `(q₀, q)` as the lecture writes it.
     ///
     /// ```
     /// use frames3d::{Quat, Vec3};
-    /// assert_eq!(Quat::from_scalar_vector(1.0, Vec3::new(2.0, 3.0, 4.0)), Quat::new(1.0, 2.0, 3.0, 4.0));
+    /// assert_eq!(Quat::from_scalar_vector(1.0, Vec3::new(2.0, 3.0, 4.0)), Quat::from_wxyz(1.0, 2.0, 3.0, 4.0));
     /// ```
     #[inline]
     pub fn from_scalar_vector<S>(s: T, v: Vector<T, S>) -> Self {
-        Self::new(s, v.x, v.y, v.z)
+        Self::from_wxyz(s, v.x, v.y, v.z)
     }
 
     /// The scalar part `q₀`.
     ///
     /// ```
-    /// assert_eq!(frames3d::Quat::new(1.0, 2.0, 3.0, 4.0).scalar(), 1.0);
+    /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).scalar(), 1.0);
     /// ```
     #[inline]
     pub fn scalar(self) -> T {
@@ -93,7 +141,7 @@ impl<T: Real> Quaternion<T> {
     /// The vector part `q`.
     ///
     /// ```
-    /// assert_eq!(frames3d::Quat::new(1.0, 2.0, 3.0, 4.0).vector(), frames3d::Vec3::new(2.0, 3.0, 4.0));
+    /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).vector(), frames3d::Vec3::new(2.0, 3.0, 4.0));
     /// ```
     #[inline]
     pub fn vector(self) -> Vector<T> {
@@ -104,11 +152,11 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use frames3d::{Quat, Vec3};
-    /// assert_eq!(Quat::pure(Vec3::new(1.0, 2.0, 3.0)), Quat::new(0.0, 1.0, 2.0, 3.0));
+    /// assert_eq!(Quat::pure(Vec3::new(1.0, 2.0, 3.0)), Quat::from_wxyz(0.0, 1.0, 2.0, 3.0));
     /// ```
     #[inline]
     pub fn pure<S>(p: Vector<T, S>) -> Self {
-        Self::new(T::ZERO, p.x, p.y, p.z)
+        Self::from_wxyz(T::ZERO, p.x, p.y, p.z)
     }
 
     /// The four components as `[w, x, y, z]`.
@@ -125,7 +173,7 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use frames3d::Quat;
-    /// assert_eq!(Quat::new(1.0, 2.0, 3.0, 4.0).dot(Quat::new(1.0, 1.0, 1.0, 1.0)), 10.0);
+    /// assert_eq!(Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).dot(Quat::from_wxyz(1.0, 1.0, 1.0, 1.0)), 10.0);
     /// ```
     #[inline]
     pub fn dot(self, o: Self) -> T {
@@ -136,17 +184,17 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use frames3d::Quat;
-    /// assert_eq!(Quat::new(1.0, 2.0, 3.0, 4.0).conjugate(), Quat::new(1.0, -2.0, -3.0, -4.0));
+    /// assert_eq!(Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).conjugate(), Quat::from_wxyz(1.0, -2.0, -3.0, -4.0));
     /// ```
     #[inline]
     pub fn conjugate(self) -> Self {
-        Self::new(self.w, -self.x, -self.y, -self.z)
+        Self::from_wxyz(self.w, -self.x, -self.y, -self.z)
     }
 
     /// `|a|² = q₀² + q·q`.
     ///
     /// ```
-    /// assert_eq!(frames3d::Quat::new(1.0, 2.0, 3.0, 4.0).length_squared(), 30.0);
+    /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).length_squared(), 30.0);
     /// ```
     #[inline]
     pub fn length_squared(self) -> T {
@@ -156,7 +204,7 @@ impl<T: Real> Quaternion<T> {
     /// The magnitude `|a| = √(q₀² + q·q)`.
     ///
     /// ```
-    /// assert_eq!(frames3d::Quat::new(1.0, 1.0, 1.0, 1.0).length(), 2.0);
+    /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 1.0, 1.0, 1.0).length(), 2.0);
     /// ```
     #[inline]
     pub fn length(self) -> T {
@@ -170,12 +218,12 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use frames3d::Quat;
-    /// let a = Quat::new(1.0, 1.0, 1.0, 1.0);
-    /// assert_eq!(a * a.inverse().unwrap(), Quat::IDENTITY);
-    /// assert!(Quat::new(0.0, 0.0, 0.0, 0.0).inverse().is_err());
+    /// let a = Quat::from_wxyz(1.0, 1.0, 1.0, 1.0);
+    /// assert_eq!(a * a.try_inverse().unwrap(), Quat::IDENTITY);
+    /// assert!(Quat::from_wxyz(0.0, 0.0, 0.0, 0.0).try_inverse().is_err());
     /// ```
     #[inline]
-    pub fn inverse(self) -> Result<Self, Error> {
+    pub fn try_inverse(self) -> Result<Self, Error> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
@@ -198,10 +246,10 @@ impl<T: Real> Quaternion<T> {
     ///
     /// ```
     /// use frames3d::Quat;
-    /// assert_eq!(Quat::new(2.0, 0.0, 0.0, 0.0).normalize(), Ok(Quat::IDENTITY));
+    /// assert_eq!(Quat::from_wxyz(2.0, 0.0, 0.0, 0.0).try_normalize(), Ok(Quat::IDENTITY));
     /// ```
     #[inline]
-    pub fn normalize(self) -> Result<Self, Error> {
+    pub fn try_normalize(self) -> Result<Self, Error> {
         let n2 = self.length_squared();
         // The common case first: a normal, finite |q|².
         if n2.is_positive_normal() {
@@ -222,13 +270,13 @@ impl<T: Real> Quaternion<T> {
     /// Each component divided by `d` (not multiplied by `1/d`, which may overflow).
     #[inline]
     fn div_components(self, d: T) -> Self {
-        Self::new(self.w / d, self.x / d, self.y / d, self.z / d)
+        Self::from_wxyz(self.w / d, self.x / d, self.y / d, self.z / d)
     }
 
     /// The largest absolute component.
     ///
     /// ```
-    /// assert_eq!(frames3d::Quat::new(1.0, -3.0, 2.0, 0.0).max_abs(), 3.0);
+    /// assert_eq!(frames3d::Quat::from_wxyz(1.0, -3.0, 2.0, 0.0).max_abs(), 3.0);
     /// ```
     #[inline]
     pub fn max_abs(self) -> T {
@@ -248,21 +296,37 @@ impl<T: Real> Quaternion<T> {
     /// The rotation by `angle` radians about `axis` (right-hand rule): `(cos θ/2, sin θ/2 v)`
     /// with `v = axis/|axis|`.
     ///
-    /// The axis need not be unit length; a zero axis is [`Error::ZeroAxis`].
+    /// The axis need not be unit length (it is normalised at any scale); a zero axis is
+    /// [`Error::ZeroAxis`], non-finite input [`Error::NonFinite`].
     ///
     /// ```
     /// use frames3d::{Quat, Vec3};
-    /// let r = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 2.0), 1.0).unwrap();
-    /// assert_eq!(r, Quat::new(0.5f32.cos(), 0.0, 0.0, 0.5f32.sin()));
+    /// let r = Quat::try_from_axis_angle(Vec3::new(0.0, 0.0, 2.0), 1.0).unwrap();
+    /// assert_eq!(r, Quat::from_wxyz(0.5f32.cos(), 0.0, 0.0, 0.5f32.sin()));
     /// ```
     #[inline]
-    pub fn from_axis_angle<S>(axis: Vector<T, S>, angle: T) -> Result<Self, Error> {
+    pub fn try_from_axis_angle<S>(axis: Vector<T, S>, angle: T) -> Result<Self, Error> {
         if !angle.is_finite() {
             return Err(Error::NonFinite);
         }
         let v = crate::axis::unit_axis(axis)?;
         let (s, c) = (angle * T::HALF).sin_cos();
-        Ok(Self::new(c, v.x * s, v.y * s, v.z * s))
+        Ok(Self::from_wxyz(c, v.x * s, v.y * s, v.z * s))
+    }
+
+    /// [`try_from_axis_angle`](Self::try_from_axis_angle), or the identity where it fails (a
+    /// zero axis is no rotation; so is non-finite input). glam's `from_axis_angle`, for an
+    /// axis of any length.
+    ///
+    /// ```
+    /// use frames3d::{Quat, Vec3};
+    /// assert_eq!(Quat::from_axis_angle(Vec3::new(0.0, 0.0, 2.0), 1.0), Quat::from_rotation_z(1.0));
+    /// assert_eq!(Quat::from_axis_angle(Vec3::ZERO, 1.0), Quat::IDENTITY);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_axis_angle<S>(axis: Vector<T, S>, angle: T) -> Self {
+        Self::try_from_axis_angle(axis, angle).unwrap_or(Self::IDENTITY)
     }
 
     /// The rotation's axis (unit) and angle in `[0, π]`; the identity gives `(X, 0)`.
@@ -272,7 +336,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     /// use frames3d::{Quat, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let (axis, angle) = Quat::from_axis_angle(-Vec3::Y, 0.5).unwrap().to_axis_angle();
+    /// let (axis, angle) = Quat::try_from_axis_angle(-Vec3::Y, 0.5).unwrap().to_axis_angle();
     /// assert_abs_diff_eq!(axis, -Vec3::Y, epsilon = 1e-6);
     /// assert_abs_diff_eq!(angle, 0.5, epsilon = 1e-6);
     /// ```
@@ -297,7 +361,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn from_rotation_x(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
-        Self::new(c, s, T::ZERO, T::ZERO)
+        Self::from_wxyz(c, s, T::ZERO, T::ZERO)
     }
 
     /// The rotation about y by `angle` radians.
@@ -310,7 +374,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn from_rotation_y(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
-        Self::new(c, T::ZERO, s, T::ZERO)
+        Self::from_wxyz(c, T::ZERO, s, T::ZERO)
     }
 
     /// The rotation about z by `angle` radians.
@@ -323,7 +387,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn from_rotation_z(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
-        Self::new(c, T::ZERO, T::ZERO, s)
+        Self::from_wxyz(c, T::ZERO, T::ZERO, s)
     }
 
     /// Rotates `v` by this unit quaternion: the vector part of `q (0, v) q⁻¹`.
@@ -335,12 +399,12 @@ impl<T: Real> Quaternion<T> {
     /// ```
     /// use frames3d::{Quat, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let r = Quat::from_axis_angle(Vec3::X, std::f32::consts::FRAC_PI_2).unwrap();
+    /// let r = Quat::try_from_axis_angle(Vec3::X, std::f32::consts::FRAC_PI_2).unwrap();
     /// assert_abs_diff_eq!(r.rotate_vector(Vec3::Y), Vec3::Z, epsilon = 1e-6);
     /// ```
     #[inline]
     pub fn rotate_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
-        let u = Vector::<T, S>::new_in(self.x, self.y, self.z);
+        let u = Vector::<T, S>::new(self.x, self.y, self.z);
         let t = u.cross(v) * T::TWO;
         v + t * self.w + u.cross(t)
     }
@@ -350,7 +414,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     /// use frames3d::{Point3, Quat, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let r = Quat::from_axis_angle(Vec3::Z, std::f32::consts::PI).unwrap();
+    /// let r = Quat::try_from_axis_angle(Vec3::Z, std::f32::consts::PI).unwrap();
     /// assert_abs_diff_eq!(r.rotate_point(Point3::new(1.0, 0.0, 5.0)), Point3::new(-1.0, 0.0, 5.0), epsilon = 1e-6);
     /// ```
     #[inline]
@@ -366,13 +430,13 @@ impl<T: Real> Quaternion<T> {
     /// ```
     /// use frames3d::{Quat, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let r = Quat::from_axis_angle(Vec3::Z, 0.5).unwrap() * 3.0; // not unit
-    /// assert_abs_diff_eq!(r.sandwich(Vec3::X).unwrap(), Vec3::new(0.5f32.cos(), 0.5f32.sin(), 0.0), epsilon = 1e-6);
+    /// let r = Quat::try_from_axis_angle(Vec3::Z, 0.5).unwrap() * 3.0; // not unit
+    /// assert_abs_diff_eq!(r.try_sandwich(Vec3::X).unwrap(), Vec3::new(0.5f32.cos(), 0.5f32.sin(), 0.0), epsilon = 1e-6);
     /// ```
     #[inline]
-    pub fn sandwich<S>(self, p: Vector<T, S>) -> Result<Vector<T, S>, Error> {
-        let r = self * Self::pure(p) * self.inverse()?;
-        Ok(Vector::new_in(r.x, r.y, r.z))
+    pub fn try_sandwich<S>(self, p: Vector<T, S>) -> Result<Vector<T, S>, Error> {
+        let r = self * Self::pure(p) * self.try_inverse()?;
+        Ok(Vector::new(r.x, r.y, r.z))
     }
 
     /// The rotation matrix of this unit quaternion.
@@ -429,21 +493,21 @@ impl<T: Real> Quaternion<T> {
     /// use frames3d::{Mat3, Quat};
     /// use approx::assert_abs_diff_eq;
     /// let m = Mat3::from_rotation_x(std::f32::consts::PI); // 180°
-    /// let q = Quat::from_mat3(m).unwrap();
+    /// let q = Quat::try_from_mat3(m).unwrap();
     /// assert_abs_diff_eq!(q.to_mat3(), m, epsilon = 1e-6);
-    /// assert!(Quat::from_mat3(Mat3::from_diagonal(frames3d::Vec3::new(-1.0, 1.0, 1.0))).is_err());
+    /// assert!(Quat::try_from_mat3(Mat3::from_diagonal(frames3d::Vec3::new(-1.0, 1.0, 1.0))).is_err());
     /// ```
     #[inline]
-    pub fn from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
+    pub fn try_from_mat3(m: Matrix3<T>) -> Result<Self, Error> {
         let [x, y, z, w] = T::quat_from_mat3(m.m)?;
-        Ok(Self::new(w, x, y, z))
+        Ok(Self::from_wxyz(w, x, y, z))
     }
 
     /// [`from_mat3`](Self::from_mat3) without the SIMD kernel: the reference the kernel is
     /// tested against (they agree bit for bit, errors included).
     #[doc(hidden)]
     #[inline]
-    pub fn from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error> {
+    pub fn try_from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error> {
         let det = m.determinant();
         // Any non-finite element makes the determinant or the quaternion below non-finite,
         // so finiteness is only checked on the error paths (here and in `normalize`).
@@ -459,13 +523,13 @@ impl<T: Real> Quaternion<T> {
         let (d21, d02, d10) = (a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
         let (s01, s02, s12) = (a(0, 1) + a(1, 0), a(0, 2) + a(2, 0), a(1, 2) + a(2, 1));
         let q = if trace > m00 && trace > m11 && trace > m22 {
-            Self::new(one + trace, d21, d02, d10)
+            Self::from_wxyz(one + trace, d21, d02, d10)
         } else if m00 >= m11 && m00 >= m22 {
-            Self::new(d21, one + m00 - m11 - m22, s01, s02)
+            Self::from_wxyz(d21, one + m00 - m11 - m22, s01, s02)
         } else if m11 >= m22 {
-            Self::new(d02, s01, one + m11 - m00 - m22, s12)
+            Self::from_wxyz(d02, s01, one + m11 - m00 - m22, s12)
         } else {
-            Self::new(d10, s02, s12, one + m22 - m00 - m11)
+            Self::from_wxyz(d10, s02, s12, one + m22 - m00 - m11)
         };
         // w ≥ 0 (+0 too) and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r). The
         // sign by bits, not a branch: which candidate won is as good as random.
@@ -474,7 +538,7 @@ impl<T: Real> Quaternion<T> {
         if n2.is_positive_normal() {
             return Ok(q * (sign / n2.sqrt()));
         }
-        (q * sign).normalize()
+        (q * sign).try_normalize()
     }
 
     /// The unit quaternion of the rotation part (upper-left 3×3) of `m`; see
@@ -483,12 +547,12 @@ impl<T: Real> Quaternion<T> {
     /// ```
     /// use frames3d::{Mat4, Quat};
     /// use approx::assert_abs_diff_eq;
-    /// let q = Quat::from_mat4(Mat4::from_rotation_z(1.0)).unwrap();
+    /// let q = Quat::try_from_mat4(Mat4::from_rotation_z(1.0)).unwrap();
     /// assert_abs_diff_eq!(q, Quat::from_rotation_z(1.0), epsilon = 1e-6);
     /// ```
     #[inline]
-    pub fn from_mat4(m: Matrix4<T>) -> Result<Self, Error> {
-        Self::from_mat3(m.to_mat3())
+    pub fn try_from_mat4(m: Matrix4<T>) -> Result<Self, Error> {
+        Self::try_from_mat3(m.to_mat3())
     }
 
     /// Normalised linear interpolation along the shorter arc.
@@ -535,7 +599,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn slerp(self, b: Self, t: T) -> Self {
         let [x, y, z, w] = T::quat_slerp([self.x, self.y, self.z, self.w], [b.x, b.y, b.z, b.w], t);
-        Self::new(w, x, y, z)
+        Self::from_wxyz(w, x, y, z)
     }
 
     /// [`slerp`](Self::slerp) without the SIMD kernel: the reference the kernel is tested
@@ -565,7 +629,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn cast<U: Real>(self) -> Quaternion<U> {
         let c = |v: T| U::from_f64(v.to_f64());
-        Quaternion::new(c(self.w), c(self.x), c(self.y), c(self.z))
+        Quaternion::from_wxyz(c(self.w), c(self.x), c(self.y), c(self.z))
     }
 }
 
@@ -720,7 +784,7 @@ impl<T: Real> Add for Quaternion<T> {
     /// `a + b = (q₀ + p₀, q + p)`.
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
+        Self::from_wxyz(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
     }
 }
 
@@ -728,7 +792,7 @@ impl<T: Real> Sub for Quaternion<T> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
+        Self::from_wxyz(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
     }
 }
 
@@ -737,7 +801,7 @@ impl<T: Real> Neg for Quaternion<T> {
     /// `−a`: as a rotation, the same as `a`.
     #[inline]
     fn neg(self) -> Self {
-        Self::new(-self.w, -self.x, -self.y, -self.z)
+        Self::from_wxyz(-self.w, -self.x, -self.y, -self.z)
     }
 }
 
@@ -745,7 +809,7 @@ impl<T: Real> Mul<T> for Quaternion<T> {
     type Output = Self;
     #[inline]
     fn mul(self, s: T) -> Self {
-        Self::new(self.w * s, self.x * s, self.y * s, self.z * s)
+        Self::from_wxyz(self.w * s, self.x * s, self.y * s, self.z * s)
     }
 }
 

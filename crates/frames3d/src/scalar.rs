@@ -56,6 +56,13 @@ pub trait Real:
     /// assert_eq!(<f64 as Real>::ONE, 1.0);
     /// ```
     const ONE: Self;
+    /// −1.
+    ///
+    /// ```
+    /// use frames3d::Real;
+    /// assert_eq!(<f32 as Real>::NEG_ONE, -1.0);
+    /// ```
+    const NEG_ONE: Self;
     /// 2.
     ///
     /// ```
@@ -391,7 +398,7 @@ pub trait Real:
     #[doc(hidden)]
     #[inline]
     fn quat_from_mat3(m: [[Self; 3]; 3]) -> Result<[Self; 4], crate::Error> {
-        let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
+        let q = crate::Quaternion::try_from_mat3_scalar(crate::Matrix3 { m })?;
         Ok([q.x, q.y, q.z, q.w])
     }
 
@@ -449,6 +456,7 @@ macro_rules! impl_real {
             $(crate::simd::$kernels!();)?
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
+            const NEG_ONE: Self = -1.0;
             const TWO: Self = 2.0;
             const HALF: Self = 0.5;
             const PI: Self = core::$t::consts::PI;

@@ -692,7 +692,7 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
 #[cold]
 #[inline(never)]
 fn quat_from_mat3_rare<T: crate::Real>(m: [[T; 3]; 3]) -> Result<[T; 4], crate::Error> {
-    let q = crate::Quaternion::from_mat3_scalar(crate::Matrix3 { m })?;
+    let q = crate::Quaternion::try_from_mat3_scalar(crate::Matrix3 { m })?;
     Ok([q.x, q.y, q.z, q.w])
 }
 

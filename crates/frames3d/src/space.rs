@@ -2,16 +2,17 @@
 //!
 //! Points, vectors, normals, transforms and frames carry the space they live in as a type
 //! parameter that costs nothing at run time. Mixing two spaces is a compile error; code that
-//! does not care never names a space and gets [`Untyped`].
+//! does not care never names a space and gets [`Untyped`] (the crate root's aliases); code
+//! that does imports the aliases of [`typed`](crate::typed).
 //!
 //! ```
-//! use frames3d::{Point3, Transform, Vec3};
+//! use frames3d::typed::{Point3, Transform, Vec3};
 //! enum World {}
 //! enum Body {}
 //!
 //! // Body coordinates → world coordinates.
-//! let to_world: Transform<Body, World> = Transform::translation(Vec3::new(1.0, 0.0, 0.0)).cast_spaces();
-//! let p = Point3::<Body>::new_in(0.0, 2.0, 0.0);
+//! let to_world = Transform::<Body, World>::translation(Vec3::new(1.0, 0.0, 0.0));
+//! let p = Point3::<Body>::new(0.0, 2.0, 0.0);
 //! let q: Point3<World> = to_world * p;
 //! assert_eq!(q.to_array(), [1.0, 2.0, 0.0]);
 //! ```
@@ -19,9 +20,9 @@
 /// The default space: for code that does not track coordinate spaces.
 ///
 /// ```
-/// use frames3d::{Point3, Untyped};
-/// let p: Point3<Untyped> = Point3::new(1.0, 2.0, 3.0);
-/// let q: Point3 = p; // `Untyped` is the default parameter
+/// use frames3d::{typed, Point3, Untyped};
+/// let p: typed::Point3<Untyped> = typed::Point3::new(1.0, 2.0, 3.0);
+/// let q: Point3 = p; // the crate root's aliases are in `Untyped`
 /// assert_eq!(p, q);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

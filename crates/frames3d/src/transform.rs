@@ -24,7 +24,7 @@ use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, V
 /// use approx::assert_abs_diff_eq;
 /// let p0 = frames3d::Point3::new(4.0, 5.0, 6.0);
 /// let c = Transform::translation(p0.to_vector())
-///     * Transform::rotation_axis(45f32.to_radians(), Vec3::new(1.0, 2.0, 3.0)).unwrap()
+///     * Transform::try_from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 45f32.to_radians()).unwrap()
 ///     * Transform::translation(-p0.to_vector());
 /// assert_abs_diff_eq!(c * p0, p0, epsilon = 1e-5); // the fixed point stays
 /// let q = c * Point3::new(1.0, 0.0, 0.0);
@@ -42,7 +42,7 @@ pub struct Affine<T, Src = Untyped, Dst = Untyped> {
 /// let t = frames3d::Transform::translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
 /// assert_eq!(t * frames3d::Point3::ORIGIN, frames3d::Point3::new(1.0, 2.0, 3.0));
 /// ```
-pub type Transform<Src = Untyped, Dst = Untyped> = Affine<f32, Src, Dst>;
+pub type Transform = Affine<f32, Untyped, Untyped>;
 
 /// An `f64` affine transform; see [`Affine`].
 ///
@@ -50,7 +50,7 @@ pub type Transform<Src = Untyped, Dst = Untyped> = Affine<f32, Src, Dst>;
 /// let t = frames3d::DTransform::translation(frames3d::DVec3::new(1.0, 2.0, 3.0));
 /// assert_eq!(t.inverse() * frames3d::DPoint3::new(1.0, 2.0, 3.0), frames3d::DPoint3::ORIGIN);
 /// ```
-pub type DTransform<Src = Untyped, Dst = Untyped> = Affine<f64, Src, Dst>;
+pub type DTransform = Affine<f64, Untyped, Untyped>;
 
 impl<T: Copy, Src, Dst> Clone for Affine<T, Src, Dst> {
     #[inline]
@@ -81,7 +81,7 @@ impl<T: Real, Src, Dst> Default for Affine<T, Src, Dst> {
     /// The identity.
     #[inline]
     fn default() -> Self {
-        Self::identity()
+        Self::IDENTITY
     }
 }
 
@@ -91,7 +91,7 @@ impl<T: Real, Src, Dst> Default for Affine<T, Src, Dst> {
 ///
 /// ```
 /// use frames3d::{Point3, ShearAxes, Transform};
-/// let h = Transform::shear(ShearAxes::XByY, 2.0).unwrap();
+/// let h = Transform::try_shear(ShearAxes::XByY, 2.0).unwrap();
 /// assert_eq!(h * Point3::new(0.0, 1.0, 0.0), Point3::new(2.0, 1.0, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -124,8 +124,9 @@ impl ShearAxes {
     }
 }
 
-impl<T: Real> Affine<T, Untyped, Untyped> {
-    /// The identity transform.
+impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
+    /// The identity transform (between any two spaces, for a map that changes only the
+    /// space's name).
     ///
     /// ```
     /// use frames3d::{Point3, Transform};
@@ -178,13 +179,13 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     ///
     /// ```
     /// use frames3d::{Error, Point3, Transform};
-    /// let s = Transform::scaling(2.0, 4.0, 0.5).unwrap();
+    /// let s = Transform::try_scaling(2.0, 4.0, 0.5).unwrap();
     /// assert_eq!(s * Point3::new(1.0, 1.0, 1.0), Point3::new(2.0, 4.0, 0.5));
     /// assert_eq!(s.inverse() * Point3::new(2.0, 4.0, 0.5), Point3::new(1.0, 1.0, 1.0));
-    /// assert_eq!(Transform::scaling(1.0, 0.0, 1.0), Err(Error::ZeroScale));
+    /// assert_eq!(Transform::try_scaling(1.0, 0.0, 1.0), Err(Error::ZeroScale));
     /// ```
     #[inline]
-    pub fn scaling(bx: T, by: T, bz: T) -> Result<Self, Error> {
+    pub fn try_scaling(bx: T, by: T, bz: T) -> Result<Self, Error> {
         let b = Vector::<T>::new(bx, by, bz);
         if !b.is_finite() {
             return Err(Error::NonFinite);
@@ -203,11 +204,11 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     ///
     /// ```
     /// use frames3d::{Transform, Vec3};
-    /// assert_eq!(Transform::uniform_scaling(3.0).unwrap() * Vec3::X, Vec3::new(3.0, 0.0, 0.0));
+    /// assert_eq!(Transform::try_uniform_scaling(3.0).unwrap() * Vec3::X, Vec3::new(3.0, 0.0, 0.0));
     /// ```
     #[inline]
-    pub fn uniform_scaling(b: T) -> Result<Self, Error> {
-        Self::scaling(b, b, b)
+    pub fn try_uniform_scaling(b: T) -> Result<Self, Error> {
+        Self::try_scaling(b, b, b)
     }
 
     /// The lecture's shear `Hx(θ)`: `x' = x + cot θ · y`, with inverse `Hx(−θ)`.
@@ -218,12 +219,12 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// ```
     /// use frames3d::{Error, Point3, Transform};
     /// use approx::assert_abs_diff_eq;
-    /// let h = Transform::shear_x(std::f32::consts::FRAC_PI_4).unwrap(); // cot 45° = 1
+    /// let h = Transform::try_shear_x(std::f32::consts::FRAC_PI_4).unwrap(); // cot 45° = 1
     /// assert_abs_diff_eq!(h * Point3::new(0.0, 1.0, 0.0), Point3::new(1.0, 1.0, 0.0), epsilon = 1e-6);
-    /// assert_eq!(Transform::shear_x(0.0), Err(Error::InfiniteShear));
+    /// assert_eq!(Transform::try_shear_x(0.0), Err(Error::InfiniteShear));
     /// ```
     #[inline]
-    pub fn shear_x(theta: T) -> Result<Self, Error> {
+    pub fn try_shear_x(theta: T) -> Result<Self, Error> {
         if !theta.is_finite() {
             return Err(Error::NonFinite);
         }
@@ -232,7 +233,7 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
         if s == T::ZERO || !k.is_finite() {
             return Err(Error::InfiniteShear);
         }
-        Self::shear(ShearAxes::XByY, k)
+        Self::try_shear(ShearAxes::XByY, k)
     }
 
     /// An elementary shear: the coordinate named first moves by `k` times the second; the
@@ -240,13 +241,13 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     ///
     /// ```
     /// use frames3d::{Point3, ShearAxes, Transform};
-    /// let h = Transform::shear(ShearAxes::ZByX, 0.5).unwrap();
+    /// let h = Transform::try_shear(ShearAxes::ZByX, 0.5).unwrap();
     /// let p = Point3::new(2.0, 0.0, 0.0);
     /// assert_eq!(h * p, Point3::new(2.0, 0.0, 1.0));
     /// assert_eq!(h.inverse() * (h * p), p);
     /// ```
     #[inline]
-    pub fn shear(axes: ShearAxes, k: T) -> Result<Self, Error> {
+    pub fn try_shear(axes: ShearAxes, k: T) -> Result<Self, Error> {
         if !k.is_finite() {
             return Err(Error::NonFinite);
         }
@@ -263,15 +264,15 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// ```
     /// use frames3d::{Quat, Transform, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let t = Transform::from_quat(Quat::from_rotation_z(0.5)).unwrap();
+    /// let t = Transform::try_from_quat(Quat::from_rotation_z(0.5)).unwrap();
     /// assert_abs_diff_eq!(t.matrix(), Transform::rotation_z(0.5).matrix(), epsilon = 1e-6);
     /// ```
     #[inline]
-    pub fn from_quat(q: Quaternion<T>) -> Result<Self, Error> {
-        Ok(Self::rotation_from_mat3(q.normalize()?.to_mat3()))
+    pub fn try_from_quat(q: Quaternion<T>) -> Result<Self, Error> {
+        Ok(Self::rotation_from_mat3(q.try_normalize()?.to_mat3()))
     }
 
-    /// The transform of an affine 4×4 matrix, inverted by [`Matrix4::inverse`].
+    /// The transform of an affine 4×4 matrix, inverted by [`Matrix4::try_inverse_affine`].
     ///
     /// The last row must be exactly `(0, 0, 0, 1)` ([`Error::NotAffine`]); a singular matrix is
     /// [`Error::Singular`].
@@ -279,25 +280,77 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     /// ```
     /// use frames3d::{Error, Mat4, Transform};
     /// let m = Mat4::from_rows([[2.0, 1.0, 0.0, 1.0], [0.0, 1.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0.0, 0.0, 0.0, 1.0]]);
-    /// let t = Transform::from_matrix(m).unwrap();
+    /// let t = Transform::try_from_matrix(m).unwrap();
     /// assert_eq!(t.inverse_matrix() * m, Mat4::IDENTITY);
-    /// assert_eq!(Transform::from_matrix(Mat4::ZERO), Err(Error::NotAffine));
+    /// assert_eq!(Transform::try_from_matrix(Mat4::ZERO), Err(Error::NotAffine));
     /// ```
     #[inline]
-    pub fn from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
-        Ok(Self::from_parts(m, m.inverse_affine()?))
+    pub fn try_from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
+        Ok(Self::from_parts(m, m.try_inverse_affine()?))
     }
 
     /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.
     ///
     /// ```
     /// use frames3d::{Mat3, Point3, Transform, Vec3};
-    /// let t = Transform::from_mat3_translation(Mat3::from_diagonal(Vec3::splat(2.0)), Vec3::X).unwrap();
+    /// let t = Transform::try_from_mat3_translation(Mat3::from_diagonal(Vec3::splat(2.0)), Vec3::X).unwrap();
     /// assert_eq!(t * Point3::ORIGIN, Point3::new(1.0, 0.0, 0.0));
     /// ```
     #[inline]
-    pub fn from_mat3_translation(a: Matrix3<T>, d: Vector<T>) -> Result<Self, Error> {
-        Self::from_matrix(Matrix4::from_mat3_translation(a, d))
+    pub fn try_from_mat3_translation(a: Matrix3<T>, d: Vector<T, Dst>) -> Result<Self, Error> {
+        Self::try_from_matrix(Matrix4::from_mat3_translation(a, d))
+    }
+
+    /// `T(translation) · R(rotation) · S(scale)`, glam's order: scale first, then the rotation
+    /// of the quaternion (normalised first), then the shift. A zero scale factor is
+    /// [`Error::ZeroScale`], a zero quaternion [`Error::ZeroLength`], non-finite input
+    /// [`Error::NonFinite`]; the inverse `S⁻¹ Rᵀ T(−d)` is formed from the factors.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Quat, Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let t = Transform::try_from_scale_rotation_translation(
+    ///     Vec3::new(2.0, 2.0, 2.0),
+    ///     Quat::from_rotation_z(std::f32::consts::FRAC_PI_2),
+    ///     Vec3::new(0.0, 0.0, 1.0),
+    /// )?;
+    /// assert_abs_diff_eq!(t * Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 2.0, 1.0), epsilon = 1e-6);
+    /// assert_abs_diff_eq!(t.inverse() * Point3::new(0.0, 2.0, 1.0), Point3::new(1.0, 0.0, 0.0), epsilon = 1e-6);
+    /// # Ok::<(), frames3d::Error>(())
+    /// ```
+    #[inline]
+    pub fn try_from_scale_rotation_translation(
+        scale: Vector<T, Dst>,
+        rotation: Quaternion<T>,
+        translation: Vector<T, Dst>,
+    ) -> Result<Self, Error> {
+        let s = Affine::<T, Src, Src>::try_scaling(scale.x, scale.y, scale.z)?;
+        let r = Affine::<T, Src, Dst>::try_from_quat(rotation)?;
+        if !translation.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        Ok(Affine::<T, Dst, Dst>::translation(translation) * r * s)
+    }
+
+    /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,
+    /// `center` and `up` are given) to the view space `Dst`; the matrix is
+    /// [`Matrix4::try_look_at`]'s, the inverse its transpose-and-shift. Errors as there.
+    ///
+    /// ```
+    /// use frames3d::typed::{Point3, Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// enum World {}
+    /// enum View {}
+    /// let eye = Point3::<World>::new(0.0, 0.0, 5.0);
+    /// let view = Transform::<World, View>::try_look_at(eye, Point3::ORIGIN, Vec3::Y)?;
+    /// let p: Point3<View> = view * Point3::ORIGIN;
+    /// assert_abs_diff_eq!(p.to_array()[..], [0.0, 0.0, -5.0][..], epsilon = 1e-6);
+    /// assert_abs_diff_eq!(view.inverse() * Point3::<View>::ORIGIN, eye, epsilon = 1e-6);
+    /// # Ok::<(), frames3d::Error>(())
+    /// ```
+    #[inline]
+    pub fn try_look_at(eye: Point<T, Src>, center: Point<T, Src>, up: Vector<T, Src>) -> Result<Self, Error> {
+        Self::try_from_matrix(Matrix4::try_look_at(eye, center, up)?)
     }
 
     #[inline]
@@ -306,8 +359,9 @@ impl<T: Real> Affine<T, Untyped, Untyped> {
     }
 }
 
-impl<T: Real, S> Affine<T, S, S> {
-    /// `T(d)`: translation by `d`, with inverse `T(−d)`. The space is that of `d`.
+impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
+    /// `T(d)`: translation by `d` (given in the destination's coordinates), with inverse
+    /// `T(−d)`.
     ///
     /// ```
     /// use frames3d::{Point3, Transform, Vec3};
@@ -317,26 +371,47 @@ impl<T: Real, S> Affine<T, S, S> {
     /// assert_eq!(t.inverse_matrix(), Transform::translation(Vec3::new(-1.0, -2.0, -3.0)).matrix());
     /// ```
     #[inline]
-    pub fn translation(d: Vector<T, S>) -> Self {
+    pub fn translation(d: Vector<T, Dst>) -> Self {
         Self::from_parts(Matrix4::from_translation(d), Matrix4::from_translation(-d))
     }
 
     /// Rotation by `angle` radians about `axis` through the origin (right-hand rule).
     ///
-    /// The axis need not be unit length (it is normalised, as `glRotatef` does); a zero axis
-    /// is [`Error::ZeroAxis`]. Computed by Rodrigues' formula; the inverse is the transpose.
+    /// The axis need not be unit length (it is normalised, as `glRotatef` does, at any scale);
+    /// a zero axis is [`Error::ZeroAxis`], non-finite input [`Error::NonFinite`]. Computed by
+    /// Rodrigues' formula; the inverse is the transpose.
     ///
     /// ```
     /// use frames3d::{Transform, Vec3};
     /// use approx::assert_abs_diff_eq;
-    /// let r = Transform::rotation_axis(std::f32::consts::FRAC_PI_2, Vec3::new(0.0, 0.0, 3.0)).unwrap();
+    /// let r = Transform::try_from_axis_angle(Vec3::new(0.0, 0.0, 3.0), std::f32::consts::FRAC_PI_2)?;
     /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6);
-    /// assert_eq!(Transform::rotation_axis(1.0, Vec3::ZERO), Err(frames3d::Error::ZeroAxis));
+    /// assert_eq!(Transform::try_from_axis_angle(Vec3::ZERO, 1.0), Err(frames3d::Error::ZeroAxis));
+    /// # Ok::<(), frames3d::Error>(())
     /// ```
     #[inline]
-    pub fn rotation_axis(angle: T, axis: Vector<T, S>) -> Result<Self, Error> {
-        let r = crate::axis::rodrigues_matrix(axis, angle)?;
+    pub fn try_from_axis_angle(axis: Vector<T, Dst>, angle: T) -> Result<Self, Error> {
+        if !angle.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let r = crate::axis::try_rodrigues_matrix(axis, angle)?;
         Ok(Self::from_parts(Matrix4::from_mat3(r), Matrix4::from_mat3(r.transpose())))
+    }
+
+    /// [`try_from_axis_angle`](Self::try_from_axis_angle), or the identity where it fails (a
+    /// zero axis is no rotation; so is non-finite input).
+    ///
+    /// ```
+    /// use frames3d::{Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let r = Transform::from_axis_angle(Vec3::Z, std::f32::consts::FRAC_PI_2);
+    /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6);
+    /// assert_eq!(Transform::from_axis_angle(Vec3::ZERO, 1.0), Transform::IDENTITY);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_axis_angle(axis: Vector<T, Dst>, angle: T) -> Self {
+        Self::try_from_axis_angle(axis, angle).unwrap_or(Self::IDENTITY)
     }
 
     /// Rotation by `angle` radians about the line through `p0` along `axis`:
@@ -347,28 +422,32 @@ impl<T: Real, S> Affine<T, S, S> {
     /// use frames3d::{Point3, Transform, Vec3};
     /// use approx::assert_abs_diff_eq;
     /// let p0 = Point3::new(1.0, 1.0, 0.0);
-    /// let m = Transform::rotation_about(std::f32::consts::PI, Vec3::Z, p0).unwrap();
+    /// let m = Transform::try_rotation_about(Vec3::Z, std::f32::consts::PI, p0).unwrap();
     /// assert_abs_diff_eq!(m * Point3::new(2.0, 1.0, 0.0), Point3::new(0.0, 1.0, 0.0), epsilon = 1e-6);
     /// ```
     #[inline]
-    pub fn rotation_about(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
-        Self::rotation_about_by(angle, axis, p0, T::rotation_about)
+    pub fn try_rotation_about(axis: Vector<T, Dst>, angle: T, p0: Point<T, Dst>) -> Result<Self, Error> {
+        Self::rotation_about_by(axis, angle, p0, T::rotation_about)
     }
 
-    /// [`rotation_about`](Self::rotation_about) without the SIMD kernel: the reference the
+    /// [`try_rotation_about`](Self::try_rotation_about) without the SIMD kernel: the reference the
     /// kernel is tested against (they agree bit for bit, errors included).
     #[doc(hidden)]
     #[inline]
-    pub fn rotation_about_scalar(angle: T, axis: Vector<T, S>, p0: Point<T, S>) -> Result<Self, Error> {
-        Self::rotation_about_by(angle, axis, p0, rotation_about_parts)
+    pub fn try_rotation_about_scalar(
+        axis: Vector<T, Dst>,
+        angle: T,
+        p0: Point<T, Dst>,
+    ) -> Result<Self, Error> {
+        Self::rotation_about_by(axis, angle, p0, rotation_about_parts)
     }
 
     /// The checks, the unit axis and the sine and cosine, then `parts` for the matrices.
     #[inline(always)]
     fn rotation_about_by(
+        axis: Vector<T, Dst>,
         angle: T,
-        axis: Vector<T, S>,
-        p0: Point<T, S>,
+        p0: Point<T, Dst>,
         parts: impl FnOnce([T; 3], T, T, [T; 3]) -> Option<[[[T; 4]; 4]; 2]>,
     ) -> Result<Self, Error> {
         if !(p0.is_finite() && angle.is_finite()) {
@@ -401,19 +480,6 @@ pub(crate) fn rotation_about_parts<T: Real>(u: [T; 3], s: T, c: T, d: [T; 3]) ->
 }
 
 impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
-    /// The identity, between any two spaces (for a map that changes only the space's name).
-    ///
-    /// ```
-    /// enum A {}
-    /// enum B {}
-    /// let t = frames3d::Transform::<A, B>::identity();
-    /// assert_eq!(t.matrix(), frames3d::Mat4::IDENTITY);
-    /// ```
-    #[inline]
-    pub fn identity() -> Self {
-        Self::from_parts(Matrix4::IDENTITY, Matrix4::IDENTITY)
-    }
-
     /// A matrix and its inverse, trusted without a check; the crate builds every transform
     /// through here once it knows the inverse exactly.
     #[inline]
@@ -459,7 +525,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     ///
     /// ```
     /// use frames3d::{Point3, Transform, Vec3};
-    /// let t = Transform::translation(Vec3::X).then(Transform::uniform_scaling(2.0).unwrap());
+    /// let t = Transform::translation(Vec3::X).then(Transform::try_uniform_scaling(2.0).unwrap());
     /// assert_eq!(t * Point3::ORIGIN, Point3::new(2.0, 0.0, 0.0));
     /// ```
     #[inline]
@@ -475,7 +541,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn transform_point(&self, p: Point<T, Src>) -> Point<T, Dst> {
-        self.m.transform_point(p).cast_space()
+        self.m.transform_point(p).with_space()
     }
 
     /// Applies the transform to a vector (`w = 0`: translation does not apply).
@@ -486,7 +552,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn transform_vector(&self, v: Vector<T, Src>) -> Vector<T, Dst> {
-        self.m.transform_vector(v).cast_space()
+        self.m.transform_vector(v).with_space()
     }
 
     /// Applies the transform to a normal: by the transpose of the inverse's linear part, so
@@ -494,14 +560,14 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     ///
     /// ```
     /// use frames3d::{Normal3, Transform};
-    /// let s = Transform::scaling(2.0, 1.0, 1.0).unwrap();
+    /// let s = Transform::try_scaling(2.0, 1.0, 1.0).unwrap();
     /// assert_eq!(s.transform_normal(Normal3::new(1.0, 0.0, 0.0)), Normal3::new(0.5, 0.0, 0.0));
     /// ```
     #[inline]
     pub fn transform_normal(&self, n: Normal<T, Src>) -> Normal<T, Dst> {
         let i = self.inv.m;
         let col = |j: usize| i[j][0] * n.x + i[j][1] * n.y + i[j][2] * n.z;
-        Normal::new_in(col(0), col(1), col(2))
+        Normal::new(col(0), col(1), col(2))
     }
 
     /// Transforms a slice of points given as `[x, y, z]` into `dst`, and returns how many were
@@ -534,7 +600,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     /// use frames3d::Transform;
     /// let mut pts = [[1.0, 0.0, 0.0]];
-    /// Transform::uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
+    /// Transform::try_uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
     /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
     /// ```
     #[inline]
@@ -572,7 +638,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     /// use frames3d::Transform;
     /// let mut pts = vec![[1.0f32, 2.0, 3.0]; 50_000];
-    /// Transform::uniform_scaling(2.0).unwrap().par_transform_points_in_place(&mut pts);
+    /// Transform::try_uniform_scaling(2.0).unwrap().par_transform_points_in_place(&mut pts);
     /// assert!(pts.iter().all(|p| *p == [2.0, 4.0, 6.0]));
     /// ```
     #[cfg(feature = "rayon")]
@@ -597,15 +663,46 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// The same transform between other spaces: the escape hatch of the typed spaces.
     ///
     /// ```
-    /// use frames3d::{Point3, Transform, Vec3};
+    /// use frames3d::{typed, Transform, Vec3};
     /// enum Body {}
     /// enum World {}
-    /// let t: Transform<Body, World> = Transform::translation(Vec3::X).cast_spaces();
-    /// let p: Point3<World> = t * Point3::<Body>::origin();
+    /// let t: typed::Transform<Body, World> = Transform::translation(Vec3::X).with_spaces();
+    /// let p: typed::Point3<World> = t * typed::Point3::<Body>::ORIGIN;
     /// assert_eq!(p.x, 1.0);
     /// ```
     #[inline]
-    pub fn cast_spaces<S2, D2>(&self) -> Affine<T, S2, D2> {
+    pub fn with_spaces<S2, D2>(&self) -> Affine<T, S2, D2> {
+        Affine::from_parts(self.m, self.inv)
+    }
+
+    /// The same map with its source relabelled as `S2`.
+    ///
+    /// ```
+    /// use frames3d::typed::Transform;
+    /// enum Body {}
+    /// enum World {}
+    /// let t = frames3d::Transform::rotation_x(0.5);
+    /// let b: Transform<Body, frames3d::Untyped> = t.with_source::<Body>();
+    /// let w: Transform<Body, World> = b.with_destination::<World>();
+    /// assert_eq!(w.matrix(), t.matrix());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn with_source<S2>(&self) -> Affine<T, S2, Dst> {
+        Affine::from_parts(self.m, self.inv)
+    }
+
+    /// The same map with its destination relabelled as `D2`; see
+    /// [`with_source`](Self::with_source).
+    ///
+    /// ```
+    /// enum World {}
+    /// let t = frames3d::Transform::rotation_x(0.5).with_destination::<World>();
+    /// assert_eq!(t.matrix(), frames3d::Transform::rotation_x(0.5).matrix());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn with_destination<D2>(&self) -> Affine<T, Src, D2> {
         Affine::from_parts(self.m, self.inv)
     }
 

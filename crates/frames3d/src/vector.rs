@@ -38,7 +38,7 @@ pub struct Vector<T, S = Untyped> {
 /// let v = frames3d::Vec3::new(3.0, 4.0, 0.0);
 /// assert_eq!(v.length(), 5.0);
 /// ```
-pub type Vec3<S = Untyped> = Vector<f32, S>;
+pub type Vec3 = Vector<f32, Untyped>;
 
 /// An `f64` vector; see [`Vector`].
 ///
@@ -46,18 +46,30 @@ pub type Vec3<S = Untyped> = Vector<f32, S>;
 /// let v = frames3d::DVec3::new(3.0, 4.0, 0.0);
 /// assert_eq!(v.length(), 5.0);
 /// ```
-pub type DVec3<S = Untyped> = Vector<f64, S>;
+pub type DVec3 = Vector<f64, Untyped>;
 
 impl_phantom_traits!(Vector<T, S> { x, y, z });
 impl_xyz_common!(Vector, "Vec3", "vector");
 
-impl<T: Real> Vector<T, Untyped> {
+impl<T: Real, S> Vector<T, S> {
     /// The zero vector.
     ///
     /// ```
-    /// assert_eq!(frames3d::Vec3::ZERO.length(), 0.0);
+    /// assert_eq!(frames3d::Vec3::ZERO.to_array(), [0.0, 0.0, 0.0]);
     /// ```
     pub const ZERO: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
+    /// All ones.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::ONE.to_array(), [1.0, 1.0, 1.0]);
+    /// ```
+    pub const ONE: Self = Self::new(T::ONE, T::ONE, T::ONE);
+    /// All minus ones.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::NEG_ONE.to_array(), [-1.0, -1.0, -1.0]);
+    /// ```
+    pub const NEG_ONE: Self = Self::new(T::NEG_ONE, T::NEG_ONE, T::NEG_ONE);
     /// The unit vector along x, `v1` of the standard basis.
     ///
     /// ```
@@ -76,6 +88,24 @@ impl<T: Real> Vector<T, Untyped> {
     /// assert_eq!(frames3d::Vec3::Z.to_array(), [0.0, 0.0, 1.0]);
     /// ```
     pub const Z: Self = Self::new(T::ZERO, T::ZERO, T::ONE);
+    /// The unit vector along −x.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::NEG_X.to_array(), [-1.0, 0.0, 0.0]);
+    /// ```
+    pub const NEG_X: Self = Self::new(T::NEG_ONE, T::ZERO, T::ZERO);
+    /// The unit vector along −y.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::NEG_Y.to_array(), [0.0, -1.0, 0.0]);
+    /// ```
+    pub const NEG_Y: Self = Self::new(T::ZERO, T::NEG_ONE, T::ZERO);
+    /// The unit vector along −z.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::NEG_Z.to_array(), [0.0, 0.0, -1.0]);
+    /// ```
+    pub const NEG_Z: Self = Self::new(T::ZERO, T::ZERO, T::NEG_ONE);
 
     /// All three coordinates equal to `v`.
     ///
@@ -83,12 +113,11 @@ impl<T: Real> Vector<T, Untyped> {
     /// assert_eq!(frames3d::Vec3::splat(2.0), frames3d::Vec3::new(2.0, 2.0, 2.0));
     /// ```
     #[inline]
+    #[must_use]
     pub const fn splat(v: T) -> Self {
         Self::new(v, v, v)
     }
-}
 
-impl<T: Real, S> Vector<T, S> {
     /// Dot product.
     ///
     /// ```
@@ -108,7 +137,7 @@ impl<T: Real, S> Vector<T, S> {
     /// ```
     #[inline]
     pub fn cross(self, o: Self) -> Self {
-        Self::new_in(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
+        Self::new(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
     }
 
     /// Squared length.
@@ -131,20 +160,30 @@ impl<T: Real, S> Vector<T, S> {
         self.length_squared().sqrt()
     }
 
-    /// The unit vector in the same direction, or an error for a zero or non-finite vector.
+    /// The unit vector in the same direction, or [`Error::ZeroLength`] for a zero vector and
+    /// [`Error::NonFinite`] for an infinite or NaN one. Exact in direction at every scale: a
+    /// vector whose squared length under- or overflows is scaled first.
     ///
     /// ```
     /// use frames3d::{Error, Vec3};
-    /// assert_eq!(Vec3::new(0.0, 3.0, 4.0).normalize(), Ok(Vec3::new(0.0, 0.6, 0.8)));
-    /// assert_eq!(Vec3::ZERO.normalize(), Err(Error::ZeroLength));
+    /// assert_eq!(Vec3::new(0.0, 3.0, 4.0).try_normalize(), Ok(Vec3::new(0.0, 0.6, 0.8)));
+    /// let big = Vec3::new(0.0, 3e30, 4e30).try_normalize().unwrap(); // |v|² overflows f32
+    /// assert!((big - Vec3::new(0.0, 0.6, 0.8)).length() < 1e-6);
+    /// assert_eq!(Vec3::ZERO.try_normalize(), Err(Error::ZeroLength));
     /// ```
     #[inline]
-    pub fn normalize(self) -> Result<Self, Error> {
+    pub fn try_normalize(self) -> Result<Self, Error> {
         let ls = self.length_squared();
         // The common case first: a normal, finite |v|².
         if ls.is_positive_normal() {
             return Ok(self / ls.sqrt());
         }
+        self.normalize_rare()
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn normalize_rare(self) -> Result<Self, Error> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }
@@ -157,6 +196,83 @@ impl<T: Real, S> Vector<T, S> {
         Ok(s / s.length())
     }
 
+    /// The unit vector in the same direction, or `fallback` where
+    /// [`try_normalize`](Self::try_normalize) fails (zero, infinite or NaN).
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(2.0, 0.0, 0.0).normalize_or(Vec3::Z), Vec3::X);
+    /// assert_eq!(Vec3::ZERO.normalize_or(Vec3::Z), Vec3::Z);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn normalize_or(self, fallback: Self) -> Self {
+        self.try_normalize().unwrap_or(fallback)
+    }
+
+    /// The unit vector in the same direction, or the zero vector where
+    /// [`try_normalize`](Self::try_normalize) fails (zero, infinite or NaN).
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(0.0, 0.0, 5.0).normalize_or_zero(), Vec3::Z);
+    /// assert_eq!(Vec3::ZERO.normalize_or_zero(), Vec3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn normalize_or_zero(self) -> Self {
+        self.normalize_or(Self::ZERO)
+    }
+
+    /// True if the length is 1 within `4ε` in the squared length (what glam's `is_normalized`
+    /// tests, to its precision).
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert!(Vec3::X.is_normalized());
+    /// assert!(!Vec3::new(1.0, 1.0, 0.0).is_normalized());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn is_normalized(self) -> bool {
+        (self.length_squared() - T::ONE).abs() <= T::EPSILON * T::from_f64(4.0)
+    }
+
+    /// The distance between the tips of two vectors from one origin, `|self − o|`.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::X.distance(Vec3::new(1.0, 3.0, 4.0)), 5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn distance(self, o: Self) -> T {
+        (self - o).length()
+    }
+
+    /// The absolute value of each coordinate.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(-1.0, 2.0, -0.0).abs(), Vec3::new(1.0, 2.0, 0.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn abs(self) -> Self {
+        Self::new(self.x.abs(), self.y.abs(), self.z.abs())
+    }
+
+    /// The sum of the coordinates.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 3.0).element_sum(), 6.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn element_sum(self) -> T {
+        self.x + self.y + self.z
+    }
+
     /// Linear interpolation `(1 − t)·self + t·o`.
     ///
     /// ```
@@ -166,17 +282,6 @@ impl<T: Real, S> Vector<T, S> {
     #[inline]
     pub fn lerp(self, o: Self, t: T) -> Self {
         self * (T::ONE - t) + o * t
-    }
-
-    /// Component-wise product.
-    ///
-    /// ```
-    /// use frames3d::Vec3;
-    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).mul_elementwise(Vec3::splat(2.0)), Vec3::new(2.0, 4.0, 6.0));
-    /// ```
-    #[inline]
-    pub fn mul_elementwise(self, o: Self) -> Self {
-        Self::new_in(self.x * o.x, self.y * o.y, self.z * o.z)
     }
 
     /// The largest absolute coordinate.
@@ -204,7 +309,7 @@ impl<T: Real, S> Add for Vector<T, S> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self::new_in(self.x + o.x, self.y + o.y, self.z + o.z)
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
     }
 }
 
@@ -212,7 +317,7 @@ impl<T: Real, S> Sub for Vector<T, S> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self::new_in(self.x - o.x, self.y - o.y, self.z - o.z)
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
     }
 }
 
@@ -220,7 +325,7 @@ impl<T: Real, S> Neg for Vector<T, S> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
-        Self::new_in(-self.x, -self.y, -self.z)
+        Self::new(-self.x, -self.y, -self.z)
     }
 }
 
@@ -228,7 +333,7 @@ impl<T: Real, S> Mul<T> for Vector<T, S> {
     type Output = Self;
     #[inline]
     fn mul(self, s: T) -> Self {
-        Self::new_in(self.x * s, self.y * s, self.z * s)
+        Self::new(self.x * s, self.y * s, self.z * s)
     }
 }
 
@@ -237,7 +342,74 @@ impl<T: Real, S> Div<T> for Vector<T, S> {
     #[inline]
     fn div(self, s: T) -> Self {
         let [x, y, z] = T::vec3_div([self.x, self.y, self.z], s);
-        Self::new_in(x, y, z)
+        Self::new(x, y, z)
+    }
+}
+
+impl<T: Real, S> Mul for Vector<T, S> {
+    type Output = Self;
+    /// The component-wise product, as glam's `Vec3 * Vec3`.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0) * Vec3::splat(2.0), Vec3::new(2.0, 4.0, 6.0));
+    /// ```
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        Self::new(self.x * o.x, self.y * o.y, self.z * o.z)
+    }
+}
+
+impl<T: Real, S> Div for Vector<T, S> {
+    type Output = Self;
+    /// The component-wise quotient.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// assert_eq!(Vec3::new(2.0, 4.0, 6.0) / Vec3::splat(2.0), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    fn div(self, o: Self) -> Self {
+        Self::new(self.x / o.x, self.y / o.y, self.z / o.z)
+    }
+}
+
+impl<T: Real, S> MulAssign for Vector<T, S> {
+    #[inline]
+    fn mul_assign(&mut self, o: Self) {
+        *self = *self * o;
+    }
+}
+
+impl<T: Real, S> core::iter::Sum for Vector<T, S> {
+    /// The sum, left to right from zero.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// let s: Vec3 = [Vec3::X, Vec3::Y, Vec3::X].into_iter().sum();
+    /// assert_eq!(s, Vec3::new(2.0, 1.0, 0.0));
+    /// ```
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::ZERO, |a, b| a + b)
+    }
+}
+
+impl<'a, T: Real, S> core::iter::Sum<&'a Self> for Vector<T, S> {
+    fn sum<I: Iterator<Item = &'a Self>>(iter: I) -> Self {
+        iter.fold(Self::ZERO, |a, b| a + *b)
+    }
+}
+
+impl<T: Real, S> core::iter::Product for Vector<T, S> {
+    /// The component-wise product, left to right from one.
+    ///
+    /// ```
+    /// use frames3d::Vec3;
+    /// let p: Vec3 = [Vec3::splat(2.0), Vec3::new(1.0, 2.0, 3.0)].into_iter().product();
+    /// assert_eq!(p, Vec3::new(2.0, 4.0, 6.0));
+    /// ```
+    fn product<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::ONE, |a, b| a * b)
     }
 }
 

@@ -3,14 +3,19 @@
 /// Generates the constructors, conversions and checks common to the three-coordinate types.
 macro_rules! impl_xyz_common {
     ($name:ident, $alias:literal, $what:literal) => {
-        impl<T: Real> $name<T, Untyped> {
-            #[doc = concat!("A ", $what, " with coordinates `(x, y, z)` in the untyped space.")]
+        impl<T: Real, S> $name<T, S> {
+            #[doc = concat!("A ", $what, " with coordinates `(x, y, z)`, in the space the context gives it")]
+            /// (untyped through the crate-root alias; see [`typed`](crate::typed)).
             ///
             /// ```
             #[doc = concat!("let a = frames3d::", $alias, "::new(1.0, 2.0, 3.0);")]
             /// assert_eq!((a.x, a.y, a.z), (1.0, 2.0, 3.0));
+            /// enum World {}
+            #[doc = concat!("let w: frames3d::typed::", $alias, "<World> = frames3d::typed::", $alias, "::new(1.0, 2.0, 3.0);")]
+            /// assert_eq!(w.to_array(), [1.0, 2.0, 3.0]);
             /// ```
             #[inline]
+            #[must_use]
             pub const fn new(x: T, y: T, z: T) -> Self {
                 Self { x, y, z, space: PhantomData }
             }
@@ -22,37 +27,86 @@ macro_rules! impl_xyz_common {
             /// assert_eq!(a.y, 2.0);
             /// ```
             #[inline]
+            #[must_use]
             pub const fn from_array(a: [T; 3]) -> Self {
                 Self::new(a[0], a[1], a[2])
             }
 
-        }
-
-        impl<T: Real, S> $name<T, S> {
-            #[doc = concat!("A ", $what, " with coordinates `(x, y, z)` in the space `S`.")]
+            /// From the first three elements of a slice, or `None` if it is shorter.
             ///
             /// ```
-            /// enum World {}
-            #[doc = concat!("let a = frames3d::", $alias, "::<World>::new_in(1.0, 2.0, 3.0);")]
-            /// assert_eq!(a.to_array(), [1.0, 2.0, 3.0]);
+            #[doc = concat!("let a = frames3d::", $alias, "::from_slice(&[1.0, 2.0, 3.0, 4.0]).unwrap();")]
+            /// assert_eq!(a.z, 3.0);
+            #[doc = concat!("assert!(frames3d::", $alias, "::from_slice(&[1.0]).is_none());")]
             /// ```
             #[inline]
-            pub const fn new_in(x: T, y: T, z: T) -> Self {
-                Self { x, y, z, space: PhantomData }
+            #[must_use]
+            pub fn from_slice(s: &[T]) -> Option<Self> {
+                match s {
+                    [x, y, z, ..] => Some(Self::new(*x, *y, *z)),
+                    _ => None,
+                }
             }
 
-            /// From an array `[x, y, z]`, in the space `S`.
+            /// The component-wise minimum (a NaN loses to a number).
             ///
             /// ```
-            /// enum World {}
-            #[doc = concat!("let a = frames3d::", $alias, "::<World>::from_array_in([1.0, 2.0, 3.0]);")]
-            /// assert_eq!(a.y, 2.0);
+            #[doc = concat!("use frames3d::", $alias, ";")]
+            #[doc = concat!("assert_eq!(", $alias, "::new(1.0, 5.0, -2.0).min(", $alias, "::new(3.0, 4.0, -1.0)), ", $alias, "::new(1.0, 4.0, -2.0));")]
             /// ```
             #[inline]
-            pub const fn from_array_in(a: [T; 3]) -> Self {
-                Self::new_in(a[0], a[1], a[2])
+            #[must_use]
+            pub fn min(self, o: Self) -> Self {
+                Self::new(self.x.min(o.x), self.y.min(o.y), self.z.min(o.z))
             }
 
+            /// The component-wise maximum (a NaN loses to a number).
+            ///
+            /// ```
+            #[doc = concat!("use frames3d::", $alias, ";")]
+            #[doc = concat!("assert_eq!(", $alias, "::new(1.0, 5.0, -2.0).max(", $alias, "::new(3.0, 4.0, -1.0)), ", $alias, "::new(3.0, 5.0, -1.0));")]
+            /// ```
+            #[inline]
+            #[must_use]
+            pub fn max(self, o: Self) -> Self {
+                Self::new(self.x.max(o.x), self.y.max(o.y), self.z.max(o.z))
+            }
+
+            /// Each coordinate clamped to `[min, max]` component-wise (`max(min)` then `min(max)`,
+            /// so a bound pair in the wrong order gives `max`, never a panic).
+            ///
+            /// ```
+            #[doc = concat!("use frames3d::", $alias, ";")]
+            #[doc = concat!("let c = ", $alias, "::new(-5.0, 0.5, 9.0).clamp(", $alias, "::new(0.0, 0.0, 0.0), ", $alias, "::new(1.0, 1.0, 1.0));")]
+            #[doc = concat!("assert_eq!(c, ", $alias, "::new(0.0, 0.5, 1.0));")]
+            /// ```
+            #[inline]
+            #[must_use]
+            pub fn clamp(self, min: Self, max: Self) -> Self {
+                self.max(min).min(max)
+            }
+
+            /// The smallest coordinate.
+            ///
+            /// ```
+            #[doc = concat!("assert_eq!(frames3d::", $alias, "::new(3.0, -1.0, 2.0).min_element(), -1.0);")]
+            /// ```
+            #[inline]
+            #[must_use]
+            pub fn min_element(self) -> T {
+                self.x.min(self.y).min(self.z)
+            }
+
+            /// The largest coordinate.
+            ///
+            /// ```
+            #[doc = concat!("assert_eq!(frames3d::", $alias, "::new(3.0, -1.0, 2.0).max_element(), 3.0);")]
+            /// ```
+            #[inline]
+            #[must_use]
+            pub fn max_element(self) -> T {
+                self.x.max(self.y).max(self.z)
+            }
 
             /// The coordinates as an array `[x, y, z]`.
             ///
@@ -88,18 +142,18 @@ macro_rules! impl_xyz_common {
                 self.x.is_nan() || self.y.is_nan() || self.z.is_nan()
             }
 
-            /// The same coordinates, declared to be in another space.
+            /// The same coordinates, relabelled as being in the space `S2`.
             ///
             /// This is the explicit escape hatch of the typed spaces: nothing is computed.
             ///
             /// ```
             /// enum World {}
             #[doc = concat!("let a = frames3d::", $alias, "::new(1.0, 2.0, 3.0);")]
-            #[doc = concat!("let w: frames3d::", $alias, "<World> = a.cast_space();")]
+            #[doc = concat!("let w: frames3d::typed::", $alias, "<World> = a.with_space();")]
             /// assert_eq!(w.to_array(), a.to_array());
             /// ```
             #[inline]
-            pub const fn cast_space<S2>(self) -> $name<T, S2> {
+            pub const fn with_space<S2>(self) -> $name<T, S2> {
                 $name { x: self.x, y: self.y, z: self.z, space: PhantomData }
             }
 
@@ -107,12 +161,12 @@ macro_rules! impl_xyz_common {
             ///
             /// ```
             /// enum World {}
-            #[doc = concat!("let w = frames3d::", $alias, "::<World>::new_in(1.0, 2.0, 3.0);")]
+            #[doc = concat!("let w = frames3d::typed::", $alias, "::<World>::new(1.0, 2.0, 3.0);")]
             #[doc = concat!("assert_eq!(w.to_untyped(), frames3d::", $alias, "::new(1.0, 2.0, 3.0));")]
             /// ```
             #[inline]
             pub const fn to_untyped(self) -> $name<T, Untyped> {
-                self.cast_space()
+                self.with_space()
             }
 
             /// Converted to another precision (`f32` ↔ `f64`), rounding to nearest.
@@ -124,7 +178,7 @@ macro_rules! impl_xyz_common {
             /// ```
             #[inline]
             pub fn cast<U: Real>(self) -> $name<U, S> {
-                $name::new_in(
+                $name::new(
                     U::from_f64(self.x.to_f64()),
                     U::from_f64(self.y.to_f64()),
                     U::from_f64(self.z.to_f64()),
@@ -135,7 +189,7 @@ macro_rules! impl_xyz_common {
         impl<T: Real, S> From<[T; 3]> for $name<T, S> {
             #[inline]
             fn from(a: [T; 3]) -> Self {
-                Self::from_array_in(a)
+                Self::from_array(a)
             }
         }
 
@@ -163,11 +217,27 @@ macro_rules! impl_xyz_common {
             }
         }
 
+        impl<T: Real, S> core::ops::IndexMut<usize> for $name<T, S> {
+            /// Coordinate `i` (0 = x, 1 = y, 2 = z), to change it.
+            ///
+            /// # Panics
+            /// If `i > 2`, as a slice does.
+            #[inline]
+            fn index_mut(&mut self, i: usize) -> &mut T {
+                match i {
+                    0 => &mut self.x,
+                    1 => &mut self.y,
+                    2 => &mut self.z,
+                    _ => panic!(concat!($what, " index {} out of range 0..3"), i),
+                }
+            }
+        }
+
         impl<T: Real, S> Default for $name<T, S> {
             /// All coordinates zero.
             #[inline]
             fn default() -> Self {
-                Self::new_in(T::ZERO, T::ZERO, T::ZERO)
+                Self::new(T::ZERO, T::ZERO, T::ZERO)
             }
         }
 

@@ -16,9 +16,9 @@ impl Rng {
     }
     fn unit_quat(&mut self) -> DQuat {
         loop {
-            let q = DQuat::new(self.f(), self.f(), self.f(), self.f());
+            let q = DQuat::from_wxyz(self.f(), self.f(), self.f(), self.f());
             if q.length() > 0.1 {
-                return q.normalize().unwrap();
+                return q.try_normalize().unwrap();
             }
         }
     }
@@ -38,8 +38,8 @@ fn quaternion_from_matrix_is_within_two_ulps() {
     for _ in 0..200_000 {
         let q = rng.unit_quat();
         let m32 = q.cast::<f32>().to_mat3();
-        let exact = DQuat::from_mat3(m32.cast::<f64>()).unwrap();
-        worst = worst.max(err(Quat::from_mat3(m32).unwrap(), exact));
+        let exact = DQuat::try_from_mat3(m32.cast::<f64>()).unwrap();
+        worst = worst.max(err(Quat::try_from_mat3(m32).unwrap(), exact));
     }
     println!("from_mat3: worst {worst:.2} ulps of 1");
     assert!(worst <= 2.0, "from_mat3 error {worst} ulps");
@@ -57,11 +57,11 @@ fn slerp_is_within_two_ulps() {
         let angle =
             if i % 2 == 0 { 10f64.powf(-3.0 * rng.f().abs()) } else { rng.f().abs() * std::f64::consts::PI };
         let axis = DVec3::new(rng.f(), rng.f(), rng.f());
-        let Ok(step) = DQuat::from_axis_angle(axis, angle) else { continue };
+        let Ok(step) = DQuat::try_from_axis_angle(axis, angle) else { continue };
         let b = (step * a.cast::<f64>()).cast::<f32>();
         let t = rng.f().abs() as f32;
         // The f32 inputs are unit only to rounding; the reference takes them exactly unit.
-        let (a64, b64) = (a.cast::<f64>().normalize().unwrap(), b.cast::<f64>().normalize().unwrap());
+        let (a64, b64) = (a.cast::<f64>().try_normalize().unwrap(), b.cast::<f64>().try_normalize().unwrap());
         let b64 = if a64.dot(b64) < 0.0 { -b64 } else { b64 };
         let theta = a64.dot(b64).clamp(-1.0, 1.0).acos();
         let exact = if theta < 1e-9 {
@@ -69,7 +69,7 @@ fn slerp_is_within_two_ulps() {
         } else {
             let (wa, wb) =
                 (((1.0 - t as f64) * theta).sin() / theta.sin(), (t as f64 * theta).sin() / theta.sin());
-            (a64 * wa + b64 * wb).normalize().unwrap()
+            (a64 * wa + b64 * wb).try_normalize().unwrap()
         };
         worst = worst.max(err(a.slerp(b, t), exact));
     }
@@ -89,7 +89,9 @@ fn f64_slerp_agrees_with_the_libm_formula() {
         let a = rng.unit_quat();
         let angle =
             if i % 2 == 0 { 10f64.powf(-6.0 * rng.f().abs()) } else { rng.f().abs() * std::f64::consts::PI };
-        let Ok(step) = DQuat::from_axis_angle(DVec3::new(rng.f(), rng.f(), rng.f()), angle) else { continue };
+        let Ok(step) = DQuat::try_from_axis_angle(DVec3::new(rng.f(), rng.f(), rng.f()), angle) else {
+            continue;
+        };
         let b = step * a;
         let t = rng.f().abs();
         let (lm, lp) = ((a - b).length(), (a + b).length());
@@ -98,7 +100,7 @@ fn f64_slerp_agrees_with_the_libm_formula() {
         let exact = if theta == 0.0 {
             a
         } else {
-            (a * ((1.0 - t) * theta).sin() + b * (t * theta).sin()).normalize().unwrap()
+            (a * ((1.0 - t) * theta).sin() + b * (t * theta).sin()).try_normalize().unwrap()
         };
         let got = a.slerp(b, t);
         let d = [got.w - exact.w, got.x - exact.x, got.y - exact.y, got.z - exact.z];
@@ -119,9 +121,9 @@ fn rotation_about_matches_the_product_form() {
         let angle = rng.f() as f32 * 3.0;
         let d = p0.to_vector();
         let product = frames3d::Transform::translation(d)
-            * frames3d::Transform::rotation_axis(angle, axis).unwrap()
+            * frames3d::Transform::try_from_axis_angle(axis, angle).unwrap()
             * frames3d::Transform::translation(-d);
-        let closed = frames3d::Transform::rotation_about(angle, axis, p0).unwrap();
+        let closed = frames3d::Transform::try_rotation_about(axis, angle, p0).unwrap();
         for (a, b) in closed.matrix().to_cols_array().iter().zip(&product.matrix().to_cols_array()) {
             assert!((a - b).abs() <= 4.0 * f32::EPSILON * 10.0, "{a} vs {b}");
         }

@@ -4,7 +4,7 @@
 //! what the library does instead. `docs/lecture-notes.md` refers to these tests by name.
 
 use approx::assert_abs_diff_eq;
-use frames3d::axis::{AxisAlignment, rodrigues_matrix, rodrigues_rotate};
+use frames3d::axis::{AxisAlignment, rodrigues_rotate, try_rodrigues_matrix};
 use frames3d::{
     DFrame, DMat3, DMat4, DPoint3, DQuat, DTransform, DVec3, DVec4, Error, Mat4, Point3, ShearAxes,
     Transform, Vec3,
@@ -28,16 +28,16 @@ fn lecture_c_expected() -> DMat4 {
 fn lecture_example_c_equals_t_r_t_in_f64() {
     let p0 = DVec3::new(4.0, 5.0, 6.0);
     let c = DTransform::translation(p0)
-        * DTransform::rotation_axis(45f64.to_radians(), DVec3::new(1.0, 2.0, 3.0)).unwrap()
+        * DTransform::try_from_axis_angle(DVec3::new(1.0, 2.0, 3.0), 45f64.to_radians()).unwrap()
         * DTransform::translation(-p0);
     assert_abs_diff_eq!(c.matrix(), lecture_c_expected(), epsilon = 4e-15);
     // The fixed point and the whole axis through it stay put.
     assert_abs_diff_eq!(c * DPoint3::new(4.0, 5.0, 6.0), DPoint3::new(4.0, 5.0, 6.0), epsilon = 1e-14);
     assert_abs_diff_eq!(c * DPoint3::new(6.0, 9.0, 12.0), DPoint3::new(6.0, 9.0, 12.0), epsilon = 1e-14);
     // The same as the one-call form.
-    let about = DTransform::rotation_about(
-        45f64.to_radians(),
+    let about = DTransform::try_rotation_about(
         DVec3::new(1.0, 2.0, 3.0),
+        45f64.to_radians(),
         DPoint3::new(4.0, 5.0, 6.0),
     )
     .unwrap();
@@ -48,7 +48,7 @@ fn lecture_example_c_equals_t_r_t_in_f64() {
 fn lecture_example_c_in_f32() {
     let p0 = Vec3::new(4.0, 5.0, 6.0);
     let c = Transform::translation(p0)
-        * Transform::rotation_axis(45f32.to_radians(), Vec3::new(1.0, 2.0, 3.0)).unwrap()
+        * Transform::try_from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 45f32.to_radians()).unwrap()
         * Transform::translation(-p0);
     let expected: Mat4 = lecture_c_expected().cast();
     assert_abs_diff_eq!(c.matrix(), expected, epsilon = 1e-6);
@@ -63,9 +63,9 @@ fn lecture_example_c_by_all_three_routes() {
     let t = DMat4::from_translation(DVec3::new(4.0, 5.0, 6.0));
     let t_inv = DMat4::from_translation(DVec3::new(-4.0, -5.0, -6.0));
     let routes = [
-        AxisAlignment::new(u).unwrap().rotation(theta),
-        DMat4::from_mat3(rodrigues_matrix(u, theta).unwrap()),
-        DQuat::from_axis_angle(u, theta).unwrap().to_mat4(),
+        AxisAlignment::try_new(u).unwrap().rotation(theta),
+        DMat4::from_mat3(try_rodrigues_matrix(u, theta).unwrap()),
+        DQuat::try_from_axis_angle(u, theta).unwrap().to_mat4(),
     ];
     for r in routes {
         assert_abs_diff_eq!(t * r * t_inv, lecture_c_expected(), epsilon = 4e-15);
@@ -76,7 +76,7 @@ fn lecture_example_c_by_all_three_routes() {
 fn lecture_change_of_basis_a_equals_mt_b() {
     // u1 = v1 + v2, u2 = −v1 + v2, u3 = 2 v3: M has these as rows.
     let m = DMat3::from_rows([[1.0, 1.0, 0.0], [-1.0, 1.0, 0.0], [0.0, 0.0, 2.0]]);
-    let basis = frames3d::DBasis3::new(m.row(0), m.row(1), m.row(2)).unwrap();
+    let basis = frames3d::DBasis3::try_new(m.row(0), m.row(1), m.row(2)).unwrap();
     assert_eq!(basis.matrix(), m);
     let b = DVec3::new(3.0, 1.0, 0.5);
     let a = m.transpose() * b; // a = Mᵀ b
@@ -87,7 +87,7 @@ fn lecture_change_of_basis_a_equals_mt_b() {
 #[test]
 fn lecture_change_of_frames_homogeneous() {
     // Q0 = 1 v1 + 2 v2 + 3 v3 + P0, basis rotated 90° about z.
-    let f = DFrame::new(DVec3::Y, -DVec3::X, DVec3::Z, DPoint3::new(1.0, 2.0, 3.0)).unwrap();
+    let f = DFrame::try_new(DVec3::Y, -DVec3::X, DVec3::Z, DPoint3::new(1.0, 2.0, 3.0)).unwrap();
     let m = f.matrix();
     assert_eq!(
         m.to_rows(),
@@ -105,10 +105,10 @@ fn lecture_change_of_frames_homogeneous() {
 
 #[test]
 fn lecture_affine_maps_preserve_line_segments() {
-    let m = DTransform::rotation_about(0.7, DVec3::new(1.0, -2.0, 0.5), DPoint3::new(3.0, 1.0, -1.0))
+    let m = DTransform::try_rotation_about(DVec3::new(1.0, -2.0, 0.5), 0.7, DPoint3::new(3.0, 1.0, -1.0))
         .unwrap()
-        * DTransform::scaling(2.0, -1.0, 0.5).unwrap()
-        * DTransform::shear(ShearAxes::YByZ, 0.3).unwrap();
+        * DTransform::try_scaling(2.0, -1.0, 0.5).unwrap()
+        * DTransform::try_shear(ShearAxes::YByZ, 0.3).unwrap();
     let (p0, p1) = (DPoint3::new(1.0, 2.0, 3.0), DPoint3::new(-4.0, 0.5, 2.0));
     for alpha in [0.0, 0.25, 0.5, 0.9, 1.0] {
         let on_segment = m * p0.lerp(p1, alpha);
@@ -162,11 +162,11 @@ fn lecture_rotation_inverse_is_minus_theta_and_transpose() {
 
 #[test]
 fn lecture_scaling_and_its_inverse() {
-    let s = DTransform::scaling(2.0, 4.0, 8.0).unwrap();
+    let s = DTransform::try_scaling(2.0, 4.0, 8.0).unwrap();
     assert_eq!(s * DPoint3::new(1.0, 1.0, 1.0), DPoint3::new(2.0, 4.0, 8.0));
-    assert_eq!(s.inverse_matrix(), DTransform::scaling(0.5, 0.25, 0.125).unwrap().matrix());
+    assert_eq!(s.inverse_matrix(), DTransform::try_scaling(0.5, 0.25, 0.125).unwrap().matrix());
     // Uniform scaling keeps shape: angles between vectors are unchanged.
-    let u = DTransform::uniform_scaling(3.0).unwrap();
+    let u = DTransform::try_uniform_scaling(3.0).unwrap();
     let (a, b) = (DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, 1.0, 1.0));
     let cos = |a: DVec3, b: DVec3| a.dot(b) / (a.length() * b.length());
     assert_abs_diff_eq!(cos(u * a, u * b), cos(a, b), epsilon = 1e-15);
@@ -175,11 +175,11 @@ fn lecture_scaling_and_its_inverse() {
 #[test]
 fn lecture_shear_hx_and_its_inverse() {
     let theta = 1.0f64;
-    let h = DTransform::shear_x(theta).unwrap();
+    let h = DTransform::try_shear_x(theta).unwrap();
     let cot = theta.cos() / theta.sin();
     assert_eq!(h * DPoint3::new(0.0, 1.0, 0.0), DPoint3::new(cot, 1.0, 0.0)); // x' = x + cot θ · y
     // Hx⁻¹(θ) = Hx(−θ): correct in the lecture.
-    assert_eq!(h.inverse_matrix(), DTransform::shear_x(-theta).unwrap().matrix());
+    assert_eq!(h.inverse_matrix(), DTransform::try_shear_x(-theta).unwrap().matrix());
 }
 
 #[test]
@@ -197,9 +197,12 @@ fn lecture_spincube_display_is_rx_ry_rz() {
 
 #[test]
 fn lecture_quaternion_units_and_product() {
-    let (i, j, k) =
-        (DQuat::new(0.0, 1.0, 0.0, 0.0), DQuat::new(0.0, 0.0, 1.0, 0.0), DQuat::new(0.0, 0.0, 0.0, 1.0));
-    let minus_one = DQuat::new(-1.0, 0.0, 0.0, 0.0);
+    let (i, j, k) = (
+        DQuat::from_wxyz(0.0, 1.0, 0.0, 0.0),
+        DQuat::from_wxyz(0.0, 0.0, 1.0, 0.0),
+        DQuat::from_wxyz(0.0, 0.0, 0.0, 1.0),
+    );
+    let minus_one = DQuat::from_wxyz(-1.0, 0.0, 0.0, 0.0);
     assert_eq!(i * i, minus_one);
     assert_eq!(j * j, minus_one);
     assert_eq!(k * k, minus_one);
@@ -210,32 +213,32 @@ fn lecture_quaternion_units_and_product() {
     assert_eq!(k * i, j);
     assert_eq!(i * k, -j);
     // ab = (q0 p0 − q·p, q0 p + p0 q + q × p)
-    let (a, b) = (DQuat::new(1.0, 2.0, 3.0, 4.0), DQuat::new(-2.0, 0.5, 1.0, -1.0));
+    let (a, b) = (DQuat::from_wxyz(1.0, 2.0, 3.0, 4.0), DQuat::from_wxyz(-2.0, 0.5, 1.0, -1.0));
     let (q0, q, p0, p) = (a.w, a.vector(), b.w, b.vector());
     let expected = DQuat::from_scalar_vector(q0 * p0 - q.dot(p), p * q0 + q * p0 + q.cross(p));
     assert_eq!(a * b, expected);
-    assert_eq!(a + b, DQuat::new(-1.0, 2.5, 4.0, 3.0));
+    assert_eq!(a + b, DQuat::from_wxyz(-1.0, 2.5, 4.0, 3.0));
     assert_eq!(a.length(), 30f64.sqrt());
 }
 
 #[test]
 fn lecture_quaternion_expansion_and_rodrigues_form() {
     // The lecture's expansion of the conjugation and its simplification are right, for r p r⁻¹.
-    let v = DVec3::new(1.0, -2.0, 2.0).normalize().unwrap();
+    let v = DVec3::new(1.0, -2.0, 2.0).try_normalize().unwrap();
     let p = DVec3::new(0.3, 1.0, -0.7);
     let theta = 2.2f64;
     let (s, c) = (theta / 2.0).sin_cos();
     let expansion =
         p * (c * c) + v * (s * s * v.dot(p)) + v.cross(p) * (2.0 * s * c) + v.cross(v.cross(p)) * (s * s);
     let rodrigues_form = rodrigues_rotate(p, v, theta);
-    let r = DQuat::from_axis_angle(v, theta).unwrap();
-    let conj = r.sandwich(p).unwrap();
+    let r = DQuat::try_from_axis_angle(v, theta).unwrap();
+    let conj = r.try_sandwich(p).unwrap();
     assert_abs_diff_eq!(expansion, conj, epsilon = 1e-15);
     assert_abs_diff_eq!(rodrigues_form, conj, epsilon = 1e-15);
     // Identity (1): p = (v·p) v − v × (v × p).
     assert_abs_diff_eq!(v * v.dot(p) - v.cross(v.cross(p)), p, epsilon = 1e-15);
     // r⁻¹ = (cos θ/2, −sin θ/2 v) for the unit r.
-    assert_abs_diff_eq!(r.inverse().unwrap(), DQuat::from_scalar_vector(c, v * -s), epsilon = 1e-16);
+    assert_abs_diff_eq!(r.try_inverse().unwrap(), DQuat::from_scalar_vector(c, v * -s), epsilon = 1e-16);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -247,8 +250,8 @@ fn lecture_quaternion_expansion_and_rodrigues_form() {
 /// does not take `Rx(θx) u = (αx, 0, d)` onto the z axis.
 #[test]
 fn lecture_mistake_ry_alignment_signs() {
-    let u = DVec3::new(1.0, 2.0, 3.0).normalize().unwrap();
-    let a = AxisAlignment::new(u).unwrap();
+    let u = DVec3::new(1.0, 2.0, 3.0).try_normalize().unwrap();
+    let a = AxisAlignment::try_new(u).unwrap();
     let in_xz_plane = a.rx * u.to_homogeneous();
     assert_abs_diff_eq!(in_xz_plane, DVec4::new(u.x, 0.0, a.d, 0.0), epsilon = 1e-15);
 
@@ -278,11 +281,11 @@ fn lecture_mistake_ry_alignment_signs() {
 /// quaternions. The inverse is `(q0, −q)/|a|²`.
 #[test]
 fn lecture_mistake_quaternion_inverse_normalisation() {
-    let a = DQuat::new(1.0, 1.0, 1.0, 1.0); // |a| = 2
+    let a = DQuat::from_wxyz(1.0, 1.0, 1.0, 1.0); // |a| = 2
     let lecture_inverse = a.conjugate() * (1.0 / a.length());
-    assert_eq!(a * lecture_inverse, DQuat::new(2.0, 0.0, 0.0, 0.0));
-    assert_eq!(a * a.inverse().unwrap(), DQuat::IDENTITY);
-    assert_eq!(a.inverse().unwrap() * a, DQuat::IDENTITY);
+    assert_eq!(a * lecture_inverse, DQuat::from_wxyz(2.0, 0.0, 0.0, 0.0));
+    assert_eq!(a * a.try_inverse().unwrap(), DQuat::IDENTITY);
+    assert_eq!(a.try_inverse().unwrap() * a, DQuat::IDENTITY);
 }
 
 /// The lecture claims `p' = r⁻¹ p r` with `r = (cos θ/2, sin θ/2 v)`. That rotates by −θ,
@@ -290,10 +293,10 @@ fn lecture_mistake_quaternion_inverse_normalisation() {
 /// (`… + 2 sin θ/2 cos θ/2 (v × p) …`) is that of `r p r⁻¹`.
 #[test]
 fn lecture_mistake_conjugation_order() {
-    let r = DQuat::from_axis_angle(DVec3::Z, FRAC_PI_2).unwrap();
+    let r = DQuat::try_from_axis_angle(DVec3::Z, FRAC_PI_2).unwrap();
     let p = DQuat::pure(DVec3::X);
-    let lecture = r.inverse().unwrap() * p * r;
-    let correct = r * p * r.inverse().unwrap();
+    let lecture = r.try_inverse().unwrap() * p * r;
+    let correct = r * p * r.try_inverse().unwrap();
     assert_abs_diff_eq!(lecture.vector(), -DVec3::Y, epsilon = 1e-15); // turned clockwise
     assert_abs_diff_eq!(correct.vector(), DVec3::Y, epsilon = 1e-15); // counter-clockwise, like Rz
     assert_abs_diff_eq!(r.rotate_vector(DVec3::X), DVec3::Y, epsilon = 1e-15);
@@ -307,13 +310,13 @@ fn lecture_mistake_conjugation_order() {
 fn lecture_mistake_degenerate_axis_along_x() {
     for sign in [1.0, -1.0] {
         let u = DVec3::new(sign * 3.0, 0.0, 0.0);
-        let a = AxisAlignment::new(u).unwrap();
+        let a = AxisAlignment::try_new(u).unwrap();
         assert_eq!(a.d, 0.0);
         assert_eq!(a.rx, DMat4::IDENTITY);
         assert!(a.rotation(0.8).is_finite());
         assert_abs_diff_eq!(a.rotation(0.8), DMat4::from_rotation_x(sign * 0.8), epsilon = 1e-15);
         assert_abs_diff_eq!(
-            DTransform::rotation_axis(0.8, u).unwrap().matrix(),
+            DTransform::try_from_axis_angle(u, 0.8).unwrap().matrix(),
             DMat4::from_rotation_x(sign * 0.8),
             epsilon = 1e-15
         );
@@ -330,15 +333,15 @@ fn lecture_mistake_example_axis_is_not_unit() {
     let raw = DVec3::new(1.0, 2.0, 3.0);
     let d_raw = (raw.y * raw.y + raw.z * raw.z).sqrt();
     assert!(d_raw > 1.0, "d = √13 cannot be cos θy");
-    let unit = raw.normalize().unwrap();
+    let unit = raw.try_normalize().unwrap();
     assert_abs_diff_eq!(
-        DTransform::rotation_axis(0.5, raw).unwrap().matrix(),
-        DTransform::rotation_axis(0.5, unit).unwrap().matrix(),
+        DTransform::try_from_axis_angle(raw, 0.5).unwrap().matrix(),
+        DTransform::try_from_axis_angle(unit, 0.5).unwrap().matrix(),
         epsilon = 1e-15
     );
     assert_abs_diff_eq!(
-        AxisAlignment::new(raw).unwrap().rotation(0.5),
-        AxisAlignment::new(unit).unwrap().rotation(0.5),
+        AxisAlignment::try_new(raw).unwrap().rotation(0.5),
+        AxisAlignment::try_new(unit).unwrap().rotation(0.5),
         epsilon = 1e-15
     );
 }
@@ -352,14 +355,18 @@ fn lecture_mistake_shear_scalar_and_infinite_cotangent() {
     let theta = FRAC_PI_4 / 2.0;
     let k = theta.cos() / theta.sin();
     assert_eq!(
-        DTransform::shear_x(theta).unwrap().matrix(),
-        DTransform::shear(ShearAxes::XByY, k).unwrap().matrix()
+        DTransform::try_shear_x(theta).unwrap().matrix(),
+        DTransform::try_shear(ShearAxes::XByY, k).unwrap().matrix()
     );
-    assert_eq!(DTransform::shear_x(0.0), Err(Error::InfiniteShear));
+    assert_eq!(DTransform::try_shear_x(0.0), Err(Error::InfiniteShear));
     // At θ = π/2 the shear is (to rounding) the identity.
-    assert_abs_diff_eq!(DTransform::shear_x(FRAC_PI_2).unwrap().matrix(), DMat4::IDENTITY, epsilon = 1e-16);
+    assert_abs_diff_eq!(
+        DTransform::try_shear_x(FRAC_PI_2).unwrap().matrix(),
+        DMat4::IDENTITY,
+        epsilon = 1e-16
+    );
     // Near π it is huge but finite, and still exactly invertible.
-    let h = DTransform::shear_x(PI).unwrap();
+    let h = DTransform::try_shear_x(PI).unwrap();
     assert!(h.matrix()[(0, 1)] < -1e15);
     assert_eq!(h.inverse_matrix()[(0, 1)], -h.matrix()[(0, 1)]);
 }

@@ -28,7 +28,7 @@ fn axis() -> impl Strategy<Value = DVec3> {
 }
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
-    (axis(), -PI..PI).prop_map(|(a, t)| DQuat::from_axis_angle(a, t).unwrap())
+    (axis(), -PI..PI).prop_map(|(a, t)| DQuat::try_from_axis_angle(a, t).unwrap())
 }
 
 proptest! {
@@ -37,7 +37,7 @@ proptest! {
     #[test]
     fn inverse_matches_nalgebra(cols in prop::array::uniform16(-10.0..10.0f64)) {
         let m = DMat4::from_cols_array(cols);
-        let ours = m.inverse();
+        let ours = m.try_inverse();
         let theirs = to_na4(m).try_inverse();
         match (ours, theirs) {
             (Ok(a), Some(b)) => {
@@ -58,7 +58,7 @@ proptest! {
     #[test]
     fn mat3_inverse_matches_nalgebra(cols in prop::array::uniform9(-10.0..10.0f64)) {
         let m = DMat3::from_cols_array(cols);
-        if let (Ok(a), Some(b)) = (m.inverse(), to_na3(m).try_inverse()) {
+        if let (Ok(a), Some(b)) = (m.try_inverse(), to_na3(m).try_inverse()) {
             let cond = to_na3(m).norm() * b.norm();
             let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
             prop_assert!(max_diff(&a.to_cols_array(), b.as_slice()) / scale < 1e-14 * cond);
@@ -78,7 +78,7 @@ proptest! {
     fn quat_to_matrix_matches_nalgebra_f32(a in (-1.0..1.0f32, -1.0..1.0f32, -1.0..1.0f32), t in -3.1..3.1f32) {
         let axis = Vec3::new(a.0, a.1, a.2);
         prop_assume!(axis.length() > 1e-2);
-        let q = Quat::from_axis_angle(axis, t).unwrap();
+        let q = Quat::try_from_axis_angle(axis, t).unwrap();
         let theirs = na::UnitQuaternion::from_quaternion(na::Quaternion::new(q.w, q.x, q.y, q.z)).to_rotation_matrix();
         let ours = q.to_mat3().to_cols_array();
         for (x, y) in ours.iter().zip(theirs.matrix().as_slice()) {
@@ -90,10 +90,10 @@ proptest! {
     #[test]
     fn matrix_to_quat_matches_nalgebra(q in unit_quat()) {
         let m = q.to_mat3();
-        let ours = DQuat::from_mat3(m).unwrap();
+        let ours = DQuat::try_from_mat3(m).unwrap();
         let rot = na::Rotation3::from_matrix_unchecked(to_na3(m));
         let theirs = na::UnitQuaternion::from_rotation_matrix(&rot);
-        let t = DQuat::new(theirs.w, theirs.i, theirs.j, theirs.k);
+        let t = DQuat::from_wxyz(theirs.w, theirs.i, theirs.j, theirs.k);
         prop_assert!(relative_eq!(ours, t, epsilon = 1e-14) || relative_eq!(ours, -t, epsilon = 1e-14));
     }
 
@@ -101,9 +101,9 @@ proptest! {
     fn axis_angle_matches_nalgebra(a in axis(), theta in -2.0 * PI..2.0 * PI, p in vec3()) {
         let unit = na::Unit::new_normalize(na::Vector3::new(a.x, a.y, a.z));
         let theirs = na::Rotation3::from_axis_angle(&unit, theta);
-        let ours = frames3d::DTransform::rotation_axis(theta, a).unwrap();
+        let ours = frames3d::DTransform::try_from_axis_angle(a, theta).unwrap();
         prop_assert!(max_diff(&ours.matrix().to_mat3().to_cols_array(), theirs.matrix().as_slice()) < 2e-15);
-        let q = DQuat::from_axis_angle(a, theta).unwrap();
+        let q = DQuat::try_from_axis_angle(a, theta).unwrap();
         let tp = theirs * na::Vector3::new(p.x, p.y, p.z);
         let op = q * p;
         prop_assert!(max_diff(&op.to_array(), tp.as_slice()) < 1e-13);
@@ -128,7 +128,7 @@ proptest! {
         let na_b = na::UnitQuaternion::from_quaternion(na::Quaternion::new(b.w, b.x, b.y, b.z));
         let Some(theirs) = na_a.try_slerp(&na_b, t, 1e-9) else { return Ok(()); };
         let ours = a.slerp(b, t);
-        let t = DQuat::new(theirs.w, theirs.i, theirs.j, theirs.k);
+        let t = DQuat::from_wxyz(theirs.w, theirs.i, theirs.j, theirs.k);
         // nalgebra divides by sin θ, so its own error grows like ε / sin θ for close inputs
         // (1.5e-12 at θ = 0.004, t = 0, where frames returns a to the last ulp).
         let tol = 1e-12f64.max(64.0 * f64::EPSILON / (1.0 - a.dot(b).powi(2)).sqrt());
@@ -138,7 +138,7 @@ proptest! {
     #[test]
     fn perspective_matches_nalgebra(fovy in 0.1..3.0f64, aspect in 0.2..5.0f64, near in 0.01..10.0f64, depth in 0.1..1000.0f64) {
         let far = near + depth;
-        let ours = DMat4::perspective(fovy, aspect, near, far).unwrap();
+        let ours = DMat4::try_perspective(fovy, aspect, near, far).unwrap();
         let theirs = na::Perspective3::new(aspect, fovy, near, far).to_homogeneous();
         let scale = theirs.iter().fold(1.0f64, |s, v| s.max(v.abs()));
         prop_assert!(max_diff(&ours.to_cols_array(), theirs.as_slice()) / scale < 1e-14);
@@ -146,7 +146,7 @@ proptest! {
 
     #[test]
     fn ortho_matches_nalgebra(l in -10.0..-0.1f64, r in 0.1..10.0f64, b in -10.0..-0.1f64, t in 0.1..10.0f64, n in -10.0..0.0f64, f in 0.1..10.0f64) {
-        let ours = DMat4::ortho(l, r, b, t, n, f).unwrap();
+        let ours = DMat4::try_ortho(l, r, b, t, n, f).unwrap();
         let theirs = na::Orthographic3::new(l, r, b, t, n, f).to_homogeneous();
         prop_assert!(max_diff(&ours.to_cols_array(), theirs.as_slice()) < 1e-14);
     }
@@ -154,8 +154,8 @@ proptest! {
     #[test]
     fn look_at_matches_nalgebra(eye in vec3(), center in vec3(), up in axis()) {
         let f = center - eye;
-        prop_assume!(f.length() > 1e-3 && f.normalize().unwrap().cross(up.normalize().unwrap()).length() > 1e-3);
-        let ours = DMat4::look_at(DPoint3::from_vector(eye), DPoint3::from_vector(center), up).unwrap();
+        prop_assume!(f.length() > 1e-3 && f.try_normalize().unwrap().cross(up.try_normalize().unwrap()).length() > 1e-3);
+        let ours = DMat4::try_look_at(DPoint3::from_vector(eye), DPoint3::from_vector(center), up).unwrap();
         let theirs = na::Matrix4::look_at_rh(
             &na::Point3::new(eye.x, eye.y, eye.z),
             &na::Point3::new(center.x, center.y, center.z),
@@ -169,8 +169,8 @@ proptest! {
         let far = near + depth;
         let top = near * (fovy / 2.0).tan();
         let right = top * aspect;
-        let frustum = DMat4::frustum(-right, right, -top, top, near, far).unwrap();
-        let persp = DMat4::perspective(fovy, aspect, near, far).unwrap();
+        let frustum = DMat4::try_frustum(-right, right, -top, top, near, far).unwrap();
+        let persp = DMat4::try_perspective(fovy, aspect, near, far).unwrap();
         let scale = persp.to_cols_array().iter().fold(1.0f64, |s, v| s.max(v.abs()));
         prop_assert!(max_diff(&frustum.to_cols_array(), &persp.to_cols_array()) / scale < 1e-13);
     }
@@ -184,7 +184,7 @@ fn f32_inverse_matches_nalgebra_on_an_affine_matrix() {
         [0.0, 0.0, 2.0, 1.0],
         [0.0, 0.0, 0.0, 1.0],
     ]);
-    let ours = m.inverse().unwrap();
+    let ours = m.try_inverse().unwrap();
     let theirs = na::Matrix4::from_column_slice(&m.to_cols_array()).try_inverse().unwrap();
     for (x, y) in ours.to_cols_array().iter().zip(theirs.as_slice()) {
         assert!((x - y).abs() < 1e-6, "{x} vs {y}");

@@ -1,7 +1,7 @@
 //! Algebraic identities, as property tests over random inputs.
 
 use approx::relative_eq;
-use frames3d::axis::{AxisAlignment, rodrigues_matrix, rodrigues_rotate};
+use frames3d::axis::{AxisAlignment, rodrigues_rotate, try_rodrigues_matrix};
 use frames3d::{
     DBasis3, DFrame, DMat3, DMat4, DNormal3, DPoint3, DQuat, DTransform, DVec3, Error, EulerOrder, Mat3,
     Quat, ShearAxes, Vec3,
@@ -37,7 +37,7 @@ fn angle() -> impl Strategy<Value = f64> {
 }
 
 fn unit_quat() -> impl Strategy<Value = DQuat> {
-    (axis(), angle()).prop_map(|(a, t)| DQuat::from_axis_angle(a, t).unwrap())
+    (axis(), angle()).prop_map(|(a, t)| DQuat::try_from_axis_angle(a, t).unwrap())
 }
 
 fn scale() -> impl Strategy<Value = f64> {
@@ -51,9 +51,9 @@ fn affine() -> impl Strategy<Value = DTransform> {
         angle().prop_map(DTransform::rotation_x),
         angle().prop_map(DTransform::rotation_y),
         angle().prop_map(DTransform::rotation_z),
-        (angle(), axis()).prop_map(|(t, a)| DTransform::rotation_axis(t, a).unwrap()),
-        (scale(), scale(), scale()).prop_map(|(a, b, c)| DTransform::scaling(a, b, c).unwrap()),
-        (0.2..3.0f64).prop_map(|t| DTransform::shear_x(t).unwrap()),
+        (angle(), axis()).prop_map(|(t, a)| DTransform::try_from_axis_angle(a, t).unwrap()),
+        (scale(), scale(), scale()).prop_map(|(a, b, c)| DTransform::try_scaling(a, b, c).unwrap()),
+        (0.2..3.0f64).prop_map(|t| DTransform::try_shear_x(t).unwrap()),
         (0..6usize, -3.0..3.0f64).prop_map(|(i, k)| {
             let axes = [
                 ShearAxes::XByY,
@@ -63,7 +63,7 @@ fn affine() -> impl Strategy<Value = DTransform> {
                 ShearAxes::ZByX,
                 ShearAxes::ZByY,
             ];
-            DTransform::shear(axes[i], k).unwrap()
+            DTransform::try_shear(axes[i], k).unwrap()
         }),
     ];
     prop::collection::vec(elementary, 1..5)
@@ -101,7 +101,7 @@ proptest! {
     #[test]
     fn rotation_inverse_is_transpose(theta in angle(), a in axis()) {
         for r in [DTransform::rotation_x(theta), DTransform::rotation_y(theta), DTransform::rotation_z(theta),
-                  DTransform::rotation_axis(theta, a).unwrap()] {
+                  DTransform::try_from_axis_angle(a, theta).unwrap()] {
             prop_assert_eq!(r.inverse_matrix(), r.matrix().transpose());
             let e = rel_diff(r.matrix() * r.inverse_matrix(), DMat4::IDENTITY);
             prop_assert!(e < 4e-15, "orthogonality error {e:e}");
@@ -112,15 +112,15 @@ proptest! {
 
     #[test]
     fn scaling_inverse_is_reciprocal(b in (scale(), scale(), scale())) {
-        let s = DTransform::scaling(b.0, b.1, b.2).unwrap();
+        let s = DTransform::try_scaling(b.0, b.1, b.2).unwrap();
         prop_assert_eq!(s.inverse_matrix(), DMat4::from_scale(DVec3::new(1.0 / b.0, 1.0 / b.1, 1.0 / b.2)));
         prop_assert!(rel_diff(s.matrix() * s.inverse_matrix(), DMat4::IDENTITY) < 1e-15);
     }
 
     #[test]
     fn shear_inverse_is_minus_theta(theta in 0.05..3.1f64) {
-        let h = DTransform::shear_x(theta).unwrap();
-        prop_assert_eq!(h.inverse_matrix(), DTransform::shear_x(-theta).unwrap().matrix());
+        let h = DTransform::try_shear_x(theta).unwrap();
+        prop_assert_eq!(h.inverse_matrix(), DTransform::try_shear_x(-theta).unwrap().matrix());
         prop_assert_eq!(h.matrix() * h.inverse_matrix(), DMat4::IDENTITY);
     }
 
@@ -131,7 +131,7 @@ proptest! {
         prop_assert!((t.inverse() * (t * p) - p).length() / scale < 1e-9);
         prop_assert!((t.inverse() * (t * v) - v).length() / (1.0 + v.length()) < 1e-9);
         // The stored inverse agrees with a general inversion.
-        let general = DTransform::from_matrix(t.matrix()).unwrap();
+        let general = DTransform::try_from_matrix(t.matrix()).unwrap();
         prop_assert!(rel_diff(general.inverse_matrix(), t.inverse_matrix()) < 1e-8);
     }
 
@@ -144,7 +144,7 @@ proptest! {
         prop_assert_eq!(c.inverse_matrix(), b.inverse_matrix() * a.inverse_matrix());
         prop_assert_eq!(a.then(b).matrix(), b.matrix() * a.matrix());
         let (fa, fb) = (a.matrix().cast::<f32>(), b.matrix().cast::<f32>());
-        if let (Ok(ta), Ok(tb)) = (frames3d::Transform::from_matrix(fa), frames3d::Transform::from_matrix(fb)) {
+        if let (Ok(ta), Ok(tb)) = (frames3d::Transform::try_from_matrix(fa), frames3d::Transform::try_from_matrix(fb)) {
             prop_assert_eq!((ta * tb).matrix(), fa * fb);
             prop_assert_eq!((ta * tb).inverse_matrix(), tb.inverse_matrix() * ta.inverse_matrix());
         }
@@ -152,30 +152,30 @@ proptest! {
 
     #[test]
     fn three_arbitrary_axis_routes_agree(theta in angle(), a in axis()) {
-        let lecture = AxisAlignment::new(a).unwrap().rotation(theta);
-        let rodrigues = DMat4::from_mat3(rodrigues_matrix(a, theta).unwrap());
-        let quat = DQuat::from_axis_angle(a, theta).unwrap().to_mat4();
+        let lecture = AxisAlignment::try_new(a).unwrap().rotation(theta);
+        let rodrigues = DMat4::from_mat3(try_rodrigues_matrix(a, theta).unwrap());
+        let quat = DQuat::try_from_axis_angle(a, theta).unwrap().to_mat4();
         prop_assert!(rel_diff(lecture, rodrigues) < 1e-14, "lecture vs rodrigues: {} {}", lecture, rodrigues);
         prop_assert!(rel_diff(quat, rodrigues) < 1e-14, "quat vs rodrigues");
         // The axis is fixed.
-        let u = a.normalize().unwrap();
+        let u = a.try_normalize().unwrap();
         prop_assert!(relative_eq!(rodrigues.transform_vector(u), u, epsilon = 1e-14));
     }
 
     #[test]
     fn rotation_about_fixes_the_line(theta in angle(), a in axis(), p0 in point3(), s in -5.0..5.0f64) {
-        let m = DTransform::rotation_about(theta, a, p0).unwrap();
-        let on_line = p0 + a.normalize().unwrap() * s;
+        let m = DTransform::try_rotation_about(a, theta, p0).unwrap();
+        let on_line = p0 + a.try_normalize().unwrap() * s;
         prop_assert!((m * on_line - on_line).length() < 1e-11);
     }
 
     #[test]
     fn rodrigues_form_matches_quaternion(theta in angle(), a in axis(), p in vec3()) {
-        let v = a.normalize().unwrap();
-        let q = DQuat::from_axis_angle(a, theta).unwrap();
+        let v = a.try_normalize().unwrap();
+        let q = DQuat::try_from_axis_angle(a, theta).unwrap();
         let tol = 1e-12 * (1.0 + p.length());
         prop_assert!((rodrigues_rotate(p, v, theta) - q.rotate_vector(p)).length() < tol);
-        prop_assert!((q.sandwich(p).unwrap() - q.rotate_vector(p)).length() < tol);
+        prop_assert!((q.try_sandwich(p).unwrap() - q.rotate_vector(p)).length() < tol);
     }
 
     #[test]
@@ -193,27 +193,27 @@ proptest! {
 
     #[test]
     fn quaternion_matrix_round_trip(q in unit_quat()) {
-        let back = DQuat::from_mat3(q.to_mat3()).unwrap();
+        let back = DQuat::try_from_mat3(q.to_mat3()).unwrap();
         prop_assert!(same_rotation(back, q, 1e-14), "{:?} vs {:?}", back, q);
         prop_assert!(back.w >= 0.0);
     }
 
     #[test]
     fn quaternion_inverse_for_any_nonzero(w in coord(), x in coord(), y in coord(), z in coord()) {
-        let a = DQuat::new(w, x, y, z);
+        let a = DQuat::from_wxyz(w, x, y, z);
         prop_assume!(a.length() > 1e-6);
-        let inv = a.inverse().unwrap();
+        let inv = a.try_inverse().unwrap();
         prop_assert!(relative_eq!(a * inv, DQuat::IDENTITY, epsilon = 1e-14));
         prop_assert!(relative_eq!(inv * a, DQuat::IDENTITY, epsilon = 1e-14));
     }
 
     #[test]
     fn axis_angle_round_trip(a in axis(), theta in 0.0..PI) {
-        let q = DQuat::from_axis_angle(a, theta).unwrap();
+        let q = DQuat::try_from_axis_angle(a, theta).unwrap();
         let (axis_back, angle_back) = q.to_axis_angle();
         prop_assert!((angle_back - theta).abs() < 1e-12);
         if theta > 1e-6 {
-            prop_assert!((axis_back - a.normalize().unwrap()).length() < 1e-9);
+            prop_assert!((axis_back - a.try_normalize().unwrap()).length() < 1e-9);
         }
     }
 
@@ -281,8 +281,8 @@ proptest! {
         prop_assert!((mid - (t * p).midpoint(t * q)).length() < tol(mid));
         let (u, v) = if u + v > 1.0 { (1.0 - u, 1.0 - v) } else { (u, v) };
         let w = [1.0 - u - v, u, v];
-        let inside = t * DPoint3::barycentric(p, q, r, w).unwrap();
-        let mapped = DPoint3::barycentric(t * p, t * q, t * r, w).unwrap();
+        let inside = t * DPoint3::try_barycentric(p, q, r, w).unwrap();
+        let mapped = DPoint3::try_barycentric(t * p, t * q, t * r, w).unwrap();
         prop_assert!((inside - mapped).length() < tol(inside));
     }
 
@@ -297,7 +297,7 @@ proptest! {
 
     #[test]
     fn change_of_frames_round_trips(u1 in vec3(), u2 in vec3(), u3 in vec3(), q0 in point3(), b in vec3()) {
-        let Ok(f) = DFrame::new(u1, u2, u3, q0) else {
+        let Ok(f) = DFrame::try_new(u1, u2, u3, q0) else {
             // Only a (numerically) dependent basis is refused.
             prop_assert!(u1.dot(u2.cross(u3)).abs() <= 1e-12 * u1.length() * u2.length() * u3.length());
             return Ok(());
@@ -315,8 +315,8 @@ proptest! {
     #[test]
     fn dependent_bases_are_refused(u1 in vec3(), u2 in vec3(), s in -3.0..3.0f64, t in -3.0..3.0f64) {
         let u3 = u1 * s + u2 * t;
-        prop_assert_eq!(DBasis3::new(u1, u2, u3).unwrap_err(), Error::DependentBasis);
-        prop_assert_eq!(DBasis3::new(u1, u1 * s, u2).unwrap_err(), Error::DependentBasis);
+        prop_assert_eq!(DBasis3::try_new(u1, u2, u3).unwrap_err(), Error::DependentBasis);
+        prop_assert_eq!(DBasis3::try_new(u1, u1 * s, u2).unwrap_err(), Error::DependentBasis);
     }
 
     #[test]
@@ -324,22 +324,22 @@ proptest! {
                                        u2 in (-10.0..10.0f32, -10.0..10.0f32, -10.0..10.0f32),
                                        s in -3.0..3.0f32, t in -3.0..3.0f32) {
         let (u1, u2) = (Vec3::new(u1.0, u1.1, u1.2), Vec3::new(u2.0, u2.1, u2.2));
-        prop_assert_eq!(frames3d::Basis3::new(u1, u2, u1 * s + u2 * t).unwrap_err(), Error::DependentBasis);
+        prop_assert_eq!(frames3d::Basis3::try_new(u1, u2, u1 * s + u2 * t).unwrap_err(), Error::DependentBasis);
     }
 
     #[test]
     fn quat_f32_matrix_round_trip_near_180(a in (-1.0..1.0f32, -1.0..1.0f32, -1.0..1.0f32), e in 0.0..1e-3f32) {
         let axis = Vec3::new(a.0, a.1, a.2);
         prop_assume!(axis.length() > 1e-2);
-        let q = Quat::from_axis_angle(axis, std::f32::consts::PI - e).unwrap();
-        let back = Quat::from_mat3(q.to_mat3()).unwrap();
+        let q = Quat::try_from_axis_angle(axis, std::f32::consts::PI - e).unwrap();
+        let back = Quat::try_from_mat3(q.to_mat3()).unwrap();
         prop_assert!(relative_eq!(back, q, epsilon = 1e-6) || relative_eq!(back, -q, epsilon = 1e-6));
     }
 
     #[test]
     fn general_inverse_of_random_matrices(cols in prop::array::uniform16(-10.0..10.0f64)) {
         let m = DMat4::from_cols_array(cols);
-        match m.inverse() {
+        match m.try_inverse() {
             Ok(inv) => {
                 let cond = m.to_cols_array().iter().map(|v| v * v).sum::<f64>().sqrt()
                     * inv.to_cols_array().iter().map(|v| v * v).sum::<f64>().sqrt();

@@ -134,7 +134,7 @@ proptest! {
 /// matrices) against the scalar order: columns A·bⱼ for j < 3 and A·b₃ + a₃, each
 /// ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
 fn affine_products_agree<T: frames3d::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
-    let t = |m: [T; 16]| frames3d::Affine::<T>::from_matrix(frames3d::Matrix4::from_cols_array(m));
+    let t = |m: [T; 16]| frames3d::Affine::<T>::try_from_matrix(frames3d::Matrix4::from_cols_array(m));
     let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
     let product = |a: [[T; 4]; 4], b: [[T; 4]; 4]| -> [T; 16] {
         let mut m = [T::ZERO; 16];
@@ -162,8 +162,8 @@ fn affine_products_agree<T: frames3d::Real>(a: [T; 16], b: [T; 16]) -> Result<()
 fn batch_agrees<T: frames3d::Real>(pts: &[[T; 3]], s: T, d: [T; 3]) -> Result<(), TestCaseError> {
     let axis = frames3d::Vector::<T>::new(T::from_f64(1.0), T::from_f64(2.0), T::from_f64(3.0));
     let t = frames3d::Affine::<T>::translation(frames3d::Vector::from_array(d))
-        * frames3d::Affine::<T>::rotation_axis(T::from_f64(0.7), axis).unwrap()
-        * frames3d::Affine::<T>::uniform_scaling(s).unwrap();
+        * frames3d::Affine::<T>::try_from_axis_angle(axis, T::from_f64(0.7)).unwrap()
+        * frames3d::Affine::<T>::try_uniform_scaling(s).unwrap();
     let mut out = vec![[T::ZERO; 3]; pts.len()];
     prop_assert_eq!(t.transform_points(pts, &mut out), pts.len());
     let mut in_place = pts.to_vec();
@@ -197,7 +197,7 @@ proptest! {
     #[test]
     fn inverse_matches_the_scalar_reference(a in prop::array::uniform16(matrix_entry())) {
         let m = Mat4::from_cols_array(a);
-        match (m.inverse(), m.inverse_scalar()) {
+        match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
@@ -216,7 +216,7 @@ proptest! {
         }
         for c in [a.map(f64::from), small, wide] {
             let m = frames3d::DMat4::from_cols_array(c);
-            match (m.inverse(), m.inverse_scalar()) {
+            match (m.try_inverse(), m.inverse_scalar()) {
                 (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
                 (x, y) => prop_assert_eq!(x.err(), y.err()),
             }
@@ -233,7 +233,7 @@ proptest! {
             }
         }
         let m = Mat4::from_cols_array(c);
-        match (m.inverse(), m.inverse_scalar()) {
+        match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
@@ -247,7 +247,7 @@ proptest! {
     #[test]
     fn mat3_inverse_matches_the_scalar_reference(a in prop::array::uniform9(matrix_entry())) {
         let m = Mat3::from_cols_array(a);
-        match (m.inverse(), m.inverse_scalar()) {
+        match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
@@ -263,7 +263,7 @@ proptest! {
     ) {
         let e = if use_ints { ints.map(f64::from) } else { a.map(|v| f64::from(v) * scale) };
         let m = frames3d::DMat3::from_cols_array(e);
-        match (m.inverse(), m.inverse_scalar()) {
+        match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
@@ -273,7 +273,7 @@ proptest! {
     #[test]
     fn mat3_inverse_matches_on_integer_matrices(a in prop::array::uniform9(-3i8..3)) {
         let m = Mat3::from_cols_array(a.map(f32::from));
-        match (m.inverse(), m.inverse_scalar()) {
+        match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
         }
@@ -290,8 +290,8 @@ fn slerp_agrees<T: frames3d::Real>(
     t: T,
     near: T,
 ) -> Result<(), TestCaseError> {
-    let q = |v: [T; 4]| frames3d::Quaternion::new(v[3], v[0], v[1], v[2]);
-    let unit = |v: [T; 4]| q(v).normalize().unwrap_or(frames3d::Quaternion::IDENTITY);
+    let q = |v: [T; 4]| frames3d::Quaternion::from_wxyz(v[3], v[0], v[1], v[2]);
+    let unit = |v: [T; 4]| q(v).try_normalize().unwrap_or(frames3d::Quaternion::IDENTITY);
     let (ua, ub) = (unit(a), unit(b));
     let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
     for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
@@ -328,7 +328,7 @@ fn from_mat3_input<T: frames3d::Real>(
 /// `Quaternion::from_mat3` (the kernel) against `from_mat3_scalar`: the same bits (any NaN
 /// counts as the same) or the same error.
 fn quat_from_mat3_agrees<T: frames3d::Real>(m: frames3d::Matrix3<T>) -> Result<(), TestCaseError> {
-    match (frames3d::Quaternion::from_mat3(m), frames3d::Quaternion::from_mat3_scalar(m)) {
+    match (frames3d::Quaternion::try_from_mat3(m), frames3d::Quaternion::try_from_mat3_scalar(m)) {
         (Ok(g), Ok(e)) => {
             let bits = |q: frames3d::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
             let (g, e) = (bits(g), bits(e));
@@ -367,7 +367,7 @@ proptest! {
     #[test]
     fn affine_inverse_matches_the_scalar_reference(a in affine_f32()) {
         let m = Mat4::from_cols_array(a);
-        match (m.inverse_affine(), m.inverse_affine_scalar()) {
+        match (m.try_inverse_affine(), m.inverse_affine_scalar()) {
             (Ok(g), Ok(e)) => {
                 for (g, e) in g.to_cols_array().iter().zip(&e.to_cols_array()) {
                     prop_assert!(same(*g, *e), "{} vs {}", g, e);
@@ -393,7 +393,7 @@ proptest! {
             e[4 * k + 3] = x;
         }
         let m = frames3d::DMat4::from_cols_array(e);
-        match (m.inverse_affine(), m.inverse_affine_scalar()) {
+        match (m.try_inverse_affine(), m.inverse_affine_scalar()) {
             (Ok(g), Ok(e)) => prop_assert_eq!(g.to_cols_array().map(f64::to_bits), e.to_cols_array().map(f64::to_bits)),
             (g, e) => prop_assert_eq!(g, e),
         }
@@ -425,7 +425,7 @@ proptest! {
     ) {
         // Rotations (every candidate of Shepperd's choice occurs), rotations with noise,
         // reflections, and arbitrary matrices with special values.
-        let r = frames3d::Quat::from_axis_angle(frames3d::Vec3::from_array(axis), angle);
+        let r = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(axis), angle);
         quat_from_mat3_agrees(from_mat3_input(r, noise, raw, 1.0, kind))?;
     }
 
@@ -440,7 +440,7 @@ proptest! {
         scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
         kind in 0u8..5,
     ) {
-        let r = frames3d::DQuat::from_axis_angle(frames3d::DVec3::from_array(axis), angle);
+        let r = frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(axis), angle);
         quat_from_mat3_agrees(from_mat3_input(r, noise, raw.map(|v| f64::from(v) * scale), scale, kind))?;
     }
 
@@ -451,7 +451,7 @@ proptest! {
         p0 in prop::array::uniform3(any_f32()),
     ) {
         let (u, p) = (frames3d::Vec3::from_array(axis), frames3d::Point3::from_array(p0));
-        match (frames3d::Transform::rotation_about(angle, u, p), frames3d::Transform::rotation_about_scalar(angle, u, p)) {
+        match (frames3d::Transform::try_rotation_about(u, angle, p), frames3d::Transform::try_rotation_about_scalar(u, angle, p)) {
             (Ok(g), Ok(e)) => {
                 prop_assert_eq!(bits(g.matrix().to_cols_array()), bits(e.matrix().to_cols_array()));
                 prop_assert_eq!(bits(g.inverse_matrix().to_cols_array()), bits(e.inverse_matrix().to_cols_array()));
@@ -479,7 +479,7 @@ proptest! {
             _ => (plain.0, plain.1, huge),
         };
         let (u, p) = (frames3d::DVec3::from_array(axis), frames3d::DPoint3::from_array(p0));
-        match (frames3d::DTransform::rotation_about(angle, u, p), frames3d::DTransform::rotation_about_scalar(angle, u, p)) {
+        match (frames3d::DTransform::try_rotation_about(u, angle, p), frames3d::DTransform::try_rotation_about_scalar(u, angle, p)) {
             (Ok(g), Ok(e)) => {
                 prop_assert_eq!(g.matrix().to_cols_array().map(f64::to_bits), e.matrix().to_cols_array().map(f64::to_bits));
                 prop_assert_eq!(
@@ -510,7 +510,7 @@ proptest! {
 
     #[test]
     fn quaternion_product_matches_the_scalar_order(a in prop::array::uniform4(any_f32()), b in prop::array::uniform4(any_f32())) {
-        let (p, q) = (frames3d::Quat::new(a[3], a[0], a[1], a[2]), frames3d::Quat::new(b[3], b[0], b[1], b[2]));
+        let (p, q) = (frames3d::Quat::from_wxyz(a[3], a[0], a[1], a[2]), frames3d::Quat::from_wxyz(b[3], b[0], b[1], b[2]));
         let r = p * q;
         let e = [
             p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
@@ -529,8 +529,8 @@ proptest! {
 #[test]
 fn long_batches_match_single_points() {
     let t = frames3d::Transform::translation(frames3d::Vec3::new(0.5, -2.0, 3.0))
-        * frames3d::Transform::rotation_axis(1.1, frames3d::Vec3::new(-1.0, 2.0, 0.5)).unwrap()
-        * frames3d::Transform::scaling(1.5, 0.25, 3.0).unwrap();
+        * frames3d::Transform::try_from_axis_angle(frames3d::Vec3::new(-1.0, 2.0, 0.5), 1.1).unwrap()
+        * frames3d::Transform::try_scaling(1.5, 0.25, 3.0).unwrap();
     let mut s = 0x9e37_79b9_7f4a_7c15u64;
     let mut f = || {
         s ^= s << 13;

@@ -1,5 +1,5 @@
 // Composing A→B with C→D (instead of B→C) does not compile.
-use frames3d::Transform;
+use frames3d::typed::Transform;
 
 enum A {}
 enum B {}
@@ -7,7 +7,7 @@ enum C {}
 enum D {}
 
 fn main() {
-    let ab: Transform<A, B> = Transform::rotation_x(1.0).cast_spaces();
-    let cd: Transform<C, D> = Transform::rotation_y(1.0).cast_spaces();
+    let ab = Transform::<A, B>::rotation_x(1.0);
+    let cd = Transform::<C, D>::rotation_y(1.0);
     let _ = cd * ab;
 }
