@@ -1,5 +1,5 @@
 //! Rotation about an arbitrary axis, three ways: the lecture's alignment product, Rodrigues'
-//! formula, and a unit quaternion. They agree (see the tests); [`Affine::rotation_axis`]
+//! formula, and a unit quaternion. They agree (see the tests); [`Affine::try_from_axis_angle`]
 //! uses Rodrigues.
 //!
 //! ```
@@ -14,7 +14,7 @@
 //! # Ok::<(), frames3d::Error>(())
 //! ```
 //!
-//! [`Affine::rotation_axis`]: crate::Affine::rotation_axis
+//! [`Affine::try_from_axis_angle`]: crate::Affine::try_from_axis_angle
 
 use crate::{Error, Matrix3, Matrix4, Real, Vector};
 
@@ -46,26 +46,13 @@ pub fn try_rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<
     }
     let u = unit_axis(axis)?;
     let (s, c) = angle.sin_cos();
-    Ok(rodrigues_unit(u.to_array(), s, c))
-}
-
-/// Rodrigues' matrix for the unit axis `u` and the sine and cosine of the angle: the
-/// arithmetic of [`rodrigues_matrix`], which `Real::rotation_about` kernels repeat.
-#[inline]
-pub(crate) fn rodrigues_unit<T: Real>(u: [T; 3], s: T, c: T) -> Matrix3<T> {
-    let t = T::ONE - c;
-    let [x, y, z] = u;
-    Matrix3::from_rows([
-        [c + t * x * x, t * x * y - s * z, t * x * z + s * y],
-        [t * x * y + s * z, c + t * y * y, t * y * z - s * x],
-        [t * x * z - s * y, t * y * z + s * x, c + t * z * z],
-    ])
+    Ok(Matrix3 { m: crate::kernels::scalar::rodrigues_unit(u.to_array(), s, c) })
 }
 
 /// Rotates `p` by `angle` radians about the unit vector `v` with the lecture's closing formula,
 /// `p' = (v·p) v + cos θ (v × p) × v + sin θ (v × p)`.
 ///
-/// `v` must be unit length: the formula assumes it (use [`rodrigues_matrix`] or
+/// `v` must be unit length: the formula assumes it (use [`try_rodrigues_matrix`] or
 /// [`Quat::from_axis_angle`](crate::Quaternion::from_axis_angle) for any axis).
 ///
 /// ```

@@ -29,7 +29,7 @@ pub enum Error {
     ZeroScale,
     /// The shear angle's cotangent is infinite (the angle is a multiple of π).
     InfiniteShear,
-    /// The matrix is singular (numerically, see [`Mat4::inverse`](crate::Matrix4::inverse)).
+    /// The matrix is singular (numerically, see [`Mat4::inverse`](crate::Matrix4::try_inverse)).
     Singular,
     /// The matrix is not affine: its last row is not (0, 0, 0, 1).
     NotAffine,

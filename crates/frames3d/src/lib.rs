@@ -41,7 +41,7 @@
 //! form a vector space, and normals transform by the inverse transpose. A point is `(x, y, z, 1)`
 //! in homogeneous coordinates and a vector `(x, y, z, 0)`, which is why a translation moves the
 //! one and not the other. Weighted sums of points are only meaningful as affine combinations:
-//! [`Point::lerp`], [`Point::barycentric`], [`Point::affine_combination`].
+//! [`Point::lerp`], [`Point::try_barycentric`], [`Point::try_affine_combination`].
 //!
 //! ## Typed spaces
 //!
@@ -81,15 +81,16 @@ pub mod axis;
 mod display;
 mod error;
 mod euler;
+mod float;
 mod frame;
+mod kernels;
 mod matrix3;
 mod matrix4;
 mod normal;
 mod point;
 mod projection;
 mod quat;
-mod scalar;
-mod simd;
+mod real;
 pub mod space;
 mod transform;
 pub mod typed;
@@ -99,13 +100,14 @@ mod xyz;
 
 pub use error::Error;
 pub use euler::EulerOrder;
+pub use float::Float;
 pub use frame::{Basis, Basis3, CoordFrame, DBasis3, DFrame, Frame};
 pub use matrix3::{DMat3, Mat3, Matrix3};
 pub use matrix4::{DMat4, Mat4, Matrix4};
 pub use normal::{DNormal3, Normal, Normal3};
 pub use point::{DPoint3, Point, Point3};
 pub use quat::{DQuat, Quat, Quaternion};
-pub use scalar::Real;
+pub use real::Real;
 pub use space::Untyped;
 pub use transform::{Affine, DTransform, ShearAxes, Transform};
 pub use vector::{DVec3, Vec3, Vector};

@@ -3,7 +3,6 @@
 use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::display::write_rows;
-use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
 use crate::{Error, Real, Vector};
 
 /// A 3×3 matrix, stored column-major: `m[col][row]`.
@@ -223,9 +222,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     pub fn determinant(self) -> T {
-        let [c0, c1, c2] = self.m;
-        let c0 = Vector::<T>::from_array(c0);
-        c0.dot(Vector::from_array(c1).cross(Vector::from_array(c2)))
+        crate::kernels::scalar::mat3_determinant(&self.m)
     }
 
     /// The inverse, or [`Error::Singular`].
@@ -262,8 +259,9 @@ impl<T: Real> Matrix3<T> {
         self.try_inverse().unwrap_or(fallback)
     }
 
-    /// The rotation matrix of a quaternion, normalised first (as [`Quaternion::to_mat3`]
-    /// does); the zero quaternion gives the identity.
+    /// The rotation matrix of a unit quaternion: [`Quaternion::to_mat3`](crate::Quaternion::to_mat3),
+    /// glam's `from_quat`. `q` is taken to be unit, as there (normalise first if it may not
+    /// be: [`Quaternion::try_normalize`](crate::Quaternion::try_normalize)).
     ///
     /// ```
     /// use frames3d::{Mat3, Quat};
@@ -273,63 +271,7 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     #[must_use]
     pub fn from_quat(q: crate::Quaternion<T>) -> Self {
-        q.try_normalize().map_or(Self::IDENTITY, |u| u.to_mat3())
-    }
-
-    /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
-    /// against (they agree bit for bit).
-    #[doc(hidden)]
-    #[inline]
-    pub fn inverse_scalar(self) -> Result<Self, Error> {
-        let (adj, det) = self.adjugate_det();
-        match Self::inverse_common(adj, det, &self.m) {
-            Some(inv) => Ok(inv),
-            None => self.inverse_checked(adj, det),
-        }
-    }
-
-    /// The common case of [`inverse_scalar`](Self::inverse_scalar), inlined: the inverse
-    /// when the cheap test passes, which implies that the exact one passes, that 1/det is
-    /// normal and that the inverse is finite (so it is what `inverse_checked` would return),
-    /// else `None`.
-    #[inline(always)]
-    pub(crate) fn inverse_common(adj: Self, det: T, m: &[[T; 3]; 3]) -> Option<Self> {
-        frobenius_regular::<T, 3>(det, sum_of_squares(m)).then(|| adj * (T::ONE / det))
-    }
-
-    /// The common case of [`inverse_scalar`](Self::inverse_scalar) alone; see
-    /// [`inverse_common`](Self::inverse_common).
-    #[inline(always)]
-    pub(crate) fn inverse_fast(self) -> Option<Self> {
-        let (adj, det) = self.adjugate_det();
-        Self::inverse_common(adj, det, &self.m)
-    }
-
-    /// The adjugate and the determinant: the adjugate's rows are the cross products of column
-    /// pairs, the determinant is `c₀ · (c₁ × c₂)`.
-    #[inline(always)]
-    fn adjugate_det(self) -> (Self, T) {
-        let [c0, c1, c2] = self.m.map(Vector::<T>::from_array);
-        let r0 = c1.cross(c2);
-        let det = c0.dot(r0);
-        (Self::from_rows([r0.to_array(), c2.cross(c0).to_array(), c0.cross(c1).to_array()]), det)
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn inverse_checked(self, adj: Self, det: T) -> Result<Self, Error> {
-        if hadamard_singular(det, &self.m) {
-            // Non-finite input always lands here, so it is looked for only here.
-            return Err(if self.is_finite() { Error::Singular } else { Error::NonFinite });
-        }
-        let r = T::ONE / det;
-        let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
-            adj * r
-        } else {
-            // 1/det over- or underflows although the inverse may not: divide instead.
-            Self { m: adj.m.map(|col| col.map(|v| v / det)) }
-        };
-        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
+        q.to_mat3()
     }
 
     /// True if no element is infinite or NaN.

@@ -3,7 +3,6 @@
 use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
 
 use crate::display::write_rows;
-use crate::scalar::{frobenius_regular, hadamard_singular, sum_of_squares};
 use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
 
 /// A 4×4 matrix, stored column-major: `m[col][row]`, the layout OpenGL reads.
@@ -364,12 +363,6 @@ impl<T: Real> Matrix4<T> {
         T::mat4_determinant(&self.m)
     }
 
-    /// [`determinant`](Self::determinant) without the SIMD kernel (the same bits).
-    #[doc(hidden)]
-    pub fn determinant_scalar(self) -> T {
-        Cofactors::new(&self).det
-    }
-
     /// The inverse, or [`Error::Singular`].
     ///
     /// Computed by cofactors (Laplace expansion in 2×2 minors). A matrix counts as singular
@@ -406,8 +399,9 @@ impl<T: Real> Matrix4<T> {
         self.try_inverse().unwrap_or(fallback)
     }
 
-    /// The rotation matrix of a quaternion, normalised first (as [`Quaternion::to_mat4`]
-    /// does); the zero quaternion gives the identity.
+    /// The rotation matrix of a unit quaternion: [`Quaternion::to_mat4`](crate::Quaternion::to_mat4),
+    /// glam's `from_quat`. `q` is taken to be unit, as there (normalise first if it may not
+    /// be: [`Quaternion::try_normalize`](crate::Quaternion::try_normalize)).
     ///
     /// ```
     /// use frames3d::{Mat4, Quat};
@@ -417,40 +411,7 @@ impl<T: Real> Matrix4<T> {
     #[inline]
     #[must_use]
     pub fn from_quat(q: crate::Quaternion<T>) -> Self {
-        q.try_normalize().map_or(Self::IDENTITY, |u| u.to_mat4())
-    }
-
-    /// [`inverse`](Self::inverse) without the SIMD kernel: the reference the kernel is tested
-    /// against (they agree bit for bit).
-    #[doc(hidden)]
-    #[inline]
-    pub fn inverse_scalar(self) -> Result<Self, Error> {
-        let c = Cofactors::new(&self);
-        // The common case. The cheap test implies that the exact one passes, that 1/det is
-        // normal and that the inverse is finite, so this is what `inverse_checked` would
-        // return.
-        if frobenius_regular::<T, 4>(c.det, sum_of_squares(&self.m)) {
-            return Ok(c.adjugate(&self) * (T::ONE / c.det));
-        }
-        self.inverse_checked(&c)
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn inverse_checked(self, c: &Cofactors<T>) -> Result<Self, Error> {
-        if hadamard_singular(c.det, &self.m) {
-            // Non-finite input always lands here, so it is looked for only here.
-            return Err(if self.is_finite() { Error::Singular } else { Error::NonFinite });
-        }
-        let adj = c.adjugate(&self);
-        let r = T::ONE / c.det;
-        let inv = if r.is_finite() && r.abs() >= T::MIN_POSITIVE {
-            adj * r
-        } else {
-            // 1/det over- or underflows although the inverse may not: divide instead.
-            Self { m: adj.m.map(|col| col.map(|v| v / c.det)) }
-        };
-        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
+        q.to_mat4()
     }
 
     /// [`transform_point`](Self::transform_point) for a slice of points `[x, y, z]` into `dst`
@@ -474,11 +435,11 @@ impl<T: Real> Matrix4<T> {
     }
 
     /// The inverse of an affine matrix `[A d; 0 1]`, which is `[A⁻¹ −A⁻¹d; 0 1]`: a 3×3 inverse
-    /// and a product, cheaper than the general [`inverse`](Self::inverse).
+    /// and a product, cheaper than the general [`try_inverse`](Self::try_inverse).
     ///
     /// Errors: [`Error::NonFinite`] for infinite or NaN elements, [`Error::NotAffine`] unless
     /// the last row is exactly `(0, 0, 0, 1)`, [`Error::Singular`] when `A` is singular by the
-    /// bound of [`Matrix3::inverse`], [`Error::Overflow`] when the inverse is not representable.
+    /// bound of [`Matrix3::try_inverse`], [`Error::Overflow`] when the inverse is not representable.
     ///
     /// ```
     /// use frames3d::{Error, Mat4, Vec3};
@@ -490,43 +451,6 @@ impl<T: Real> Matrix4<T> {
     #[inline]
     pub fn try_inverse_affine(self) -> Result<Self, Error> {
         T::mat4_affine_inverse(self.m).map(|m| Self { m })
-    }
-
-    /// [`inverse_affine`](Self::inverse_affine) without the SIMD kernel: the reference the
-    /// kernel is tested against (they agree bit for bit).
-    #[doc(hidden)]
-    #[inline]
-    pub fn inverse_affine_scalar(self) -> Result<Self, Error> {
-        // The common case first, with no test it does not need: an exact last row, a 3×3 part
-        // that passes the cheap test of `Matrix3::inverse_scalar` (so finite, with a finite
-        // inverse) and a finite translation (so the input's is finite too) give what the
-        // checks below would.
-        if self.is_affine()
-            && let Some(a) = self.to_mat3().inverse_fast()
-        {
-            let t = Vector::ZERO - a * self.translation_part();
-            if t.is_finite() {
-                return Ok(Self::from_mat3_translation(a, t));
-            }
-        }
-        self.inverse_affine_checked()
-    }
-
-    /// [`inverse_affine_scalar`](Self::inverse_affine_scalar) for the matrices its common case
-    /// does not take: every check, in the documented order.
-    #[cold]
-    #[inline(never)]
-    fn inverse_affine_checked(self) -> Result<Self, Error> {
-        if !self.is_finite() {
-            return Err(Error::NonFinite);
-        }
-        if !self.is_affine() {
-            return Err(Error::NotAffine);
-        }
-        let a = self.to_mat3().inverse_scalar()?;
-        // 0 − A⁻¹d rather than −(A⁻¹d): a zero component comes out +0, not −0.
-        let inv = Self::from_mat3_translation(a, Vector::ZERO - a * self.translation_part());
-        if inv.is_finite() { Ok(inv) } else { Err(Error::Overflow) }
     }
 
     /// `M p` for a point, assuming `M` is affine (the last row is ignored).
@@ -586,71 +510,6 @@ impl<T: Real> Matrix4<T> {
     #[inline]
     pub fn cast<U: Real>(self) -> Matrix4<U> {
         Matrix4 { m: self.m.map(|c| c.map(|v| U::from_f64(v.to_f64()))) }
-    }
-}
-
-/// The 2×2 minors of rows 0–1 (`s`) and rows 2–3 (`c`), from which the determinant and the
-/// adjugate follow.
-pub(crate) struct Cofactors<T> {
-    pub(crate) s: [T; 6],
-    pub(crate) c: [T; 6],
-    pub(crate) det: T,
-}
-
-impl<T: Real> Cofactors<T> {
-    #[inline]
-    pub(crate) fn new(m: &Matrix4<T>) -> Self {
-        let a = |r: usize, c: usize| m.m[c][r];
-        let s = [
-            a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1),
-            a(0, 0) * a(1, 2) - a(1, 0) * a(0, 2),
-            a(0, 0) * a(1, 3) - a(1, 0) * a(0, 3),
-            a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2),
-            a(0, 1) * a(1, 3) - a(1, 1) * a(0, 3),
-            a(0, 2) * a(1, 3) - a(1, 2) * a(0, 3),
-        ];
-        let c = [
-            a(2, 0) * a(3, 1) - a(3, 0) * a(2, 1),
-            a(2, 0) * a(3, 2) - a(3, 0) * a(2, 2),
-            a(2, 0) * a(3, 3) - a(3, 0) * a(2, 3),
-            a(2, 1) * a(3, 2) - a(3, 1) * a(2, 2),
-            a(2, 1) * a(3, 3) - a(3, 1) * a(2, 3),
-            a(2, 2) * a(3, 3) - a(3, 2) * a(2, 3),
-        ];
-        let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
-        Self { s, c, det }
-    }
-
-    #[inline]
-    fn adjugate(&self, m: &Matrix4<T>) -> Matrix4<T> {
-        let a = |r: usize, c: usize| m.m[c][r];
-        let (s, c) = (&self.s, &self.c);
-        Matrix4::from_rows([
-            [
-                a(1, 1) * c[5] - a(1, 2) * c[4] + a(1, 3) * c[3],
-                -a(0, 1) * c[5] + a(0, 2) * c[4] - a(0, 3) * c[3],
-                a(3, 1) * s[5] - a(3, 2) * s[4] + a(3, 3) * s[3],
-                -a(2, 1) * s[5] + a(2, 2) * s[4] - a(2, 3) * s[3],
-            ],
-            [
-                -a(1, 0) * c[5] + a(1, 2) * c[2] - a(1, 3) * c[1],
-                a(0, 0) * c[5] - a(0, 2) * c[2] + a(0, 3) * c[1],
-                -a(3, 0) * s[5] + a(3, 2) * s[2] - a(3, 3) * s[1],
-                a(2, 0) * s[5] - a(2, 2) * s[2] + a(2, 3) * s[1],
-            ],
-            [
-                a(1, 0) * c[4] - a(1, 1) * c[2] + a(1, 3) * c[0],
-                -a(0, 0) * c[4] + a(0, 1) * c[2] - a(0, 3) * c[0],
-                a(3, 0) * s[4] - a(3, 1) * s[2] + a(3, 3) * s[0],
-                -a(2, 0) * s[4] + a(2, 1) * s[2] - a(2, 3) * s[0],
-            ],
-            [
-                -a(1, 0) * c[3] + a(1, 1) * c[1] - a(1, 2) * c[0],
-                a(0, 0) * c[3] - a(0, 1) * c[1] + a(0, 2) * c[0],
-                -a(3, 0) * s[3] + a(3, 1) * s[1] - a(3, 2) * s[0],
-                a(2, 0) * s[3] - a(2, 1) * s[1] + a(2, 2) * s[0],
-            ],
-        ])
     }
 }
 

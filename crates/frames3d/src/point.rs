@@ -12,8 +12,8 @@ use crate::{Error, Real, Untyped, Vector, Vector4};
 /// The algebra is the affine one of the lecture: `point − point = vector`,
 /// `point ± vector = point`, and `point + point` does not compile. Weighted sums of points are
 /// meaningful only when the weights sum to 1; they are the explicit operations
-/// [`lerp`](Self::lerp), [`midpoint`](Self::midpoint), [`barycentric`](Self::barycentric) and
-/// [`affine_combination`](Self::affine_combination).
+/// [`lerp`](Self::lerp), [`midpoint`](Self::midpoint), [`try_barycentric`](Self::try_barycentric) and
+/// [`try_affine_combination`](Self::try_affine_combination).
 ///
 /// Use the aliases [`Point3`] (`f32`) and [`DPoint3`] (`f64`).
 ///

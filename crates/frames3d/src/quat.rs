@@ -394,7 +394,7 @@ impl<T: Real> Quaternion<T> {
     ///
     /// Evaluated as `v + 2w (u × v) + 2 u × (u × v)` (`u` the vector part), which equals the
     /// sandwich product for unit `q` at a third of its cost. For a quaternion that is not unit,
-    /// use [`sandwich`](Self::sandwich) or normalise first.
+    /// use [`try_sandwich`](Self::try_sandwich) or normalise first.
     ///
     /// ```
     /// use frames3d::{Quat, Vec3};
@@ -503,46 +503,8 @@ impl<T: Real> Quaternion<T> {
         Ok(Self::from_wxyz(w, x, y, z))
     }
 
-    /// [`from_mat3`](Self::from_mat3) without the SIMD kernel: the reference the kernel is
-    /// tested against (they agree bit for bit, errors included).
-    #[doc(hidden)]
-    #[inline]
-    pub fn try_from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error> {
-        let det = m.determinant();
-        // Any non-finite element makes the determinant or the quaternion below non-finite,
-        // so finiteness is only checked on the error paths (here and in `normalize`).
-        if det.is_nan() || det <= T::ZERO {
-            return Err(if m.is_finite() { Error::NotRotation } else { Error::NonFinite });
-        }
-        let a = |r: usize, c: usize| m.m[c][r];
-        let (m00, m11, m22) = (a(0, 0), a(1, 1), a(2, 2));
-        let trace = m00 + m11 + m22;
-        let one = T::ONE;
-        // Each candidate is 4·(largest component)·q, so one normalisation finishes it (and the
-        // square root of that term is never needed).
-        let (d21, d02, d10) = (a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
-        let (s01, s02, s12) = (a(0, 1) + a(1, 0), a(0, 2) + a(2, 0), a(1, 2) + a(2, 1));
-        let q = if trace > m00 && trace > m11 && trace > m22 {
-            Self::from_wxyz(one + trace, d21, d02, d10)
-        } else if m00 >= m11 && m00 >= m22 {
-            Self::from_wxyz(d21, one + m00 - m11 - m22, s01, s02)
-        } else if m11 >= m22 {
-            Self::from_wxyz(d02, s01, one + m11 - m00 - m22, s12)
-        } else {
-            Self::from_wxyz(d10, s02, s12, one + m22 - m00 - m11)
-        };
-        // w ≥ 0 (+0 too) and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r). The
-        // sign by bits, not a branch: which candidate won is as good as random.
-        let sign = one.copysign(q.w);
-        let n2 = q.length_squared();
-        if n2.is_positive_normal() {
-            return Ok(q * (sign / n2.sqrt()));
-        }
-        (q * sign).try_normalize()
-    }
-
     /// The unit quaternion of the rotation part (upper-left 3×3) of `m`; see
-    /// [`from_mat3`](Self::from_mat3).
+    /// [`try_from_mat3`](Self::try_from_mat3).
     ///
     /// ```
     /// use frames3d::{Mat4, Quat};
@@ -602,25 +564,6 @@ impl<T: Real> Quaternion<T> {
         Self::from_wxyz(w, x, y, z)
     }
 
-    /// [`slerp`](Self::slerp) without the SIMD kernel: the reference the kernel is tested
-    /// against (they agree bit for bit).
-    #[doc(hidden)]
-    #[inline]
-    pub fn slerp_scalar(self, b: Self, t: T) -> Self {
-        // The shorter arc uses s·b with s = ±1 such that |a − s·b| ≤ |a + s·b| (the sign of
-        // a·b, as |a + b|² − |a − b|² = 4a·b): the two lengths, their order and s come straight
-        // from |a ∓ b|², with no dot product before them and no branch (which way is as good
-        // as random).
-        let (lm, lp) = ((self - b).length_squared(), (self + b).length_squared());
-        let theta = T::TWO * half_angle(lm.min(lp), lm.max(lp));
-        // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ; the common 1/sinc θ is left to the final
-        // normalisation, which removes any common factor.
-        let wa = (T::ONE - t) * sinc((T::ONE - t) * theta);
-        let wb = t * sinc(t * theta) * T::ONE.copysign(lp - lm);
-        let q = self * wa + b * wb;
-        q * (T::ONE / q.length())
-    }
-
     /// Converted to another precision.
     ///
     /// ```
@@ -631,144 +574,6 @@ impl<T: Real> Quaternion<T> {
         let c = |v: T| U::from_f64(v.to_f64());
         Quaternion::from_wxyz(c(self.w), c(self.x), c(self.y), c(self.z))
     }
-}
-
-/// `atan(√s)/√s ≈ P(s)` on `[0, 1.02·tan²(π/8)]`, lowest degree first.
-const P: [f64; 7] = [
-    0.999_999_999_975_420_3,
-    -0.333_333_319_547_472_9,
-    0.199_998_729_501_029_5,
-    -0.142_812_884_865_148_76,
-    0.110_367_936_365_723_77,
-    -0.084_354_210_306_453_85,
-    0.046_638_979_041_309_22,
-];
-/// tan(π/8) = √2 − 1.
-const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
-
-/// `atan2(√y2, √x2)` for `0 ≤ y2 ≲ x2`, the half angle slerp needs (in `[0, π/4]`, a little
-/// more when rounding makes `y2` exceed `x2`), from the two squared lengths.
-///
-/// Evaluated in `f64`, after both square roots (for `f32`, exact enough that the lengths are
-/// not rounded to `f32` first). `f32`: one reduction, `atan z = π/4 + atan((z − 1)/(z + 1))`
-/// for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`, where `atan u = u·P(u²)` with `P` the
-/// degree-6 interpolant of `atan(√s)/√s` at Chebyshev nodes on `s ∈ [0, 1.02·tan²(π/8)]`
-/// (error below 1e-11, far under an `f32` ulp; [`atan_octant`]). `f64`: its own reduction and
-/// polynomial ([`atan_octant_f64`], within 1.5 ulps, at a fraction of the time of the
-/// platform's `atan2`). Zeros, infinities and NaN go to `atan2`.
-#[inline]
-fn half_angle<T: Real>(y2: T, x2: T) -> T {
-    if !(x2.is_positive_normal() && y2 < T::INFINITY) {
-        return y2.sqrt().atan2(x2.sqrt());
-    }
-    let (y, x) = (y2.to_f64().sqrt(), x2.to_f64().sqrt());
-    T::from_f64(if T::EPSILON > T::from_f64(1e-10) { atan_octant(y, x) } else { atan_octant_f64(y, x) })
-}
-
-/// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
-#[inline]
-pub(crate) fn atan_octant(y: f64, x: f64) -> f64 {
-    // The reduction selected by arithmetic with k ∈ {0, 1}, not a branch: which side of π/8
-    // an angle falls is as good as random, and a mispredicted branch this deep in slerp's
-    // chain throws away much work. y − 0·x and x + 0·y are y and x exactly.
-    let k = f64::from(u8::from(y > TAN_PI_8 * x));
-    let u = (y - k * x) / (x + k * y);
-    k * core::f64::consts::FRAC_PI_4 + u * estrin(&P, u * u)
-}
-
-/// `(atan(√s)/√s − 1)/s ≈ Q(s)` on `[0, 1/4]`, lowest degree first: the degree-11
-/// interpolant at Chebyshev nodes, fitted in 60-digit arithmetic and rounded to `f64`
-/// (`scripts/atan_fit.py`); its error in `atan u = u + u·s·Q(s)` is below 1.5e-17 relative.
-const Q: [f64; 12] = [
-    -0.333_333_333_333_333_26,
-    0.199_999_999_999_916,
-    -0.142_857_142_841_062_85,
-    0.111_111_109_901_395_33,
-    -0.090_909_043_703_113_48,
-    0.076_921_984_512_579_41,
-    -0.066_650_528_567_940_13,
-    0.058_664_967_492_257_074,
-    -0.051_575_162_255_529_72,
-    0.042_835_787_055_734_22,
-    -0.028_953_521_232_526_25,
-    0.011_152_908_092_096_216,
-];
-
-/// `atan(y/x)` for finite `y ≥ 0`, `x > 0`, `y ≲ x`, in `f64`: within 1.5 ulps of the exact
-/// value (worst 1.48 over 200,000 arguments, `scripts/atan_fit.py`), by one division and a
-/// polynomial, in place of the platform's `atan2` (25 ns a call here). Above `z = y/x = 1/2`,
-/// `atan z = π/4 + atan((y − x)/(x + y))` (the difference exact there, by Sterbenz's lemma),
-/// which leaves `u ∈ [−1/3, 1/2]`; then `u + u·s·Q(s)`, the leading term exact, and `π/4` in
-/// two parts so that the constant adds no rounding of its own.
-#[inline]
-pub(crate) fn atan_octant_f64(y: f64, x: f64) -> f64 {
-    // π/4 − FRAC_PI_4, the part of π/4 that FRAC_PI_4 rounds off.
-    const PI_4_LO: f64 = 3.061_616_997_868_383e-17;
-    // As in `atan_octant`, the reduction by arithmetic with k ∈ {0, 1}, not a branch.
-    let k = f64::from(u8::from(y > 0.5 * x));
-    let u = (y - k * x) / (x + k * y);
-    let s = u * u;
-    k * core::f64::consts::FRAC_PI_4 + (u + (u * s * estrin(&Q, s) + k * PI_4_LO))
-}
-
-/// (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x² (the first eight for `f32`).
-pub(crate) const SINC: [f64; 12] = [
-    1.0,
-    -1.0 / 6.0,
-    1.0 / 120.0,
-    -1.0 / 5040.0,
-    1.0 / 362_880.0,
-    -1.0 / 39_916_800.0,
-    1.0 / 6_227_020_800.0,
-    -1.0 / 1_307_674_368_000.0,
-    1.0 / 355_687_428_096_000.0,
-    -1.0 / 121_645_100_408_832_000.0,
-    1.0 / 51_090_942_171_709_440_000.0,
-    -1.0 / 25_852_016_738_884_976_640_000.0,
-];
-
-/// `sin(x)/x`, accurate near 0.
-#[inline]
-fn sinc<T: Real>(x: T) -> T {
-    // On |x| ≤ π/2 (every angle slerp meets for t in [0, 1]) the first dropped term is below
-    // 4e-12 with 8 terms (f32) and 4e-21 with 12 (f64): the series is exact to rounding, and a
-    // polynomial is far cheaper than `sin` (in f32 by Estrin's scheme, for its short chain).
-    if x.abs() <= T::from_f64(core::f64::consts::FRAC_PI_2) {
-        let x2 = x * x;
-        if T::EPSILON > T::from_f64(1e-10) {
-            estrin(&core::array::from_fn::<f64, 8, _>(|i| SINC[i]), x2)
-        } else {
-            estrin(&SINC, x2)
-        }
-    } else {
-        x.sin() / x
-    }
-}
-
-/// `c₀ + c₁x + c₂x² + …` by Estrin's scheme: pairs `cᵢ + cᵢ₊₁x`, then pairs of those with
-/// `x²`, then with `x⁴` and `x⁸`, so the chain of dependent operations is three deep for up to
-/// eight coefficients and four for up to sixteen (Horner's would be eight or sixteen; these
-/// polynomials sit on slerp's critical path). Written out, not looped, so that it compiles to
-/// straight-line code. `N ≤ 16`.
-#[inline(always)]
-fn estrin<T: Real, const N: usize>(c: &[f64; N], x: T) -> T {
-    const { assert!(N >= 1 && N <= 16) };
-    // Terms past the end are left out, not added as zeros: `0·x` is not foldable (it is NaN
-    // for an infinite x), so the compiler would keep them. Called only with i < N.
-    let k = |i: usize| T::from_f64(c[i]);
-    let pair = |i: usize| if i + 1 < N { k(i) + k(i + 1) * x } else { k(i) };
-    let x2 = x * x;
-    let quad = |i: usize| if i + 2 < N { pair(i) + pair(i + 2) * x2 } else { pair(i) };
-    if N <= 4 {
-        return quad(0);
-    }
-    let x4 = x2 * x2;
-    let lo = quad(0) + quad(4) * x4;
-    if N <= 8 {
-        return lo;
-    }
-    let hi = if N > 12 { quad(8) + quad(12) * x4 } else { quad(8) };
-    lo + hi * (x4 * x4)
 }
 
 impl<T: Real> Default for Quaternion<T> {
@@ -831,59 +636,5 @@ impl<T: Real, S> Mul<Vector<T, S>> for Quaternion<T> {
     #[inline]
     fn mul(self, v: Vector<T, S>) -> Vector<T, S> {
         self.rotate_vector(v)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The polynomial against `atan2` in `f64` over the whole octant and a little past it.
-    #[test]
-    fn the_octant_arctangent_is_within_1e_11() {
-        let mut worst = 0.0f64;
-        for i in 0..=200_000 {
-            let z = 1.05 * f64::from(i) / 200_000.0;
-            for x in [1.0, 3.7e-3, 2.9e4] {
-                worst = worst.max((atan_octant(z * x, x) - (z * x).atan2(x)).abs());
-            }
-        }
-        assert!(worst < 1e-11, "{worst}");
-        // Zeros, infinities and NaN take atan2's values.
-        assert_eq!(half_angle(0.0f32, 0.0), 0.0);
-        assert_eq!(half_angle(f32::INFINITY, f32::INFINITY), core::f32::consts::FRAC_PI_4);
-        assert!(half_angle(f32::NAN, 1.0).is_nan());
-        assert_eq!(half_angle(0.25f32, 1.0), 0.5f32.atan2(1.0));
-        assert_eq!(half_angle(0.0f64, 0.0), 0.0);
-        assert_eq!(half_angle(f64::INFINITY, f64::INFINITY), core::f64::consts::FRAC_PI_4);
-        assert!(half_angle(1.0, f64::NAN).is_nan());
-    }
-
-    /// The f64 polynomial against `atan2` over the octant and a little past it, at scales from
-    /// 2⁻⁶⁰ to 2⁶⁰: within 1.5 ulps (measured 1.00; against the exact arctangent, worst 1.48
-    /// ulps by `scripts/atan_fit.py`).
-    #[test]
-    fn the_f64_octant_arctangent_is_within_one_and_a_half_ulps() {
-        let mut worst = 0.0f64;
-        let mut s = 1u64;
-        for i in 0..=400_000u32 {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            let z = 1.02
-                * if i % 2 == 0 { f64::from(i) / 400_000.0 } else { (s >> 11) as f64 / (1u64 << 53) as f64 };
-            let x = 2f64.powi((s % 121) as i32 - 60);
-            let (got, want) = (atan_octant_f64(z * x, x), (z * x).atan2(x));
-            if want > 0.0 {
-                worst = worst.max((got - want).abs() / ulp(want));
-            }
-        }
-        println!("f64 octant arctangent: worst {worst:.2} ulps from atan2");
-        assert!(worst <= 1.5, "{worst} ulps");
-        assert_eq!(half_angle(0.25f64, 1.0), 0.463_647_609_000_806_15); // atan(1/2), 0.59 ulps off
-    }
-
-    fn ulp(v: f64) -> f64 {
-        f64::from_bits(v.to_bits() + 1) - v
     }
 }

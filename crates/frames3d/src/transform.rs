@@ -12,7 +12,7 @@ use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, V
 /// its inverse side by side. Each elementary constructor knows its exact inverse — `T(−d)`,
 /// `Rᵀ`, `S(1/β)`, `Hx(−θ)` — and composition multiplies the inverses in reverse order, so
 /// [`inverse`](Self::inverse) is free and never goes through a general 4×4 inversion (that is
-/// there too: [`from_matrix`](Self::from_matrix)).
+/// there too: [`try_from_matrix`](Self::try_from_matrix)).
 ///
 /// It applies to points (`w = 1`), vectors (`w = 0`, no translation) and normals (by the
 /// inverse transpose). Composition reads like the lecture: in `a * b`, `b` acts first.
@@ -427,56 +427,16 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn try_rotation_about(axis: Vector<T, Dst>, angle: T, p0: Point<T, Dst>) -> Result<Self, Error> {
-        Self::rotation_about_by(axis, angle, p0, T::rotation_about)
-    }
-
-    /// [`try_rotation_about`](Self::try_rotation_about) without the SIMD kernel: the reference the
-    /// kernel is tested against (they agree bit for bit, errors included).
-    #[doc(hidden)]
-    #[inline]
-    pub fn try_rotation_about_scalar(
-        axis: Vector<T, Dst>,
-        angle: T,
-        p0: Point<T, Dst>,
-    ) -> Result<Self, Error> {
-        Self::rotation_about_by(axis, angle, p0, rotation_about_parts)
-    }
-
-    /// The checks, the unit axis and the sine and cosine, then `parts` for the matrices.
-    #[inline(always)]
-    fn rotation_about_by(
-        axis: Vector<T, Dst>,
-        angle: T,
-        p0: Point<T, Dst>,
-        parts: impl FnOnce([T; 3], T, T, [T; 3]) -> Option<[[[T; 4]; 4]; 2]>,
-    ) -> Result<Self, Error> {
         if !(p0.is_finite() && angle.is_finite()) {
             return Err(Error::NonFinite);
         }
         let u = crate::axis::unit_axis(axis)?;
         let (s, c) = angle.sin_cos();
-        match parts(u.to_array(), s, c, p0.to_array()) {
+        match T::rotation_about(u.to_array(), s, c, p0.to_array()) {
             Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
             None => Err(Error::Overflow),
         }
     }
-}
-
-/// The scalar code of `Real::rotation_about`: `[[R | d − R d], [Rᵀ | d − Rᵀd]]` with Rodrigues'
-/// `R` for the unit axis `u` and the sine and cosine `s`, `c`; `None` when a translation
-/// overflows.
-#[inline]
-pub(crate) fn rotation_about_parts<T: Real>(u: [T; 3], s: T, c: T, d: [T; 3]) -> Option<[[[T; 4]; 4]; 2]> {
-    let r = crate::axis::rodrigues_unit(u, s, c);
-    let rt = r.transpose();
-    let d = Vector::<T>::from_array(d);
-    let (t, ti) = (d - r * d, d - rt * d);
-    // R is finite (a unit axis, the sine and cosine of a finite angle): only the
-    // translations can overflow, so only they are checked.
-    if !(t.is_finite() && ti.is_finite()) {
-        return None;
-    }
-    Some([Matrix4::from_mat3_translation(r, t).m, Matrix4::from_mat3_translation(rt, ti).m])
 }
 
 impl<T: Real, Src, Dst> Affine<T, Src, Dst> {

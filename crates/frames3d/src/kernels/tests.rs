@@ -1,28 +1,91 @@
-//! The SIMD kernels agree with the scalar arithmetic bit for bit: same operations, same
-//! order. (On targets without the SSE2 kernels this tests the scalar code against itself.)
+//! The SIMD kernels agree with the scalar reference bit for bit: same operations, same order.
+//! (On targets without the SSE2 kernels, and with `scalar-math`, this tests the scalar code
+//! against itself; the rest of the suite then checks it against the oracles.)
 
-use frames3d::{Mat3, Mat4};
 use proptest::prelude::*;
 
-fn scalar_mul_vec4<T: frames3d::Real>(m: &[[T; 4]; 4], v: [T; 4]) -> [T; 4] {
+use super::scalar;
+use crate::{Affine, Error, Mat3, Mat4, Matrix3, Matrix4, Point, Quaternion, Real, Vector};
+
+/// The scalar reference in the types' own terms, so that each test reads `kernel` against
+/// `reference` side by side.
+trait Reference: Sized {
+    fn inverse_scalar(self) -> Result<Self, Error>;
+}
+
+impl<T: Real> Reference for Matrix3<T> {
+    fn inverse_scalar(self) -> Result<Self, Error> {
+        scalar::mat3_inverse(self.m).map(|m| Matrix3 { m })
+    }
+}
+
+impl<T: Real> Reference for Matrix4<T> {
+    fn inverse_scalar(self) -> Result<Self, Error> {
+        scalar::mat4_inverse(self.m).map(|m| Matrix4 { m })
+    }
+}
+
+trait Reference4<T> {
+    fn inverse_affine_scalar(self) -> Result<Matrix4<T>, Error>;
+    fn determinant_scalar(self) -> T;
+}
+
+impl<T: Real> Reference4<T> for Matrix4<T> {
+    fn inverse_affine_scalar(self) -> Result<Self, Error> {
+        scalar::mat4_affine_inverse(self.m).map(|m| Matrix4 { m })
+    }
+    fn determinant_scalar(self) -> T {
+        scalar::mat4_determinant(&self.m)
+    }
+}
+
+trait QuatReference<T>: Sized {
+    fn slerp_scalar(self, b: Self, t: T) -> Self;
+    fn try_from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error>;
+}
+
+impl<T: Real> QuatReference<T> for Quaternion<T> {
+    fn slerp_scalar(self, b: Self, t: T) -> Self {
+        Quaternion::from_array(scalar::quat_slerp(self.to_array(), b.to_array(), t))
+    }
+    fn try_from_mat3_scalar(m: Matrix3<T>) -> Result<Self, Error> {
+        scalar::quat_from_mat3(m.m).map(Quaternion::from_array)
+    }
+}
+
+/// `Affine::try_rotation_about` on the scalar reference: the same checks, then
+/// `scalar::rotation_about` for the matrices.
+fn rotation_about_scalar<T: Real>(axis: Vector<T>, angle: T, p0: Point<T>) -> Result<Affine<T>, Error> {
+    if !(p0.is_finite() && angle.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    let u = crate::axis::unit_axis(axis)?;
+    let (s, c) = angle.sin_cos();
+    match scalar::rotation_about(u.to_array(), s, c, p0.to_array()) {
+        Some([m, inv]) => Ok(Affine::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
+        None => Err(Error::Overflow),
+    }
+}
+
+fn scalar_mul_vec4<T: crate::Real>(m: &[[T; 4]; 4], v: [T; 4]) -> [T; 4] {
     core::array::from_fn(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2] + m[3][i] * v[3])
 }
 
 /// The same bits, or both NaN (payloads may differ), in either precision.
-fn same_bits<T: frames3d::Real>(g: T, e: T) -> bool {
+fn same_bits<T: crate::Real>(g: T, e: T) -> bool {
     g.to_f64().to_bits() == e.to_f64().to_bits() || (g.is_nan() && e.is_nan())
 }
 
 /// `Matrix4 * Matrix4` and `Matrix4 * Vector4` (the kernels) against the scalar order.
-fn products_agree<T: frames3d::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
-    let (ma, mb) = (frames3d::Matrix4::from_cols_array(a), frames3d::Matrix4::from_cols_array(b));
+fn products_agree<T: crate::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
+    let (ma, mb) = (crate::Matrix4::from_cols_array(a), crate::Matrix4::from_cols_array(b));
     let expected: [[T; 4]; 4] = mb.m.map(|col| scalar_mul_vec4(&ma.m, col));
     let got = (ma * mb).m;
     for (g, e) in got.iter().flatten().zip(expected.iter().flatten()) {
         prop_assert!(same_bits(*g, *e), "{:?} vs {:?}", g, e);
     }
     let v = [b[0], b[5], b[10], b[15]];
-    let got = (ma * frames3d::Vector4::from_array(v)).to_array();
+    let got = (ma * crate::Vector4::from_array(v)).to_array();
     let expected = scalar_mul_vec4(&ma.m, v);
     for (g, e) in got.iter().zip(&expected) {
         prop_assert!(same_bits(*g, *e), "{:?} vs {:?}", g, e);
@@ -63,8 +126,8 @@ proptest! {
         let c = m.m;
         let point: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2] + c[3][i]);
         let vector: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2]);
-        let got_p = m.transform_point(frames3d::Point3::from_array(p)).to_array();
-        let got_v = m.transform_vector(frames3d::Vec3::from_array(p)).to_array();
+        let got_p = m.transform_point(crate::Point3::from_array(p)).to_array();
+        let got_v = m.transform_vector(crate::Vec3::from_array(p)).to_array();
         for (g, e) in got_p.iter().zip(&point).chain(got_v.iter().zip(&vector)) {
             prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
         }
@@ -72,7 +135,7 @@ proptest! {
 
     #[test]
     fn vector_division_matches_the_scalar_quotients(v in prop::array::uniform3(any_f32()), d in any_f32()) {
-        let got = (frames3d::Vec3::from_array(v) / d).to_array();
+        let got = (crate::Vec3::from_array(v) / d).to_array();
         for (g, e) in got.iter().zip(v.map(|c| c / d)) {
             prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
         }
@@ -133,8 +196,8 @@ proptest! {
 /// Composition of transforms (the affine-product kernel's one user: it multiplies both
 /// matrices) against the scalar order: columns A·bⱼ for j < 3 and A·b₃ + a₃, each
 /// ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
-fn affine_products_agree<T: frames3d::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
-    let t = |m: [T; 16]| frames3d::Affine::<T>::try_from_matrix(frames3d::Matrix4::from_cols_array(m));
+fn affine_products_agree<T: crate::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
+    let t = |m: [T; 16]| crate::Affine::<T>::try_from_matrix(crate::Matrix4::from_cols_array(m));
     let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
     let product = |a: [[T; 4]; 4], b: [[T; 4]; 4]| -> [T; 16] {
         let mut m = [T::ZERO; 16];
@@ -159,18 +222,18 @@ fn affine_products_agree<T: frames3d::Real>(a: [T; 16], b: [T; 16]) -> Result<()
 
 /// `transform_points` and `transform_points_in_place` against single points, bit for bit (any
 /// NaN counts as the same), for a translation · rotation · scaling.
-fn batch_agrees<T: frames3d::Real>(pts: &[[T; 3]], s: T, d: [T; 3]) -> Result<(), TestCaseError> {
-    let axis = frames3d::Vector::<T>::new(T::from_f64(1.0), T::from_f64(2.0), T::from_f64(3.0));
-    let t = frames3d::Affine::<T>::translation(frames3d::Vector::from_array(d))
-        * frames3d::Affine::<T>::try_from_axis_angle(axis, T::from_f64(0.7)).unwrap()
-        * frames3d::Affine::<T>::try_uniform_scaling(s).unwrap();
+fn batch_agrees<T: crate::Real>(pts: &[[T; 3]], s: T, d: [T; 3]) -> Result<(), TestCaseError> {
+    let axis = crate::Vector::<T>::new(T::from_f64(1.0), T::from_f64(2.0), T::from_f64(3.0));
+    let t = crate::Affine::<T>::translation(crate::Vector::from_array(d))
+        * crate::Affine::<T>::try_from_axis_angle(axis, T::from_f64(0.7)).unwrap()
+        * crate::Affine::<T>::try_uniform_scaling(s).unwrap();
     let mut out = vec![[T::ZERO; 3]; pts.len()];
     prop_assert_eq!(t.transform_points(pts, &mut out), pts.len());
     let mut in_place = pts.to_vec();
     t.transform_points_in_place(&mut in_place);
     let same = |a: T, b: T| a.to_f64().to_bits() == b.to_f64().to_bits() || (a.is_nan() && b.is_nan());
     for ((p, o), q) in pts.iter().zip(&out).zip(&in_place) {
-        let single = (t * frames3d::Point::<T>::from_array(*p)).to_array();
+        let single = (t * crate::Point::<T>::from_array(*p)).to_array();
         for k in 0..3 {
             prop_assert!(
                 same(single[k], o[k]) && same(single[k], q[k]),
@@ -215,7 +278,7 @@ proptest! {
             }
         }
         for c in [a.map(f64::from), small, wide] {
-            let m = frames3d::DMat4::from_cols_array(c);
+            let m = crate::DMat4::from_cols_array(c);
             match (m.try_inverse(), m.inverse_scalar()) {
                 (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
                 (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -262,7 +325,7 @@ proptest! {
         use_ints in any::<bool>(),
     ) {
         let e = if use_ints { ints.map(f64::from) } else { a.map(|v| f64::from(v) * scale) };
-        let m = frames3d::DMat3::from_cols_array(e);
+        let m = crate::DMat3::from_cols_array(e);
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -283,20 +346,20 @@ proptest! {
 /// `Quaternion::slerp` (the kernel) against `slerp_scalar`, the same bits (any NaN counts as
 /// the same): unit pairs at any angle, nearly equal and nearly opposite ones, and raw
 /// components.
-fn slerp_agrees<T: frames3d::Real>(
+fn slerp_agrees<T: crate::Real>(
     a: [T; 4],
     b: [T; 4],
     raw: [T; 4],
     t: T,
     near: T,
 ) -> Result<(), TestCaseError> {
-    let q = |v: [T; 4]| frames3d::Quaternion::from_wxyz(v[3], v[0], v[1], v[2]);
-    let unit = |v: [T; 4]| q(v).try_normalize().unwrap_or(frames3d::Quaternion::IDENTITY);
+    let q = |v: [T; 4]| crate::Quaternion::from_wxyz(v[3], v[0], v[1], v[2]);
+    let unit = |v: [T; 4]| q(v).try_normalize().unwrap_or(crate::Quaternion::IDENTITY);
     let (ua, ub) = (unit(a), unit(b));
     let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
     for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
         let (got, expected) = (x.slerp(y, t), x.slerp_scalar(y, t));
-        let bits = |q: frames3d::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
+        let bits = |q: crate::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
         let same = bits(got)
             .iter()
             .zip(&bits(expected))
@@ -308,15 +371,15 @@ fn slerp_agrees<T: frames3d::Real>(
 
 /// The matrices the quaternion-from-matrix tests feed both paths, by `kind`: the rotation of
 /// `r` (or `raw` if `r` failed), with `noise` added, reflected, scaled, or `raw` itself.
-fn from_mat3_input<T: frames3d::Real>(
-    r: Result<frames3d::Quaternion<T>, frames3d::Error>,
+fn from_mat3_input<T: crate::Real>(
+    r: Result<crate::Quaternion<T>, crate::Error>,
     noise: [T; 9],
     raw: [T; 9],
     scale: T,
     kind: u8,
-) -> frames3d::Matrix3<T> {
+) -> crate::Matrix3<T> {
     let r = r.map(|q| q.to_mat3().to_cols_array()).unwrap_or(raw);
-    frames3d::Matrix3::from_cols_array(match kind {
+    crate::Matrix3::from_cols_array(match kind {
         0 => r,
         1 => core::array::from_fn(|i| r[i] + noise[i]),
         2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
@@ -327,10 +390,10 @@ fn from_mat3_input<T: frames3d::Real>(
 
 /// `Quaternion::from_mat3` (the kernel) against `from_mat3_scalar`: the same bits (any NaN
 /// counts as the same) or the same error.
-fn quat_from_mat3_agrees<T: frames3d::Real>(m: frames3d::Matrix3<T>) -> Result<(), TestCaseError> {
-    match (frames3d::Quaternion::try_from_mat3(m), frames3d::Quaternion::try_from_mat3_scalar(m)) {
+fn quat_from_mat3_agrees<T: crate::Real>(m: crate::Matrix3<T>) -> Result<(), TestCaseError> {
+    match (crate::Quaternion::try_from_mat3(m), Quaternion::try_from_mat3_scalar(m)) {
         (Ok(g), Ok(e)) => {
-            let bits = |q: frames3d::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
+            let bits = |q: crate::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
             let (g, e) = (bits(g), bits(e));
             let same =
                 g.iter().zip(&e).all(|(g, e)| g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()));
@@ -392,7 +455,7 @@ proptest! {
         if let Some((k, x)) = row {
             e[4 * k + 3] = x;
         }
-        let m = frames3d::DMat4::from_cols_array(e);
+        let m = crate::DMat4::from_cols_array(e);
         match (m.try_inverse_affine(), m.inverse_affine_scalar()) {
             (Ok(g), Ok(e)) => prop_assert_eq!(g.to_cols_array().map(f64::to_bits), e.to_cols_array().map(f64::to_bits)),
             (g, e) => prop_assert_eq!(g, e),
@@ -425,7 +488,7 @@ proptest! {
     ) {
         // Rotations (every candidate of Shepperd's choice occurs), rotations with noise,
         // reflections, and arbitrary matrices with special values.
-        let r = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(axis), angle);
+        let r = crate::Quat::try_from_axis_angle(crate::Vec3::from_array(axis), angle);
         quat_from_mat3_agrees(from_mat3_input(r, noise, raw, 1.0, kind))?;
     }
 
@@ -440,7 +503,7 @@ proptest! {
         scale in prop_oneof![Just(1.0f64), Just(1e-200), Just(1e200), -1.0f64..1.0],
         kind in 0u8..5,
     ) {
-        let r = frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(axis), angle);
+        let r = crate::DQuat::try_from_axis_angle(crate::DVec3::from_array(axis), angle);
         quat_from_mat3_agrees(from_mat3_input(r, noise, raw.map(|v| f64::from(v) * scale), scale, kind))?;
     }
 
@@ -450,8 +513,8 @@ proptest! {
         angle in any_f32(),
         p0 in prop::array::uniform3(any_f32()),
     ) {
-        let (u, p) = (frames3d::Vec3::from_array(axis), frames3d::Point3::from_array(p0));
-        match (frames3d::Transform::try_rotation_about(u, angle, p), frames3d::Transform::try_rotation_about_scalar(u, angle, p)) {
+        let (u, p) = (crate::Vec3::from_array(axis), crate::Point3::from_array(p0));
+        match (crate::Transform::try_rotation_about(u, angle, p), rotation_about_scalar(u, angle, p)) {
             (Ok(g), Ok(e)) => {
                 prop_assert_eq!(bits(g.matrix().to_cols_array()), bits(e.matrix().to_cols_array()));
                 prop_assert_eq!(bits(g.inverse_matrix().to_cols_array()), bits(e.inverse_matrix().to_cols_array()));
@@ -478,8 +541,8 @@ proptest! {
             // Points near the largest f64, where d − R d overflows for most rotations.
             _ => (plain.0, plain.1, huge),
         };
-        let (u, p) = (frames3d::DVec3::from_array(axis), frames3d::DPoint3::from_array(p0));
-        match (frames3d::DTransform::try_rotation_about(u, angle, p), frames3d::DTransform::try_rotation_about_scalar(u, angle, p)) {
+        let (u, p) = (crate::DVec3::from_array(axis), crate::DPoint3::from_array(p0));
+        match (crate::DTransform::try_rotation_about(u, angle, p), rotation_about_scalar(u, angle, p)) {
             (Ok(g), Ok(e)) => {
                 prop_assert_eq!(g.matrix().to_cols_array().map(f64::to_bits), e.matrix().to_cols_array().map(f64::to_bits));
                 prop_assert_eq!(
@@ -503,14 +566,14 @@ proptest! {
         a in prop::array::uniform16(any_f32()),
         scale in prop_oneof![Just(1.0f64), Just(1e-100), Just(1e100), -1e10f64..1e10],
     ) {
-        let m = frames3d::DMat4::from_cols_array(a.map(|v| f64::from(v) * scale));
+        let m = crate::DMat4::from_cols_array(a.map(|v| f64::from(v) * scale));
         let (g, e) = (m.determinant(), m.determinant_scalar());
         prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
     }
 
     #[test]
     fn quaternion_product_matches_the_scalar_order(a in prop::array::uniform4(any_f32()), b in prop::array::uniform4(any_f32())) {
-        let (p, q) = (frames3d::Quat::from_wxyz(a[3], a[0], a[1], a[2]), frames3d::Quat::from_wxyz(b[3], b[0], b[1], b[2]));
+        let (p, q) = (crate::Quat::from_wxyz(a[3], a[0], a[1], a[2]), crate::Quat::from_wxyz(b[3], b[0], b[1], b[2]));
         let r = p * q;
         let e = [
             p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
@@ -528,9 +591,9 @@ proptest! {
 /// with one point at a time; so does the threaded path (with the `rayon` feature).
 #[test]
 fn long_batches_match_single_points() {
-    let t = frames3d::Transform::translation(frames3d::Vec3::new(0.5, -2.0, 3.0))
-        * frames3d::Transform::try_from_axis_angle(frames3d::Vec3::new(-1.0, 2.0, 0.5), 1.1).unwrap()
-        * frames3d::Transform::try_scaling(1.5, 0.25, 3.0).unwrap();
+    let t = crate::Transform::translation(crate::Vec3::new(0.5, -2.0, 3.0))
+        * crate::Transform::try_from_axis_angle(crate::Vec3::new(-1.0, 2.0, 0.5), 1.1).unwrap()
+        * crate::Transform::try_scaling(1.5, 0.25, 3.0).unwrap();
     let mut s = 0x9e37_79b9_7f4a_7c15u64;
     let mut f = || {
         s ^= s << 13;
@@ -540,7 +603,7 @@ fn long_batches_match_single_points() {
     };
     let pts: Vec<[f32; 3]> = (0..40_011).map(|_| [f(), f(), f()]).collect();
     let expected: Vec<[f32; 3]> =
-        pts.iter().map(|p| (t * frames3d::Point3::from_array(*p)).to_array()).collect();
+        pts.iter().map(|p| (t * crate::Point3::from_array(*p)).to_array()).collect();
     let bits = |v: &[[f32; 3]]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
     for start in 0..9 {
         let src = &pts[start..];
@@ -564,11 +627,11 @@ fn long_batches_match_single_points() {
         }
     }
     // f64 takes the scalar path; the same agreement.
-    let td: frames3d::DTransform = frames3d::Transform::cast(&t);
+    let td: crate::DTransform = crate::Transform::cast(&t);
     let pd: Vec<[f64; 3]> = pts.iter().take(1000).map(|p| p.map(f64::from)).collect();
     let mut od = vec![[0.0f64; 3]; pd.len()];
     td.transform_points(&pd, &mut od);
     for (p, o) in pd.iter().zip(&od) {
-        assert_eq!((td * frames3d::DPoint3::from_array(*p)).to_array(), *o);
+        assert_eq!((td * crate::DPoint3::from_array(*p)).to_array(), *o);
     }
 }
