@@ -3,7 +3,7 @@
 //! the single-point kernel, point by point.
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
-/// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `Real::mat4_affine_point`, so the same bits. AVX2 or AVX
+/// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `scalar::mat4_affine_point`, so the same bits. AVX2 or AVX
 /// when the CPU has them (checked at run time), else SSE2; no FMA, which would round
 /// differently.
 ///
@@ -187,7 +187,7 @@ unsafe fn affine_points_avx2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, 
 }
 
 /// [`affine_points`] for `f64`: the same order of operations, so the same bits as
-/// `Real::mat4_affine_point`. AVX2 when the CPU has it (checked at run time), else point by
+/// `scalar::mat4_affine_point`. AVX2 when the CPU has it (checked at run time), else point by
 /// point: an SSE2 loop (two points in three registers, nine shuffles) measured slower than
 /// the scalar code (2.6 against 2.2 ns a point), so there is none.
 ///

@@ -284,7 +284,7 @@ unsafe fn regular<const N: usize>(det: f32, squares: core::arch::x86_64::__m128)
 
 /// The adjugate's rows `[c₁ × c₂, c₂ × c₀, c₀ × c₁]` of the columns `c` (lanes x, y, z), lane
 /// for lane `Vector::cross`, and the determinant `c₀ · (c₁ × c₂)` summed `(x + y) + z` as
-/// `Vector::dot`: `Matrix3::adjugate_det`'s arithmetic. Lane 3 of each row is
+/// `Vector::dot`: `scalar`'s `mat3_adjugate_det`'s arithmetic. Lane 3 of each row is
 /// `a₃b₃ − a₃b₃`.
 #[inline(always)]
 unsafe fn adjugate_rows(c: &[core::arch::x86_64::__m128; 3]) -> ([core::arch::x86_64::__m128; 3], f32) {
@@ -354,14 +354,14 @@ unsafe fn minors_det(r: &[core::arch::x86_64::__m128; 3]) -> f32 {
     }
 }
 
-/// `Matrix4::determinant_scalar` for `f32` with SSE2: [`column_minors`] and [`minors_det`].
+/// `scalar::mat4_determinant` for `f32` with SSE2: [`column_minors`] and [`minors_det`].
 #[inline(always)]
 pub(crate) unsafe fn determinant(m: &[[f32; 4]; 4]) -> f32 {
     // SAFETY: SSE2 is part of x86-64.
     unsafe { minors_det(&column_minors(&load(m))) }
 }
 
-/// `Matrix3::inverse_scalar` for `f32` with SSE2, lane by lane: the same bits and errors.
+/// `scalar::mat3_inverse` for `f32` with SSE2, lane by lane: the same bits and errors.
 ///
 /// The column form, as the scalar code and glam: the inverse's rows are `(cⱼ₊₁ × cⱼ₊₂)/det`,
 /// and one transpose packs them into the result's nine floats.
@@ -407,8 +407,8 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
     }
 }
 
-/// `Matrix4::inverse_affine_scalar` for `f32` with SSE2, lane by lane: the column cross
-/// products and determinant of `Matrix3::inverse_scalar`, the scaling by `1/det` and the
+/// `scalar::mat4_affine_inverse` for `f32` with SSE2, lane by lane: the column cross
+/// products and determinant of `scalar::mat3_inverse`, the scaling by `1/det` and the
 /// product `−A⁻¹d`, so the same bits. The checks are the sufficient test [`regular`] (which
 /// implies a finite `A⁻¹`), an exact last row and a finite `−A⁻¹d`, all decided at once;
 /// when any fails, the scalar code decides, errors and all. (The same 3×3 inverse as
@@ -457,7 +457,7 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
     }
 }
 
-/// `Real::rotation_about`'s scalar code for `f32` with SSE2, operation for operation, so the
+/// `scalar::rotation_about` for `f32` with SSE2, operation for operation, so the
 /// same bits: Rodrigues' columns as `(t·u_j)·u + (±s·u, c)` from the same products (`t·x·y`
 /// is formed once, as `(t·x)·y`, for both entries that use it), the transpose for the inverse,
 /// the translations `d − R d` and `d − Rᵀd` summed as `Matrix3 * Vector` does, and one test
@@ -518,7 +518,7 @@ pub(crate) unsafe fn rotation_about(u: [f32; 3], s: f32, c: f32, d: [f32; 3]) ->
     }
 }
 
-/// `Quaternion::from_mat3_scalar` for `f32` with SSE2, operation for operation, so the same
+/// `scalar::quat_from_mat3` for `f32` with SSE2, operation for operation, so the same
 /// bits: the determinant `c₀·(c₁ × c₂)` as `Vector::cross` and `dot` form it, the three
 /// differences and sums of the off-diagonal pairs in one subtraction and one addition, the
 /// same choice of candidate, and its normalisation as a vector. A determinant that is not
@@ -586,7 +586,7 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
 }
 
 /// The Hamilton product, `[x, y, z, w]`: `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` where `b₁…b₃`
-/// are `b`'s lanes permuted with signs flipped on the inputs, as `Real::quat_mul` sums them.
+/// are `b`'s lanes permuted with signs flipped on the inputs, as `scalar::quat_mul` sums them.
 #[inline(always)]
 pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
     use core::arch::x86_64::*;
@@ -611,7 +611,7 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
     }
 }
 
-/// `Quaternion::slerp_scalar` for `f32` with SSE2, operation for operation, so the same bits:
+/// `scalar::quat_slerp` for `f32` with SSE2, operation for operation, so the same bits:
 /// `|a ∓ b|²` side by side in two lanes (each summed `((w² + x²) + y²) + z²`, as
 /// `Quaternion::dot` does), the arctangent by the same scalar `f64` code, both `sinc`
 /// polynomials in the lanes of one vector, and the weighted sum and its normalisation as
@@ -633,7 +633,7 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
         let l1 = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(l, l);
         let (lm, lp) = (_mm_cvtss_f32(l), _mm_cvtss_f32(l1));
         // With both finite (a NaN or infinity makes the sum fail), plain min and max are
-        // `Real::min` and `Real::max`.
+        // `Float::min` and `Float::max`.
         let (y2, x2) = (_mm_cvtss_f32(_mm_min_ss(l, l1)), _mm_cvtss_f32(_mm_max_ss(l, l1)));
         let half_pi = core::f64::consts::FRAC_PI_2 as f32;
         if lm + lp < f32::INFINITY && crate::Float::is_positive_normal(x2) {
@@ -673,7 +673,7 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     }
 }
 
-/// `Matrix4::inverse_scalar` for `f32` with SSE2, operation for operation: the same 2×2
+/// `scalar::mat4_inverse` for `f32` with SSE2, operation for operation: the same 2×2
 /// minors, determinant and adjugate sums, lane by lane, so the same bits; when the sufficient
 /// test [`regular`] does not pass, the scalar code decides. Signs are applied to the inputs
 /// (`(−a)·b` is exactly `−(a·b)`), never to a sum, so even the sign of a zero agrees.

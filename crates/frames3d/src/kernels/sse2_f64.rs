@@ -8,7 +8,7 @@
 
 use super::cold;
 
-/// The `Real` kernel overrides for `f64`, spliced into its `impl Real`.
+/// The kernel overrides for `f64`, spliced into its `impl Kernels`.
 macro_rules! kernels {
     () => {
         #[inline]
@@ -72,7 +72,7 @@ macro_rules! kernels {
 }
 pub(super) use kernels;
 
-/// `Quaternion::slerp_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// `scalar::quat_slerp` for `f64` with SSE2, operation for operation, so the same bits:
 /// [`quat_slerp`]'s steps on pairs. `|a ∓ b|²` side by side in one register (each summed
 /// `((w² + x²) + y²) + z²`), the arctangent by the same scalar code, both `sinc` polynomials
 /// (Estrin's scheme on twelve terms, as `quat::estrin`) in the two lanes of one register, and
@@ -92,7 +92,7 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
         let l = _mm_add_pd(_mm_unpackhi_pd(d1, s1), _mm_unpacklo_pd(d0, s0));
         let l = _mm_add_pd(_mm_add_pd(l, _mm_unpackhi_pd(d0, s0)), _mm_unpacklo_pd(d1, s1));
         let (lm, lp) = (_mm_cvtsd_f64(l), _mm_cvtsd_f64(_mm_unpackhi_pd(l, l)));
-        // `f64::min` and `max` are `Real`'s (a NaN loses), so NaN input follows the scalar
+        // `f64::min` and `max` are `Float`'s (a NaN loses), so NaN input follows the scalar
         // code's path; an infinite length fails the test below, as in `half_angle`.
         let (y2, x2) = (lm.min(lp), lm.max(lp));
         let half_pi = core::f64::consts::FRAC_PI_2;
@@ -130,7 +130,7 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
     }
 }
 
-/// `Matrix4::determinant_scalar` for `f64` with SSE2: `Cofactors`' twelve 2×2 minors two at a
+/// `scalar::mat4_determinant` for `f64` with SSE2: `Cofactors`' twelve 2×2 minors two at a
 /// time, each pair `a·b − c·d` lane by lane from the columns' (row 0, row 1) and (row 2, row 3)
 /// halves by one unpack per operand, then the six products `s₀c₅, s₁c₄, …` three multiplies
 /// and summed left to right as the scalar code does: the same bits.
@@ -165,7 +165,7 @@ pub(crate) unsafe fn determinant_f64(m: &[[f64; 4]; 4]) -> f64 {
     }
 }
 
-/// `Matrix4::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// `scalar::mat4_inverse` for `f64` with SSE2, operation for operation, so the same bits:
 /// the same 2×2 minors and determinant (the scalar code's), the adjugate's rows as pairs of
 /// two-lane vectors built like the `f32` kernel's (signs on the inputs, never on a sum), and
 /// the scaling by `1/det`. Written out because the compiler's own vectorisation of the scalar
@@ -237,7 +237,7 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
 }
 
 /// The adjugate rows' (x, y) pairs, their z's and the determinant of the 3×3 matrix whose
-/// column c starts at `f[off[c]]`, as `Matrix3::adjugate_det` forms them: the x and y of each
+/// column c starts at `f[off[c]]`, as `scalar`'s `mat3_adjugate_det` forms them: the x and y of each
 /// row `cⱼ₊₁ × cⱼ₊₂` as one two-lane difference of `Vector::cross`'s products, the z's and
 /// the determinant's sum `(x + y) + z` as scalars.
 #[inline(always)]
@@ -263,7 +263,7 @@ unsafe fn adjugate_f64(f: &[f64], off: [usize; 3]) -> ([core::arch::x86_64::__m1
     }
 }
 
-/// `Matrix4::inverse_affine_scalar` for `f64` with SSE2, operation for operation, so the same
+/// `scalar::mat4_affine_inverse` for `f64` with SSE2, operation for operation, so the same
 /// bits: the 3×3 inverse of [`mat3_inverse_f64`] and `0 − A⁻¹d` summed as `Matrix3 * Vector`,
 /// the result as eight pairs. The checks are the sufficient test `scalar::frobenius_regular`,
 /// an exact last row and a finite translation; when any fails, the scalar code decides, errors
@@ -325,7 +325,7 @@ pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4
     }
 }
 
-/// `Matrix3::inverse_scalar` for `f64` with SSE2, operation for operation, so the same bits:
+/// `scalar::mat3_inverse` for `f64` with SSE2, operation for operation, so the same bits:
 /// the x and y of each adjugate row `cⱼ₊₁ × cⱼ₊₂` as one two-lane difference of products
 /// (the same products as `Vector::cross`, each lane loaded straight from the nine elements),
 /// the z's and the determinant's sum as scalars, and the scaling by `1/det`. Written out
@@ -370,7 +370,7 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
     }
 }
 
-/// `Quaternion::from_mat3_scalar` for `f64` with SSE2, operation for operation, so the same
+/// `scalar::quat_from_mat3` for `f64` with SSE2, operation for operation, so the same
 /// bits: the determinant as `Vector::cross` and `dot` form it (the cross product's x and y as
 /// one two-lane difference), two of the three differences and sums of the off-diagonal pairs
 /// as one two-lane subtraction and addition, the same choice of candidate, and its
@@ -437,7 +437,7 @@ pub(crate) unsafe fn quat_from_mat3_f64(m: [[f64; 3]; 3]) -> Result<[f64; 4], cr
     }
 }
 
-/// `Real::rotation_about`'s scalar code for `f64` with SSE2, operation for operation, so the
+/// `scalar::rotation_about` for `f64` with SSE2, operation for operation, so the
 /// same bits: each column's rows 0 and 1 of Rodrigues' matrix as one pair `(t·uᵢ)·uⱼ ± s·u_k`
 /// (`t·x·y` formed once, as `(t·x)·y`, for both entries that use it), row 2 as another, the
 /// transpose by unpacking, the translations `d − R d` and `d − Rᵀd` summed as `Matrix3 *
