@@ -118,7 +118,7 @@ fn main() {
             "affine inverse",
             &affine,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).try_inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(m).try_inverse_affine().ok());
             },
             |m| {
                 black_box(glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(m)).inverse());
@@ -130,7 +130,7 @@ fn main() {
             "mat4 inverse",
             &general,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat4::from_cols_array(m).inverse().ok());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).inverse());
@@ -144,7 +144,7 @@ fn main() {
             "mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::Mat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(m).inverse().ok());
             },
             |m| {
                 black_box(glam::Mat3::from_cols_array(m).inverse());
@@ -158,7 +158,7 @@ fn main() {
             "mat3 determinant",
             &m3,
             |m| {
-                black_box(frames3d::Mat3::from_cols_array(*m).determinant());
+                black_box(frames3d::Mat3::from_cols_array(m).determinant());
             },
             |m| {
                 black_box(glam::Mat3::from_cols_array(m).determinant());
@@ -168,7 +168,7 @@ fn main() {
             "mat4 determinant",
             &general,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).determinant());
+                black_box(frames3d::Mat4::from_cols_array(m).determinant());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).determinant());
@@ -180,7 +180,7 @@ fn main() {
             "mat4 transpose",
             &general,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).transpose());
+                black_box(frames3d::Mat4::from_cols_array(m).transpose());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).transpose());
@@ -193,7 +193,7 @@ fn main() {
         ab(
             "mat4 multiply",
             &pairs,
-            |(a, b)| sink(frames3d::Mat4::from_cols_array(*a) * frames3d::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(frames3d::Mat4::from_cols_array(a) * frames3d::Mat4::from_cols_array(b)),
             |(a, b)| sink(glam::Mat4::from_cols_array(a) * glam::Mat4::from_cols_array(b)),
         );
     }
@@ -203,7 +203,7 @@ fn main() {
             "mat4 x vec4",
             &mv,
             |(m, v)| {
-                black_box(frames3d::Mat4::from_cols_array(*m) * frames3d::Vec4::from_array(*v));
+                black_box(frames3d::Mat4::from_cols_array(m) * frames3d::Vec4::from_array(*v));
             },
             |(m, v)| {
                 black_box(glam::Mat4::from_cols_array(m) * glam::Vec4::from_array(*v));
@@ -216,7 +216,7 @@ fn main() {
             "quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(m)).ok());
             },
             |m| {
                 black_box(glam::Quat::try_from_mat3(&glam::Mat3::from_cols_array(m)));
@@ -273,7 +273,7 @@ fn main() {
         let fr: Vec<(frames3d::Transform, frames3d::Transform)> = (0..INPUTS)
             .map(|i| {
                 let t = |m: &[f32; 16]| {
-                    frames3d::Transform::try_from_matrix(frames3d::Mat4::from_cols_array(*m)).unwrap()
+                    frames3d::Transform::try_from_matrix(frames3d::Mat4::from_cols_array(m)).unwrap()
                 };
                 (t(&affine[i]), t(&affine[(i + 1) % INPUTS]))
             })
@@ -396,7 +396,7 @@ fn main() {
             "checked: affine inverse",
             &affine,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(*m).try_inverse_affine().ok());
+                black_box(frames3d::Mat4::from_cols_array(m).try_inverse_affine().ok());
             },
             |m| {
                 let m = glam::Mat4::from_cols_array(m);
@@ -416,7 +416,7 @@ fn main() {
             "checked: mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::Mat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(m).inverse().ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
@@ -428,7 +428,7 @@ fn main() {
             "checked: quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(*m)).ok());
+                black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(m)).ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
@@ -477,7 +477,7 @@ fn main() {
             "checked: f64 affine inverse",
             &a64,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(*m).try_inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(m).try_inverse_affine().ok());
             },
             |m| {
                 let m = glam::DMat4::from_cols_array(m);
@@ -495,7 +495,7 @@ fn main() {
             "checked: f64 mat3 inverse",
             &m64,
             |m| {
-                black_box(frames3d::DMat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(m).inverse().ok());
             },
             |m| {
                 black_box(inverse64(glam::DMat3::from_cols_array(m)));
@@ -506,7 +506,7 @@ fn main() {
             "checked: f64 quat from mat3",
             &r64,
             |m| {
-                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(m)).ok());
             },
             |m| {
                 let m = glam::DMat3::from_cols_array(m);
@@ -533,7 +533,7 @@ fn main() {
             "f64 affine inverse",
             &m,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(*m).try_inverse_affine().ok());
+                black_box(frames3d::DMat4::from_cols_array(m).try_inverse_affine().ok());
             },
             |m| {
                 black_box(glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m)).inverse());
@@ -549,7 +549,7 @@ fn main() {
             "f64 mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::DMat3::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(m).inverse().ok());
             },
             |m| {
                 black_box(glam::DMat3::from_cols_array(m).inverse());
@@ -563,7 +563,7 @@ fn main() {
             "f64 quat from mat3",
             &rots,
             |m| {
-                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok());
+                black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(m)).ok());
             },
             |m| {
                 black_box(glam::DQuat::try_from_mat3(&glam::DMat3::from_cols_array(m)));
@@ -649,7 +649,7 @@ fn main() {
             "f64 mat4 multiply",
             &m,
             |(a, b)| {
-                black_box(frames3d::DMat4::from_cols_array(*a) * frames3d::DMat4::from_cols_array(*b));
+                black_box(frames3d::DMat4::from_cols_array(a) * frames3d::DMat4::from_cols_array(b));
             },
             |(a, b)| {
                 black_box(glam::DMat4::from_cols_array(a) * glam::DMat4::from_cols_array(b));
@@ -662,7 +662,7 @@ fn main() {
             "f64 mat4 inverse",
             &m,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(*m).inverse().ok());
+                black_box(frames3d::DMat4::from_cols_array(m).inverse().ok());
             },
             |m| {
                 black_box(glam::DMat4::from_cols_array(m).inverse());
@@ -676,7 +676,7 @@ fn main() {
             general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
         let na3 = |m: &[f32; 9]| nalgebra::Matrix3::<f32>::from_column_slice(m);
         let cg3 = |m: &[f32; 9]| -> cgmath::Matrix3<f32> { *<&cgmath::Matrix3<f32>>::from(m) };
-        let fr3 = |m: &[f32; 9]| frames3d::Mat3::from_cols_array(*m);
+        let fr3 = |m: &[f32; 9]| frames3d::Mat3::from_cols_array(m);
         let fr = |m: &[f32; 9]| sink(fr3(m).transpose());
         versus("mat3 transpose", "nalgebra", &m3, fr, |m| sink(na3(m).transpose()));
         versus("mat3 transpose", "cgmath", &m3, fr, |m| {
@@ -695,7 +695,7 @@ fn main() {
         let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
         let cg4 = |m: &[f32; 16]| -> cgmath::Matrix4<f32> { *<&cgmath::Matrix4<f32>>::from(m) };
         let fr = |(m, v): &([f32; 16], [f32; 4])| {
-            sink(frames3d::Mat4::from_cols_array(*m) * frames3d::Vec4::from_array(*v));
+            sink(frames3d::Mat4::from_cols_array(m) * frames3d::Vec4::from_array(*v));
         };
         versus("mat4 x vec4", "cgmath", &mv, fr, |(m, v)| sink(cg4(m) * cgmath::Vector4::from(*v)));
         versus("mat4 x vec4", "ultraviolet", &mv, fr, |(m, v)| {
@@ -707,7 +707,7 @@ fn main() {
             "mat4 multiply",
             "cgmath",
             &pairs,
-            |(a, b)| sink(frames3d::Mat4::from_cols_array(*a) * frames3d::Mat4::from_cols_array(*b)),
+            |(a, b)| sink(frames3d::Mat4::from_cols_array(a) * frames3d::Mat4::from_cols_array(b)),
             |(a, b)| sink(cg4(a) * cg4(b)),
         );
         let vv: Vec<([f32; 3], [f32; 3])> = (0..INPUTS).map(|_| ([f(), f(), f()], [f(), f(), f()])).collect();
@@ -757,7 +757,7 @@ fn main() {
             "f64 mat3 inverse",
             "nalgebra",
             &m64,
-            |m| sink(frames3d::DMat3::from_cols_array(*m).inverse().ok()),
+            |m| sink(frames3d::DMat3::from_cols_array(m).inverse().ok()),
             |m| sink(nalgebra::Matrix3::<f64>::from_column_slice(m).try_inverse()),
         );
         let r64: Vec<[f64; 9]> =
@@ -766,7 +766,7 @@ fn main() {
             "f64 quat from mat3",
             "nalgebra",
             &r64,
-            |m| sink(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(*m)).ok()),
+            |m| sink(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(m)).ok()),
             |m| {
                 let r = nalgebra::Rotation3::from_matrix_unchecked(
                     nalgebra::Matrix3::<f64>::from_column_slice(m),
@@ -796,26 +796,26 @@ fn main() {
             .collect();
         let cg = |m: &[f64; 16]| -> cgmath::Matrix4<f64> { *<&cgmath::Matrix4<f64>>::from(m) };
         let fr = |(a, b): &([f64; 16], [f64; 16])| {
-            sink(frames3d::DMat4::from_cols_array(*a) * frames3d::DMat4::from_cols_array(*b))
+            sink(frames3d::DMat4::from_cols_array(a) * frames3d::DMat4::from_cols_array(b))
         };
         versus("f64 mat4 multiply", "cgmath", &m64, fr, |(a, b)| sink(cg(a) * cg(b)));
         ab(
             "f64 mat4 determinant",
             &m64,
-            |(a, _)| sink(frames3d::DMat4::from_cols_array(*a).determinant()),
+            |(a, _)| sink(frames3d::DMat4::from_cols_array(a).determinant()),
             |(a, _)| sink(glam::DMat4::from_cols_array(a).determinant()),
         );
         ab(
             "f64 mat4 x vec4",
             &m64,
-            |(a, b)| sink(frames3d::DMat4::from_cols_array(*a) * frames3d::DVec4::new(b[0], b[1], b[2], b[3])),
+            |(a, b)| sink(frames3d::DMat4::from_cols_array(a) * frames3d::DVec4::new(b[0], b[1], b[2], b[3])),
             |(a, b)| sink(glam::DMat4::from_cols_array(a) * glam::DVec4::new(b[0], b[1], b[2], b[3])),
         );
         let a64: Vec<[f64; 16]> = affine.iter().map(|m| wide(m).try_into().unwrap()).collect();
         let tr: Vec<((frames3d::DTransform, glam::DAffine3), [f64; 3])> = a64
             .iter()
             .map(|m| {
-                let f = frames3d::DTransform::try_from_matrix(frames3d::DMat4::from_cols_array(*m)).unwrap();
+                let f = frames3d::DTransform::try_from_matrix(frames3d::DMat4::from_cols_array(m)).unwrap();
                 let g = glam::DAffine3::from_mat4(glam::DMat4::from_cols_array(m));
                 ((f, g), [m[12] * 0.1, m[13] * 0.2, m[14] * 0.3])
             })

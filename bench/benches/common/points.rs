@@ -9,7 +9,7 @@ pub fn points(c: &mut Criterion, rng: &mut Rng) {
         let mut out = vec![[0.0; 3]; n];
         let mut g = settings(c, &format!("{PREFIX}transform {n} points"));
         g.throughput(Throughput::Bytes((n * 3 * size_of::<R>()) as u64));
-        let t = fr::Transform::try_from_matrix(fr::Mat4::from_cols_array(m)).unwrap();
+        let t = fr::Transform::try_from_matrix(fr::Mat4::from_cols_array(&m)).unwrap();
         g.bench_function("frames", |b| {
             b.iter(|| {
                 t.transform_points(&points, &mut out);

@@ -10,7 +10,7 @@ pub fn mat4(c: &mut Criterion) {
     let vecs: Vec<([R; 16], [R; 4])> =
         inputs!(rng, INPUTS, |r: &mut Rng| (w(r.general()), [wf(r.f()), wf(r.f()), wf(r.f()), 1.0]));
 
-    let fr = |m: &[R; 16]| fr::Mat4::from_cols_array(*m);
+    let fr = |m: &[R; 16]| fr::Mat4::from_cols_array(m);
     let gl = |m: &[R; 16]| gl::Mat4::from_cols_array(m);
     let na = |m: &[R; 16]| nalgebra::Matrix4::<R>::from_column_slice(m);
     let cg = |m: &[R; 16]| -> cgmath::Matrix4<R> { *<&cgmath::Matrix4<R>>::from(m) };
@@ -85,7 +85,7 @@ pub fn mat3(c: &mut Criterion) {
         [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]
     };
     let pairs: Vec<([R; 9], [R; 9])> = inputs!(rng, INPUTS, |r: &mut Rng| (lin(r), lin(r)));
-    let fr = |m: &[R; 9]| fr::Mat3::from_cols_array(*m);
+    let fr = |m: &[R; 9]| fr::Mat3::from_cols_array(m);
     let gl = |m: &[R; 9]| gl::Mat3::from_cols_array(m);
     let na = |m: &[R; 9]| nalgebra::Matrix3::<R>::from_column_slice(m);
     let cg = |m: &[R; 9]| -> cgmath::Matrix3<R> { *<&cgmath::Matrix3<R>>::from(m) };
@@ -142,7 +142,7 @@ pub fn transforms(c: &mut Criterion) {
     let fr: Vec<(fr::Transform, fr::Point3)> = data
         .iter()
         .map(|(m, p)| {
-            (fr::Transform::try_from_matrix(fr::Mat4::from_cols_array(*m)).unwrap(), fr::Point3::from_array(*p))
+            (fr::Transform::try_from_matrix(fr::Mat4::from_cols_array(m)).unwrap(), fr::Point3::from_array(*p))
         })
         .collect();
     run(&mut g, "frames", &fr, |(t, p)| *t * *p);

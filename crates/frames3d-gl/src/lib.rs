@@ -873,7 +873,7 @@ impl Context {
     /// assert_eq!(ctx.current_mat4(), frames3d::Mat4::from_translation(frames3d::Vec3::new(1.0, 2.0, 3.0)));
     /// ```
     pub fn current_mat4(&self) -> Mat4 {
-        Mat4::from_cols_array(self.current_matrix())
+        Mat4::from_cols_array(&self.current_matrix())
     }
 
     /// How many matrices a stack holds (`GL_MODELVIEW_STACK_DEPTH` etc.), at least 1.

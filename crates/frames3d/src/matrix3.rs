@@ -94,11 +94,11 @@ impl<T: Real> Matrix3<T> {
     /// From 9 numbers in column-major order.
     ///
     /// ```
-    /// let m = frames3d::Mat3::from_cols_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    /// let m = frames3d::Mat3::from_cols_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
     /// assert_eq!(m[(1, 0)], 2.0);
     /// ```
     #[inline]
-    pub fn from_cols_array(a: [T; 9]) -> Self {
+    pub const fn from_cols_array(a: &[T; 9]) -> Self {
         Self { m: [[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]] }
     }
 
@@ -106,7 +106,7 @@ impl<T: Real> Matrix3<T> {
     ///
     /// ```
     /// let a = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0];
-    /// assert_eq!(frames3d::Mat3::from_cols_array(a).to_cols_array(), a);
+    /// assert_eq!(frames3d::Mat3::from_cols_array(&a).to_cols_array(), a);
     /// ```
     #[inline]
     pub fn to_cols_array(self) -> [T; 9] {
@@ -419,7 +419,7 @@ impl<T: Real> From<[T; 9]> for Matrix3<T> {
     /// From 9 numbers in column-major order.
     #[inline]
     fn from(a: [T; 9]) -> Self {
-        Self::from_cols_array(a)
+        Self::from_cols_array(&a)
     }
 }
 

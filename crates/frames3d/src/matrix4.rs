@@ -95,7 +95,7 @@ impl<T: Real> Matrix4<T> {
     /// The rows, as the matrix is written on paper.
     ///
     /// ```
-    /// let m = frames3d::Mat4::from_cols_array(core::array::from_fn(|i| i as f32));
+    /// let m = frames3d::Mat4::from_cols_array(&core::array::from_fn(|i| i as f32));
     /// assert_eq!(m.to_rows()[0], [0.0, 4.0, 8.0, 12.0]);
     /// ```
     #[inline]
@@ -106,13 +106,13 @@ impl<T: Real> Matrix4<T> {
     /// From 16 numbers in column-major order (what `glLoadMatrixf` takes).
     ///
     /// ```
-    /// let m = frames3d::Mat4::from_cols_array(core::array::from_fn(|i| i as f32));
+    /// let m = frames3d::Mat4::from_cols_array(&core::array::from_fn(|i| i as f32));
     /// assert_eq!(m[(1, 0)], 1.0);
     /// assert_eq!(m[(0, 1)], 4.0);
     /// ```
     #[inline]
-    pub fn from_cols_array(a: [T; 16]) -> Self {
-        let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15] = a;
+    pub const fn from_cols_array(a: &[T; 16]) -> Self {
+        let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15] = *a;
         Self { m: [[a0, a1, a2, a3], [a4, a5, a6, a7], [a8, a9, a10, a11], [a12, a13, a14, a15]] }
     }
 
@@ -120,7 +120,7 @@ impl<T: Real> Matrix4<T> {
     ///
     /// ```
     /// let a: [f32; 16] = core::array::from_fn(|i| i as f32);
-    /// assert_eq!(frames3d::Mat4::from_cols_array(a).to_cols_array(), a);
+    /// assert_eq!(frames3d::Mat4::from_cols_array(&a).to_cols_array(), a);
     /// ```
     #[inline]
     pub fn to_cols_array(self) -> [T; 16] {
@@ -131,12 +131,12 @@ impl<T: Real> Matrix4<T> {
     /// From columns given as arrays (`[[T; 4]; 4]`, column-major).
     ///
     /// ```
-    /// let m = frames3d::Mat4::from_cols_array_2d([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [7.0, 8.0, 9.0, 1.0]]);
+    /// let m = frames3d::Mat4::from_cols_array_2d(&[[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [7.0, 8.0, 9.0, 1.0]]);
     /// assert_eq!(m[(0, 3)], 7.0);
     /// ```
     #[inline]
-    pub const fn from_cols_array_2d(m: [[T; 4]; 4]) -> Self {
-        Self { m }
+    pub const fn from_cols_array_2d(m: &[[T; 4]; 4]) -> Self {
+        Self { m: *m }
     }
 
     /// The columns as arrays.
@@ -344,7 +344,7 @@ impl<T: Real> Matrix4<T> {
     /// The transpose.
     ///
     /// ```
-    /// let m = frames3d::Mat4::from_cols_array(core::array::from_fn(|i| i as f32));
+    /// let m = frames3d::Mat4::from_cols_array(&core::array::from_fn(|i| i as f32));
     /// assert_eq!(m.transpose()[(1, 0)], m[(0, 1)]);
     /// ```
     #[inline]
@@ -663,7 +663,7 @@ impl<T: Real> From<[T; 16]> for Matrix4<T> {
     /// From 16 numbers in column-major order.
     #[inline]
     fn from(a: [T; 16]) -> Self {
-        Self::from_cols_array(a)
+        Self::from_cols_array(&a)
     }
 }
 

@@ -34,11 +34,11 @@ fn non_finite_inputs() {
     assert_eq!(Transform::try_shear_x(NAN), Err(Error::NonFinite));
     assert_eq!(Transform::try_shear(ShearAxes::XByY, INF), Err(Error::NonFinite));
     assert_eq!(Vec3::new(INF, 0.0, 0.0).try_normalize(), Err(Error::NonFinite));
-    assert_eq!(Mat4::from_cols_array([NAN; 16]).try_inverse(), Err(Error::NonFinite));
-    assert_eq!(Mat3::from_cols_array([INF; 9]).try_inverse(), Err(Error::NonFinite));
+    assert_eq!(Mat4::from_cols_array(&[NAN; 16]).try_inverse(), Err(Error::NonFinite));
+    assert_eq!(Mat3::from_cols_array(&[INF; 9]).try_inverse(), Err(Error::NonFinite));
     assert_eq!(Quat::from_wxyz(NAN, 0.0, 0.0, 0.0).try_inverse(), Err(Error::NonFinite));
     assert_eq!(Quat::from_wxyz(NAN, 0.0, 0.0, 0.0).try_normalize(), Err(Error::NonFinite));
-    assert_eq!(Quat::try_from_mat3(Mat3::from_cols_array([NAN; 9])), Err(Error::NonFinite));
+    assert_eq!(Quat::try_from_mat3(Mat3::from_cols_array(&[NAN; 9])), Err(Error::NonFinite));
     assert_eq!(Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(NAN, 0.0, 0.0)), Err(Error::NonFinite));
     assert_eq!(Basis3::try_new(Vec3::X, Vec3::new(0.0, INF, 0.0), Vec3::Z), Err(Error::NonFinite));
     assert_eq!(Mat4::try_perspective(NAN, 1.0, 1.0, 2.0), Err(Error::NonFinite));
@@ -46,7 +46,7 @@ fn non_finite_inputs() {
     assert_eq!(Mat4::try_ortho(-1.0, NAN, -1.0, 1.0, 1.0, 2.0), Err(Error::NonFinite));
     assert_eq!(Mat4::try_look_at(Point3::new(NAN, 0.0, 0.0), Point3::ORIGIN, Vec3::Y), Err(Error::NonFinite));
     assert_eq!(Point3::try_affine_combination(&[(NAN, Point3::ORIGIN)]), Err(Error::NonFinite));
-    assert_eq!(Transform::try_from_matrix(Mat4::from_cols_array([NAN; 16])), Err(Error::NonFinite));
+    assert_eq!(Transform::try_from_matrix(Mat4::from_cols_array(&[NAN; 16])), Err(Error::NonFinite));
 }
 
 #[test]
@@ -243,7 +243,7 @@ proptest! {
         let c = Vec3::new(v[6], v[7], v[8]);
         let p = Point3::new(v[9], v[10], v[11]);
         let t = v[12];
-        let m = Mat4::from_cols_array(v);
+        let m = Mat4::from_cols_array(&v);
         let checks: Vec<Option<bool>> = vec![
             Transform::try_from_axis_angle(a, t).ok().map(|x| x.is_finite()),
             Transform::try_rotation_about(a, t, p).ok().map(|x| x.is_finite() || !p.is_finite()),

@@ -36,7 +36,7 @@ proptest! {
 
     #[test]
     fn inverse_matches_nalgebra(cols in prop::array::uniform16(-10.0..10.0f64)) {
-        let m = DMat4::from_cols_array(cols);
+        let m = DMat4::from_cols_array(&cols);
         let ours = m.try_inverse();
         let theirs = to_na4(m).try_inverse();
         match (ours, theirs) {
@@ -57,7 +57,7 @@ proptest! {
 
     #[test]
     fn mat3_inverse_matches_nalgebra(cols in prop::array::uniform9(-10.0..10.0f64)) {
-        let m = DMat3::from_cols_array(cols);
+        let m = DMat3::from_cols_array(&cols);
         if let (Ok(a), Some(b)) = (m.try_inverse(), to_na3(m).try_inverse()) {
             let cond = to_na3(m).norm() * b.norm();
             let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));

@@ -338,7 +338,7 @@ proptest! {
 
     #[test]
     fn general_inverse_of_random_matrices(cols in prop::array::uniform16(-10.0..10.0f64)) {
-        let m = DMat4::from_cols_array(cols);
+        let m = DMat4::from_cols_array(&cols);
         match m.try_inverse() {
             Ok(inv) => {
                 let cond = m.to_cols_array().iter().map(|v| v * v).sum::<f64>().sqrt()

@@ -78,7 +78,7 @@ fn same_bits<T: crate::Real>(g: T, e: T) -> bool {
 
 /// `Matrix4 * Matrix4` and `Matrix4 * Vector4` (the kernels) against the scalar order.
 fn products_agree<T: crate::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
-    let (ma, mb) = (crate::Matrix4::from_cols_array(a), crate::Matrix4::from_cols_array(b));
+    let (ma, mb) = (crate::Matrix4::from_cols_array(&a), crate::Matrix4::from_cols_array(&b));
     let expected: [[T; 4]; 4] = mb.m.map(|col| scalar_mul_vec4(&ma.m, col));
     let got = (ma * mb).m;
     for (g, e) in got.iter().flatten().zip(expected.iter().flatten()) {
@@ -122,7 +122,7 @@ proptest! {
 
     #[test]
     fn point_and_vector_transforms_match_the_scalar_order(a in prop::array::uniform16(any_f32()), p in prop::array::uniform3(any_f32())) {
-        let m = Mat4::from_cols_array(a);
+        let m = Mat4::from_cols_array(&a);
         let c = m.m;
         let point: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2] + c[3][i]);
         let vector: [f32; 3] = core::array::from_fn(|i| c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2]);
@@ -167,7 +167,7 @@ proptest! {
 
     #[test]
     fn transpose_moves_bits(a in prop::array::uniform16(any::<f32>())) {
-        let t = Mat4::from_cols_array(a).transpose().to_cols_array();
+        let t = Mat4::from_cols_array(&a).transpose().to_cols_array();
         let expected: [f32; 16] = core::array::from_fn(|k| a[(k % 4) * 4 + k / 4]);
         prop_assert_eq!(bits(t), bits(expected));
     }
@@ -197,7 +197,7 @@ proptest! {
 /// matrices) against the scalar order: columns A·bⱼ for j < 3 and A·b₃ + a₃, each
 /// ((c₀x + c₁y) + c₂z), last row 0 0 0 1.
 fn affine_products_agree<T: crate::Real>(a: [T; 16], b: [T; 16]) -> Result<(), TestCaseError> {
-    let t = |m: [T; 16]| crate::Affine::<T>::try_from_matrix(crate::Matrix4::from_cols_array(m));
+    let t = |m: [T; 16]| crate::Affine::<T>::try_from_matrix(crate::Matrix4::from_cols_array(&m));
     let (Ok(ta), Ok(tb)) = (t(a), t(b)) else { return Ok(()) };
     let product = |a: [[T; 4]; 4], b: [[T; 4]; 4]| -> [T; 16] {
         let mut m = [T::ZERO; 16];
@@ -259,7 +259,7 @@ proptest! {
     /// The SIMD inverse is the scalar inverse: the same errors, and the same bits.
     #[test]
     fn inverse_matches_the_scalar_reference(a in prop::array::uniform16(matrix_entry())) {
-        let m = Mat4::from_cols_array(a);
+        let m = Mat4::from_cols_array(&a);
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -278,7 +278,7 @@ proptest! {
             }
         }
         for c in [a.map(f64::from), small, wide] {
-            let m = crate::DMat4::from_cols_array(c);
+            let m = crate::DMat4::from_cols_array(&c);
             match (m.try_inverse(), m.inverse_scalar()) {
                 (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
                 (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -295,7 +295,7 @@ proptest! {
                 c[4 * dup + i] = c[i];
             }
         }
-        let m = Mat4::from_cols_array(c);
+        let m = Mat4::from_cols_array(&c);
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(bits(x.to_cols_array()), bits(y.to_cols_array())),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -309,7 +309,7 @@ proptest! {
     /// The SIMD 3×3 inverse is the scalar one: the same errors, and the same bits.
     #[test]
     fn mat3_inverse_matches_the_scalar_reference(a in prop::array::uniform9(matrix_entry())) {
-        let m = Mat3::from_cols_array(a);
+        let m = Mat3::from_cols_array(&a);
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -325,7 +325,7 @@ proptest! {
         use_ints in any::<bool>(),
     ) {
         let e = if use_ints { ints.map(f64::from) } else { a.map(|v| f64::from(v) * scale) };
-        let m = crate::DMat3::from_cols_array(e);
+        let m = crate::DMat3::from_cols_array(&e);
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f64::to_bits), y.to_cols_array().map(f64::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -335,7 +335,7 @@ proptest! {
     /// Small integer matrices: exactly singular ones, cancellation and −0 results.
     #[test]
     fn mat3_inverse_matches_on_integer_matrices(a in prop::array::uniform9(-3i8..3)) {
-        let m = Mat3::from_cols_array(a.map(f32::from));
+        let m = Mat3::from_cols_array(&a.map(f32::from));
         match (m.try_inverse(), m.inverse_scalar()) {
             (Ok(x), Ok(y)) => prop_assert_eq!(x.to_cols_array().map(f32::to_bits), y.to_cols_array().map(f32::to_bits)),
             (x, y) => prop_assert_eq!(x.err(), y.err()),
@@ -379,7 +379,7 @@ fn from_mat3_input<T: crate::Real>(
     kind: u8,
 ) -> crate::Matrix3<T> {
     let r = r.map(|q| q.to_mat3().to_cols_array()).unwrap_or(raw);
-    crate::Matrix3::from_cols_array(match kind {
+    crate::Matrix3::from_cols_array(&match kind {
         0 => r,
         1 => core::array::from_fn(|i| r[i] + noise[i]),
         2 => core::array::from_fn(|i| if i < 3 { -r[i] } else { r[i] }),
@@ -429,7 +429,7 @@ proptest! {
 
     #[test]
     fn affine_inverse_matches_the_scalar_reference(a in affine_f32()) {
-        let m = Mat4::from_cols_array(a);
+        let m = Mat4::from_cols_array(&a);
         match (m.try_inverse_affine(), m.inverse_affine_scalar()) {
             (Ok(g), Ok(e)) => {
                 for (g, e) in g.to_cols_array().iter().zip(&e.to_cols_array()) {
@@ -455,7 +455,7 @@ proptest! {
         if let Some((k, x)) = row {
             e[4 * k + 3] = x;
         }
-        let m = crate::DMat4::from_cols_array(e);
+        let m = crate::DMat4::from_cols_array(&e);
         match (m.try_inverse_affine(), m.inverse_affine_scalar()) {
             (Ok(g), Ok(e)) => prop_assert_eq!(g.to_cols_array().map(f64::to_bits), e.to_cols_array().map(f64::to_bits)),
             (g, e) => prop_assert_eq!(g, e),
@@ -556,7 +556,7 @@ proptest! {
 
     #[test]
     fn determinant_matches_the_scalar_reference(a in prop::array::uniform16(any_f32())) {
-        let m = Mat4::from_cols_array(a);
+        let m = Mat4::from_cols_array(&a);
         prop_assert!(same(m.determinant(), m.determinant_scalar()));
     }
 
@@ -566,7 +566,7 @@ proptest! {
         a in prop::array::uniform16(any_f32()),
         scale in prop_oneof![Just(1.0f64), Just(1e-100), Just(1e100), -1e10f64..1e10],
     ) {
-        let m = crate::DMat4::from_cols_array(a.map(|v| f64::from(v) * scale));
+        let m = crate::DMat4::from_cols_array(&a.map(|v| f64::from(v) * scale));
         let (g, e) = (m.determinant(), m.determinant_scalar());
         prop_assert!(g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()), "{} vs {}", g, e);
     }
