@@ -182,6 +182,7 @@ impl GlError {
     /// ```
     /// assert_eq!(frames3d_gl::GlError::InvalidEnum.code(), frames3d_gl::INVALID_ENUM);
     /// ```
+    #[must_use]
     pub const fn code(self) -> u32 {
         match self {
             GlError::InvalidEnum => INVALID_ENUM,
@@ -196,6 +197,7 @@ impl GlError {
     /// ```
     /// assert_eq!(frames3d_gl::GlError::InvalidValue.name(), "GL_INVALID_VALUE");
     /// ```
+    #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
             GlError::InvalidEnum => "GL_INVALID_ENUM",
@@ -212,6 +214,7 @@ impl GlError {
     /// assert_eq!(GlError::from_code(0x0504), Some(GlError::StackUnderflow));
     /// assert_eq!(GlError::from_code(0), None);
     /// ```
+    #[must_use]
     pub const fn from_code(code: u32) -> Option<Self> {
         match code {
             INVALID_ENUM => Some(GlError::InvalidEnum),
@@ -237,6 +240,7 @@ impl std::error::Error for GlError {}
 /// assert_eq!(frames3d_gl::error_name(0), "GL_NO_ERROR");
 /// assert_eq!(frames3d_gl::error_name(0x0500), "GL_INVALID_ENUM");
 /// ```
+#[must_use]
 pub fn error_name(code: u32) -> &'static str {
     GlError::from_code(code).map_or(if code == 0 { "GL_NO_ERROR" } else { "GL_UNKNOWN_ERROR" }, GlError::name)
 }
@@ -268,6 +272,7 @@ impl MatrixMode {
     /// assert_eq!(frames3d_gl::MatrixMode::from_enum(0x1700), Some(frames3d_gl::MatrixMode::ModelView));
     /// assert_eq!(frames3d_gl::MatrixMode::from_enum(0x1703), None);
     /// ```
+    #[must_use]
     pub const fn from_enum(mode: u32) -> Option<Self> {
         match mode {
             MODELVIEW => Some(MatrixMode::ModelView),
@@ -285,6 +290,7 @@ impl MatrixMode {
     /// ```
     /// assert_eq!(frames3d_gl::MatrixMode::Texture.to_enum(), frames3d_gl::TEXTURE);
     /// ```
+    #[must_use]
     pub const fn to_enum(self) -> u32 {
         match self {
             MatrixMode::ModelView => MODELVIEW,
@@ -299,6 +305,7 @@ impl MatrixMode {
     /// ```
     /// assert_eq!(frames3d_gl::MatrixMode::Program(7).name(), "matrix7");
     /// ```
+    #[must_use]
     pub const fn name(self) -> &'static str {
         const PROGRAM: [&str; PROGRAM_MATRICES] =
             ["matrix0", "matrix1", "matrix2", "matrix3", "matrix4", "matrix5", "matrix6", "matrix7"];
@@ -447,6 +454,7 @@ impl Context {
     /// let ctx = frames3d_gl::Context::new();
     /// assert_eq!(ctx.current_matrix(), frames3d::Mat4::IDENTITY.to_cols_array());
     /// ```
+    #[must_use]
     pub fn new() -> Self {
         Self::build(StackLimits::MESA)
     }
@@ -532,6 +540,7 @@ impl Context {
     /// let _ = ctx.pop_matrix();
     /// assert_eq!(ctx.pending_error(), Some(frames3d_gl::GlError::StackUnderflow));
     /// ```
+    #[must_use]
     pub fn pending_error(&self) -> Option<GlError> {
         self.error
     }
@@ -574,6 +583,7 @@ impl Context {
     /// ```
     /// assert_eq!(frames3d_gl::Context::new().current_mode(), frames3d_gl::MatrixMode::ModelView);
     /// ```
+    #[must_use]
     pub fn current_mode(&self) -> MatrixMode {
         self.mode
     }
@@ -583,6 +593,7 @@ impl Context {
     /// ```
     /// assert_eq!(frames3d_gl::Context::new().matrix_mode_enum(), frames3d_gl::MODELVIEW);
     /// ```
+    #[must_use]
     pub fn matrix_mode_enum(&self) -> u32 {
         self.mode_enum
     }
@@ -850,6 +861,7 @@ impl Context {
     /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().get_matrix(MatrixMode::Texture), frames3d::Mat4::IDENTITY.to_cols_array());
     /// ```
+    #[must_use]
     pub fn get_matrix(&self, mode: MatrixMode) -> [f32; 16] {
         self.stack(mode).top().m
     }
@@ -861,6 +873,7 @@ impl Context {
     /// ctx.scale(2.0, 2.0, 2.0);
     /// assert_eq!(ctx.current_matrix()[0], 2.0);
     /// ```
+    #[must_use]
     pub fn current_matrix(&self) -> [f32; 16] {
         self.get_matrix(self.mode)
     }
@@ -872,6 +885,7 @@ impl Context {
     /// ctx.translate(1.0, 2.0, 3.0);
     /// assert_eq!(ctx.current_mat4(), frames3d::Mat4::from_translation(frames3d::Vec3::new(1.0, 2.0, 3.0)));
     /// ```
+    #[must_use]
     pub fn current_mat4(&self) -> Mat4 {
         Mat4::from_cols_array(&self.current_matrix())
     }
@@ -882,6 +896,7 @@ impl Context {
     /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().stack_depth(MatrixMode::Projection), 1);
     /// ```
+    #[must_use]
     pub fn stack_depth(&self, mode: MatrixMode) -> usize {
         self.stack(mode).entries.len()
     }
@@ -892,6 +907,7 @@ impl Context {
     /// use frames3d_gl::{Context, MatrixMode};
     /// assert_eq!(Context::new().max_stack_depth(MatrixMode::ModelView), 32);
     /// ```
+    #[must_use]
     pub fn max_stack_depth(&self, mode: MatrixMode) -> usize {
         self.stack(mode).max_depth
     }
@@ -905,6 +921,7 @@ impl Context {
 /// let t = frames3d::Mat4::from_translation(frames3d::Vec3::X).to_cols_array();
 /// assert_eq!(frames3d_gl::multiply(&i, &t), t);
 /// ```
+#[must_use]
 pub fn multiply(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
     mesa::matmul4(a, b)
 }

@@ -62,6 +62,7 @@ pub fn try_rodrigues_matrix<T: Real, S>(axis: Vector<T, S>, angle: T) -> Result<
 /// assert_abs_diff_eq!(p, Vec3::new(0.0, 1.0, 1.0), epsilon = 1e-6);
 /// ```
 #[inline]
+#[must_use]
 pub fn rodrigues_rotate<T: Real, S>(p: Vector<T, S>, v: Vector<T, S>, angle: T) -> Vector<T, S> {
     let (s, c) = angle.sin_cos();
     let vxp = v.cross(p);
@@ -141,6 +142,7 @@ impl<T: Real> AxisAlignment<T> {
     /// assert_eq!(rx_inv * ry_inv * rz * ry * rx, a.rotation(0.5));
     /// ```
     #[inline]
+    #[must_use]
     pub fn factors(&self, angle: T) -> [Matrix4<T>; 5] {
         [self.rx.transpose(), self.ry.transpose(), Matrix4::from_rotation_z(angle), self.ry, self.rx]
     }
@@ -156,6 +158,7 @@ impl<T: Real> AxisAlignment<T> {
     /// assert_abs_diff_eq!(r, Mat4::from_mat3(try_rodrigues_matrix(u, 0.5).unwrap()), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotation(&self, angle: T) -> Matrix4<T> {
         let [a, b, c, d, e] = self.factors(angle);
         a * b * c * d * e

@@ -73,6 +73,7 @@ impl EulerOrder {
     /// ```
     /// assert_eq!(frames3d::EulerOrder::ZXZ.axes(), [2, 0, 2]);
     /// ```
+    #[must_use]
     pub const fn axes(self) -> [usize; 3] {
         use EulerOrder::*;
         match self {
@@ -97,6 +98,7 @@ impl EulerOrder {
     /// assert!(frames3d::EulerOrder::ZYZ.is_proper());
     /// assert!(!frames3d::EulerOrder::XYZ.is_proper());
     /// ```
+    #[must_use]
     pub const fn is_proper(self) -> bool {
         let [i, _, k] = self.axes();
         i == k
@@ -136,6 +138,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(Mat3::from_euler(EulerOrder::ZYZ, 0.0, 0.0, 0.0), Mat3::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_euler(order: EulerOrder, a: T, b: T, c: T) -> Self {
         let [i, j, k] = order.axes();
         axis_rotation(i, a) * axis_rotation(j, b) * axis_rotation(k, c)
@@ -159,6 +162,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_abs_diff_eq!(Mat3::from_euler(EulerOrder::XYZ, a, b, c), m, epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_euler(self, order: EulerOrder) -> [T; 3] {
         let r = |row: usize, col: usize| self.m[col][row];
         let (i, j, k, s) = order.frame::<T>();
@@ -195,6 +199,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(q.to_mat3(), Mat3::from_euler(EulerOrder::YXZ, 0.4, -0.2, 1.0), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_euler(order: EulerOrder, a: T, b: T, c: T) -> Self {
         let [i, j, k] = order.axes();
         axis_quat(i, a) * axis_quat(j, b) * axis_quat(k, c)
@@ -211,6 +216,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(c, -0.5, epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_euler(self, order: EulerOrder) -> [T; 3] {
         self.to_mat3().to_euler(order)
     }

@@ -109,6 +109,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(Basis3::standard().vectors(), [Vec3::X, Vec3::Y, Vec3::Z]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn vectors(&self) -> [Vector<T, P>; 3] {
         self.to_parent.m.map(Vector::from_array)
     }
@@ -121,6 +122,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(b.matrix().row(0), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn matrix(&self) -> Matrix3<T> {
         self.to_parent.transpose()
     }
@@ -134,6 +136,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(b.vector([1.0, 1.0, 1.0]), Vec3::new(2.0, 1.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn vector(&self, b: [T; 3]) -> Vector<T, P> {
         self.to_parent * Vector::from_array(b)
     }
@@ -146,6 +149,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(b.coordinates(Vec3::new(2.0, 1.0, 1.0)), [1.0, 1.0, 1.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn coordinates(&self, a: Vector<T, P>) -> [T; 3] {
         (self.to_local * a).to_array()
     }
@@ -161,6 +165,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(v.to_array(), [0.0, 1.0, 0.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_parent(&self, b: Vector<T, L>) -> Vector<T, P> {
         self.to_parent * b.with_space()
     }
@@ -173,6 +178,7 @@ impl<T: Real, L, P> Basis<T, L, P> {
     /// assert_eq!(b.to_local(Vec3::Y), Vec3::X);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_local(&self, a: Vector<T, P>) -> Vector<T, L> {
         (self.to_local * a).with_space()
     }
@@ -294,6 +300,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.origin(), Point3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_transform(t: &Affine<T, L, P>) -> Self {
         let (m, inv) = (t.matrix(), t.inverse_matrix());
         let basis = Basis { to_parent: m.to_mat3(), to_local: inv.to_mat3(), spaces: PhantomData };
@@ -308,6 +315,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.origin(), Point3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn origin(&self) -> Point<T, P> {
         self.origin
     }
@@ -319,6 +327,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(Frame::standard().basis().vectors(), [Vec3::X, Vec3::Y, Vec3::Z]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn basis(&self) -> &Basis<T, L, P> {
         &self.basis
     }
@@ -332,6 +341,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.matrix().transpose(), f.to_parent().matrix()); // Mᵀ
     /// ```
     #[inline]
+    #[must_use]
     pub fn matrix(&self) -> Matrix4<T> {
         self.parent_matrix().transpose()
     }
@@ -351,6 +361,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(p.x, 1.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_parent(&self) -> Affine<T, L, P> {
         let inv_lin = self.basis.to_local;
         let inv = Matrix4::from_mat3_translation(inv_lin, -(inv_lin * self.origin.to_vector()));
@@ -365,6 +376,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.from_parent() * Point3::new(1.0, 0.0, 0.0), Point3::ORIGIN);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_parent(&self) -> Affine<T, P, L> {
         self.to_parent().inverse()
     }
@@ -377,6 +389,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.point([1.0, 0.0, 0.0]), Point3::new(3.0, 1.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn point(&self, b: [T; 3]) -> Point<T, P> {
         self.origin + self.basis.vector(b)
     }
@@ -389,6 +402,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.vector([1.0, 0.0, 0.0]), Vec3::new(2.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn vector(&self, b: [T; 3]) -> Vector<T, P> {
         self.basis.vector(b)
     }
@@ -401,6 +415,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.point_coordinates(Point3::new(3.0, 1.0, 1.0)), [1.0, 0.0, 0.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn point_coordinates(&self, p: Point<T, P>) -> [T; 3] {
         self.basis.coordinates(p - self.origin)
     }
@@ -413,6 +428,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.vector_coordinates(Vec3::new(2.0, 0.0, 0.0)), [1.0, 0.0, 0.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn vector_coordinates(&self, v: Vector<T, P>) -> [T; 3] {
         self.basis.coordinates(v)
     }
@@ -427,6 +443,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.change_to_parent(Vec4::new(1.0, 0.0, 0.0, 0.0)), Vec4::new(1.0, 0.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn change_to_parent(&self, b: Vector4<T>) -> Vector4<T> {
         self.parent_matrix() * b
     }
@@ -439,6 +456,7 @@ impl<T: Real, L, P> CoordFrame<T, L, P> {
     /// assert_eq!(f.change_to_local(Vec4::new(1.0, 2.0, 3.0, 1.0)), Vec4::new(0.0, 0.0, 0.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn change_to_local(&self, a: Vector4<T>) -> Vector4<T> {
         self.to_parent().inverse_matrix() * a
     }

@@ -65,6 +65,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m, Mat3::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_cols<S>(c0: Vector<T, S>, c1: Vector<T, S>, c2: Vector<T, S>) -> Self {
         Self { m: [c0.to_array(), c1.to_array(), c2.to_array()] }
     }
@@ -76,6 +77,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m[(0, 2)], 3.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rows(r: [[T; 3]; 3]) -> Self {
         Self { m: r }.transpose()
     }
@@ -87,6 +89,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(frames3d::Mat3::from_rows(r).to_rows(), r);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_rows(self) -> [[T; 3]; 3] {
         self.transpose().m
     }
@@ -98,6 +101,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m[(1, 0)], 2.0);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_cols_array(a: &[T; 9]) -> Self {
         Self { m: [[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]] }
     }
@@ -109,6 +113,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(frames3d::Mat3::from_cols_array(&a).to_cols_array(), a);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_cols_array(self) -> [T; 9] {
         let m = self.m;
         [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]]
@@ -121,6 +126,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(Mat3::IDENTITY.col(2), Vec3::Z);
     /// ```
     #[inline]
+    #[must_use]
     pub fn col(self, j: usize) -> Vector<T> {
         Vector::from_array(self.m[j])
     }
@@ -132,6 +138,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [0.0; 3], [0.0; 3]]).row(0), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn row(self, i: usize) -> Vector<T> {
         Vector::new(self.m[0][i], self.m[1][i], self.m[2][i])
     }
@@ -144,6 +151,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m.get(3, 0), None);
     /// ```
     #[inline]
+    #[must_use]
     pub fn get(self, row: usize, col: usize) -> Option<T> {
         self.m.get(col).and_then(|c| c.get(row)).copied()
     }
@@ -155,6 +163,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(Mat3::from_diagonal(Vec3::new(1.0, 2.0, 3.0)) * Vec3::splat(1.0), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_diagonal<S>(d: Vector<T, S>) -> Self {
         let z = T::ZERO;
         Self { m: [[d.x, z, z], [z, d.y, z], [z, z, d.z]] }
@@ -168,6 +177,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_abs_diff_eq!(Mat3::from_rotation_x(std::f32::consts::FRAC_PI_2) * Vec3::Y, Vec3::Z, epsilon = 1e-7);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_x(theta: T) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, z) = (T::ONE, T::ZERO);
@@ -182,6 +192,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_abs_diff_eq!(Mat3::from_rotation_y(std::f32::consts::FRAC_PI_2) * Vec3::Z, Vec3::X, epsilon = 1e-7);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_y(theta: T) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, z) = (T::ONE, T::ZERO);
@@ -196,6 +207,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_abs_diff_eq!(Mat3::from_rotation_z(std::f32::consts::FRAC_PI_2) * Vec3::X, Vec3::Y, epsilon = 1e-7);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_z(theta: T) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, z) = (T::ONE, T::ZERO);
@@ -209,6 +221,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m.transpose()[(0, 1)], 4.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn transpose(self) -> Self {
         let m = self.m;
         Self { m: [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]] }
@@ -221,6 +234,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m.determinant(), 24.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn determinant(self) -> T {
         crate::kernels::scalar::mat3_determinant(&self.m)
     }
@@ -280,6 +294,7 @@ impl<T: Real> Matrix3<T> {
     /// assert!(frames3d::Mat3::IDENTITY.is_finite());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.m.iter().flatten().all(|v| v.is_finite())
     }
@@ -290,6 +305,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(frames3d::Mat3::IDENTITY.cast::<f64>(), frames3d::DMat3::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn cast<U: Real>(self) -> Matrix3<U> {
         Matrix3 { m: self.m.map(|c| c.map(|v| U::from_f64(v.to_f64()))) }
     }

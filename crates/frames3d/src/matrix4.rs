@@ -72,6 +72,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m, Mat4::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_cols(c0: Vector4<T>, c1: Vector4<T>, c2: Vector4<T>, c3: Vector4<T>) -> Self {
         Self { m: [c0.to_array(), c1.to_array(), c2.to_array(), c3.to_array()] }
     }
@@ -88,6 +89,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(t, frames3d::Mat4::from_translation(frames3d::Vec3::new(4.0, 5.0, 6.0)));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rows(r: [[T; 4]; 4]) -> Self {
         Self { m: r }.transpose()
     }
@@ -99,6 +101,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m.to_rows()[0], [0.0, 4.0, 8.0, 12.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_rows(self) -> [[T; 4]; 4] {
         self.transpose().m
     }
@@ -111,6 +114,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m[(0, 1)], 4.0);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_cols_array(a: &[T; 16]) -> Self {
         let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15] = *a;
         Self { m: [[a0, a1, a2, a3], [a4, a5, a6, a7], [a8, a9, a10, a11], [a12, a13, a14, a15]] }
@@ -123,6 +127,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(frames3d::Mat4::from_cols_array(&a).to_cols_array(), a);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_cols_array(self) -> [T; 16] {
         let [[a0, a1, a2, a3], [a4, a5, a6, a7], [a8, a9, a10, a11], [a12, a13, a14, a15]] = self.m;
         [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15]
@@ -135,6 +140,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m[(0, 3)], 7.0);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_cols_array_2d(m: &[[T; 4]; 4]) -> Self {
         Self { m: *m }
     }
@@ -145,6 +151,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(frames3d::Mat4::IDENTITY.to_cols_array_2d()[3], [0.0, 0.0, 0.0, 1.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_cols_array_2d(self) -> [[T; 4]; 4] {
         self.m
     }
@@ -156,6 +163,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::IDENTITY.col(3), Vec4::new(0.0, 0.0, 0.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn col(self, j: usize) -> Vector4<T> {
         Vector4::from_array(self.m[j])
     }
@@ -167,6 +175,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::IDENTITY.row(0), Vec4::new(1.0, 0.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn row(self, i: usize) -> Vector4<T> {
         Vector4::new(self.m[0][i], self.m[1][i], self.m[2][i], self.m[3][i])
     }
@@ -178,6 +187,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(frames3d::Mat4::IDENTITY.get(4, 0), None);
     /// ```
     #[inline]
+    #[must_use]
     pub fn get(self, row: usize, col: usize) -> Option<T> {
         self.m.get(col).and_then(|c| c.get(row)).copied()
     }
@@ -190,6 +200,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(t.transform_point(Point3::ORIGIN), Point3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_translation<S>(d: Vector<T, S>) -> Self {
         let mut m = Self::IDENTITY;
         m.m[3] = [d.x, d.y, d.z, T::ONE];
@@ -203,6 +214,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_scale(Vec3::new(2.0, 3.0, 4.0)).determinant(), 24.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_scale<S>(b: Vector<T, S>) -> Self {
         Self::from_mat3(Matrix3::from_diagonal(b))
     }
@@ -214,6 +226,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_rotation_x(0.5).transpose(), Mat4::from_rotation_x(-0.5));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_x(theta: T) -> Self {
         Self::from_mat3(Matrix3::from_rotation_x(theta))
     }
@@ -225,6 +238,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_rotation_y(0.5).transpose(), Mat4::from_rotation_y(-0.5));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_y(theta: T) -> Self {
         Self::from_mat3(Matrix3::from_rotation_y(theta))
     }
@@ -236,6 +250,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_rotation_z(0.5).transpose(), Mat4::from_rotation_z(-0.5));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_z(theta: T) -> Self {
         Self::from_mat3(Matrix3::from_rotation_z(theta))
     }
@@ -247,6 +262,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_mat3(Mat3::IDENTITY), Mat4::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_mat3(a: Matrix3<T>) -> Self {
         Self::from_mat3_translation(a, Vector::<T>::new(T::ZERO, T::ZERO, T::ZERO))
     }
@@ -259,6 +275,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m.transform_point(Point3::new(1.0, 1.0, 1.0)), Point3::new(3.0, 2.0, 2.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_mat3_translation<S>(a: Matrix3<T>, d: Vector<T, S>) -> Self {
         let [c0, c1, c2] = a.m;
         let z = T::ZERO;
@@ -287,6 +304,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_abs_diff_eq!(m.transform_point(Point3::new(1.0, 0.0, 0.0)), Point3::new(0.0, 2.0, 5.0), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_scale_rotation_translation<S>(
         scale: Vector<T, S>,
         rotation: crate::Quaternion<T>,
@@ -312,6 +330,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_translation(Vec3::X).to_mat3(), Mat3::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_mat3(self) -> Matrix3<T> {
         let m = self.m;
         Matrix3 { m: [[m[0][0], m[0][1], m[0][2]], [m[1][0], m[1][1], m[1][2]], [m[2][0], m[2][1], m[2][2]]] }
@@ -324,6 +343,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)).translation_part(), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn translation_part(self) -> Vector<T> {
         Vector::new(self.m[3][0], self.m[3][1], self.m[3][2])
     }
@@ -336,6 +356,7 @@ impl<T: Real> Matrix4<T> {
     /// assert!(!Mat4::try_perspective(1.0, 1.0, 0.1, 10.0).unwrap().is_affine());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_affine(self) -> bool {
         let m = self.m;
         m[0][3] == T::ZERO && m[1][3] == T::ZERO && m[2][3] == T::ZERO && m[3][3] == T::ONE
@@ -348,6 +369,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m.transpose()[(1, 0)], m[(0, 1)]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn transpose(self) -> Self {
         Self { m: T::mat4_transpose(&self.m) }
     }
@@ -359,6 +381,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_scale(Vec3::new(2.0, 2.0, 2.0)).determinant(), 8.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn determinant(self) -> T {
         T::mat4_determinant(&self.m)
     }
@@ -461,6 +484,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(m.transform_point(Point3::ORIGIN), Point3::new(1.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_point<S>(self, p: Point<T, S>) -> Point<T, S> {
         Point::from_array(T::mat4_affine_point(&self.m, p.to_array()))
     }
@@ -472,6 +496,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(Mat4::from_translation(Vec3::X).transform_vector(Vec3::Y), Vec3::Y);
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
         Vector::from_array(T::mat4_linear(&self.m, v.to_array()))
     }
@@ -498,6 +523,7 @@ impl<T: Real> Matrix4<T> {
     /// assert!(frames3d::Mat4::IDENTITY.is_finite());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.m.iter().flatten().all(|v| v.is_finite())
     }
@@ -508,6 +534,7 @@ impl<T: Real> Matrix4<T> {
     /// assert_eq!(frames3d::DMat4::IDENTITY.cast::<f32>(), frames3d::Mat4::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn cast<U: Real>(self) -> Matrix4<U> {
         Matrix4 { m: self.m.map(|c| c.map(|v| U::from_f64(v.to_f64()))) }
     }

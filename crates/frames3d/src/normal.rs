@@ -61,6 +61,7 @@ impl<T: Real, S> Normal<T, S> {
     /// assert_eq!(Normal3::from_vector(Vec3::Z), Normal3::new(0.0, 0.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_vector(v: Vector<T, S>) -> Self {
         Self::new(v.x, v.y, v.z)
     }
@@ -72,6 +73,7 @@ impl<T: Real, S> Normal<T, S> {
     /// assert_eq!(Normal3::new(0.0, 1.0, 0.0).to_vector(), Vec3::Y);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_vector(self) -> Vector<T, S> {
         Vector::new(self.x, self.y, self.z)
     }
@@ -83,6 +85,7 @@ impl<T: Real, S> Normal<T, S> {
     /// assert_eq!(Normal3::new(0.0, 0.0, 1.0).dot(Vec3::X), 0.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn dot(self, v: Vector<T, S>) -> T {
         self.x * v.x + self.y * v.y + self.z * v.z
     }
@@ -93,6 +96,7 @@ impl<T: Real, S> Normal<T, S> {
     /// assert_eq!(frames3d::Normal3::new(2.0, 3.0, 6.0).length(), 7.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn length(self) -> T {
         self.to_vector().length()
     }
@@ -115,6 +119,7 @@ impl<T: Real, S> Normal<T, S> {
     /// assert_eq!(Normal3::new(0.0, 0.0, 1.0).face_forward(-Vec3::Z), Normal3::new(0.0, 0.0, -1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn face_forward(self, v: Vector<T, S>) -> Self {
         if self.dot(v) < T::ZERO { -self } else { self }
     }

@@ -75,6 +75,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(Point3::new(1.0, 2.0, 3.0).to_vector(), Vec3::new(1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_vector(self) -> Vector<T, S> {
         Vector::new(self.x, self.y, self.z)
     }
@@ -86,6 +87,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(Point3::from_vector(Vec3::X), Point3::new(1.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_vector(v: Vector<T, S>) -> Self {
         Self::new(v.x, v.y, v.z)
     }
@@ -99,6 +101,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(p0.lerp(p1, 0.25), Point3::new(1.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn lerp(self, o: Self, alpha: T) -> Self {
         // Each coordinate as (1 − α)·a + α·b, so α = 0 and α = 1 give the end points exactly.
         let l = |a: T, b: T| (T::ONE - alpha) * a + alpha * b;
@@ -112,6 +115,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(Point3::new(0.0, 2.0, 4.0).midpoint(Point3::new(2.0, 2.0, 0.0)), Point3::new(1.0, 2.0, 2.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn midpoint(self, o: Self) -> Self {
         self.lerp(o, T::HALF)
     }
@@ -169,6 +173,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(Point3::new(1.0, 1.0, 1.0).distance(Point3::new(1.0, 4.0, 5.0)), 5.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn distance(self, o: Self) -> T {
         (self - o).length()
     }
@@ -179,6 +184,7 @@ impl<T: Real, S> Point<T, S> {
     /// assert_eq!(frames3d::Point3::new(1.0, 2.0, 3.0).to_homogeneous().to_array(), [1.0, 2.0, 3.0, 1.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_homogeneous(self) -> Vector4<T> {
         Vector4::new(self.x, self.y, self.z, T::ONE)
     }

@@ -124,6 +124,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quat::from_scalar_vector(1.0, Vec3::new(2.0, 3.0, 4.0)), Quat::from_wxyz(1.0, 2.0, 3.0, 4.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_scalar_vector<S>(s: T, v: Vector<T, S>) -> Self {
         Self::from_wxyz(s, v.x, v.y, v.z)
     }
@@ -134,6 +135,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).scalar(), 1.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn scalar(self) -> T {
         self.w
     }
@@ -144,6 +146,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).vector(), frames3d::Vec3::new(2.0, 3.0, 4.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn vector(self) -> Vector<T> {
         Vector::new(self.x, self.y, self.z)
     }
@@ -155,6 +158,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quat::pure(Vec3::new(1.0, 2.0, 3.0)), Quat::from_wxyz(0.0, 1.0, 2.0, 3.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn pure<S>(p: Vector<T, S>) -> Self {
         Self::from_wxyz(T::ZERO, p.x, p.y, p.z)
     }
@@ -165,6 +169,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::IDENTITY.to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_wxyz(self) -> [T; 4] {
         [self.w, self.x, self.y, self.z]
     }
@@ -176,6 +181,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).dot(Quat::from_wxyz(1.0, 1.0, 1.0, 1.0)), 10.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
     }
@@ -187,6 +193,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).conjugate(), Quat::from_wxyz(1.0, -2.0, -3.0, -4.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn conjugate(self) -> Self {
         Self::from_wxyz(self.w, -self.x, -self.y, -self.z)
     }
@@ -197,6 +204,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 2.0, 3.0, 4.0).length_squared(), 30.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn length_squared(self) -> T {
         self.dot(self)
     }
@@ -207,6 +215,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 1.0, 1.0, 1.0).length(), 2.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn length(self) -> T {
         self.length_squared().sqrt()
     }
@@ -279,6 +288,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, -3.0, 2.0, 0.0).max_abs(), 3.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn max_abs(self) -> T {
         self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs())
     }
@@ -289,6 +299,7 @@ impl<T: Real> Quaternion<T> {
     /// assert!(frames3d::Quat::IDENTITY.is_finite());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.w.is_finite() && self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
@@ -341,6 +352,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(angle, 0.5, epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_axis_angle(self) -> (Vector<T>, T) {
         let q = if self.w < T::ZERO { -self } else { self };
         let v = q.vector();
@@ -359,6 +371,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(Quat::from_rotation_x(0.3).to_mat3(), Mat3::from_rotation_x(0.3), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_x(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_wxyz(c, s, T::ZERO, T::ZERO)
@@ -372,6 +385,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(Quat::from_rotation_y(0.3).to_mat3(), Mat3::from_rotation_y(0.3), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_y(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_wxyz(c, T::ZERO, s, T::ZERO)
@@ -385,6 +399,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(Quat::from_rotation_z(0.3).to_mat3(), Mat3::from_rotation_z(0.3), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn from_rotation_z(angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_wxyz(c, T::ZERO, T::ZERO, s)
@@ -403,6 +418,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(r.rotate_vector(Vec3::Y), Vec3::Z, epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotate_vector<S>(self, v: Vector<T, S>) -> Vector<T, S> {
         let u = Vector::<T, S>::new(self.x, self.y, self.z);
         let t = u.cross(v) * T::TWO;
@@ -418,6 +434,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(r.rotate_point(Point3::new(1.0, 0.0, 5.0)), Point3::new(-1.0, 0.0, 5.0), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotate_point<S>(self, p: Point<T, S>) -> Point<T, S> {
         Point::from_vector(self.rotate_vector(p.to_vector()))
     }
@@ -451,6 +468,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!((-q).to_mat3(), q.to_mat3());
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_mat3(self) -> Matrix3<T> {
         let Self { x, y, z, w } = self;
         let (x2, y2, z2) = (x + x, y + y, z + z);
@@ -474,6 +492,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quat::IDENTITY.to_mat4(), Mat4::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn to_mat4(self) -> Matrix4<T> {
         Matrix4::from_mat3(self.to_mat3())
     }
@@ -531,6 +550,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(a.nlerp(b, 0.5), Quat::from_rotation_z(0.5), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn nlerp(self, b: Self, t: T) -> Self {
         // By bits, not a branch (which way is as good as random); −0 flips, harmlessly.
         let b = b * T::ONE.copysign(self.dot(b));
@@ -559,6 +579,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_abs_diff_eq!(a.slerp(b, 1.0 / 3.0), Quat::from_rotation_x(1.0), epsilon = 1e-6);
     /// ```
     #[inline]
+    #[must_use]
     pub fn slerp(self, b: Self, t: T) -> Self {
         let [x, y, z, w] = T::quat_slerp([self.x, self.y, self.z, self.w], [b.x, b.y, b.z, b.w], t);
         Self::from_wxyz(w, x, y, z)
@@ -570,6 +591,7 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(frames3d::Quat::IDENTITY.cast::<f64>(), frames3d::DQuat::IDENTITY);
     /// ```
     #[inline]
+    #[must_use]
     pub fn cast<U: Real>(self) -> Quaternion<U> {
         let c = |v: T| U::from_f64(v.to_f64());
         Quaternion::from_wxyz(c(self.w), c(self.x), c(self.y), c(self.z))

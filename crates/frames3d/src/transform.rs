@@ -144,6 +144,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(r.inverse_matrix(), r.matrix().transpose());
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotation_x(theta: T) -> Self {
         Self::rotation_from_mat3(Matrix3::from_rotation_x(theta))
     }
@@ -156,6 +157,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_abs_diff_eq!(Transform::rotation_y(std::f32::consts::FRAC_PI_2) * Vec3::Z, Vec3::X, epsilon = 1e-7);
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotation_y(theta: T) -> Self {
         Self::rotation_from_mat3(Matrix3::from_rotation_y(theta))
     }
@@ -168,6 +170,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_abs_diff_eq!(Transform::rotation_z(std::f32::consts::FRAC_PI_2) * Vec3::X, Vec3::Y, epsilon = 1e-7);
     /// ```
     #[inline]
+    #[must_use]
     pub fn rotation_z(theta: T) -> Self {
         Self::rotation_from_mat3(Matrix3::from_rotation_z(theta))
     }
@@ -371,6 +374,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(t.inverse_matrix(), Transform::translation(Vec3::new(-1.0, -2.0, -3.0)).matrix());
     /// ```
     #[inline]
+    #[must_use]
     pub fn translation(d: Vector<T, Dst>) -> Self {
         Self::from_parts(Matrix4::from_translation(d), Matrix4::from_translation(-d))
     }
@@ -454,6 +458,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(Transform::translation(Vec3::X).matrix(), Mat4::from_translation(Vec3::X));
     /// ```
     #[inline]
+    #[must_use]
     pub fn matrix(&self) -> Matrix4<T> {
         self.m
     }
@@ -465,6 +470,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(Transform::translation(Vec3::X).inverse_matrix(), Mat4::from_translation(-Vec3::X));
     /// ```
     #[inline]
+    #[must_use]
     pub fn inverse_matrix(&self) -> Matrix4<T> {
         self.inv
     }
@@ -477,6 +483,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(r.inverse().matrix(), r.matrix().transpose());
     /// ```
     #[inline]
+    #[must_use]
     pub fn inverse(&self) -> Affine<T, Dst, Src> {
         Affine::from_parts(self.inv, self.m)
     }
@@ -489,6 +496,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(t * Point3::ORIGIN, Point3::new(2.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn then<D2>(&self, next: Affine<T, Dst, D2>) -> Affine<T, Src, D2> {
         next * *self
     }
@@ -500,6 +508,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(Transform::translation(Vec3::X).transform_point(Point3::ORIGIN), Point3::new(1.0, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_point(&self, p: Point<T, Src>) -> Point<T, Dst> {
         self.m.transform_point(p).with_space()
     }
@@ -511,6 +520,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(Transform::translation(Vec3::X).transform_vector(Vec3::Y), Vec3::Y);
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_vector(&self, v: Vector<T, Src>) -> Vector<T, Dst> {
         self.m.transform_vector(v).with_space()
     }
@@ -524,6 +534,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(s.transform_normal(Normal3::new(1.0, 0.0, 0.0)), Normal3::new(0.5, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_normal(&self, n: Normal<T, Src>) -> Normal<T, Dst> {
         let i = self.inv.m;
         let col = |j: usize| i[j][0] * n.x + i[j][1] * n.y + i[j][2] * n.z;
@@ -616,6 +627,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(t.transform_homogeneous(Vec4::new(0.0, 0.0, 0.0, 1.0)), Vec4::new(1.0, 0.0, 0.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn transform_homogeneous(&self, h: Vector4<T>) -> Vector4<T> {
         self.m * h
     }
@@ -631,6 +643,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(p.x, 1.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn with_spaces<S2, D2>(&self) -> Affine<T, S2, D2> {
         Affine::from_parts(self.m, self.inv)
     }
@@ -673,6 +686,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert_eq!(t.matrix(), frames3d::Transform::rotation_x(0.5).matrix().cast::<f64>());
     /// ```
     #[inline]
+    #[must_use]
     pub fn cast<U: Real>(&self) -> Affine<U, Src, Dst> {
         Affine::from_parts(self.m.cast(), self.inv.cast())
     }
@@ -683,6 +697,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// assert!(frames3d::Transform::rotation_x(1.0).is_finite());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_finite(&self) -> bool {
         self.m.is_finite() && self.inv.is_finite()
     }

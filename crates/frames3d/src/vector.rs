@@ -125,6 +125,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).dot(Vec3::new(4.0, 5.0, 6.0)), 32.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
@@ -136,6 +137,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(Vec3::Y.cross(Vec3::Z), Vec3::X);
     /// ```
     #[inline]
+    #[must_use]
     pub fn cross(self, o: Self) -> Self {
         Self::new(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
     }
@@ -146,6 +148,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 2.0).length_squared(), 9.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn length_squared(self) -> T {
         self.dot(self)
     }
@@ -156,6 +159,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 2.0).length(), 3.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn length(self) -> T {
         self.length_squared().sqrt()
     }
@@ -280,6 +284,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(Vec3::ZERO.lerp(Vec3::X, 0.25), Vec3::new(0.25, 0.0, 0.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn lerp(self, o: Self, t: T) -> Self {
         self * (T::ONE - t) + o * t
     }
@@ -290,6 +295,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(frames3d::Vec3::new(1.0, -5.0, 3.0).max_abs(), 5.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn max_abs(self) -> T {
         self.x.abs().max(self.y.abs()).max(self.z.abs())
     }
@@ -300,6 +306,7 @@ impl<T: Real, S> Vector<T, S> {
     /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 3.0).to_homogeneous().to_array(), [1.0, 2.0, 3.0, 0.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_homogeneous(self) -> Vector4<T> {
         Vector4::new(self.x, self.y, self.z, T::ZERO)
     }

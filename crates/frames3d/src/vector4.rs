@@ -51,6 +51,7 @@ impl<T: Real> Vector4<T> {
     /// assert_eq!(h.to_array(), [1.0, 2.0, 3.0, 4.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn new(x: T, y: T, z: T, w: T) -> Self {
         Self { x, y, z, w }
     }
@@ -61,6 +62,7 @@ impl<T: Real> Vector4<T> {
     /// assert_eq!(frames3d::Vec4::from_array([1.0, 2.0, 3.0, 4.0]).z, 3.0);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn from_array(a: [T; 4]) -> Self {
         Self::new(a[0], a[1], a[2], a[3])
     }
@@ -71,6 +73,7 @@ impl<T: Real> Vector4<T> {
     /// assert_eq!(frames3d::Vec4::new(1.0, 2.0, 3.0, 4.0).to_array(), [1.0, 2.0, 3.0, 4.0]);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn to_array(self) -> [T; 4] {
         [self.x, self.y, self.z, self.w]
     }
@@ -82,6 +85,7 @@ impl<T: Real> Vector4<T> {
     /// assert_eq!(Vec4::new(1.0, 2.0, 3.0, 4.0).dot(Vec4::new(1.0, 1.0, 1.0, 1.0)), 10.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z + self.w * o.w
     }
@@ -92,6 +96,7 @@ impl<T: Real> Vector4<T> {
     /// assert!(!frames3d::Vec4::new(0.0, 0.0, f32::INFINITY, 1.0).is_finite());
     /// ```
     #[inline]
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.z.is_finite() && self.w.is_finite()
     }
@@ -102,6 +107,7 @@ impl<T: Real> Vector4<T> {
     /// assert_eq!(frames3d::Vec4::new(0.5, 1.0, 2.0, 1.0).cast::<f64>(), frames3d::DVec4::new(0.5, 1.0, 2.0, 1.0));
     /// ```
     #[inline]
+    #[must_use]
     pub fn cast<U: Real>(self) -> Vector4<U> {
         let c = |v: T| U::from_f64(v.to_f64());
         Vector4::new(c(self.x), c(self.y), c(self.z), c(self.w))

@@ -114,6 +114,7 @@ macro_rules! impl_xyz_common {
             #[doc = concat!("assert_eq!(frames3d::", $alias, "::new(1.0, 2.0, 3.0).to_array(), [1.0, 2.0, 3.0]);")]
             /// ```
             #[inline]
+            #[must_use]
             pub const fn to_array(self) -> [T; 3] {
                 [self.x, self.y, self.z]
             }
@@ -125,6 +126,7 @@ macro_rules! impl_xyz_common {
             #[doc = concat!("assert!(!frames3d::", $alias, "::new(1.0, f32::NAN, 3.0).is_finite());")]
             /// ```
             #[inline]
+            #[must_use]
             pub fn is_finite(self) -> bool {
                 // v − v is +0 for finite v and NaN otherwise: one branch-free sum to test,
                 // which vectorises, where three `is_finite` each take an integer round trip.
@@ -138,6 +140,7 @@ macro_rules! impl_xyz_common {
             #[doc = concat!("assert!(frames3d::", $alias, "::new(0.0, f32::NAN, 0.0).is_nan());")]
             /// ```
             #[inline]
+            #[must_use]
             pub fn is_nan(self) -> bool {
                 self.x.is_nan() || self.y.is_nan() || self.z.is_nan()
             }
@@ -153,6 +156,7 @@ macro_rules! impl_xyz_common {
             /// assert_eq!(w.to_array(), a.to_array());
             /// ```
             #[inline]
+            #[must_use]
             pub const fn with_space<S2>(self) -> $name<T, S2> {
                 $name { x: self.x, y: self.y, z: self.z, space: PhantomData }
             }
@@ -165,6 +169,7 @@ macro_rules! impl_xyz_common {
             #[doc = concat!("assert_eq!(w.to_untyped(), frames3d::", $alias, "::new(1.0, 2.0, 3.0));")]
             /// ```
             #[inline]
+            #[must_use]
             pub const fn to_untyped(self) -> $name<T, Untyped> {
                 self.with_space()
             }
@@ -177,6 +182,7 @@ macro_rules! impl_xyz_common {
             /// assert_eq!(d.x, 0.1f32 as f64);
             /// ```
             #[inline]
+            #[must_use]
             pub fn cast<U: Real>(self) -> $name<U, S> {
                 $name::new(
                     U::from_f64(self.x.to_f64()),
