@@ -41,7 +41,8 @@ impl Rng {
     }
     /// A well-conditioned affine matrix: rotation · scale + shift, column-major.
     fn affine(&mut self) -> [f32; 16] {
-        let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(self.axis()), self.f() * 3.0).unwrap();
+        let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(self.axis()), self.f() * 3.0)
+            .unwrap();
         let r = q.to_mat3().to_cols_array();
         let s = [1.0 + self.f().abs(), 1.0 + self.f().abs(), 1.0 + self.f().abs()];
         let t = self.v3().map(|c| c * 10.0);
@@ -122,7 +123,8 @@ fn batches(c: &mut Criterion) {
     g.bench_function("frames", |b| {
         b.iter(|| {
             for (o, (t, u, a, s)) in out_fr.iter_mut().zip(&params) {
-                let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
+                let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a)
+                    .unwrap_or_default();
                 *o = frames3d::Mat4::from_scale_rotation_translation(
                     frames3d::Vec3::splat(*s),
                     q,
@@ -136,7 +138,7 @@ fn batches(c: &mut Criterion) {
     g.bench_function("glam", |b| {
         b.iter(|| {
             for (o, (t, u, a, s)) in out_gl.iter_mut().zip(&params) {
-                let q = glam::Quat::try_from_axis_angle(glam::Vec3::from_array(*u), *a);
+                let q = glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a);
                 *o = glam::Mat4::from_scale_rotation_translation(
                     glam::Vec3::splat(*s),
                     q,

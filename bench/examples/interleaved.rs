@@ -85,8 +85,9 @@ fn main() {
     let axes: Vec<([f32; 3], f32)> = (0..INPUTS).map(|_| (unit(), 0.0)).collect();
     let mut f = rng();
     let axes: Vec<([f32; 3], f32)> = axes.into_iter().map(|(u, _)| (u, f() * 3.0)).collect();
-    let quat =
-        |(u, a): ([f32; 3], f32)| frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(u), a).unwrap();
+    let quat = |(u, a): ([f32; 3], f32)| {
+        frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(u), a).unwrap()
+    };
     let quats: Vec<(frames3d::Quat, frames3d::Quat, f32)> =
         (0..INPUTS).map(|i| (quat(axes[i]), quat(axes[(i + 7) % INPUTS]), f().abs())).collect();
     // Affine: rotation · scale in [1, 2] + shift; general: the same with a perspective row.
@@ -130,7 +131,7 @@ fn main() {
             "mat4 inverse",
             &general,
             |m| {
-                black_box(frames3d::Mat4::from_cols_array(m).inverse().ok());
+                black_box(frames3d::Mat4::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 black_box(glam::Mat4::from_cols_array(m).inverse());
@@ -144,7 +145,7 @@ fn main() {
             "mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::Mat3::from_cols_array(m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 black_box(glam::Mat3::from_cols_array(m).inverse());
@@ -219,7 +220,7 @@ fn main() {
                 black_box(frames3d::Quat::try_from_mat3(frames3d::Mat3::from_cols_array(m)).ok());
             },
             |m| {
-                black_box(glam::Quat::try_from_mat3(&glam::Mat3::from_cols_array(m)));
+                black_box(glam::Quat::from_mat3(&glam::Mat3::from_cols_array(m)));
             },
         );
     }
@@ -231,7 +232,7 @@ fn main() {
                 black_box(frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
-                black_box(glam::Quat::try_from_axis_angle(glam::Vec3::from_array(*u), *a));
+                black_box(glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a));
             },
         );
     }
@@ -255,7 +256,11 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames3d::Transform::try_rotation_about(frames3d::Vec3::from_array(*u), *a, frames3d::Point3::from_array(*p), )
+                    frames3d::Transform::try_rotation_about(
+                        frames3d::Vec3::from_array(*u),
+                        *a,
+                        frames3d::Point3::from_array(*p),
+                    )
                     .ok(),
                 );
             },
@@ -336,7 +341,8 @@ fn main() {
             "model matrix",
             &params,
             |(t, u, a, s)| {
-                let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a).unwrap_or_default();
+                let q = frames3d::Quat::try_from_axis_angle(frames3d::Vec3::from_array(*u), *a)
+                    .unwrap_or_default();
                 sink(frames3d::Mat4::from_scale_rotation_translation(
                     frames3d::Vec3::splat(*s),
                     q,
@@ -344,7 +350,7 @@ fn main() {
                 ));
             },
             |(t, u, a, s)| {
-                let q = glam::Quat::try_from_axis_angle(glam::Vec3::from_array(*u), *a);
+                let q = glam::Quat::from_axis_angle(glam::Vec3::from_array(*u), *a);
                 sink(glam::Mat4::from_scale_rotation_translation(
                     glam::Vec3::splat(*s),
                     q,
@@ -416,7 +422,7 @@ fn main() {
             "checked: mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::Mat3::from_cols_array(m).inverse().ok());
+                black_box(frames3d::Mat3::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
@@ -432,7 +438,7 @@ fn main() {
             },
             |m| {
                 let m = glam::Mat3::from_cols_array(m);
-                black_box((m.determinant() > 0.0).then(|| glam::Quat::try_from_mat3(&m)));
+                black_box((m.determinant() > 0.0).then(|| glam::Quat::from_mat3(&m)));
             },
         );
         ab(
@@ -443,7 +449,7 @@ fn main() {
             },
             |(u, a)| {
                 let q = glam::Vec3::from_array(*u).try_normalize().filter(|_| a.is_finite());
-                black_box(q.map(|u| glam::Quat::try_from_axis_angle(u, *a)));
+                black_box(q.map(|u| glam::Quat::from_axis_angle(u, *a)));
             },
         );
         let v: Vec<[f32; 3]> = affine.iter().map(|m| [m[12], m[13], m[14]]).collect();
@@ -495,7 +501,7 @@ fn main() {
             "checked: f64 mat3 inverse",
             &m64,
             |m| {
-                black_box(frames3d::DMat3::from_cols_array(m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 black_box(inverse64(glam::DMat3::from_cols_array(m)));
@@ -510,7 +516,7 @@ fn main() {
             },
             |m| {
                 let m = glam::DMat3::from_cols_array(m);
-                black_box((m.determinant() > 0.0).then(|| glam::DQuat::try_from_mat3(&m)));
+                black_box((m.determinant() > 0.0).then(|| glam::DQuat::from_mat3(&m)));
             },
         );
         let v: Vec<[f64; 3]> = v.iter().map(|v| v.map(f64::from)).collect();
@@ -521,7 +527,7 @@ fn main() {
                 black_box(frames3d::DVec3::from_array(*v).try_normalize().ok());
             },
             |v| {
-                black_box(glam::DVec3::from_array(*v).try_normalize());
+                black_box(glam::DVec3::from_array(*v).normalize());
             },
         );
     }
@@ -549,7 +555,7 @@ fn main() {
             "f64 mat3 inverse",
             &m3,
             |m| {
-                black_box(frames3d::DMat3::from_cols_array(m).inverse().ok());
+                black_box(frames3d::DMat3::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 black_box(glam::DMat3::from_cols_array(m).inverse());
@@ -566,7 +572,7 @@ fn main() {
                 black_box(frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_cols_array(m)).ok());
             },
             |m| {
-                black_box(glam::DQuat::try_from_mat3(&glam::DMat3::from_cols_array(m)));
+                black_box(glam::DQuat::from_mat3(&glam::DMat3::from_cols_array(m)));
             },
         );
     }
@@ -595,7 +601,7 @@ fn main() {
                 black_box(frames3d::DVec3::from_array(*v).try_normalize().ok());
             },
             |v| {
-                black_box(glam::DVec3::from_array(*v).try_normalize());
+                black_box(glam::DVec3::from_array(*v).normalize());
             },
         );
     }
@@ -609,7 +615,7 @@ fn main() {
                 black_box(frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok());
             },
             |(u, a)| {
-                black_box(glam::DQuat::try_from_axis_angle(glam::DVec3::from_array(*u), *a));
+                black_box(glam::DQuat::from_axis_angle(glam::DVec3::from_array(*u), *a));
             },
         );
     }
@@ -625,7 +631,11 @@ fn main() {
             &params,
             |(p, u, a)| {
                 black_box(
-                    frames3d::DTransform::try_rotation_about(frames3d::DVec3::from_array(*u), *a, frames3d::DPoint3::from_array(*p), )
+                    frames3d::DTransform::try_rotation_about(
+                        frames3d::DVec3::from_array(*u),
+                        *a,
+                        frames3d::DPoint3::from_array(*p),
+                    )
                     .ok(),
                 );
             },
@@ -662,7 +672,7 @@ fn main() {
             "f64 mat4 inverse",
             &m,
             |m| {
-                black_box(frames3d::DMat4::from_cols_array(m).inverse().ok());
+                black_box(frames3d::DMat4::from_cols_array(m).try_inverse().ok());
             },
             |m| {
                 black_box(glam::DMat4::from_cols_array(m).inverse());
@@ -689,7 +699,7 @@ fn main() {
             "mat3 inverse",
             "nalgebra",
             &m3,
-            |m| sink(fr3(m).inverse().ok()),
+            |m| sink(fr3(m).try_inverse().ok()),
             |m| sink(na3(m).try_inverse()),
         );
         let mv: Vec<([f32; 16], [f32; 4])> = general.iter().map(|m| (*m, [m[1], m[6], m[11], 1.0])).collect();
@@ -741,7 +751,7 @@ fn main() {
             sink(euclid::default::Rotation3D::around_axis(eu3(u), euclid::Angle::radians(*a)));
         });
         let naq = |q: &frames3d::Quat| {
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::from_wxyz(q.w, q.x, q.y, q.z))
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
         };
         let uvq = |q: &frames3d::Quat| ultraviolet::Rotor3::from_quaternion_array([q.x, q.y, q.z, q.w]);
         let fr = |(a, b, t): &(frames3d::Quat, frames3d::Quat, f32)| sink(a.slerp(*b, *t));
@@ -757,7 +767,7 @@ fn main() {
             "f64 mat3 inverse",
             "nalgebra",
             &m64,
-            |m| sink(frames3d::DMat3::from_cols_array(m).inverse().ok()),
+            |m| sink(frames3d::DMat3::from_cols_array(m).try_inverse().ok()),
             |m| sink(nalgebra::Matrix3::<f64>::from_column_slice(m).try_inverse()),
         );
         let r64: Vec<[f64; 9]> =
@@ -777,7 +787,7 @@ fn main() {
         let q64: Vec<(frames3d::DQuat, frames3d::DQuat, f64)> =
             quats.iter().map(|(a, b, t)| (a.cast::<f64>(), b.cast::<f64>(), f64::from(*t))).collect();
         let naq = |q: &frames3d::DQuat| {
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::from_wxyz(q.w, q.x, q.y, q.z))
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
         };
         versus(
             "f64 quat slerp",
@@ -830,7 +840,7 @@ fn main() {
         let q64: Vec<(frames3d::DQuat, frames3d::DQuat)> =
             quats.iter().map(|(a, b, _)| (a.cast::<f64>(), b.cast::<f64>())).collect();
         let gq = |q: &frames3d::DQuat| glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-        let cq = |q: &frames3d::DQuat| cgmath::Quaternion::from_wxyz(q.w, q.x, q.y, q.z);
+        let cq = |q: &frames3d::DQuat| cgmath::Quaternion::new(q.w, q.x, q.y, q.z);
         ab(
             "f64 quat to mat3",
             &q64,
@@ -854,7 +864,7 @@ fn main() {
             |(u, a)| sink(frames3d::DQuat::try_from_axis_angle(frames3d::DVec3::from_array(*u), *a).ok()),
             |(u, a)| {
                 let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::from(*u));
-                sink(nalgebra::UnitQuaternion::try_from_axis_angle(&axis, *a))
+                sink(nalgebra::UnitQuaternion::from_axis_angle(&axis, *a))
             },
         );
         versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));

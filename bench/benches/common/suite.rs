@@ -39,7 +39,7 @@ pub fn mat4(c: &mut Criterion) {
         "euclid" => eu(&p.1).then(&eu(&p.0)),
     );
     each!("mat4 inverse", pairs.clone(), |p|
-        "frames" => fr(&p.0).inverse().ok(),
+        "frames" => fr(&p.0).try_inverse().ok(),
         "glam" => gl(&p.0).inverse(),
         "nalgebra" => na(&p.0).try_inverse(),
         "cgmath" => cgmath::SquareMatrix::invert(&cg(&p.0)),
@@ -111,7 +111,7 @@ pub fn mat3(c: &mut Criterion) {
     );
     group!(
         "mat3 inverse",
-        |p| fr(&p.0).inverse().ok(),
+        |p| fr(&p.0).try_inverse().ok(),
         gl(&p.0).inverse(),
         na(&p.0).try_inverse(),
         cgmath::SquareMatrix::invert(&cg(&p.0)),
@@ -274,8 +274,8 @@ pub fn quats(c: &mut Criterion) {
     let gl: Vec<_> = data
         .iter()
         .map(|d| {
-            let a = gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.0), d.1);
-            let b = gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.2), d.3);
+            let a = gl::Quat::from_axis_angle(gl::Vec3::from_array(d.0), d.1);
+            let b = gl::Quat::from_axis_angle(gl::Vec3::from_array(d.2), d.3);
             (a, b, gl::Vec3::from_array(d.4), d.5, gl::Mat3::from_quat(a))
         })
         .collect();
@@ -283,8 +283,8 @@ pub fn quats(c: &mut Criterion) {
         .iter()
         .map(|d| {
             let ax = |v: [R; 3]| nalgebra::Unit::new_normalize(nalgebra::Vector3::from_column_slice(&v));
-            let a = nalgebra::UnitQuaternion::try_from_axis_angle(&ax(d.0), d.1);
-            let b = nalgebra::UnitQuaternion::try_from_axis_angle(&ax(d.2), d.3);
+            let a = nalgebra::UnitQuaternion::from_axis_angle(&ax(d.0), d.1);
+            let b = nalgebra::UnitQuaternion::from_axis_angle(&ax(d.2), d.3);
             (a, b, nalgebra::Vector3::from_column_slice(&d.4), d.5, a.to_rotation_matrix())
         })
         .collect();
@@ -292,8 +292,8 @@ pub fn quats(c: &mut Criterion) {
         .iter()
         .map(|d| {
             use cgmath::Rotation3;
-            let a = cgmath::Quaternion::try_from_axis_angle(cgmath::Vector3::from(d.0), cgmath::Rad(d.1));
-            let b = cgmath::Quaternion::try_from_axis_angle(cgmath::Vector3::from(d.2), cgmath::Rad(d.3));
+            let a = cgmath::Quaternion::from_axis_angle(cgmath::Vector3::from(d.0), cgmath::Rad(d.1));
+            let b = cgmath::Quaternion::from_axis_angle(cgmath::Vector3::from(d.2), cgmath::Rad(d.3));
             (a, b, cgmath::Vector3::from(d.4), d.5, cgmath::Matrix3::from(a))
         })
         .collect();
@@ -340,9 +340,9 @@ pub fn quats(c: &mut Criterion) {
 
     let mut g = settings(c, &format!("{PREFIX}quat from axis-angle"));
     run(&mut g, "frames", &data, |d| fr::Quat::try_from_axis_angle(fr::Vec3::from_array(d.0), d.1).ok());
-    run(&mut g, "glam", &data, |d| gl::Quat::try_from_axis_angle(gl::Vec3::from_array(d.0), d.1));
+    run(&mut g, "glam", &data, |d| gl::Quat::from_axis_angle(gl::Vec3::from_array(d.0), d.1));
     run(&mut g, "nalgebra", &data, |d| {
-        nalgebra::UnitQuaternion::try_from_axis_angle(
+        nalgebra::UnitQuaternion::from_axis_angle(
             &nalgebra::Unit::new_normalize(nalgebra::Vector3::from_column_slice(&d.0)),
             d.1,
         )
@@ -375,7 +375,7 @@ pub fn quats(c: &mut Criterion) {
 
     let mut g = settings(c, &format!("{PREFIX}quat from mat3"));
     run(&mut g, "frames", &fr, |d| fr::Quat::try_from_mat3(d.4).ok());
-    run(&mut g, "glam", &gl, |d| gl::Quat::try_from_mat3(&d.4));
+    run(&mut g, "glam", &gl, |d| gl::Quat::from_mat3(&d.4));
     run(&mut g, "nalgebra", &na, |d| nalgebra::UnitQuaternion::from_rotation_matrix(&d.4));
     run(&mut g, "cgmath", &cg, |d| cgmath::Quaternion::from(d.4));
     run(&mut g, "ultraviolet", &uv, |d| d.4.into_rotor3());
@@ -428,5 +428,5 @@ pub fn vectors(c: &mut Criterion) {
     vec_group!("vec3 dot", |a, b| fr: a.dot(b), gl: a.dot(b), na: a.dot(b), cg: a.dot(b), uv: a.dot(b), eu: a.dot(b));
     vec_group!("vec3 cross", |a, b| fr: a.cross(b), gl: a.cross(b), na: a.cross(b), cg: a.cross(b), uv: a.cross(b), eu: a.cross(b));
     vec_group!("vec3 length", |a, _b| fr: a.length(), gl: a.length(), na: a.norm(), cg: a.magnitude(), uv: a.mag(), eu: a.length());
-    vec_group!("vec3 normalize", |a, _b| fr: a.try_normalize().ok(), gl: a.try_normalize(), na: a.try_normalize(), cg: a.try_normalize(), uv: a.normalized(), eu: a.try_normalize());
+    vec_group!("vec3 normalize", |a, _b| fr: a.try_normalize().ok(), gl: a.normalize(), na: a.normalize(), cg: a.normalize(), uv: a.normalized(), eu: a.normalize());
 }
