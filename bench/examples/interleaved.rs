@@ -39,6 +39,7 @@ fn sink<T>(x: T) {
 }
 
 /// frames against `peer`, alternating; the ratio is frames' time over the peer's.
+#[inline(never)]
 fn versus<I>(name: &str, peer: &str, d: &[I], fr: impl Fn(&I), gl: impl Fn(&I)) {
     const N: usize = 200_000;
     let time = |f: &dyn Fn(&I)| {
@@ -527,7 +528,7 @@ fn main() {
                 black_box(frames3d::DVec3::from_array(*v).try_normalize().ok());
             },
             |v| {
-                black_box(glam::DVec3::from_array(*v).normalize());
+                black_box(glam::DVec3::from_array(*v).try_normalize());
             },
         );
     }

@@ -395,9 +395,6 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn try_from_axis_angle(axis: Vector<T, Dst>, angle: T) -> Result<Self, Error> {
-        if !angle.is_finite() {
-            return Err(Error::NonFinite);
-        }
         let r = crate::axis::try_rodrigues_matrix(axis, angle)?;
         Ok(Self::from_parts(Matrix4::from_mat3(r), Matrix4::from_mat3(r.transpose())))
     }

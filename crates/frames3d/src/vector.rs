@@ -182,12 +182,6 @@ impl<T: Real, S> Vector<T, S> {
         if ls.is_positive_normal() {
             return Ok(self / ls.sqrt());
         }
-        self.normalize_rare()
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn normalize_rare(self) -> Result<Self, Error> {
         if !self.is_finite() {
             return Err(Error::NonFinite);
         }

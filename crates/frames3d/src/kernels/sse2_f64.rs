@@ -317,7 +317,12 @@ pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4
                     break 'fast [a[0], az[0], a[1], az[1], a[2], az[2], txy, tzw];
                 }
             }
-            let a: [f64; 16] = core::mem::transmute(cold::mat4_affine_inverse(m)?);
+            // The matrix goes to the rare path rebuilt from registers: passed as `m`, the
+            // compiler stored a copy of it for the call ahead of the branch and read the fast
+            // path's pairs back from that copy across two stores, which the CPU cannot forward
+            // (2.25× glam's time, against 1.5×).
+            let q = [0, 2, 4, 6, 8, 10, 12, 14].map(l);
+            let a: [f64; 16] = core::mem::transmute(affine_inverse_rare(q)?);
             let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
             [p(0), p(2), p(4), p(6), p(8), p(10), p(12), p(14)]
         };
@@ -504,4 +509,15 @@ pub(crate) unsafe fn rotation_about_f64(
             _mm_unpackhi_pd(w, _mm_set1_pd(1.0)),
         ]))
     }
+}
+
+/// The scalar code, for the matrices the `f64` affine kernel's checks do not decide, from the
+/// matrix's eight column pairs.
+#[cold]
+#[inline(never)]
+fn affine_inverse_rare(q: [core::arch::x86_64::__m128d; 8]) -> Result<[[f64; 4]; 4], crate::Error> {
+    // SAFETY: the same size, and any bits are valid f64s.
+    cold::mat4_affine_inverse(unsafe {
+        core::mem::transmute::<[core::arch::x86_64::__m128d; 8], [[f64; 4]; 4]>(q)
+    })
 }
