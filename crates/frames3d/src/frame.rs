@@ -10,7 +10,8 @@ use crate::{Affine, Error, Matrix3, Matrix4, Point, Real, Untyped, Vector, Vecto
 /// (`u₁ = a₁₁v₁ + a₁₂v₂ + a₁₃v₃`, …). If `a` are the coordinates of a vector in the old
 /// basis and `b` in the new one, then `a = Mᵀ b` and `b = (Mᵀ)⁻¹ a`.
 ///
-/// Use the aliases [`Basis3`] (`f32`) and [`DBasis3`] (`f64`).
+/// Use the aliases [`Basis3`](crate::Basis3) (`f32`) and [`DBasis3`](crate::DBasis3) (`f64`) for the
+/// untyped space, or name the spaces: `Basis3<S>` here, `typed::DBasis3<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::{Basis3, Vec3};
@@ -19,7 +20,7 @@ use crate::{Affine, Error, Matrix3, Matrix4, Point, Real, Untyped, Vector, Vecto
 /// assert_eq!(v, Vec3::new(0.0, 2.0, 0.0));
 /// assert_eq!(b.coordinates(v), [1.0, 1.0, 0.0]);
 /// ```
-pub struct Basis<T, Local = Untyped, Parent = Untyped> {
+pub struct Basis3<Local = Untyped, Parent = Untyped, T = f32> {
     /// `Mᵀ`: the basis vectors as columns.
     to_parent: Matrix3<T>,
     /// `(Mᵀ)⁻¹`.
@@ -27,19 +28,9 @@ pub struct Basis<T, Local = Untyped, Parent = Untyped> {
     spaces: PhantomData<fn(Local) -> Parent>,
 }
 
-/// An `f32` basis; see [`Basis`].
-///
-/// ```
-/// assert_eq!(frames3d::Basis3::standard().matrix(), frames3d::Mat3::IDENTITY);
-/// ```
-pub type Basis3 = Basis<f32, Untyped, Untyped>;
-
-/// An `f64` basis; see [`Basis`].
-///
-/// ```
-/// assert_eq!(frames3d::DBasis3::standard().matrix(), frames3d::DMat3::IDENTITY);
-/// ```
-pub type DBasis3 = Basis<f64, Untyped, Untyped>;
+/// The precision-generic name of [`Basis3`](crate::typed::Basis3) (`Basis<T, S>` for
+/// `Basis3<S, T>`), for code generic over `f32` and `f64`.
+pub type Basis<T, Local = Untyped, Parent = Untyped> = Basis3<Local, Parent, T>;
 
 impl<T: Copy, L, P> Clone for Basis<T, L, P> {
     #[inline]
@@ -192,7 +183,8 @@ impl<T: Real, L, P> Basis<T, L, P> {
 /// new basis vectors with a 0, then `Q₀` with a 1) changes frames by `a = Mᵀ b` and
 /// `b = (Mᵀ)⁻¹ a`; [`to_parent`](Self::to_parent) is `Mᵀ` as an [`Affine`] transform.
 ///
-/// Use the aliases [`Frame`] (`f32`) and [`DFrame`] (`f64`).
+/// Use the aliases [`Frame`](crate::Frame) (`f32`) and [`DFrame`](crate::DFrame) (`f64`) for the
+/// untyped space, or name the spaces: `Frame<S>` here, `typed::DFrame<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::{Frame, Point3, Vec3};
@@ -202,24 +194,14 @@ impl<T: Real, L, P> Basis<T, L, P> {
 /// assert_eq!(p, Point3::new(1.0, 1.0, 0.0));
 /// assert_eq!(f.point_coordinates(p), [1.0, 0.0, 0.0]);
 /// ```
-pub struct CoordFrame<T, Local = Untyped, Parent = Untyped> {
+pub struct Frame<Local = Untyped, Parent = Untyped, T = f32> {
     basis: Basis<T, Local, Parent>,
     origin: Point<T, Parent>,
 }
 
-/// An `f32` frame; see [`CoordFrame`].
-///
-/// ```
-/// assert_eq!(frames3d::Frame::standard().origin(), frames3d::Point3::ORIGIN);
-/// ```
-pub type Frame = CoordFrame<f32, Untyped, Untyped>;
-
-/// An `f64` frame; see [`CoordFrame`].
-///
-/// ```
-/// assert_eq!(frames3d::DFrame::standard().origin(), frames3d::DPoint3::ORIGIN);
-/// ```
-pub type DFrame = CoordFrame<f64, Untyped, Untyped>;
+/// The precision-generic name of [`Frame`](crate::typed::Frame) (`CoordFrame<T, S>` for
+/// `Frame<S, T>`), for code generic over `f32` and `f64`.
+pub type CoordFrame<T, Local = Untyped, Parent = Untyped> = Frame<Local, Parent, T>;
 
 impl<T: Copy, L, P> Clone for CoordFrame<T, L, P> {
     #[inline]

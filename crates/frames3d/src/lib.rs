@@ -75,6 +75,7 @@
 #![deny(missing_docs)]
 #![warn(clippy::all)]
 
+mod aliases;
 #[cfg(feature = "approx")]
 mod approx_impls;
 pub mod axis;
@@ -98,17 +99,20 @@ mod vector;
 mod vector4;
 mod xyz;
 
+pub use aliases::{
+    Basis3, DBasis3, DFrame, DNormal3, DPoint3, DTransform, DVec3, Frame, Normal3, Point3, Transform, Vec3,
+};
 pub use error::Error;
 pub use euler::EulerOrder;
 pub use float::Float;
-pub use frame::{Basis, Basis3, CoordFrame, DBasis3, DFrame, Frame};
+pub use frame::{Basis, CoordFrame};
 pub use matrix3::{DMat3, Mat3, Matrix3};
 pub use matrix4::{DMat4, Mat4, Matrix4};
-pub use normal::{DNormal3, Normal, Normal3};
-pub use point::{DPoint3, Point, Point3};
+pub use normal::Normal;
+pub use point::Point;
 pub use quat::{DQuat, Quat, Quaternion};
 pub use real::Real;
 pub use space::Untyped;
-pub use transform::{Affine, DTransform, ShearAxes, Transform};
-pub use vector::{DVec3, Vec3, Vector};
+pub use transform::{Affine, ShearAxes};
+pub use vector::Vector;
 pub use vector4::{DVec4, Vec4, Vector4};

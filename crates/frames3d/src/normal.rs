@@ -13,7 +13,8 @@ use crate::{Error, Real, Untyped, Vector};
 /// so it maps by `(M⁻¹)ᵀ`, not by `M` (see [`Affine`](crate::Affine)). Keeping it a type of its
 /// own makes that automatic. Normals are not necessarily unit length.
 ///
-/// Use the aliases [`Normal3`] (`f32`) and [`DNormal3`] (`f64`).
+/// Use the aliases [`Normal3`](crate::Normal3) (`f32`) and [`DNormal3`](crate::DNormal3) (`f64`) for the
+/// untyped space, or name the spaces: `Normal3<S>` here, `typed::DNormal3<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::{Normal3, Point3, Transform, Vec3};
@@ -24,7 +25,7 @@ use crate::{Error, Real, Untyped, Vector};
 /// assert_eq!(n.dot(t), 0.0); // still perpendicular
 /// ```
 #[repr(C)]
-pub struct Normal<T, S = Untyped> {
+pub struct Normal3<S = Untyped, T = f32> {
     /// x coordinate.
     pub x: T,
     /// y coordinate.
@@ -34,21 +35,9 @@ pub struct Normal<T, S = Untyped> {
     space: PhantomData<fn() -> S>,
 }
 
-/// An `f32` normal; see [`Normal`].
-///
-/// ```
-/// let n = frames3d::Normal3::new(0.0, 0.0, 2.0);
-/// assert_eq!(n.try_normalize().unwrap(), frames3d::Normal3::new(0.0, 0.0, 1.0));
-/// ```
-pub type Normal3 = Normal<f32, Untyped>;
-
-/// An `f64` normal; see [`Normal`].
-///
-/// ```
-/// let n = frames3d::DNormal3::new(0.0, 2.0, 0.0);
-/// assert_eq!(n.length(), 2.0);
-/// ```
-pub type DNormal3 = Normal<f64, Untyped>;
+/// The precision-generic name of [`Normal3`](crate::typed::Normal3) (`Normal<T, S>` for
+/// `Normal3<S, T>`), for code generic over `f32` and `f64`.
+pub type Normal<T, S = Untyped> = Normal3<S, T>;
 
 impl_phantom_traits!(Normal<T, S> { x, y, z });
 impl_xyz_common!(Normal, "Normal3", "normal");

@@ -15,7 +15,8 @@ use crate::{Error, Real, Untyped, Vector, Vector4};
 /// [`lerp`](Self::lerp), [`midpoint`](Self::midpoint), [`try_barycentric`](Self::try_barycentric) and
 /// [`try_affine_combination`](Self::try_affine_combination).
 ///
-/// Use the aliases [`Point3`] (`f32`) and [`DPoint3`] (`f64`).
+/// Use the aliases [`Point3`](crate::Point3) (`f32`) and [`DPoint3`](crate::DPoint3) (`f64`) for the
+/// untyped space, or name the spaces: `Point3<S>` here, `typed::DPoint3<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::{Point3, Vec3};
@@ -29,7 +30,7 @@ use crate::{Error, Real, Untyped, Vector, Vector4};
 /// let _ = p + p; // a sum of points means nothing
 /// ```
 #[repr(C)]
-pub struct Point<T, S = Untyped> {
+pub struct Point3<S = Untyped, T = f32> {
     /// x coordinate.
     pub x: T,
     /// y coordinate.
@@ -39,21 +40,9 @@ pub struct Point<T, S = Untyped> {
     space: PhantomData<fn() -> S>,
 }
 
-/// An `f32` point; see [`Point`].
-///
-/// ```
-/// let p = frames3d::Point3::new(1.0, 2.0, 3.0);
-/// assert_eq!(p.y, 2.0);
-/// ```
-pub type Point3 = Point<f32, Untyped>;
-
-/// An `f64` point; see [`Point`].
-///
-/// ```
-/// let p = frames3d::DPoint3::new(1.0, 2.0, 3.0);
-/// assert_eq!(p.z, 3.0);
-/// ```
-pub type DPoint3 = Point<f64, Untyped>;
+/// The precision-generic name of [`Point3`](crate::typed::Point3) (`Point<T, S>` for
+/// `Point3<S, T>`), for code generic over `f32` and `f64`.
+pub type Point<T, S = Untyped> = Point3<S, T>;
 
 impl_phantom_traits!(Point<T, S> { x, y, z });
 impl_xyz_common!(Point, "Point3", "point");

@@ -3,6 +3,7 @@
 use core::marker::PhantomData;
 use core::ops::Mul;
 
+use crate::typed::{Normal3, Point3, Vec3};
 use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, Vector, Vector4};
 
 /// An affine transform from the space `Src` to the space `Dst`, with its inverse.
@@ -17,7 +18,8 @@ use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, V
 /// It applies to points (`w = 1`), vectors (`w = 0`, no translation) and normals (by the
 /// inverse transpose). Composition reads like the lecture: in `a * b`, `b` acts first.
 ///
-/// Use the aliases [`Transform`] (`f32`) and [`DTransform`] (`f64`).
+/// Use the aliases [`Transform`](crate::Transform) (`f32`) and [`DTransform`](crate::DTransform) (`f64`) for the
+/// untyped space, or name the spaces: `Transform<S>` here, `typed::DTransform<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::{Point3, Transform, Vec3};
@@ -30,27 +32,15 @@ use crate::{Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Untyped, V
 /// let q = c * Point3::new(1.0, 0.0, 0.0);
 /// assert_abs_diff_eq!(c.inverse() * q, Point3::new(1.0, 0.0, 0.0), epsilon = 1e-5);
 /// ```
-pub struct Affine<T, Src = Untyped, Dst = Untyped> {
+pub struct Transform<Src = Untyped, Dst = Untyped, T = f32> {
     m: Matrix4<T>,
     inv: Matrix4<T>,
     spaces: PhantomData<fn(Src) -> Dst>,
 }
 
-/// An `f32` affine transform; see [`Affine`].
-///
-/// ```
-/// let t = frames3d::Transform::translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
-/// assert_eq!(t * frames3d::Point3::ORIGIN, frames3d::Point3::new(1.0, 2.0, 3.0));
-/// ```
-pub type Transform = Affine<f32, Untyped, Untyped>;
-
-/// An `f64` affine transform; see [`Affine`].
-///
-/// ```
-/// let t = frames3d::DTransform::translation(frames3d::DVec3::new(1.0, 2.0, 3.0));
-/// assert_eq!(t.inverse() * frames3d::DPoint3::new(1.0, 2.0, 3.0), frames3d::DPoint3::ORIGIN);
-/// ```
-pub type DTransform = Affine<f64, Untyped, Untyped>;
+/// The precision-generic name of [`Transform`](crate::typed::Transform) (`Affine<T, S>` for
+/// `Transform<S, T>`), for code generic over `f32` and `f64`.
+pub type Affine<T, Src = Untyped, Dst = Untyped> = Transform<Src, Dst, T>;
 
 impl<T: Copy, Src, Dst> Clone for Affine<T, Src, Dst> {
     #[inline]
@@ -704,8 +694,8 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
 #[cfg(feature = "rayon")]
 const PAR_CHUNK: usize = 16_384;
 
-impl<T: Real, A, B, C> Mul<Affine<T, A, B>> for Affine<T, B, C> {
-    type Output = Affine<T, A, C>;
+impl<A, B, C, T: Real> Mul<Transform<A, B, T>> for Transform<B, C, T> {
+    type Output = Transform<A, C, T>;
     /// Composition: `(self * rhs) p = self (rhs p)`; the inverse is `rhs⁻¹ self⁻¹`.
     #[inline]
     fn mul(self, rhs: Affine<T, A, B>) -> Affine<T, A, C> {
@@ -714,24 +704,24 @@ impl<T: Real, A, B, C> Mul<Affine<T, A, B>> for Affine<T, B, C> {
     }
 }
 
-impl<T: Real, Src, Dst> Mul<Point<T, Src>> for Affine<T, Src, Dst> {
-    type Output = Point<T, Dst>;
+impl<Src, Dst, T: Real> Mul<Point3<Src, T>> for Transform<Src, Dst, T> {
+    type Output = Point3<Dst, T>;
     #[inline]
     fn mul(self, p: Point<T, Src>) -> Point<T, Dst> {
         self.transform_point(p)
     }
 }
 
-impl<T: Real, Src, Dst> Mul<Vector<T, Src>> for Affine<T, Src, Dst> {
-    type Output = Vector<T, Dst>;
+impl<Src, Dst, T: Real> Mul<Vec3<Src, T>> for Transform<Src, Dst, T> {
+    type Output = Vec3<Dst, T>;
     #[inline]
     fn mul(self, v: Vector<T, Src>) -> Vector<T, Dst> {
         self.transform_vector(v)
     }
 }
 
-impl<T: Real, Src, Dst> Mul<Normal<T, Src>> for Affine<T, Src, Dst> {
-    type Output = Normal<T, Dst>;
+impl<Src, Dst, T: Real> Mul<Normal3<Src, T>> for Transform<Src, Dst, T> {
+    type Output = Normal3<Dst, T>;
     #[inline]
     fn mul(self, n: Normal<T, Src>) -> Normal<T, Dst> {
         self.transform_normal(n)

@@ -1,5 +1,6 @@
-//! The aliases for code that tracks coordinate spaces: the same types as the crate root's,
-//! with their spaces as parameters.
+//! The types with their coordinate spaces as parameters: `Vec3<S>`, `Point3<S>`,
+//! `Normal3<S>`, `Transform<Src, Dst>`, `Basis3<Local, Parent>`, `Frame<Local, Parent>` (the
+//! precision is a last parameter, `f32` unless given; the `D` aliases are `f64`).
 //!
 //! The crate root's [`Vec3`](crate::Vec3), [`Point3`](crate::Point3),
 //! [`Transform`](crate::Transform), … are in the [`Untyped`](crate::Untyped) space, so that
@@ -19,31 +20,24 @@
 //! assert!((q - Point3::new(10.0, 1.0, 0.0)).length() < 1e-6);
 //! ```
 //!
-//! Mixing spaces does not compile: `to_world * q` is an error, since `q` is in `World`.
+//! Mixing spaces does not compile: `to_world * q` is an error, since `q` is in `World`, and the
+//! compiler says so in these names (``expected `Point3<Body>`, found `Point3<World>` ``).
 
-use crate::{Affine, Basis, CoordFrame, Normal, Point, Vector};
+pub use crate::frame::{Basis3, Frame};
+pub use crate::normal::Normal3;
+pub use crate::point::Point3;
+pub use crate::transform::Transform;
+pub use crate::vector::Vec3;
 
-/// An `f32` vector in the space `S`.
-pub type Vec3<S> = Vector<f32, S>;
 /// An `f64` vector in the space `S`.
-pub type DVec3<S> = Vector<f64, S>;
-/// An `f32` point in the space `S`.
-pub type Point3<S> = Point<f32, S>;
+pub type DVec3<S> = Vec3<S, f64>;
 /// An `f64` point in the space `S`.
-pub type DPoint3<S> = Point<f64, S>;
-/// An `f32` normal in the space `S`.
-pub type Normal3<S> = Normal<f32, S>;
+pub type DPoint3<S> = Point3<S, f64>;
 /// An `f64` normal in the space `S`.
-pub type DNormal3<S> = Normal<f64, S>;
-/// An `f32` transform from the space `Src` to the space `Dst`.
-pub type Transform<Src, Dst> = Affine<f32, Src, Dst>;
+pub type DNormal3<S> = Normal3<S, f64>;
 /// An `f64` transform from the space `Src` to the space `Dst`.
-pub type DTransform<Src, Dst> = Affine<f64, Src, Dst>;
-/// An `f32` basis of the space `Local`, given in `Parent`.
-pub type Basis3<Local, Parent> = Basis<f32, Local, Parent>;
+pub type DTransform<Src, Dst> = Transform<Src, Dst, f64>;
 /// An `f64` basis of the space `Local`, given in `Parent`.
-pub type DBasis3<Local, Parent> = Basis<f64, Local, Parent>;
-/// An `f32` frame of the space `Local`, given in `Parent`.
-pub type Frame<Local, Parent> = CoordFrame<f32, Local, Parent>;
+pub type DBasis3<Local, Parent> = Basis3<Local, Parent, f64>;
 /// An `f64` frame of the space `Local`, given in `Parent`.
-pub type DFrame<Local, Parent> = CoordFrame<f64, Local, Parent>;
+pub type DFrame<Local, Parent> = Frame<Local, Parent, f64>;

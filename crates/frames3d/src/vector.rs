@@ -12,7 +12,8 @@ use crate::{Error, Real, Untyped, Vector4};
 /// Vectors add, subtract and scale; they are not points (see [`Point`](crate::Point)). In
 /// homogeneous coordinates a vector is `(x, y, z, 0)`, so a translation leaves it unchanged.
 ///
-/// Use the aliases [`Vec3`] (`f32`) and [`DVec3`] (`f64`).
+/// Use the aliases [`Vec3`](crate::Vec3) (`f32`) and [`DVec3`](crate::DVec3) (`f64`) for the
+/// untyped space, or name the spaces: `Vec3<S>` here, `typed::DVec3<S>` for `f64`.
 ///
 /// ```
 /// use frames3d::Vec3;
@@ -22,7 +23,7 @@ use crate::{Error, Real, Untyped, Vector4};
 /// assert_eq!((a + b) * 2.0, Vec3::new(2.0, 2.0, 0.0));
 /// ```
 #[repr(C)]
-pub struct Vector<T, S = Untyped> {
+pub struct Vec3<S = Untyped, T = f32> {
     /// x coordinate.
     pub x: T,
     /// y coordinate.
@@ -32,21 +33,9 @@ pub struct Vector<T, S = Untyped> {
     space: PhantomData<fn() -> S>,
 }
 
-/// An `f32` vector; see [`Vector`].
-///
-/// ```
-/// let v = frames3d::Vec3::new(3.0, 4.0, 0.0);
-/// assert_eq!(v.length(), 5.0);
-/// ```
-pub type Vec3 = Vector<f32, Untyped>;
-
-/// An `f64` vector; see [`Vector`].
-///
-/// ```
-/// let v = frames3d::DVec3::new(3.0, 4.0, 0.0);
-/// assert_eq!(v.length(), 5.0);
-/// ```
-pub type DVec3 = Vector<f64, Untyped>;
+/// The precision-generic name of [`Vec3`](crate::typed::Vec3) (`Vector<T, S>` for
+/// `Vec3<S, T>`), for code generic over `f32` and `f64`.
+pub type Vector<T, S = Untyped> = Vec3<S, T>;
 
 impl_phantom_traits!(Vector<T, S> { x, y, z });
 impl_xyz_common!(Vector, "Vec3", "vector");
