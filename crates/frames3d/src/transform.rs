@@ -418,12 +418,24 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn try_rotation_about(axis: Vector<T, Dst>, angle: T, p0: Point<T, Dst>) -> Result<Self, Error> {
+        Self::rotation_about_by(axis, angle, p0, T::rotation_about)
+    }
+
+    /// The checks, the unit axis and the sine and cosine, then `parts` for the matrices (the
+    /// kernel, or in the kernels' tests the scalar reference).
+    #[inline(always)]
+    pub(crate) fn rotation_about_by(
+        axis: Vector<T, Dst>,
+        angle: T,
+        p0: Point<T, Dst>,
+        parts: impl FnOnce([T; 3], T, T, [T; 3]) -> Option<[[[T; 4]; 4]; 2]>,
+    ) -> Result<Self, Error> {
         if !(p0.is_finite() && angle.is_finite()) {
             return Err(Error::NonFinite);
         }
         let u = crate::axis::unit_axis(axis)?;
         let (s, c) = angle.sin_cos();
-        match T::rotation_about(u.to_array(), s, c, p0.to_array()) {
+        match parts(u.to_array(), s, c, p0.to_array()) {
             Some([m, inv]) => Ok(Self::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
             None => Err(Error::Overflow),
         }

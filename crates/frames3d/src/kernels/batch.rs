@@ -276,7 +276,9 @@ mod tests {
 
     /// Each loop (name, function, block size) on its own against the scalar point transform,
     /// bit for bit, for every length up to 40 and every start; nothing written past its blocks.
-    fn loops_match_single_points<T: crate::Real>(loops: &[(&str, Loop<T>, usize)]) {
+    fn loops_match_single_points<T: crate::kernels::Kernels + core::fmt::Debug>(
+        loops: &[(&str, Loop<T>, usize)],
+    ) {
         let m = [[0.9, 0.1, -0.2, 0.0], [0.2, -1.1, 0.3, 0.0], [-0.1, 0.4, 1.7, 0.0], [3.0, -4.0, 5.5, 1.0]]
             .map(|c| c.map(T::from_f64));
         let src: Vec<T> = (0..3 * 48).map(|i| T::from_f64(((i * 37 % 101) as f64 - 50.0) * 0.37)).collect();

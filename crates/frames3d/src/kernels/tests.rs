@@ -56,15 +56,7 @@ impl<T: Real> QuatReference<T> for Quaternion<T> {
 /// `Affine::try_rotation_about` on the scalar reference: the same checks, then
 /// `scalar::rotation_about` for the matrices.
 fn rotation_about_scalar<T: Real>(axis: Vector<T>, angle: T, p0: Point<T>) -> Result<Affine<T>, Error> {
-    if !(p0.is_finite() && angle.is_finite()) {
-        return Err(Error::NonFinite);
-    }
-    let u = crate::axis::unit_axis(axis)?;
-    let (s, c) = angle.sin_cos();
-    match scalar::rotation_about(u.to_array(), s, c, p0.to_array()) {
-        Some([m, inv]) => Ok(Affine::from_parts(Matrix4 { m }, Matrix4 { m: inv })),
-        None => Err(Error::Overflow),
-    }
+    Affine::rotation_about_by(axis, angle, p0, scalar::rotation_about)
 }
 
 fn scalar_mul_vec4<T: crate::Real>(m: &[[T; 4]; 4], v: [T; 4]) -> [T; 4] {
