@@ -81,6 +81,7 @@
 
 #![deny(missing_docs)]
 #![warn(clippy::all)]
+#![warn(clippy::must_use_candidate)]
 
 mod glu;
 mod mesa;

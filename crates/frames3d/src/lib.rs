@@ -74,6 +74,7 @@
 
 #![deny(missing_docs)]
 #![warn(clippy::all)]
+#![warn(clippy::must_use_candidate)]
 
 mod aliases;
 #[cfg(feature = "approx")]
