@@ -1,5 +1,6 @@
 // Shared by the test suites that compare with real OpenGL: finding (or building) the Mesa
-// oracles, and skipping loudly where there is no Mesa. Included with `#[path]`.
+// oracles. Where there is no Mesa the tests are ignored, with the reason (`oracle/probe.rs`).
+// Included with `#[path]`.
 
 #![allow(dead_code)]
 
@@ -52,23 +53,8 @@ pub fn oracles() -> Result<Oracles, String> {
         .clone()
 }
 
-/// Says loudly that `test` is skipped and why; under CI (unless `.ci/run` found no way to
-/// install what is missing) it is a failure instead.
-pub fn skip(test: &str, why: &str) {
-    let msg = format!("SKIPPED {test}: {why}");
-    if std::env::var_os("CI").is_some() && std::env::var_os("FRAMES_GL_ORACLE_UNAVAILABLE").is_none() {
-        panic!("{msg} — CI must be able to run it");
-    }
-    eprintln!("\n*** {msg} ***\n");
-}
-
-/// The oracles, or `None` after [`skip`].
-pub fn oracles_or_skip(test: &str) -> Option<Oracles> {
-    match oracles() {
-        Ok(o) => Some(o),
-        Err(why) => {
-            skip(test, &format!("no Mesa oracle ({why}); install libosmesa6-dev and libglu1-mesa-dev"));
-            None
-        }
-    }
+/// The oracles; a failure if they cannot be had, since the test runs only where the build
+/// script found what they need (`oracle/probe.rs`; elsewhere the test is ignored).
+pub fn oracles_here() -> Oracles {
+    oracles().unwrap_or_else(|why| panic!("no Mesa oracle although the build found OSMesa and GLU: {why}"))
 }

@@ -3,8 +3,9 @@
 //! byte — every matrix element to the bit, every error, every depth.
 //!
 //! The oracle comes from `FRAMES_GL_ORACLE` (set by `.ci/run`, which installs Mesa and builds
-//! it); without it the test builds it with `oracle/build.sh` (see `oracle/support.rs`). Where no Mesa can be had the
-//! tests say so loudly and skip — except under CI, where that is a failure.
+//! it); without it the test builds it with `oracle/build.sh` (see `oracle/support.rs`). Where no
+//! Mesa can be had, the build script says so and the tests are reported as ignored, with the
+//! reason (`oracle/probe.rs`).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -13,9 +14,9 @@ use std::process::{Command, Stdio};
 #[path = "../../../oracle/support.rs"]
 mod support;
 
-/// The oracle, or `None` after saying loudly why the test is skipped (a failure under CI).
-fn oracle_or_skip(test: &str) -> Option<PathBuf> {
-    support::oracles_or_skip(test).map(|o| o.gl_replay)
+/// The oracle (the tests that call this run only where it can be had).
+fn oracle() -> PathBuf {
+    support::oracles_here().gl_replay
 }
 
 fn run(program: &Path, args: &[&str], script: &str) -> (String, String, i32) {
@@ -146,16 +147,24 @@ const EDGE_CASES: &[(&str, &str)] = &[
 ];
 
 #[test]
+#[cfg_attr(
+    not(frames_mesa),
+    ignore = "needs the Mesa oracles: a C compiler and libosmesa6-dev libglu1-mesa-dev (apt-get install)"
+)]
 fn edge_cases_match_mesa() {
-    let Some(oracle) = oracle_or_skip("edge_cases_match_mesa") else { return };
+    let oracle = oracle();
     for (name, script) in EDGE_CASES {
         assert_same(&oracle, name, script);
     }
 }
 
 #[test]
+#[cfg_attr(
+    not(frames_mesa),
+    ignore = "needs the Mesa oracles: a C compiler and libosmesa6-dev libglu1-mesa-dev (apt-get install)"
+)]
 fn script_errors_stop_both_with_status_2() {
-    let Some(oracle) = oracle_or_skip("script_errors_stop_both_with_status_2") else { return };
+    let oracle = oracle();
     for bad in
         ["print\nrotate 1 2\nprint\n", "print\nfrobnicate\n", "mode sideways\n", "translate 1 2 0x10\n"]
     {
@@ -314,8 +323,12 @@ impl Rng {
 }
 
 #[test]
+#[cfg_attr(
+    not(frames_mesa),
+    ignore = "needs the Mesa oracles: a C compiler and libosmesa6-dev libglu1-mesa-dev (apt-get install)"
+)]
 fn ten_thousand_random_scripts_match_mesa() {
-    let Some(oracle) = oracle_or_skip("ten_thousand_random_scripts_match_mesa") else { return };
+    let oracle = oracle();
     let seed: u64 =
         std::env::var("FRAMES_GL_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x5eed_f4a3_e500_0001);
     let count: usize = std::env::var("FRAMES_GL_SCRIPTS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);

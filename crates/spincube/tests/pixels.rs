@@ -50,20 +50,6 @@ fn close(a: &[u8], b: &[u8]) -> Result<(), String> {
     }
 }
 
-/// Our renderer, or `None` after skipping where no EGL is available.
-fn renderer_works(test: &str) -> bool {
-    match ours((8, 8), [0.0; 3]) {
-        Ok(_) => true,
-        Err(e) => {
-            support::skip(
-                test,
-                &format!("no offscreen GL ({e}); install libegl1 libegl-mesa0 libgl1-mesa-dri"),
-            );
-            false
-        }
-    }
-}
-
 const CASES: &[((u32, u32), [f32; 3])] = &[
     ((200, 200), [0.0, 0.0, 0.0]),
     ((200, 200), [30.0, 40.0, 0.0]),
@@ -75,11 +61,12 @@ const CASES: &[((u32, u32), [f32; 3])] = &[
 ];
 
 #[test]
+#[cfg_attr(
+    not(all(frames_mesa, frames_egl)),
+    ignore = "needs the Mesa oracle (a C compiler, libosmesa6-dev) and EGL (libegl1 libegl-mesa0 libgl1-mesa-dri): apt-get install"
+)]
 fn offscreen_pixels_match_fixed_function_mesa() {
-    let Some(oracle) = support::oracles_or_skip("offscreen_pixels_match_fixed_function_mesa") else { return };
-    if !renderer_works("offscreen_pixels_match_fixed_function_mesa") {
-        return;
-    }
+    let oracle = support::oracles_here();
     let mut identical = 0;
     for &(size, theta) in CASES {
         let (a, b) = (ours(size, theta).unwrap(), reference(&oracle.cube_ref, size, theta, ""));
@@ -97,13 +84,12 @@ fn offscreen_pixels_match_fixed_function_mesa() {
 /// in one context must each match Mesa's, and the second must be exactly the frame rendered
 /// alone in a fresh context.
 #[test]
+#[cfg_attr(
+    not(all(frames_mesa, frames_egl)),
+    ignore = "needs the Mesa oracle (a C compiler, libosmesa6-dev) and EGL (libegl1 libegl-mesa0 libgl1-mesa-dri): apt-get install"
+)]
 fn lecture_mistake_glclear_clears_both_buffers() {
-    let Some(oracle) = support::oracles_or_skip("lecture_mistake_glclear_clears_both_buffers") else {
-        return;
-    };
-    if !renderer_works("lecture_mistake_glclear_clears_both_buffers") {
-        return;
-    }
+    let oracle = support::oracles_here();
     let size = (200, 200);
     let (first, second) = ([0.0, 0.0, 0.0], [150.0, 60.0, 10.0]);
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_spincube"));
@@ -117,11 +103,12 @@ fn lecture_mistake_glclear_clears_both_buffers() {
 }
 
 #[test]
+#[cfg_attr(
+    not(all(frames_mesa, frames_egl)),
+    ignore = "needs the Mesa oracle (a C compiler, libosmesa6-dev) and EGL (libegl1 libegl-mesa0 libgl1-mesa-dri): apt-get install"
+)]
 fn a_wrong_cube_fails_the_comparison() {
-    let Some(oracle) = support::oracles_or_skip("a_wrong_cube_fails_the_comparison") else { return };
-    if !renderer_works("a_wrong_cube_fails_the_comparison") {
-        return;
-    }
+    let oracle = support::oracles_here();
     let wrong = [
         ("sign", (200, 200), [30.0, 40.0, 20.0]),
         ("order", (200, 200), [30.0, 40.0, 20.0]),

@@ -2,21 +2,13 @@
 //! with xdotool (XTEST events, which winit sees as real input), and check from the program's
 //! log that the axis follows and the cube spins; screenshots of the screen must change as it
 //! spins; a key press quits. And with no display at all, the program must say so in one line.
-
-#[path = "../../../oracle/support.rs"]
-mod support;
+//! Where Xvfb or xdotool is missing, the build script says so and the window test is reported
+//! as ignored, with the reason (`oracle/probe.rs`).
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{self, Receiver};
 use std::time::{Duration, Instant};
-
-fn have(program: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {program}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
 
 /// Kills the child when dropped, so a failing test leaves no program running.
 struct Guard(Child);
@@ -114,16 +106,9 @@ fn theta_of(line: &str) -> [f32; 3] {
 }
 
 #[test]
+#[cfg_attr(not(frames_xvfb), ignore = "needs Xvfb, xdotool and xwd: apt-get install xvfb xdotool x11-apps")]
 fn window_under_xvfb_follows_the_mouse_and_spins() {
-    let test = "window_under_xvfb_follows_the_mouse_and_spins";
-    if !have("Xvfb") || !have("xdotool") {
-        support::skip(test, "needs Xvfb and xdotool (apt-get install xvfb xdotool)");
-        return;
-    }
-    let Some((_xvfb, display)) = start_xvfb() else {
-        support::skip(test, "Xvfb did not start");
-        return;
-    };
+    let (_xvfb, display) = start_xvfb().expect("Xvfb is installed but did not start");
     let mut child = Command::new(env!("CARGO_BIN_EXE_spincube"))
         .args(["--log", "--size", "300x300"])
         .env("DISPLAY", &display)
@@ -153,14 +138,10 @@ fn window_under_xvfb_follows_the_mouse_and_spins() {
     assert!(grown > 0.0 && grown % 2.0 == 0.0, "theta went from {a:?} to {b:?}");
 
     // What the screen shows changes as the cube spins.
-    if let (Some(s1), Some(s2)) = (screenshot(&display), {
-        std::thread::sleep(Duration::from_millis(300));
-        screenshot(&display)
-    }) {
-        assert_ne!(s1, s2, "two screenshots 0.3 s apart are the same: the cube is not spinning");
-    } else {
-        eprintln!("(no xwd: screenshots not compared)");
-    }
+    let s1 = screenshot(&display).expect("xwd took no screenshot");
+    std::thread::sleep(Duration::from_millis(300));
+    let s2 = screenshot(&display).expect("xwd took no screenshot");
+    assert_ne!(s1, s2, "two screenshots 0.3 s apart are the same: the cube is not spinning");
 
     // A key quits: focus the window and press q.
     xdotool(&display, &["windowfocus", "--sync", &id]);
