@@ -32,9 +32,19 @@ pub struct ParseError {
     pub text: String,
 }
 
+/// How much of a bad line an error message shows.
+const SHOWN: usize = 80;
+
 impl std::fmt::Display for ParseError {
+    /// `line N: reason: text`, the text cut to 80 characters (with how long it was).
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "line {}: {}: {}", self.line, self.reason, self.text)
+        let n = self.text.chars().count();
+        if n <= SHOWN {
+            write!(f, "line {}: {}: {}", self.line, self.reason, self.text)
+        } else {
+            let head: String = self.text.chars().take(SHOWN).collect();
+            write!(f, "line {}: {}: {head}… ({n} characters)", self.line, self.reason)
+        }
     }
 }
 
@@ -189,20 +199,29 @@ fn run(ctx: &mut Context, c: &Command, out: &mut String) {
 
 /// Replays a whole script, writing results as they come; stops at the first line that does
 /// not parse (after writing what came before it).
-pub fn replay(input: impl BufRead, mut output: impl Write) -> Result<std::io::Result<()>, ParseError> {
+pub fn replay(mut input: impl BufRead, mut output: impl Write) -> Result<std::io::Result<()>, ParseError> {
     let mut ctx = Context::new();
     let mut out = String::new();
-    for (i, line) in input.lines().enumerate() {
-        let line = match line {
-            Ok(l) => l,
+    let mut raw = Vec::new();
+    for i in 1.. {
+        raw.clear();
+        match input.read_until(b'\n', &mut raw) {
+            Ok(0) => break,
+            Ok(_) => {}
             Err(e) => return Ok(Err(e)),
+        }
+        let text = line_text(&raw, i == 1);
+        let parsed = match std::str::from_utf8(text) {
+            Ok(line) => parse_line(line).map_err(|reason| (reason, line.to_owned())),
+            Err(_) => Err(("invalid UTF-8", String::from_utf8_lossy(text).into_owned())),
         };
-        match parse_line(&line) {
+        match parsed {
             Ok(Some(c)) => run(&mut ctx, &c, &mut out),
             Ok(None) => {}
-            Err(reason) => {
+            Err((reason, text)) => {
+                // Everything before the bad line is printed first.
                 let _ = output.write_all(out.as_bytes()).and_then(|_| output.flush());
-                return Err(ParseError { line: i + 1, reason, text: line });
+                return Err(ParseError { line: i, reason, text });
             }
         }
         if out.len() > 1 << 16 {
@@ -215,6 +234,15 @@ pub fn replay(input: impl BufRead, mut output: impl Write) -> Result<std::io::Re
     Ok(output.write_all(out.as_bytes()).and_then(|_| output.flush()))
 }
 
+/// A line without its `\n` or `\r\n`, and on the first line without a UTF-8 byte-order mark
+/// (which editors on some systems write, and which would otherwise be an invisible first
+/// character of the first command).
+fn line_text(raw: &[u8], first: bool) -> &[u8] {
+    let line = raw.strip_suffix(b"\n").unwrap_or(raw);
+    let line = line.strip_suffix(b"\r").unwrap_or(line);
+    if first { line.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(line) } else { line }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -223,6 +251,29 @@ mod tests {
         let mut out = Vec::new();
         let r = replay(s.as_bytes(), &mut out);
         (String::from_utf8(out).unwrap(), r.err())
+    }
+
+    /// Invalid UTF-8 is a bad line like any other: its number, after the output of the lines
+    /// before it; a byte-order mark at the start is skipped; a long bad line is cut.
+    #[test]
+    fn bytes_that_are_not_text() {
+        let mut out = Vec::new();
+        let err = replay(&b"print\n# caf\xE9\nprint\n"[..], &mut out).unwrap_err();
+        assert_eq!((err.line, err.reason), (2, "invalid UTF-8"));
+        assert_eq!(String::from_utf8(out).unwrap().lines().count(), 2); // the first print
+        assert!(err.to_string().starts_with("line 2: invalid UTF-8: # caf\u{FFFD}"), "{err}");
+
+        let (out, err) = replay_str("\u{FEFF}identity\r\nprint\r\n");
+        assert!(err.is_none(), "{err:?}");
+        assert_eq!(out.lines().count(), 2);
+        // Only at the start: a BOM later is an unknown command, and named as one.
+        let (_, err) = replay_str("print\n\u{FEFF}print\n");
+        assert_eq!(err.unwrap().line, 2);
+
+        let long = format!("translate {}\n", "1 ".repeat(1_000_000));
+        let (_, err) = replay_str(&long);
+        let msg = err.unwrap().to_string();
+        assert!(msg.len() < 200 && msg.ends_with("(2000010 characters)"), "{}", &msg[..200.min(msg.len())]);
     }
 
     #[test]

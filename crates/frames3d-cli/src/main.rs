@@ -7,40 +7,93 @@
 
 mod gl_script;
 
+use std::io::Write;
 use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
 
 use frames3d::{DPoint3, DTransform, DVec3, Transform, Vec3, axis::AxisAlignment};
 
-const USAGE: &str = "\
-usage: frames [lecture | gl | --help]
+/// The language `frames gl` reads, for its `--help`.
+const GL_HELP: &str = "\
+Replays OpenGL matrix calls read from standard input, one per line, against a fresh context
+computed as Mesa computes it, and prints what the calls ask for:
 
-  lecture   work the lecture's example: a 45° rotation about the line through the
-            origin and (1, 2, 3) with the fixed point (4, 5, 6); prints C = T R T⁻¹
-            in f32 and f64 and checks it three ways (the default)
-  gl        replay OpenGL matrix calls read from standard input, one per line:
-              mode modelview|projection|texture|matrix0..7|<GL enum>   identity
-              translate x y z   rotate angle x y z   scale x y z   (f32; …d for f64)
-              push   pop   mult m0..m15   load m0..m15   (column-major; multd, loadd)
-              frustum l r b t n f   ortho l r b t n f   perspective fovy aspect near far
-              lookat ex ey ez cx cy cz ux uy uz   print   error   depth   reset
-            '#' starts a comment; a bad line is reported and exits with status 2
-  --help    this text
-";
+  mode modelview|projection|texture|matrix0..7|<GL enum>   identity
+  translate x y z   rotate angle x y z   scale x y z   (f32; translated … for f64)
+  push   pop   mult m0..m15   load m0..m15   (column-major; multd, loadd)
+  frustum l r b t n f   ortho l r b t n f   perspective fovy aspect near far
+  lookat ex ey ez cx cy cz ux uy uz   print   error   depth   reset
 
-fn lecture() -> Result<(), frames3d::Error> {
+'#' starts a comment. A line that does not parse (or is not UTF-8) is reported with its
+number, after the output of the lines before it, and the command exits with status 2.";
+
+/// Points, vectors, frames and transformations, as in the lecture "Coordinate Systems and
+/// Transformations".
+#[derive(Parser)]
+#[command(name = "frames", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Cmd>,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Work the lecture's example: a 45° rotation about the line through the origin and
+    /// (1, 2, 3) with the fixed point (4, 5, 6); prints C = T R T⁻¹ in f32 and f64 and checks it
+    /// three ways (the default)
+    Lecture,
+    /// Replay OpenGL matrix calls read from standard input, one per line
+    #[command(long_about = GL_HELP)]
+    Gl,
+}
+
+/// The status of a program whose standard output was closed under it: what a shell reports
+/// for one killed by SIGPIPE (128 + 13), which Rust programs ignore.
+const CLOSED_STDOUT: u8 = 141;
+
+/// The exit status for an error writing standard output: quietly [`CLOSED_STDOUT`] for a
+/// closed pipe, else a message and 1.
+fn output_failed(e: &std::io::Error, what: &str) -> ExitCode {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return ExitCode::from(CLOSED_STDOUT);
+    }
+    eprintln!("{what}: {e}");
+    ExitCode::FAILURE
+}
+
+/// An error of the lecture's example: the library's, or writing standard output.
+enum LectureError {
+    Math(frames3d::Error),
+    Output(std::io::Error),
+}
+
+impl From<frames3d::Error> for LectureError {
+    fn from(e: frames3d::Error) -> Self {
+        Self::Math(e)
+    }
+}
+
+impl From<std::io::Error> for LectureError {
+    fn from(e: std::io::Error) -> Self {
+        Self::Output(e)
+    }
+}
+
+fn lecture(out: &mut impl Write) -> Result<(), LectureError> {
     let p0 = Vec3::new(4.0, 5.0, 6.0);
     let axis = Vec3::new(1.0, 2.0, 3.0);
     let c = Transform::translation(p0)
         * Transform::try_from_axis_angle(axis, 45f32.to_radians())?
         * Transform::translation(-p0);
-    println!("C = T(4,5,6) R(45°, (1,2,3)) T(-4,-5,-6), f32:\n{c:.6}\n");
+    writeln!(out, "C = T(4,5,6) R(45°, (1,2,3)) T(-4,-5,-6), f32:\n{c:.6}\n")?;
 
     let p0d = DVec3::new(4.0, 5.0, 6.0);
     let axisd = DVec3::new(1.0, 2.0, 3.0);
     let cd = DTransform::translation(p0d)
         * DTransform::try_from_axis_angle(axisd, 45f64.to_radians())?
         * DTransform::translation(-p0d);
-    println!("the same in f64:\n{cd:.15}\n");
+    writeln!(out, "the same in f64:\n{cd:.15}\n")?;
 
     let align = AxisAlignment::try_new(axisd)?;
     let r_lecture = align.rotation(45f64.to_radians());
@@ -49,50 +102,59 @@ fn lecture() -> Result<(), frames3d::Error> {
         a.to_cols_array().iter().zip(b.to_cols_array()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
     };
     let r = DTransform::try_from_axis_angle(axisd, 45f64.to_radians())?.matrix();
-    println!("the three routes to R agree (largest difference from Rodrigues):");
-    println!("  lecture's alignment product Rx(-θx) Ry(-θy) Rz(θ) Ry(θy) Rx(θx): {:.1e}", diff(r_lecture, r));
-    println!("  unit quaternion (cos θ/2, sin θ/2 u):                            {:.1e}", diff(r_quat, r));
+    writeln!(out, "the three routes to R agree (largest difference from Rodrigues):")?;
+    writeln!(
+        out,
+        "  lecture's alignment product Rx(-θx) Ry(-θy) Rz(θ) Ry(θy) Rx(θx): {:.1e}",
+        diff(r_lecture, r)
+    )?;
+    writeln!(
+        out,
+        "  unit quaternion (cos θ/2, sin θ/2 u):                            {:.1e}",
+        diff(r_quat, r)
+    )?;
 
     let fixed = cd * DPoint3::new(4.0, 5.0, 6.0);
     let on_axis = cd * DPoint3::new(5.0, 7.0, 9.0);
-    println!("\nC (4,5,6) = {fixed:.12}   (the fixed point stays)");
-    println!("C (5,7,9) = {on_axis:.12}   (so does every point of the axis)");
+    writeln!(out, "\nC (4,5,6) = {fixed:.12}   (the fixed point stays)")?;
+    writeln!(out, "C (5,7,9) = {on_axis:.12}   (so does every point of the axis)")?;
     Ok(())
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
-        [] | ["lecture"] => match lecture() {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("frames: {e}");
-                ExitCode::FAILURE
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version land here too; so does a closed stdout while printing them.
+            return match e.print() {
+                Err(io) => output_failed(&io, "frames"),
+                Ok(()) => ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2)),
+            };
+        }
+    };
+    match cli.command.unwrap_or(Cmd::Lecture) {
+        Cmd::Lecture => {
+            let mut out = std::io::stdout().lock();
+            match lecture(&mut out).and_then(|()| out.flush().map_err(LectureError::Output)) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(LectureError::Output(e)) => output_failed(&e, "frames"),
+                Err(LectureError::Math(e)) => {
+                    eprintln!("frames: {e}");
+                    ExitCode::FAILURE
+                }
             }
-        },
-        ["gl"] => {
+        }
+        Cmd::Gl => {
             let stdin = std::io::stdin().lock();
             let stdout = std::io::stdout().lock();
             match gl_script::replay(stdin, stdout) {
                 Ok(Ok(())) => ExitCode::SUCCESS,
-                Ok(Err(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
-                Ok(Err(e)) => {
-                    eprintln!("frames gl: {e}");
-                    ExitCode::FAILURE
-                }
+                Ok(Err(e)) => output_failed(&e, "frames gl"),
                 Err(e) => {
                     eprintln!("frames gl: {e}");
                     ExitCode::from(2)
                 }
             }
-        }
-        ["--help" | "-h" | "help"] => {
-            print!("{USAGE}");
-            ExitCode::SUCCESS
-        }
-        _ => {
-            eprint!("frames: unknown arguments {args:?}\n{USAGE}");
-            ExitCode::from(2)
         }
     }
 }

@@ -18,6 +18,7 @@ mod cube;
 mod headless;
 mod images;
 mod options;
+mod out;
 mod render;
 mod spin;
 mod window;
@@ -39,7 +40,7 @@ fn headless(options: &Options) -> Result<(), String> {
         Output::Png(path) => {
             let pixels = offscreen.render(options.angles);
             images::write_png(path, w, h, &pixels)?;
-            println!("wrote {} ({w}×{h}, angles {:?})", path.display(), options.angles);
+            out::line(&format!("wrote {} ({w}×{h}, angles {:?})", path.display(), options.angles));
         }
         Output::Gif { path, frames } => {
             let mut spin = Spin::with(options.angles, options.axis);
@@ -50,14 +51,16 @@ fn headless(options: &Options) -> Result<(), String> {
             }
             let delay = ((100.0 / options.tps.max(1) as f64).round() as u16).max(2);
             images::write_gif(path, w, h, &pictures, delay)?;
-            println!("wrote {} ({frames} frames, {w}×{h}, {delay} cs apart)", path.display());
+            out::line(&format!("wrote {} ({frames} frames, {w}×{h}, {delay} cs apart)", path.display()));
         }
         Output::Raw => {
             use std::io::Write;
             let mut stdout = std::io::stdout().lock();
             for &theta in &options.all_angles {
                 let pixels = offscreen.render(theta);
-                stdout.write_all(&pixels).map_err(|e| e.to_string())?;
+                if let Err(e) = stdout.write_all(&pixels).and_then(|()| stdout.flush()) {
+                    out::failed(&e);
+                }
             }
         }
         Output::Bench(n) => {
@@ -74,9 +77,9 @@ fn headless(options: &Options) -> Result<(), String> {
             let median = times[times.len() / 2];
             let p90 = times[times.len() * 9 / 10];
             let mean = times.iter().sum::<f64>() / times.len() as f64;
-            println!(
+            out::line(&format!(
                 "{n} frames at {w}×{h} (render + read back): median {median:.2} ms, mean {mean:.2} ms, 90th percentile {p90:.2} ms"
-            );
+            ));
         }
         Output::Window => unreachable!("headless always has an output"),
     }
@@ -84,15 +87,14 @@ fn headless(options: &Options) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let options = match Options::parse(std::env::args().skip(1)) {
-        Ok(Some(o)) => o,
-        Ok(None) => {
-            print!("{}", options::USAGE);
-            return ExitCode::SUCCESS;
-        }
+    let options = match Options::parse_from(std::env::args_os()) {
+        Ok(o) => o,
         Err(e) => {
-            eprintln!("spincube: {e}\n(spincube --help lists the options)");
-            return ExitCode::from(2);
+            // --help and --version land here too, with status 0.
+            if let Err(io) = e.print() {
+                out::failed(&io);
+            }
+            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };
     let result = if options.headless { headless(&options) } else { window::run(options) };

@@ -1,15 +1,16 @@
-//! The command line.
+//! The command line, parsed by clap: every value is checked where it is read, and a rejected
+//! one is named with the range or the forms that are accepted.
 
 use std::path::PathBuf;
 
-pub const USAGE: &str = "\
-spincube: the lecture's spinning colour cube
+use clap::{Parser, ValueEnum};
 
-usage: spincube [options]                       open a window
-       spincube --headless --out FILE.png [options]           one frame, offscreen
-       spincube --headless --frames N --gif FILE.gif [options] an animation, offscreen
+/// The largest window or picture side: the size of the largest renderbuffer every driver
+/// this program meets allows (llvmpipe's is 16384; 8192 keeps a frame under 256 MiB).
+pub const MAX_SIDE: u32 = 8192;
 
-in the window:
+const IN_THE_WINDOW: &str = "\
+In the window:
   left / middle / right mouse button   spin about x / y / z (the lecture's mouse callback)
   x, y, z                              the same from the keyboard
   space                                pause and resume
@@ -17,25 +18,70 @@ in the window:
   q, Esc                               quit
   the title shows the axis and the angles
 
-options:
-  --angles A,B,C      start angles in degrees about x, y, z (default 0,0,0)
-  --axis x|y|z        the axis that spins first (default z)
-  --size WxH          window or picture size in pixels (default 500x500)
-  --background COLOR  white (default), black, gray, a name of the cube's colours,
-                      #rrggbb, or r,g,b in 0..1
-  --tps N             ticks per second, 2 degrees each (default 60)
-  --per-frame         one tick per frame instead, as GLUT's idle callback does
-  --log               print what happens (buttons, keys, ticks) to standard output
-  --headless          render offscreen with EGL; needs no display
-  --out FILE.png      with --headless: write one frame
-  --frames N          with --headless: render N ticks ...
-  --gif FILE.gif      ... and write them as an animated GIF
-  --raw               with --headless: write the frame's RGBA bytes to standard output;
-                      with --angles given several times, one frame for each, in order,
-                      rendered in the same context
-  --bench N           with --headless: render N frames and report the time per frame
-  --help              this text
-";
+Examples:
+  spincube                                             open a window
+  spincube --headless --out cube.png                   one frame, offscreen
+  spincube --headless --frames 180 --gif cube.gif      an animation, offscreen";
+
+/// The axis about which the cube spins.
+#[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
+enum Axis {
+    #[value(alias = "0")]
+    X,
+    #[value(alias = "1")]
+    Y,
+    #[value(alias = "2")]
+    Z,
+}
+
+/// The lecture's spinning colour cube: a window, the mouse buttons choosing the axis, an idle
+/// spin; or offscreen pictures with --headless.
+#[derive(Parser, Debug)]
+#[command(name = "spincube", version, after_help = IN_THE_WINDOW)]
+struct Args {
+    /// Start angles in degrees about x, y and z [default: 0,0,0]; with --raw, give it several
+    /// times for one frame each
+    #[arg(long, value_name = "A,B,C", value_parser = angles)]
+    angles: Vec<[f32; 3]>,
+    /// The axis that spins first
+    #[arg(long, value_enum, default_value = "z")]
+    axis: Axis,
+    /// Window or picture size in pixels, each side 1 to 8192
+    #[arg(long, value_name = "WxH", default_value = "500x500", value_parser = size)]
+    size: (u32, u32),
+    /// white, black, gray, one of the cube's colours (red, green, blue, yellow, cyan,
+    /// magenta), #rrggbb, or r,g,b with each in 0..1
+    #[arg(long, value_name = "COLOR", default_value = "white", value_parser = colour)]
+    background: [f32; 3],
+    /// Ticks per second, 2 degrees each
+    #[arg(long, value_name = "N", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    tps: u32,
+    /// One tick per frame instead, as GLUT's idle callback does
+    #[arg(long)]
+    per_frame: bool,
+    /// Print what happens (buttons, keys, ticks) to standard output
+    #[arg(long)]
+    log: bool,
+    /// Render offscreen with EGL; needs no display
+    #[arg(long)]
+    headless: bool,
+    /// With --headless: write one frame as PNG
+    #[arg(long, value_name = "FILE.png")]
+    out: Option<PathBuf>,
+    /// With --headless: render N ticks (1 to 10000) ...
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    frames: Option<u32>,
+    /// ... and write them as an animated GIF
+    #[arg(long, value_name = "FILE.gif")]
+    gif: Option<PathBuf>,
+    /// With --headless: write the frames' RGBA bytes to standard output, one frame for each
+    /// --angles, rendered in the same context
+    #[arg(long)]
+    raw: bool,
+    /// With --headless: render N frames (1 to 100000) and report the time per frame
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    bench: Option<u32>,
+}
 
 /// What the headless mode writes.
 #[derive(Clone, Debug, PartialEq)]
@@ -106,125 +152,89 @@ fn colour(s: &str) -> Result<[f32; 3], String> {
         .split(',')
         .map(|p| p.trim().parse::<f32>())
         .collect::<Result<_, _>>()
-        .map_err(|_| bad("--background", s))?;
+        .map_err(|_| colour_forms(s))?;
     match parts[..] {
         [r, g, b] if [r, g, b].iter().all(|c| (0.0..=1.0).contains(c)) => Ok([r, g, b]),
-        _ => Err(bad("--background", s)),
+        _ => Err(colour_forms(s)),
     }
 }
 
-fn bad(option: &str, value: &str) -> String {
-    format!("{option}: cannot use {value:?}")
+fn colour_forms(s: &str) -> String {
+    format!(
+        "{s:?} is no colour: give a name (white, black, gray, red, green, blue, yellow, cyan, magenta), #rrggbb, or r,g,b with each in 0..1"
+    )
+}
+
+fn angles(s: &str) -> Result<[f32; 3], String> {
+    let a: Vec<f32> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("{s:?}: {e}; give three numbers A,B,C (degrees)"))?;
+    match a[..] {
+        [x, y, z] if a.iter().all(|t| t.is_finite()) => Ok([x, y, z]),
+        [_, _, _] => Err(format!("{s:?}: the angles must be finite")),
+        _ => Err(format!("{s:?}: give three numbers A,B,C (degrees), not {}", a.len())),
+    }
+}
+
+fn size(s: &str) -> Result<(u32, u32), String> {
+    let range = || format!("{s:?}: give WxH, each side 1 to {MAX_SIDE} pixels");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(range)?;
+    let side = |v: &str| v.trim().parse::<u32>().ok().filter(|n| (1..=MAX_SIDE).contains(n));
+    match (side(w), side(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(range()),
+    }
 }
 
 impl Options {
-    /// Parses the arguments; `Ok(None)` for `--help`.
-    pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Self>, String> {
-        let mut o = Options::default();
-        let mut out: Option<PathBuf> = None;
-        let mut gif: Option<PathBuf> = None;
-        let mut frames: Option<u32> = None;
-        let mut raw = false;
-        let mut bench: Option<u32> = None;
-        let mut args = args.into_iter();
-        while let Some(arg) = args.next() {
-            let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value"));
-            match arg.as_str() {
-                "--help" | "-h" => return Ok(None),
-                "--angles" => {
-                    let v = value("--angles")?;
-                    let a: Vec<f32> = v
-                        .split(',')
-                        .map(|p| p.trim().parse::<f32>())
-                        .collect::<Result<_, _>>()
-                        .map_err(|_| bad("--angles", &v))?;
-                    o.angles = match a[..] {
-                        [x, y, z] if a.iter().all(|t| t.is_finite()) => [x, y, z],
-                        _ => return Err(bad("--angles", &v)),
-                    };
-                    o.all_angles.push(o.angles);
-                }
-                "--axis" => {
-                    let v = value("--axis")?;
-                    o.axis = match v.as_str() {
-                        "x" | "0" => 0,
-                        "y" | "1" => 1,
-                        "z" | "2" => 2,
-                        _ => return Err(bad("--axis", &v)),
-                    };
-                }
-                "--size" => {
-                    let v = value("--size")?;
-                    let (w, h) = v.split_once(['x', 'X']).ok_or_else(|| bad("--size", &v))?;
-                    let (w, h) = (
-                        w.parse::<u32>().map_err(|_| bad("--size", &v))?,
-                        h.parse::<u32>().map_err(|_| bad("--size", &v))?,
-                    );
-                    if w == 0 || h == 0 || w > 8192 || h > 8192 {
-                        return Err(bad("--size", &v));
-                    }
-                    o.size = (w, h);
-                }
-                "--background" => o.background = colour(&value("--background")?)?,
-                "--tps" => {
-                    let v = value("--tps")?;
-                    o.tps = v
-                        .parse::<u32>()
-                        .ok()
-                        .filter(|t| (1..=10_000).contains(t))
-                        .ok_or_else(|| bad("--tps", &v))?;
-                }
-                "--per-frame" => o.per_frame = true,
-                "--log" => o.log = true,
-                "--headless" => o.headless = true,
-                "--out" => out = Some(PathBuf::from(value("--out")?)),
-                "--gif" => gif = Some(PathBuf::from(value("--gif")?)),
-                "--raw" => raw = true,
-                "--bench" => {
-                    let v = value("--bench")?;
-                    bench = Some(
-                        v.parse::<u32>()
-                            .ok()
-                            .filter(|n| (1..=100_000).contains(n))
-                            .ok_or_else(|| bad("--bench", &v))?,
-                    );
-                }
-                "--frames" => {
-                    let v = value("--frames")?;
-                    frames = Some(
-                        v.parse::<u32>()
-                            .ok()
-                            .filter(|n| (1..=10_000).contains(n))
-                            .ok_or_else(|| bad("--frames", &v))?,
-                    );
-                }
-                other => return Err(format!("unknown option {other:?}")),
-            }
-        }
-        if let Some(n) = bench {
-            if !o.headless || out.is_some() || gif.is_some() || frames.is_some() || raw {
-                return Err("--bench goes with --headless alone".into());
+    /// Parses the arguments (the program's name first, as `std::env::args` gives them). The
+    /// error is clap's: `--help` and `--version` are errors of their kind, to be printed.
+    pub fn parse_from<I, T>(args: I) -> Result<Self, clap::Error>
+    where
+        I: IntoIterator<Item = T>,
+        T: Into<std::ffi::OsString> + Clone,
+    {
+        let a = Args::try_parse_from(args)?;
+        let conflict = |msg: &str| {
+            use clap::CommandFactory;
+            Args::command().error(clap::error::ErrorKind::ArgumentConflict, msg)
+        };
+        let angles = a.angles.last().copied().unwrap_or([0.0; 3]);
+        let mut o = Options {
+            angles,
+            all_angles: if a.angles.is_empty() { vec![angles] } else { a.angles.clone() },
+            axis: a.axis as usize,
+            size: a.size,
+            background: a.background,
+            tps: a.tps,
+            per_frame: a.per_frame,
+            log: a.log,
+            headless: a.headless,
+            output: Output::Window,
+        };
+        if let Some(n) = a.bench {
+            if !a.headless || a.out.is_some() || a.gif.is_some() || a.frames.is_some() || a.raw {
+                return Err(conflict("--bench goes with --headless alone"));
             }
             o.output = Output::Bench(n);
-            return Ok(Some(o));
+            return Ok(o);
         }
-        if o.all_angles.is_empty() {
-            o.all_angles.push(o.angles);
-        }
-        o.output = match (o.headless, out, gif, frames, raw) {
+        o.output = match (a.headless, a.out, a.gif, a.frames, a.raw) {
             (false, None, None, None, false) => Output::Window,
-            (false, ..) => return Err("--out, --gif, --frames and --raw need --headless".into()),
+            (false, ..) => return Err(conflict("--out, --gif, --frames and --raw need --headless")),
             (true, Some(p), None, None, false) => Output::Png(p),
             (true, None, Some(path), Some(frames), false) => Output::Gif { path, frames },
             (true, None, None, None, true) => Output::Raw,
-            (true, None, Some(_), None, false) => return Err("--gif needs --frames N".into()),
-            (true, None, None, Some(_), false) => return Err("--frames needs --gif FILE".into()),
+            (true, None, Some(_), None, false) => return Err(conflict("--gif needs --frames N")),
+            (true, None, None, Some(_), false) => return Err(conflict("--frames needs --gif FILE")),
             (true, None, None, None, false) => {
-                return Err("--headless needs --out FILE.png, --gif FILE.gif or --raw".into());
+                return Err(conflict("--headless needs --out FILE.png, --gif FILE.gif or --raw"));
             }
-            _ => return Err("choose one of --out, --gif and --raw".into()),
+            _ => return Err(conflict("choose one of --out, --gif and --raw")),
         };
-        Ok(Some(o))
+        Ok(o)
     }
 }
 
@@ -233,7 +243,11 @@ mod tests {
     use super::*;
 
     fn parse(s: &str) -> Result<Option<Options>, String> {
-        Options::parse(s.split_whitespace().map(String::from))
+        match Options::parse_from(std::iter::once("spincube").chain(s.split_whitespace())) {
+            Ok(o) => Ok(Some(o)),
+            Err(e) if e.kind() == clap::error::ErrorKind::DisplayHelp => Ok(None),
+            Err(e) => Err(e.to_string()),
+        }
     }
 
     #[test]
@@ -276,5 +290,23 @@ mod tests {
         }
         assert_eq!(parse("--background #ff8000").unwrap().unwrap().background, [1.0, 128.0 / 255.0, 0.0]);
         assert_eq!(parse("--background 0.5,0.5,0.5").unwrap().unwrap().background, [0.5; 3]);
+    }
+
+    /// A rejected value is named with what is accepted.
+    #[test]
+    fn errors_say_the_accepted_range() {
+        let e = parse("--size 100000x100000").unwrap_err();
+        assert!(e.contains("each side 1 to 8192 pixels"), "{e}");
+        let e = parse("--tps 0").unwrap_err();
+        assert!(e.contains("1..=10000"), "{e}");
+        let e = parse("--background purple").unwrap_err();
+        assert!(e.contains("#rrggbb"), "{e}");
+        let e = parse("--angles 1,2").unwrap_err();
+        assert!(e.contains("three numbers"), "{e}");
+        let e = parse("--axis w").unwrap_err();
+        assert!(e.contains("possible values: x, y, z"), "{e}");
+        // Several --angles: the last is the start, all are kept for --raw.
+        let o = parse("--headless --raw --angles 1,2,3 --angles 4,5,6").unwrap().unwrap();
+        assert_eq!((o.angles, o.all_angles.len()), ([4.0, 5.0, 6.0], 2));
     }
 }

@@ -45,7 +45,7 @@ struct App {
 impl App {
     fn log(&self, line: &str) {
         if self.options.log {
-            println!("{line}");
+            crate::out::line(line);
         }
     }
 
