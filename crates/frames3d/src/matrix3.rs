@@ -119,6 +119,29 @@ impl<T: Real> Matrix3<T> {
         [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]]
     }
 
+    /// From columns given as arrays (`[[T; 3]; 3]`, column-major), as glam's.
+    ///
+    /// ```
+    /// let m = frames3d::Mat3::from_cols_array_2d(&[[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]);
+    /// assert_eq!(m[(1, 1)], 2.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_cols_array_2d(m: &[[T; 3]; 3]) -> Self {
+        Self { m: *m }
+    }
+
+    /// The columns as arrays.
+    ///
+    /// ```
+    /// assert_eq!(frames3d::Mat3::IDENTITY.to_cols_array_2d()[2], [0.0, 0.0, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_cols_array_2d(self) -> [[T; 3]; 3] {
+        self.m
+    }
+
     /// Column `j` as a vector.
     ///
     /// ```
@@ -241,12 +264,17 @@ impl<T: Real> Matrix3<T> {
 
     /// The inverse, or [`Error::Singular`].
     ///
-    /// A matrix counts as singular when `|det| ≤ 8·ε·‖c₀‖‖c₁‖‖c₂‖`: Hadamard's bound on the
-    /// determinant, scaled by a few roundings, so the test does not depend on the matrix's scale
-    /// and catches dependent columns whose determinant rounded to a tiny non-zero value. The
-    /// bound is evaluated in `f64`, so an `f32` matrix with columns of any finite length is
-    /// judged by it (usually through a cheaper test that implies it).
-    /// Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
+    /// A matrix counts as singular when `|det| ≤ 8·ε·‖c₀‖‖c₁‖‖c₂‖` (Hadamard's bound on the
+    /// determinant, scaled by a few roundings) after its rows and then its columns are scaled by
+    /// powers of two so that the largest magnitude in each is in `[1, 2)` (LAPACK's `xGEEQU`;
+    /// the scalings are exact): the verdict does not depend on the matrix's scale, nor on how
+    /// its rows and columns are scaled, and it catches dependent columns whose determinant
+    /// rounded to a tiny non-zero value. The inverse is computed on the scaled matrix and scaled
+    /// back, so it is right at every scale where it is representable: for condition numbers
+    /// below 10 it is within 64·ε of the exact inverse (relative, Frobenius norm) at every
+    /// scale 2ᵉ, e in ±120 for `f32` and ±1000 for `f64` (`tests/every_scale.rs`, against
+    /// nalgebra in `f64`). The common case takes a cheaper test that implies all this, with no
+    /// scaling. Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
     /// [`Error::Overflow`].
     ///
     /// ```

@@ -85,7 +85,7 @@ pub(crate) fn mat3_inverse<F: Float>(m: [[F; 3]; 3]) -> Result<[[F; 3]; 3], Erro
     let (adj, det) = mat3_adjugate_det(&m);
     match mat3_inverse_common(adj, det, &m) {
         Some(inv) => Ok(inv),
-        None => mat3_inverse_checked(&m, adj, det),
+        None => mat3_inverse_checked(&m),
     }
 }
 
@@ -106,19 +106,101 @@ fn mat3_inverse_fast<F: Float>(m: &[[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
 
 #[cold]
 #[inline(never)]
-fn mat3_inverse_checked<F: Float>(m: &[[F; 3]; 3], adj: [[F; 3]; 3], det: F) -> Result<[[F; 3]; 3], Error> {
-    if hadamard_singular(det, m) {
-        // Non-finite input always lands here, so it is looked for only here.
-        return Err(if all_finite(m.as_flattened()) { Error::Singular } else { Error::NonFinite });
+fn mat3_inverse_checked<F: Float>(m: &[[F; 3]; 3]) -> Result<[[F; 3]; 3], Error> {
+    let e = Equilibrated::new(m)?;
+    let (adj, det) = mat3_adjugate_det(&e.m);
+    if hadamard_singular(det, &e.m) {
+        return Err(Error::Singular);
     }
-    let r = F::ONE / det;
-    let inv = if r.is_finite() && r.abs() >= F::MIN_POSITIVE {
-        scaled(adj, r)
-    } else {
-        // 1/det over- or underflows although the inverse may not: divide instead.
-        adj.map(|col| col.map(|v| v / det))
-    };
-    if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
+    e.inverse_from(scaled(adj, F::ONE / det))
+}
+
+/// A matrix with its rows, then its columns, scaled by powers of two so that the largest
+/// magnitude in each lies in `[1, 2)` (LAPACK's `xGEEQU`, with exact scalings): `B = R A C`.
+///
+/// The checked inverses work on `B`: its determinant and cofactors neither over- nor
+/// underflow, and [`hadamard_singular`] on it (evaluated without overflow even for `f64`
+/// elements near the ends of the range) judges `A` independently of how its rows and columns
+/// are scaled. Then `A⁻¹ = C B⁻¹ R`, right wherever it is representable.
+pub(crate) struct Equilibrated<F, const N: usize> {
+    /// `B`, column-major.
+    pub(crate) m: [[F; N]; N],
+    /// `R = diag(2^−row[i])`, `C = diag(2^−col[j])`.
+    row: [i32; N],
+    col: [i32; N],
+}
+
+impl<F: Float, const N: usize> Equilibrated<F, N> {
+    /// `B` for `A`; non-finite input is [`Error::NonFinite`], a zero row or column
+    /// [`Error::Singular`].
+    pub(crate) fn new(a: &[[F; N]; N]) -> Result<Self, Error> {
+        if !all_finite(a.as_flattened()) {
+            return Err(Error::NonFinite);
+        }
+        let largest = |v: &mut dyn Iterator<Item = F>| v.fold(F::ZERO, |m, x| m.max(x.abs()));
+        let mut row = [0; N];
+        for (i, r) in row.iter_mut().enumerate() {
+            let max = largest(&mut a.iter().map(|c| c[i]));
+            if max == F::ZERO {
+                return Err(Error::Singular);
+            }
+            *r = exponent(max);
+        }
+        let mut m = *a;
+        for c in &mut m {
+            for (v, &k) in c.iter_mut().zip(&row) {
+                *v = times_pow2(*v, -k);
+            }
+        }
+        let mut col = [0; N];
+        for (c, l) in m.iter_mut().zip(&mut col) {
+            let max = largest(&mut c.iter().copied());
+            if max == F::ZERO {
+                return Err(Error::Singular);
+            }
+            *l = exponent(max);
+            for v in c.iter_mut() {
+                *v = times_pow2(*v, -*l);
+            }
+        }
+        Ok(Self { m, row, col })
+    }
+
+    /// `A⁻¹ = C B⁻¹ R` from `B⁻¹`, or [`Error::Overflow`] where that is not finite.
+    pub(crate) fn inverse_from(&self, b_inv: [[F; N]; N]) -> Result<[[F; N]; N], Error> {
+        // Element (i, j) of C B⁻¹ R is 2^−col[i] · B⁻¹(i, j) · 2^−row[j]; column j is b_inv[j].
+        let mut inv = b_inv;
+        for (j, c) in inv.iter_mut().enumerate() {
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = times_pow2(*v, -(self.col[i] + self.row[j]));
+            }
+        }
+        if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
+    }
+}
+
+/// `⌊log₂ |x|⌋` for a finite, non-zero `x` (subnormals included).
+pub(crate) fn exponent<F: Float>(x: F) -> i32 {
+    let mut x = x.abs().to_f64();
+    let mut shift = 0;
+    if x < f64::MIN_POSITIVE {
+        // f64 subnormal: scale into the normal range first (2⁶⁴ exactly).
+        x *= 18_446_744_073_709_551_616.0;
+        shift = 64;
+    }
+    ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023 - shift
+}
+
+/// `x·2ᵏ`, exactly unless the result over- or underflows, in steps that are themselves
+/// representable in `f32` and `f64`.
+pub(crate) fn times_pow2<F: Float>(x: F, k: i32) -> F {
+    let (mut x, mut k) = (x, k);
+    while k != 0 {
+        let step = k.clamp(-100, 100);
+        x *= F::from_f64(2f64.powi(step));
+        k -= step;
+    }
+    x
 }
 
 /// The 2×2 minors of rows 0–1 (`s`) and rows 2–3 (`c`) of a 4×4 matrix, from which the
@@ -204,25 +286,19 @@ pub(crate) fn mat4_inverse<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4], Erro
     if frobenius_regular::<F, 4>(c.det, sum_of_squares(&m)) {
         return Ok(scaled(c.adjugate(&m), F::ONE / c.det));
     }
-    mat4_inverse_checked(&m, &c)
+    mat4_inverse_checked(&m)
 }
 
 #[cold]
 #[inline(never)]
-fn mat4_inverse_checked<F: Float>(m: &[[F; 4]; 4], c: &Cofactors<F>) -> Result<[[F; 4]; 4], Error> {
-    if hadamard_singular(c.det, m) {
-        // Non-finite input always lands here, so it is looked for only here.
-        return Err(if all_finite(m.as_flattened()) { Error::Singular } else { Error::NonFinite });
+fn mat4_inverse_checked<F: Float>(m: &[[F; 4]; 4]) -> Result<[[F; 4]; 4], Error> {
+    // As `mat3_inverse_checked`: on the equilibrated matrix, then scaled back.
+    let e = Equilibrated::new(m)?;
+    let c = Cofactors::new(&e.m);
+    if hadamard_singular(c.det, &e.m) {
+        return Err(Error::Singular);
     }
-    let adj = c.adjugate(m);
-    let r = F::ONE / c.det;
-    let inv = if r.is_finite() && r.abs() >= F::MIN_POSITIVE {
-        scaled(adj, r)
-    } else {
-        // 1/det over- or underflows although the inverse may not: divide instead.
-        adj.map(|col| col.map(|v| v / c.det))
-    };
-    if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
+    e.inverse_from(scaled(c.adjugate(&e.m), F::ONE / c.det))
 }
 
 /// The upper-left 3×3 of a 4×4 matrix.
@@ -285,7 +361,13 @@ fn mat4_affine_inverse_checked<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4], 
         return Err(Error::NotAffine);
     }
     let a = mat3_inverse(linear_part(&m))?;
-    let inv = affine(a, minus_product(&a, [m[3][0], m[3][1], m[3][2]]));
+    // −A⁻¹d with d scaled to its largest component first, then back: a product that overflows
+    // only where the result does.
+    let d = [m[3][0], m[3][1], m[3][2]];
+    let max = d.iter().fold(F::ZERO, |a, &v| a.max(v.abs()));
+    let k = if max == F::ZERO { 0 } else { exponent(max) };
+    let t = minus_product(&a, d.map(|v| times_pow2(v, -k))).map(|v| times_pow2(v, k));
+    let inv = affine(a, t);
     if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
 }
 

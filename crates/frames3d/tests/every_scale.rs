@@ -1,0 +1,178 @@
+//! Inverses right at every scale: a well-conditioned matrix `M` scaled by `2ᵉ` has the inverse
+//! `2⁻ᵉ·M⁻¹` exactly, for every `e` at which both are representable; the library's answer must
+//! be `Ok` and within a few `cond·ε` of it (relative, in the Frobenius norm), and a singular
+//! matrix must be `Err(Singular)` at every scale. The oracle is nalgebra's `f64` inverse of the
+//! unscaled matrix.
+
+use frames3d::{DMat3, DMat4, DTransform, DVec3, Error, Mat3, Mat4, Transform, Vec3, typed};
+use nalgebra as na;
+use proptest::prelude::*;
+
+/// `M = 3I + R`, `R`'s entries in [−1, 1]: condition number below 10.
+fn well_conditioned3() -> impl Strategy<Value = [[f64; 3]; 3]> {
+    prop::array::uniform3(prop::array::uniform3(-1.0f64..1.0)).prop_map(|r| {
+        core::array::from_fn(|j| core::array::from_fn(|i| r[j][i] + if i == j { 3.0 } else { 0.0 }))
+    })
+}
+
+fn well_conditioned4() -> impl Strategy<Value = [[f64; 4]; 4]> {
+    prop::array::uniform4(prop::array::uniform4(-1.0f64..1.0)).prop_map(|r| {
+        core::array::from_fn(|j| core::array::from_fn(|i| r[j][i] + if i == j { 4.0 } else { 0.0 }))
+    })
+}
+
+fn pow2(e: i32) -> f64 {
+    // 2ᵉ for e in the whole f64 range, in two steps where one would not be representable.
+    2f64.powi(e / 2) * 2f64.powi(e - e / 2)
+}
+
+/// ‖got − want‖_F / ‖want‖_F, in f64, each `want` element `2⁻ᵉ·w` formed as `w·2⁻ᵉ` exactly.
+fn rel_error(got: &[f64], want: &[f64], e: i32) -> f64 {
+    let (mut num, mut den) = (0.0f64, 0.0f64);
+    // Compare at the unscaled size: got·2ᵉ against w (exact scalings, no overflow here).
+    for (&g, &w) in got.iter().zip(want) {
+        let g = g * pow2(e / 2) * pow2(e - e / 2);
+        num += (g - w) * (g - w);
+        den += w * w;
+    }
+    (num / den).sqrt()
+}
+
+fn na3(m: &[[f64; 3]; 3]) -> na::Matrix3<f64> {
+    na::Matrix3::from_column_slice(m.as_flattened())
+}
+
+fn na4(m: &[[f64; 4]; 4]) -> na::Matrix4<f64> {
+    na::Matrix4::from_column_slice(m.as_flattened())
+}
+
+const F32_EXPONENTS: core::ops::RangeInclusive<i32> = -120..=120;
+const F64_EXPONENTS: core::ops::RangeInclusive<i32> = -1000..=1000;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mat3_inverse_at_every_scale(m in well_conditioned3(), e32 in F32_EXPONENTS, e64 in F64_EXPONENTS) {
+        // f32: the f32 entries themselves, so the oracle inverts exactly the matrix given.
+        let m32: [[f32; 3]; 3] = m.map(|c| c.map(|v| v as f32));
+        let exact = na3(&m32.map(|c| c.map(f64::from))).try_inverse().unwrap();
+        let s = 2f32.powi(e32);
+        let a = Mat3::from_cols_array_2d(&m32.map(|c| c.map(|v| v * s)));
+        let inv = a.try_inverse();
+        prop_assert!(inv.is_ok(), "2^{e32}: {inv:?}");
+        let got: Vec<f64> = inv.unwrap().to_cols_array().iter().map(|&v| f64::from(v)).collect();
+        let err = rel_error(&got, exact.as_slice(), e32);
+        prop_assert!(err < 64.0 * f64::from(f32::EPSILON), "2^{e32}: error {err:e}");
+
+        let exact = na3(&m).try_inverse().unwrap();
+        let a = DMat3::from_cols_array_2d(&m.map(|c| c.map(|v| v * pow2(e64))));
+        let inv = a.try_inverse();
+        prop_assert!(inv.is_ok(), "2^{e64}: {inv:?}");
+        let err = rel_error(&inv.unwrap().to_cols_array(), exact.as_slice(), e64);
+        prop_assert!(err < 64.0 * f64::EPSILON, "2^{e64}: error {err:e}");
+    }
+
+    #[test]
+    fn mat4_inverse_at_every_scale(m in well_conditioned4(), e32 in F32_EXPONENTS, e64 in F64_EXPONENTS) {
+        let m32: [[f32; 4]; 4] = m.map(|c| c.map(|v| v as f32));
+        let exact = na4(&m32.map(|c| c.map(f64::from))).try_inverse().unwrap();
+        let s = 2f32.powi(e32);
+        let inv = Mat4::from_cols_array_2d(&m32.map(|c| c.map(|v| v * s))).try_inverse();
+        prop_assert!(inv.is_ok(), "2^{e32}: {inv:?}");
+        let got: Vec<f64> = inv.unwrap().to_cols_array().iter().map(|&v| f64::from(v)).collect();
+        let err = rel_error(&got, exact.as_slice(), e32);
+        prop_assert!(err < 64.0 * f64::from(f32::EPSILON), "2^{e32}: error {err:e}");
+
+        let exact = na4(&m).try_inverse().unwrap();
+        let inv = DMat4::from_cols_array_2d(&m.map(|c| c.map(|v| v * pow2(e64)))).try_inverse();
+        prop_assert!(inv.is_ok(), "2^{e64}: {inv:?}");
+        let err = rel_error(&inv.unwrap().to_cols_array(), exact.as_slice(), e64);
+        prop_assert!(err < 64.0 * f64::EPSILON, "2^{e64}: error {err:e}");
+    }
+
+    /// An affine matrix `[2ᵉA 2ᵉd; 0 1]`: its inverse `[2⁻ᵉA⁻¹ −A⁻¹d; 0 1]` (the shift does
+    /// not scale) through `try_inverse_affine`, `Transform::try_from_matrix`, and `Basis`/`Frame`.
+    #[test]
+    fn affine_inverse_basis_and_frame_at_every_scale(
+        m in well_conditioned3(),
+        d in prop::array::uniform3(-10.0f64..10.0),
+        e in F64_EXPONENTS,
+        e32 in F32_EXPONENTS,
+    ) {
+        let s = pow2(e);
+        let a = DMat3::from_cols_array_2d(&m.map(|c| c.map(|v| v * s)));
+        let shift = DVec3::from_array(d.map(|v| v * s));
+        let affine = DMat4::from_mat3_translation(a, shift);
+        let exact = na3(&m).try_inverse().unwrap();
+        let inv = affine.try_inverse_affine();
+        prop_assert!(inv.is_ok(), "2^{e}: {inv:?}");
+        let inv = inv.unwrap();
+        let lin: Vec<f64> = inv.to_mat3().to_cols_array().to_vec();
+        prop_assert!(rel_error(&lin, exact.as_slice(), e) < 64.0 * f64::EPSILON, "2^{e}");
+        let t = -(exact * na::Vector3::from_column_slice(&d));
+        let got = inv.translation_part();
+        let terr = ((got.x - t.x).powi(2) + (got.y - t.y).powi(2) + (got.z - t.z).powi(2)).sqrt() / t.norm().max(1e-300);
+        prop_assert!(terr < 1e3 * f64::EPSILON, "2^{e}: shift {got:?} vs {t:?}");
+        prop_assert!(DTransform::try_from_matrix(affine).is_ok(), "2^{e}");
+
+        // Basis and Frame on the same columns: to_local inverts to_parent.
+        let cols = a.to_cols_array_2d();
+        let v = |j: usize| DVec3::from_array([cols[j][0], cols[j][1], cols[j][2]]);
+        let basis = frames3d::DBasis3::try_new(v(0), v(1), v(2));
+        prop_assert!(basis.is_ok(), "2^{e}: {basis:?}");
+        let b = basis.unwrap();
+        let x = DVec3::new(0.3, -0.7, 0.2);
+        let back = b.to_local(b.to_parent(x));
+        prop_assert!((back - x).length() < 1e3 * f64::EPSILON, "2^{e}: {back:?}");
+        let frame = frames3d::DFrame::try_new(v(0), v(1), v(2), frames3d::DPoint3::from_vector(shift));
+        prop_assert!(frame.is_ok(), "2^{e}: {frame:?}");
+
+        // f32: the same for a Transform from a matrix.
+        let s32 = 2f32.powi(e32);
+        let m32 = m.map(|c| c.map(|v| v as f32 * s32));
+        let t32 = Transform::try_from_matrix(Mat4::from_mat3_translation(Mat3::from_cols_array_2d(&m32), Vec3::ZERO));
+        prop_assert!(t32.is_ok(), "2^{e32}: {t32:?}");
+    }
+
+    /// A singular matrix is singular at every scale, in both precisions.
+    #[test]
+    fn singular_at_every_scale(m in well_conditioned3(), k in -2.0f64..2.0, e32 in F32_EXPONENTS, e64 in F64_EXPONENTS) {
+        // The third column a combination of the first two (exactly, in small integers).
+        let mut m = m.map(|c| c.map(|v| (v * 8.0).round()));
+        let k = k.round();
+        m[2] = core::array::from_fn(|i| m[0][i] + k * m[1][i]);
+        let s = pow2(e64);
+        prop_assert_eq!(DMat3::from_cols_array_2d(&m.map(|c| c.map(|v| v * s))).try_inverse(), Err(Error::Singular));
+        let s32 = 2f32.powi(e32);
+        let m32 = m.map(|c| c.map(|v| v as f32 * s32));
+        prop_assert_eq!(Mat3::from_cols_array_2d(&m32).try_inverse(), Err(Error::Singular));
+    }
+}
+
+/// The cases the issue found, each now right.
+#[test]
+fn the_reported_cases() {
+    for s in [1e13f32, 1e16, 1e19, 1e-15, 1e-30] {
+        let inv = Mat3::from_diagonal(Vec3::splat(s)).try_inverse().unwrap();
+        assert!((inv.col(0).x * s - 1.0).abs() < 1e-6, "{s}: {inv:?}");
+    }
+    let m = Mat4::from_cols_array_2d(&[
+        [1e12, 0.0, 0.0, 0.0],
+        [0.0, 1e12, 0.0, 0.0],
+        [0.0, 0.0, 1e12, 0.0],
+        [0.0, 0.0, 0.0, 1e10],
+    ]);
+    let inv = m.try_inverse().unwrap();
+    assert!((inv.col(3).w * 1e10 - 1.0).abs() < 1e-6 && (inv.col(0).x * 1e12 - 1.0).abs() < 1e-6, "{inv:?}");
+    let b = frames3d::Basis3::try_new(Vec3::X * 1e13, Vec3::Y * 1e13, Vec3::Z * 1e13).unwrap();
+    assert!((b.to_local(Vec3::new(1e13, 0.0, 0.0)).x - 1.0).abs() < 1e-6);
+    assert!(frames3d::Basis3::try_new(Vec3::X * 1e-20, Vec3::Y * 1e-20, Vec3::Z * 1e-20).is_ok());
+    let big = Mat4::from_mat3_translation(Mat3::from_diagonal(Vec3::splat(1e15)), Vec3::splat(1e15));
+    assert!(big.try_inverse().is_ok() && big.try_inverse_affine().is_ok());
+    for s in [1e103f64, 1e107, 1e-107, 1e-300, 1e300] {
+        let inv = DMat3::from_diagonal(DVec3::splat(s)).try_inverse().unwrap();
+        assert!((inv.col(0).x * s - 1.0).abs() < 1e-14, "{s}: {inv:?}");
+    }
+    let _: typed::Vec3<frames3d::Untyped> = typed::Vec3::ZERO;
+}
