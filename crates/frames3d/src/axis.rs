@@ -106,7 +106,10 @@ pub struct AxisAlignment<T> {
 }
 
 impl<T: Real> AxisAlignment<T> {
-    /// The alignment factors for `axis`; a zero axis is [`Error::ZeroAxis`].
+    /// The alignment factors for `axis`; a zero axis is [`Error::ZeroAxis`]. Right for every
+    /// axis, including those whose y and z are tiny next to x (`d` is then subnormal, or zero
+    /// only when they are): the product agrees with Rodrigues' matrix to a few ulps at every
+    /// scale (`tests/every_scale.rs`).
     ///
     /// ```
     /// use frames3d::{axis::AxisAlignment, Mat4, Vec3};
@@ -118,13 +121,18 @@ impl<T: Real> AxisAlignment<T> {
     #[inline]
     pub fn try_new<S>(axis: Vector<T, S>) -> Result<Self, Error> {
         let u = unit_axis(axis)?.to_untyped();
-        let d = (u.y * u.y + u.z * u.z).sqrt();
         let (o, z) = (T::ONE, T::ZERO);
-        let rx = if d == T::ZERO {
-            Matrix4::IDENTITY
+        // d = √(αy² + αz²) and (cos θx, sin θx) = (αz, αy)/d, each from (αy, αz) scaled by their
+        // larger magnitude first: for an axis close to x, αy² + αz² is subnormal or zero and
+        // loses the digits that decide θx.
+        let m = u.y.abs().max(u.z.abs());
+        let (d, rx) = if m == T::ZERO {
+            (z, Matrix4::IDENTITY)
         } else {
-            let (c, s) = (u.z / d, u.y / d);
-            Matrix4::from_rows([[o, z, z, z], [z, c, -s, z], [z, s, c, z], [z, z, z, o]])
+            let (y, zz) = (u.y / m, u.z / m);
+            let h = (y * y + zz * zz).sqrt();
+            let (c, s) = (zz / h, y / h);
+            (m * h, Matrix4::from_rows([[o, z, z, z], [z, c, -s, z], [z, s, c, z], [z, z, z, o]]))
         };
         // cos θy = d, sin θy = −αx, in the standard Ry(θ) = [[c, 0, s], [0, 1, 0], [−s, 0, c]].
         let (c, s) = (d, -u.x);

@@ -176,3 +176,55 @@ fn the_reported_cases() {
     }
     let _: typed::Vec3<frames3d::Untyped> = typed::Vec3::ZERO;
 }
+
+/// The largest element-wise difference of two 4×4 matrices.
+fn max_diff(a: [f64; 16], b: [f64; 16]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+
+    /// The lecture's alignment product agrees with Rodrigues for axes near x (y and z scaled by
+    /// 2ᵉ, down to the subnormals), for huge axes and for any scale of the whole axis.
+    #[test]
+    fn alignment_product_at_every_axis(
+        yz in prop::array::uniform2(-1.0f64..1.0),
+        e32 in -140i32..0,
+        e64 in -1070i32..0,
+        whole in -100i32..100,
+        angle in -3.2f64..3.2,
+    ) {
+        use frames3d::axis::{AxisAlignment, try_rodrigues_matrix};
+        let s = 2f32.powi(whole);
+        let u = Vec3::new(1.0, yz[0] as f32 * 2f32.powi(e32), yz[1] as f32 * 2f32.powi(e32)) * s;
+        let r = AxisAlignment::try_new(u).unwrap().rotation(angle as f32);
+        let want = Mat4::from_mat3(try_rodrigues_matrix(u, angle as f32).unwrap());
+        let (a, b) = (r.to_cols_array().map(f64::from), want.to_cols_array().map(f64::from));
+        prop_assert!(max_diff(a, b) < 4e-6, "{u:?}: {r:?} vs {want:?}");
+
+        let u = DVec3::new(1.0, yz[0] * pow2(e64), yz[1] * pow2(e64)) * pow2(whole * 9);
+        let r = AxisAlignment::try_new(u).unwrap().rotation(angle);
+        let want = DMat4::from_mat3(try_rodrigues_matrix(u, angle).unwrap());
+        prop_assert!(max_diff(r.to_cols_array(), want.to_cols_array()) < 1e-14, "{u:?}");
+    }
+}
+
+#[test]
+fn the_reported_axes() {
+    use frames3d::axis::{AxisAlignment, try_rodrigues_matrix};
+    for u in [Vec3::new(1.0, 1e-22, 1e-22), Vec3::new(6.71e22, -1.0, 2.0)] {
+        for angle in [0.0f32, 0.5, 3.0] {
+            let r = AxisAlignment::try_new(u).unwrap().rotation(angle);
+            let want = Mat4::from_mat3(try_rodrigues_matrix(u, angle).unwrap());
+            let diff = max_diff(r.to_cols_array().map(f64::from), want.to_cols_array().map(f64::from));
+            assert!(diff < 4e-6, "{u:?} at {angle}: {diff}");
+        }
+    }
+    let u = DVec3::new(1.0, 1e-160, 1e-160);
+    let diff = max_diff(
+        AxisAlignment::try_new(u).unwrap().rotation(0.7).to_cols_array(),
+        DMat4::from_mat3(try_rodrigues_matrix(u, 0.7).unwrap()).to_cols_array(),
+    );
+    assert!(diff < 1e-15, "{diff}");
+}
