@@ -152,7 +152,33 @@ impl<T: Real, S> Point<T, S> {
         if (sum - T::ONE).abs() > T::from_f64(4.0) * n * T::EPSILON {
             return Err(Error::WeightsNotAffine);
         }
-        Ok(p0 + offset)
+        let p = p0 + offset;
+        if p.is_finite() {
+            return Ok(p);
+        }
+        Self::affine_combination_scaled(points)
+    }
+
+    /// [`try_affine_combination`](Self::try_affine_combination) where the differences `pᵢ − p₀`
+    /// overflowed (points near the ends of the range): the same sum on the points scaled by a
+    /// power of two so that the largest coordinate is below 1, then scaled back; an answer
+    /// beyond the range of `T` is [`Error::Overflow`].
+    #[cold]
+    #[inline(never)]
+    fn affine_combination_scaled(points: &[(T, Self)]) -> Result<Self, Error> {
+        let max = points.iter().fold(T::ZERO, |m, (_, p)| m.max(p.to_vector().max_abs()));
+        // 2^−k with 2^k above the largest coordinate: from its exponent, through f64.
+        let k = max.to_f64().log2().floor() as i32 + 1;
+        // Each scaling in two halves, so that no factor is out of range (2¹²⁸ is not an f32).
+        let pow2 = |e: i32| (T::from_f64(2f64.powi(e / 2)), T::from_f64(2f64.powi(e - e / 2)));
+        let ((d1, d2), (u1, u2)) = (pow2(-k), pow2(k));
+        let p0 = points[0].1.to_vector() * d1 * d2;
+        let mut offset = Vector::<T, S>::default();
+        for &(w, p) in points {
+            offset += (p.to_vector() * d1 * d2 - p0) * w;
+        }
+        let p = Self::from_vector((p0 + offset) * u1 * u2);
+        if p.is_finite() { Ok(p) } else { Err(Error::Overflow) }
     }
 
     /// Euclidean distance to `o`.
@@ -180,7 +206,8 @@ impl<T: Real, S> Point<T, S> {
 
     /// The point of homogeneous coordinates `(x, y, z, w)`: `(x/w, y/w, z/w)`.
     ///
-    /// `w = 0` is a direction, not a point, and is [`Error::PointAtInfinity`].
+    /// `w = 0` is a direction, not a point, and is [`Error::PointAtInfinity`]; a point too far
+    /// for `T` (a tiny `w`) is [`Error::Overflow`].
     ///
     /// ```
     /// use frames3d::{Error, Point3, Vec4};
@@ -195,7 +222,15 @@ impl<T: Real, S> Point<T, S> {
         if h.w == T::ONE {
             return Ok(Self::new(h.x, h.y, h.z));
         }
-        Ok(Self::new(h.x / h.w, h.y / h.w, h.z / h.w))
+        let p = Self::new(h.x / h.w, h.y / h.w, h.z / h.w);
+        if p.is_finite() {
+            Ok(p)
+        } else if h.is_finite() {
+            // A finite (x, y, z, w) whose point is beyond the range of `T`.
+            Err(Error::Overflow)
+        } else {
+            Err(Error::NonFinite)
+        }
     }
 }
 

@@ -441,8 +441,10 @@ impl<T: Real> Quaternion<T> {
 
     /// The sandwich product `q (0, p) q⁻¹`, computed literally with two Hamilton products.
     ///
-    /// It rotates `p` for any non-zero `q` (the length cancels). This is the lecture's
-    /// construction; note that the lecture writes `r⁻¹ p r`, which rotates by `−θ`.
+    /// It rotates `p` for any non-zero `q` (the length cancels, so `q` is normalised first and
+    /// `q⁻¹` is its conjugate: a `q` of any finite length works). This is the lecture's
+    /// construction; note that the lecture writes `r⁻¹ p r`, which rotates by `−θ`. A zero `q`
+    /// is [`Error::ZeroQuaternion`]; a result too large for `T` is [`Error::Overflow`].
     ///
     /// ```
     /// use frames3d::{Quat, Vec3};
@@ -452,8 +454,18 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn try_sandwich<S>(self, p: Vector<T, S>) -> Result<Vector<T, S>, Error> {
-        let r = self * Self::pure(p) * self.try_inverse()?;
-        Ok(Vector::new(r.x, r.y, r.z))
+        // q p q⁻¹ is the same for every non-zero multiple of q: with q normalised first, the
+        // products neither over- nor underflow for any finite q, only where p itself is huge.
+        let q = self.try_normalize()?;
+        let r = q * Self::pure(p) * q.conjugate();
+        let v = Vector::new(r.x, r.y, r.z);
+        if v.is_finite() {
+            Ok(v)
+        } else if p.is_finite() {
+            Err(Error::Overflow)
+        } else {
+            Err(Error::NonFinite)
+        }
     }
 
     /// The rotation matrix of this unit quaternion.

@@ -228,3 +228,26 @@ fn the_reported_axes() {
     );
     assert!(diff < 1e-15, "{diff}");
 }
+
+/// Finite input never gives an `Ok` holding ∞ or NaN: the cases the issue found.
+#[test]
+fn no_ok_infinity_from_finite_input() {
+    use frames3d::{DPoint3, Point3, Quat, Vec4};
+    assert_eq!(Point3::try_from_homogeneous(Vec4::new(1e30, 0.0, 0.0, 1e-10)), Err(Error::Overflow));
+    let p = Mat4::try_perspective(1.0, 1.0, 0.1, 10.0).unwrap();
+    let r = p.try_project_point(Point3::new(1.0, 0.0, -1e-39));
+    assert!(r.is_err() || r.unwrap().is_finite(), "{r:?}");
+    let (a, b) = (Point3::new(f32::MAX, 0.0, 0.0), Point3::new(-f32::MAX, 0.0, 0.0));
+    assert_eq!(Point3::try_affine_combination(&[(0.5, a), (0.5, b)]), Ok(Point3::ORIGIN));
+    assert_eq!(Point3::try_barycentric(a, b, Point3::ORIGIN, [0.5, 0.5, 0.0]), Ok(Point3::ORIGIN));
+    let (a, b) = (DPoint3::new(f64::MAX, -f64::MAX, 1.0), DPoint3::new(-f64::MAX, f64::MAX, 3.0));
+    assert_eq!(DPoint3::try_affine_combination(&[(0.5, a), (0.5, b)]), Ok(DPoint3::new(0.0, 0.0, 2.0)));
+    // The same combination whose answer is beyond the range is an error, not ∞.
+    let c = Point3::try_affine_combination(&[(2.0, Point3::new(f32::MAX, 0.0, 0.0)), (-1.0, Point3::ORIGIN)]);
+    assert_eq!(c, Err(Error::Overflow));
+    // A quaternion of any finite length rotates by its direction.
+    let q = Quat::from_rotation_z(std::f32::consts::FRAC_PI_2) * 1e20;
+    let v = q.try_sandwich(Vec3::new(1e20, 0.0, 0.0)).unwrap();
+    assert!((v - Vec3::new(0.0, 1e20, 0.0)).length() < 1e14, "{v:?}");
+    assert_eq!(Quat::from_wxyz(0.0, 0.0, 0.0, 0.0).try_sandwich(Vec3::X), Err(Error::ZeroQuaternion));
+}
