@@ -46,15 +46,17 @@
 //! ## Typed spaces
 //!
 //! Each point, vector, normal, transform and frame carries the coordinate space it lives in as
-//! a zero-sized type parameter (see [`space`]). `Transform<Body, World> * Point3<Body>` is a
-//! `Point3<World>`; applying it to a `Point3<World>` does not compile. Code that does not care
-//! never writes a space: the default is [`Untyped`].
+//! a zero-sized type parameter (see [`space`] and [`typed`]): with `use frames3d::typed::*`,
+//! `Transform<Body, World> * Point3<Body>` is a `Point3<World>`, and applying it to a
+//! `Point3<World>` does not compile (the error names those types). Code that does not care
+//! uses the crate root's aliases, which are in [`Untyped`], and never writes a space.
 //!
 //! ## Errors, not NaNs
 //!
 //! Operations that can fail for some input — normalising a zero vector, inverting a singular
 //! matrix, a dependent basis, a zero scale, a zero rotation axis, degenerate projection
-//! parameters — return `Result<_, `[`Error`]`>`. Plain arithmetic follows IEEE-754 (NaN in,
+//! parameters — are named `try_*` and return `Result<_, `[`Error`]`>`; where a total version
+//! makes sense it is beside them (`normalize_or_zero`, `inverse_or`, `from_axis_angle`). Plain arithmetic follows IEEE-754 (NaN in,
 //! NaN out) and every type has `is_finite`.
 //!
 //! ## OpenGL's matrix calls
