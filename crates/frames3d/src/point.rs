@@ -166,18 +166,18 @@ impl<T: Real, S> Point<T, S> {
     #[cold]
     #[inline(never)]
     fn affine_combination_scaled(points: &[(T, Self)]) -> Result<Self, Error> {
+        use crate::kernels::scalar::{exponent, times_pow2};
         let max = points.iter().fold(T::ZERO, |m, (_, p)| m.max(p.to_vector().max_abs()));
-        // 2^−k with 2^k above the largest coordinate: from its exponent, through f64.
-        let k = max.to_f64().log2().floor() as i32 + 1;
-        // Each scaling in two halves, so that no factor is out of range (2¹²⁸ is not an f32).
-        let pow2 = |e: i32| (T::from_f64(2f64.powi(e / 2)), T::from_f64(2f64.powi(e - e / 2)));
-        let ((d1, d2), (u1, u2)) = (pow2(-k), pow2(k));
-        let p0 = points[0].1.to_vector() * d1 * d2;
+        // 2^−k with 2^k above the largest coordinate (non-zero: the plain sum overflowed).
+        let k = exponent(max) + 1;
+        let scale =
+            |v: Vector<T, S>, e: i32| Vector::new(times_pow2(v.x, e), times_pow2(v.y, e), times_pow2(v.z, e));
+        let p0 = scale(points[0].1.to_vector(), -k);
         let mut offset = Vector::<T, S>::default();
         for &(w, p) in points {
-            offset += (p.to_vector() * d1 * d2 - p0) * w;
+            offset += (scale(p.to_vector(), -k) - p0) * w;
         }
-        let p = Self::from_vector((p0 + offset) * u1 * u2);
+        let p = Self::from_vector(scale(p0 + offset, k));
         if p.is_finite() { Ok(p) } else { Err(Error::Overflow) }
     }
 
