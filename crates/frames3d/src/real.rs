@@ -1,7 +1,5 @@
 //! The scalar types the library is generic over: `f32` and `f64`.
 
-use core::fmt::{Debug, Display};
-
 use crate::Float;
 use crate::kernels::Kernels;
 
@@ -18,7 +16,7 @@ use crate::kernels::Kernels;
 /// assert_eq!(half(3.0f32), 1.5);
 /// assert_eq!(half(3.0f64), 1.5);
 /// ```
-pub trait Real: Float + Kernels + Debug + Display + Default + Send + Sync + 'static {}
+pub trait Real: Float + Kernels {}
 
 impl Real for f32 {}
 impl Real for f64 {}

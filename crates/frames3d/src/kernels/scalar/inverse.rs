@@ -137,10 +137,9 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         if !all_finite(a.as_flattened()) {
             return Err(Error::NonFinite);
         }
-        let largest = |v: &mut dyn Iterator<Item = F>| v.fold(F::ZERO, |m, x| m.max(x.abs()));
         let mut row = [0; N];
         for (i, r) in row.iter_mut().enumerate() {
-            let max = largest(&mut a.iter().map(|c| c[i]));
+            let max = largest(a.iter().map(|c| c[i]));
             if max == F::ZERO {
                 return Err(Error::Singular);
             }
@@ -154,7 +153,7 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         }
         let mut col = [0; N];
         for (c, l) in m.iter_mut().zip(&mut col) {
-            let max = largest(&mut c.iter().copied());
+            let max = largest(c.iter().copied());
             if max == F::ZERO {
                 return Err(Error::Singular);
             }
@@ -177,6 +176,11 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         }
         if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
     }
+}
+
+/// The largest magnitude of `v`, 0 for none.
+fn largest<F: Float>(v: impl Iterator<Item = F>) -> F {
+    v.fold(F::ZERO, |m, x| m.max(x.abs()))
 }
 
 /// `⌊log₂ |x|⌋` for a finite, non-zero `x` (subnormals included).
@@ -364,7 +368,7 @@ fn mat4_affine_inverse_checked<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4], 
     // −A⁻¹d with d scaled to its largest component first, then back: a product that overflows
     // only where the result does.
     let d = [m[3][0], m[3][1], m[3][2]];
-    let max = d.iter().fold(F::ZERO, |a, &v| a.max(v.abs()));
+    let max = largest(d.iter().copied());
     let k = if max == F::ZERO { 0 } else { exponent(max) };
     let t = minus_product(&a, d.map(|v| times_pow2(v, -k))).map(|v| times_pow2(v, k));
     let inv = affine(a, t);
