@@ -96,6 +96,7 @@ mod projection;
 mod quat;
 mod real;
 pub mod space;
+mod square;
 mod transform;
 pub mod typed;
 mod vector;

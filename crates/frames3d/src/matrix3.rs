@@ -1,6 +1,6 @@
 //! 3×3 matrices: linear maps, change of basis, rotation parts.
 
-use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
+use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
 use crate::{Error, Real, Vector};
@@ -288,34 +288,6 @@ impl<T: Real> Matrix3<T> {
         T::mat3_inverse(self.m).map(|m| Self { m })
     }
 
-    /// The inverse, or `fallback` where [`try_inverse`](Self::try_inverse) fails.
-    ///
-    /// ```
-    /// use frames3d::{Mat3};
-    /// assert_eq!(Mat3::IDENTITY.inverse_or(Mat3::ZERO), Mat3::IDENTITY);
-    /// assert_eq!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).inverse_or(Mat3::ZERO), Mat3::ZERO);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn inverse_or(self, fallback: Self) -> Self {
-        self.try_inverse().unwrap_or(fallback)
-    }
-
-    /// The rotation matrix of a unit quaternion: [`Quaternion::to_mat3`](crate::Quaternion::to_mat3),
-    /// glam's `from_quat`. `q` is taken to be unit, as there (normalise first if it may not
-    /// be: [`Quaternion::try_normalize`](crate::Quaternion::try_normalize)).
-    ///
-    /// ```
-    /// use frames3d::{Mat3, Quat};
-    /// use approx::assert_abs_diff_eq;
-    /// assert_abs_diff_eq!(Mat3::from_quat(Quat::from_rotation_x(0.5)), Mat3::from_rotation_x(0.5), epsilon = 1e-6);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn from_quat(q: crate::Quaternion<T>) -> Self {
-        q.to_mat3()
-    }
-
     /// True if no element is infinite or NaN.
     ///
     /// ```
@@ -339,6 +311,14 @@ impl<T: Real> Matrix3<T> {
     }
 }
 
+crate::square::impl_square_common!(
+    Matrix3,
+    "Mat3",
+    3,
+    to_mat3,
+    "Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]])"
+);
+
 impl<T: Real> Default for Matrix3<T> {
     /// The identity.
     #[inline]
@@ -356,36 +336,6 @@ impl<T: Real> Index<(usize, usize)> for Matrix3<T> {
     #[inline]
     fn index(&self, (row, col): (usize, usize)) -> &T {
         &self.m[col][row]
-    }
-}
-
-impl<T: Real> IndexMut<(usize, usize)> for Matrix3<T> {
-    /// The element at `(row, col)`, to change it.
-    ///
-    /// ```
-    /// let mut m = frames3d::Mat3::IDENTITY;
-    /// m[(0, 1)] = 5.0;
-    /// assert_eq!(m.col(1).x, 5.0);
-    /// ```
-    ///
-    /// # Panics
-    /// If `row` or `col` is greater than 2, as an array does.
-    #[inline]
-    fn index_mut(&mut self, (row, col): (usize, usize)) -> &mut T {
-        &mut self.m[col][row]
-    }
-}
-
-impl<T: Real> core::iter::Product for Matrix3<T> {
-    /// The product, left to right from the identity.
-    ///
-    /// ```
-    /// use frames3d::Mat3;
-    /// let p: Mat3 = [Mat3::from_rotation_x(0.5), Mat3::from_rotation_x(-0.5)].into_iter().product();
-    /// assert!((p.col(1).y - 1.0).abs() < 1e-6);
-    /// ```
-    fn product<I: Iterator<Item = Self>>(iter: I) -> Self {
-        iter.fold(Self::IDENTITY, |a, b| a * b)
     }
 }
 

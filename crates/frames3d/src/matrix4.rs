@@ -1,6 +1,6 @@
 //! 4×4 matrices over homogeneous coordinates.
 
-use core::ops::{Add, Index, IndexMut, Mul, Neg, Sub};
+use core::ops::{Add, Index, Mul, Neg, Sub};
 
 use crate::display::write_rows;
 use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
@@ -411,34 +411,6 @@ impl<T: Real> Matrix4<T> {
         T::mat4_inverse(self.m).map(|m| Self { m })
     }
 
-    /// The inverse, or `fallback` where [`try_inverse`](Self::try_inverse) fails.
-    ///
-    /// ```
-    /// use frames3d::{Mat4};
-    /// assert_eq!(Mat4::IDENTITY.inverse_or(Mat4::ZERO), Mat4::IDENTITY);
-    /// assert_eq!(Mat4::ZERO.inverse_or(Mat4::ZERO), Mat4::ZERO);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn inverse_or(self, fallback: Self) -> Self {
-        self.try_inverse().unwrap_or(fallback)
-    }
-
-    /// The rotation matrix of a unit quaternion: [`Quaternion::to_mat4`](crate::Quaternion::to_mat4),
-    /// glam's `from_quat`. `q` is taken to be unit, as there (normalise first if it may not
-    /// be: [`Quaternion::try_normalize`](crate::Quaternion::try_normalize)).
-    ///
-    /// ```
-    /// use frames3d::{Mat4, Quat};
-    /// use approx::assert_abs_diff_eq;
-    /// assert_abs_diff_eq!(Mat4::from_quat(Quat::from_rotation_x(0.5)), Mat4::from_rotation_x(0.5), epsilon = 1e-6);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn from_quat(q: crate::Quaternion<T>) -> Self {
-        q.to_mat4()
-    }
-
     /// [`transform_point`](Self::transform_point) for a slice of points `[x, y, z]` into `dst`
     /// (the last row is ignored, as there); returns how many were written, the shorter of the
     /// two lengths. The same batch kernel as
@@ -544,6 +516,8 @@ impl<T: Real> Matrix4<T> {
     }
 }
 
+crate::square::impl_square_common!(Matrix4, "Mat4", 4, to_mat4, "Mat4::ZERO");
+
 impl<T: Real> Default for Matrix4<T> {
     /// The identity.
     #[inline]
@@ -561,36 +535,6 @@ impl<T: Real> Index<(usize, usize)> for Matrix4<T> {
     #[inline]
     fn index(&self, (row, col): (usize, usize)) -> &T {
         &self.m[col][row]
-    }
-}
-
-impl<T: Real> IndexMut<(usize, usize)> for Matrix4<T> {
-    /// The element at `(row, col)`, to change it.
-    ///
-    /// ```
-    /// let mut m = frames3d::Mat4::IDENTITY;
-    /// m[(0, 1)] = 5.0;
-    /// assert_eq!(m.col(1).x, 5.0);
-    /// ```
-    ///
-    /// # Panics
-    /// If `row` or `col` is greater than 3, as an array does.
-    #[inline]
-    fn index_mut(&mut self, (row, col): (usize, usize)) -> &mut T {
-        &mut self.m[col][row]
-    }
-}
-
-impl<T: Real> core::iter::Product for Matrix4<T> {
-    /// The product, left to right from the identity.
-    ///
-    /// ```
-    /// use frames3d::Mat4;
-    /// let p: Mat4 = [Mat4::from_rotation_x(0.5), Mat4::from_rotation_x(-0.5)].into_iter().product();
-    /// assert!((p.col(1).y - 1.0).abs() < 1e-6);
-    /// ```
-    fn product<I: Iterator<Item = Self>>(iter: I) -> Self {
-        iter.fold(Self::IDENTITY, |a, b| a * b)
     }
 }
 
