@@ -14,7 +14,7 @@ fn on_path(program: &str) -> bool {
         .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
 }
 
-/// The first of `paths` that exists; every one is watched, so installing it later reruns this.
+/// Whether any of `paths` exists; every one is watched, so installing it later reruns this.
 fn any_exists(paths: &[&str]) -> bool {
     for p in paths {
         println!("cargo::rerun-if-changed={p}");
