@@ -150,6 +150,161 @@ proptest! {
     }
 }
 
+/// A random N×N matrix `U·diag(σ)·Vᵀ` with `U`, `V` orthogonal (QR of Gaussian-like
+/// matrices) and singular values from 1 down to `1/κ`, so its 2-norm condition number is `κ`.
+fn with_condition<const N: usize>(
+    seed: [[f64; N]; N],
+    seed2: [[f64; N]; N],
+    spread: [f64; N],
+    kappa: f64,
+) -> [[f64; N]; N]
+where
+    na::Const<N>: na::DimMin<na::Const<N>, Output = na::Const<N>>,
+{
+    let q = |m: [[f64; N]; N]| na::SMatrix::<f64, N, N>::from_column_slice(m.as_flattened()).qr().q();
+    let (u, v) = (q(seed), q(seed2));
+    let sigma = na::SVector::<f64, N>::from_fn(|i, _| match i {
+        0 => 1.0,
+        i if i == N - 1 => 1.0 / kappa,
+        i => kappa.powf(-spread[i]),
+    });
+    let m = u * na::SMatrix::<f64, N, N>::from_diagonal(&sigma) * v.transpose();
+    core::array::from_fn(|j| core::array::from_fn(|i| m[(i, j)]))
+}
+
+/// `κ_F = ‖A‖_F‖A⁻¹‖_F` and `A⁻¹` of a matrix given in f64: nalgebra's LU inverse `X` (its
+/// `try_inverse` of a 4×4 uses cofactors, and left `‖AX − I‖` near 10 for a matrix with
+/// κ = 10⁶ and three small singular values, where frames3d's leaves 10⁻¹⁰) refined once
+/// by `X + X(I − AX)` with the residual formed exactly (products split by `mul_add`, sums in
+/// two parts), so its relative error is about `(κε)²`, far below the bounds tested.
+fn condition<const N: usize>(m: &[[f64; N]; N]) -> (f64, na::DMatrix<f64>) {
+    let a = na::DMatrix::from_column_slice(N, N, m.as_flattened());
+    let x = a.clone().lu().try_inverse().unwrap();
+    let residual = na::DMatrix::from_fn(N, N, |i, j| {
+        let (mut hi, mut lo) = (if i == j { 1.0 } else { 0.0 }, 0.0f64);
+        for k in 0..N {
+            let p = -a[(i, k)] * x[(k, j)];
+            let perr = (-a[(i, k)]).mul_add(x[(k, j)], -p);
+            let s = hi + p;
+            let bb = s - hi;
+            lo += (hi - (s - bb)) + (p - bb) + perr;
+            hi = s;
+        }
+        hi + lo
+    });
+    let inv = &x + &x * residual;
+    (a.norm() * inv.norm(), inv)
+}
+
+/// `got`, the inverse of `m` scaled by `2ᵉ`, is `Ok` and within `K·κ_F·ε` of the exact
+/// inverse, unless that inverse is beyond `max` (then `Err(Overflow)` is right too).
+fn within_bound<const N: usize>(
+    m: &[[f64; N]; N],
+    got: Result<Vec<f64>, Error>,
+    e: i32,
+    eps: f64,
+    max: f64,
+) -> Result<(), TestCaseError> {
+    let (kappa, exact) = condition(m);
+    let largest = exact.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // Beyond the range (with a factor 2 for rounding) when largest·2⁻ᵉ > max/2.
+    if largest.log2() - f64::from(e) > max.log2() - 1.0 {
+        prop_assert!(matches!(got, Ok(_) | Err(Error::Overflow)), "{N}×{N} κ {kappa:e}, 2^{e}: {got:?}");
+        return Ok(());
+    }
+    prop_assert!(got.is_ok(), "{N}×{N} κ {kappa:e}, 2^{e}: {got:?}");
+    let err = rel_error(&got.unwrap(), exact.as_slice(), e);
+    prop_assert!(
+        err <= K * kappa * eps,
+        "{N}×{N} κ {kappa:e}, 2^{e}: error {err:e}, {:.1}·κε",
+        err / kappa / eps
+    );
+    Ok(())
+}
+
+/// The stated bound's constant: the inverses' rustdoc promise `K·κ_F·ε`. (Measured: below 2.)
+const K: f64 = 16.0;
+
+/// Entries with 12 significant bits, so that sums of two of them are exact in `f32` while
+/// their products, and so the eliminations and cofactors, round.
+fn short() -> impl Strategy<Value = f64> {
+    (-4096i32..4096, -3i32..3).prop_map(|(m, e)| f64::from(m) / 4096.0 * 2f64.powi(e))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+
+    /// Matrices of every condition number below `1/(512ε)` at every scale: `Ok`, within
+    /// `K·κ_F·ε` of the exact inverse (relative, Frobenius norm), as the rustdoc of each
+    /// inverse states.
+    #[test]
+    fn inverses_within_the_stated_bound_at_every_condition(
+        s3 in prop::array::uniform3(prop::array::uniform3(-1.0f64..1.0)),
+        t3 in prop::array::uniform3(prop::array::uniform3(-1.0f64..1.0)),
+        s4 in prop::array::uniform4(prop::array::uniform4(-1.0f64..1.0)),
+        t4 in prop::array::uniform4(prop::array::uniform4(-1.0f64..1.0)),
+        spread in prop::array::uniform4(0.0f64..1.0),
+        digits in 0.0f64..1.0,
+        e32 in F32_EXPONENTS,
+        e64 in F64_EXPONENTS,
+    ) {
+        let limit = |eps: f64| (1.0 / (512.0 * eps)).log10();
+        let k32 = 10f64.powf(digits * limit(f64::from(f32::EPSILON)));
+        let k64 = 10f64.powf(digits * limit(f64::EPSILON));
+        let spread3 = [spread[0], spread[1], spread[2]];
+
+        // f32, against the f64 inverse of the very f32 matrix.
+        let m = with_condition(s3, t3, spread3, k32).map(|c| c.map(|v| f64::from(v as f32)));
+        let s = 2f32.powi(e32);
+        let got = Mat3::from_cols_array_2d(&m.map(|c| c.map(|v| v as f32 * s))).try_inverse();
+        within_bound(&m, got.map(|i| i.to_cols_array().map(f64::from).to_vec()), e32, f64::from(f32::EPSILON), f64::from(f32::MAX))?;
+        let m = with_condition(s4, t4, spread, k32).map(|c| c.map(|v| f64::from(v as f32)));
+        let got = Mat4::from_cols_array_2d(&m.map(|c| c.map(|v| v as f32 * s))).try_inverse();
+        within_bound(&m, got.map(|i| i.to_cols_array().map(f64::from).to_vec()), e32, f64::from(f32::EPSILON), f64::from(f32::MAX))?;
+
+        // f64, against the refined f64 inverse.
+        let m = with_condition(s3, t3, spread3, k64);
+        let got = DMat3::from_cols_array_2d(&m.map(|c| c.map(|v| v * pow2(e64)))).try_inverse();
+        within_bound(&m, got.map(|i| i.to_cols_array().to_vec()), e64, f64::EPSILON, f64::MAX)?;
+        let m = with_condition(s4, t4, spread, k64);
+        let got = DMat4::from_cols_array_2d(&m.map(|c| c.map(|v| v * pow2(e64)))).try_inverse();
+        within_bound(&m, got.map(|i| i.to_cols_array().to_vec()), e64, f64::EPSILON, f64::MAX)?;
+    }
+
+    /// Exactly singular matrices whose arithmetic rounds (a column the sum of two others, a
+    /// row the sum of two others, rank one with power-of-two multiples) are `Err(Singular)` at
+    /// every scale, in both precisions.
+    #[test]
+    fn exactly_singular_with_rounding_at_every_scale(
+        c in prop::array::uniform4(prop::array::uniform4(short())),
+        k in prop::array::uniform4(-4i32..4),
+        which in 0usize..3,
+        e32 in F32_EXPONENTS,
+        e64 in F64_EXPONENTS,
+    ) {
+        let mut m4 = c;
+        match which {
+            0 => m4[3] = core::array::from_fn(|i| c[0][i] + c[1][i]),
+            1 => m4.iter_mut().for_each(|col| col[3] = col[0] - col[2]),
+            _ => m4 = core::array::from_fn(|j| c[0].map(|v| v * 2f64.powi(k[j]))),
+        }
+        let m3: [[f64; 3]; 3] = core::array::from_fn(|j| {
+            let col = if which == 0 && j == 2 { m4[3] } else { m4[j] };
+            let mut r = [col[0], col[1], col[2]];
+            if which == 1 { r[2] = r[0] - r[1]; }
+            r
+        });
+        // Skip the draws that are singular only by being zero somewhere (still Singular).
+        let s = pow2(e64);
+        prop_assert_eq!(DMat4::from_cols_array_2d(&m4.map(|c| c.map(|v| v * s))).try_inverse(), Err(Error::Singular), "{:?}", m4);
+        prop_assert_eq!(DMat3::from_cols_array_2d(&m3.map(|c| c.map(|v| v * s))).try_inverse(), Err(Error::Singular), "{:?}", m3);
+        let s32 = 2f32.powi(e32);
+        let f = |v: f64| v as f32 * s32;
+        prop_assert_eq!(Mat4::from_cols_array_2d(&m4.map(|c| c.map(f))).try_inverse(), Err(Error::Singular), "{:?}", m4);
+        prop_assert_eq!(Mat3::from_cols_array_2d(&m3.map(|c| c.map(f))).try_inverse(), Err(Error::Singular), "{:?}", m3);
+    }
+}
+
 /// The cases the issue found, each now right.
 #[test]
 fn the_reported_cases() {

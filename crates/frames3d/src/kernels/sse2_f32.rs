@@ -273,13 +273,18 @@ unsafe fn transpose3(v: &[core::arch::x86_64::__m128; 3]) -> [core::arch::x86_64
     }
 }
 
-/// The sufficient test `scalar::frobenius_regular` on the lane sum of `squares`, the squares
-/// of a matrix's elements (for the 3×3 kernels, lanes may add squares of elements outside the
-/// matrix: a larger sum only makes the test stricter).
+/// The test `scalar::adjugate_accurate` on the lane sums of `squares` and `adj_squares`, the
+/// squares of a matrix's elements and of its adjugate's (for the 3×3 kernels, the lanes of
+/// `squares` may add squares of elements outside the matrix: a larger sum only makes the test
+/// stricter).
 #[inline(always)]
-unsafe fn regular<const N: usize>(det: f32, squares: core::arch::x86_64::__m128) -> bool {
+unsafe fn regular<const N: usize>(
+    det: f32,
+    squares: core::arch::x86_64::__m128,
+    adj_squares: core::arch::x86_64::__m128,
+) -> bool {
     // SAFETY: SSE2 is part of x86-64.
-    crate::kernels::scalar::frobenius_regular::<f32, N>(det, unsafe { hsum(squares) })
+    unsafe { crate::kernels::scalar::adjugate_accurate::<f32, N>(det, hsum(squares), hsum(adj_squares)) }
 }
 
 /// The adjugate's rows `[c₁ × c₂, c₂ × c₀, c₀ × c₁]` of the columns `c` (lanes x, y, z), lane
@@ -385,7 +390,11 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
         let sq = |x: __m128| _mm_mul_ps(x, x);
         // The rare path's result joins the common one in registers (as rows), not through a
         // copy of the whole `Result` on the stack.
-        let a = if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2]))) {
+        let a = if regular::<3>(
+            det,
+            _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])),
+            _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2])),
+        ) {
             let rv = _mm_set1_ps(1.0 / det);
             r.map(|x| _mm_mul_ps(x, rv))
         } else {
@@ -427,7 +436,11 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
         // The rare path's result joins the common one in registers, not through a copy of
         // the whole `Result` on the stack.
         let inv = 'fast: {
-            if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2]))) {
+            if regular::<3>(
+                det,
+                _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])),
+                _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2])),
+            ) {
                 let rv = _mm_set1_ps(1.0 / det);
                 // The inverse's rows are `r/det`; its columns by a 3×3 transpose, w lanes set to +0.
                 let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
@@ -686,15 +699,6 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let r = column_minors(&col);
         let det = minors_det(&r);
 
-        let sq = |x: __m128| _mm_mul_ps(x, x);
-        if !regular::<4>(
-            det,
-            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(col[0]), sq(col[1])), sq(col[2])), sq(col[3])),
-        ) {
-            // Joins the common path in registers, not through a copy of the whole `Result`.
-            return Ok(store(&load(&cold::mat4_inverse(m)?)));
-        }
-
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), with A, B, C columns in lane order
         // (1, 0, 3, 2) and the signs of alternate lanes flipped on the inputs.
         let swap = |x: __m128| _mm_shuffle_ps::<{ lanes!(1, 0, 3, 2) }>(x, x);
@@ -717,6 +721,15 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let r1 = adj_row(even, 0, 2, 3, 5, 2, 1);
         let r2 = adj_row(odd, 0, 1, 3, 4, 2, 0);
         let r3 = adj_row(even, 0, 1, 2, 3, 1, 0);
+        let sq = |x: __m128| _mm_mul_ps(x, x);
+        if !regular::<4>(
+            det,
+            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(col[0]), sq(col[1])), sq(col[2])), sq(col[3])),
+            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(r0), sq(r1)), sq(r2)), sq(r3)),
+        ) {
+            // Joins the common path in registers, not through a copy of the whole `Result`.
+            return Ok(store(&load(&cold::mat4_inverse(m)?)));
+        }
         // The adjugate is built from rows; transpose to columns.
         let t0 = _mm_unpacklo_ps(r0, r1);
         let t1 = _mm_unpacklo_ps(r2, r3);

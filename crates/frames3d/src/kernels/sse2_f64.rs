@@ -170,7 +170,7 @@ pub(crate) unsafe fn determinant_f64(m: &[[f64; 4]; 4]) -> f64 {
 /// two-lane vectors built like the `f32` kernel's (signs on the inputs, never on a sum), and
 /// the scaling by `1/det`. Written out because the compiler's own vectorisation of the scalar
 /// code varied from build to build (1.1× to 1.9× glam's time for the same source). When the
-/// sufficient test `scalar::frobenius_regular` does not pass, the scalar code decides.
+/// test `scalar::adjugate_accurate` does not pass, the scalar code decides.
 #[inline(always)]
 pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
     use core::arch::x86_64::*;
@@ -186,15 +186,6 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         });
         let sum = _mm_add_pd(lo, hi);
         let f = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
-        if !crate::kernels::scalar::frobenius_regular::<f64, 4>(det, f) {
-            // Loaded into the registers the common result is in, so that both reach the
-            // caller's result by the same eight stores (see `mat3_inverse_f64`).
-            let a: [f64; 16] = core::mem::transmute(cold::mat4_inverse(m)?);
-            let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
-            return Ok(core::mem::transmute::<[__m128d; 8], [[f64; 4]; 4]>(core::array::from_fn(|k| {
-                p(2 * k)
-            })));
-        }
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), A, B, C columns with each pair's lanes
         // swapped and alternate signs flipped on the inputs; M the minors, c in the first pair
         // and s in the second (as the `f32` kernel's lanes).
@@ -219,6 +210,17 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
             adj_row(odd, 0, 1, 3, 4, 2, 0),
             adj_row(even, 0, 1, 2, 3, 1, 0),
         ];
+        let g = r.iter().fold(_mm_setzero_pd(), |acc, &(x, y)| _mm_add_pd(acc, _mm_add_pd(sq(x), sq(y))));
+        let g = _mm_cvtsd_f64(_mm_add_sd(g, _mm_unpackhi_pd(g, g)));
+        if !crate::kernels::scalar::adjugate_accurate::<f64, 4>(det, f, g) {
+            // Loaded into the registers the common result is in, so that both reach the
+            // caller's result by the same eight stores (see `mat3_inverse_f64`).
+            let a: [f64; 16] = core::mem::transmute(cold::mat4_inverse(m)?);
+            let p = |i: usize| _mm_setr_pd(a[i], a[i + 1]);
+            return Ok(core::mem::transmute::<[__m128d; 8], [[f64; 4]; 4]>(core::array::from_fn(|k| {
+                p(2 * k)
+            })));
+        }
         // Rows to columns: column j is (rows 0–1 of lane j, rows 2–3 of lane j).
         let rv = _mm_set1_pd(1.0 / det);
         let out: [__m128d; 8] = core::array::from_fn(|k| {
@@ -263,9 +265,22 @@ unsafe fn adjugate_f64(f: &[f64], off: [usize; 3]) -> ([core::arch::x86_64::__m1
     }
 }
 
+/// The sum of the squares of a 3×3 adjugate's elements, from [`adjugate_f64`]'s pairs and z's.
+#[inline(always)]
+unsafe fn adj_squares(xy: &[core::arch::x86_64::__m128d; 3], z: &[f64; 3]) -> f64 {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let sq = |v: __m128d| _mm_mul_pd(v, v);
+        let s = _mm_add_pd(_mm_add_pd(sq(xy[0]), sq(xy[1])), sq(xy[2]));
+        (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s)))
+            + ((z[0] * z[0] + z[1] * z[1]) + z[2] * z[2])
+    }
+}
+
 /// `scalar::mat4_affine_inverse` for `f64` with SSE2, operation for operation, so the same
 /// bits: the 3×3 inverse of [`mat3_inverse_f64`] and `0 − A⁻¹d` summed as `Matrix3 * Vector`,
-/// the result as eight pairs. The checks are the sufficient test `scalar::frobenius_regular`,
+/// the result as eight pairs. The checks are the test `scalar::adjugate_accurate`,
 /// an exact last row and a finite translation; when any fails, the scalar code decides, errors
 /// and all.
 #[inline(always)]
@@ -285,7 +300,11 @@ pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4
         // The result's columns as (x, y) and (z, w) pairs. The rare path's result joins the
         // common one in these registers, not through memory (see `mat3_inverse_f64`).
         let v: [__m128d; 8] = 'fast: {
-            if crate::kernels::scalar::frobenius_regular::<f64, 3>(det, squares) {
+            if crate::kernels::scalar::adjugate_accurate::<f64, 3>(
+                det,
+                squares,
+                adj_squares(&[r0, r1, r2], &z),
+            ) {
                 let r = 1.0 / det;
                 let rv = _mm_set1_pd(r);
                 let zero = _mm_setzero_pd();
@@ -336,7 +355,7 @@ pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4
 /// the z's and the determinant's sum as scalars, and the scaling by `1/det`. Written out
 /// because the compiler's own code for the scalar source varied with the build (1.8× glam's
 /// time in a small program, 3.7× in the bench binary). When the sufficient test
-/// `scalar::frobenius_regular` does not pass, the scalar code decides.
+/// `scalar::adjugate_accurate` does not pass, the scalar code decides.
 #[inline(always)]
 pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], crate::Error> {
     use core::arch::x86_64::*;
@@ -353,7 +372,11 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
         // rare path's result joins the common one in these registers: joined through memory,
         // the compiler stored pairs and scalars to the stack and reloaded them as pairs that
         // straddled two stores, which the CPU cannot forward (2.5× glam's time).
-        let (v, last) = if crate::kernels::scalar::frobenius_regular::<f64, 3>(det, squares) {
+        let (v, last) = if crate::kernels::scalar::adjugate_accurate::<f64, 3>(
+            det,
+            squares,
+            adj_squares(&[r0, r1, r2], &z),
+        ) {
             let r = 1.0 / det;
             let rv = _mm_set1_pd(r);
             // The inverse's columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.

@@ -4,44 +4,56 @@
 use super::{all_finite, cross, dot};
 use crate::{Error, Float};
 
-/// Whether an N×N matrix with determinant `det` and columns `cols` counts as singular:
-/// `|det| ≤ 2ᴺ·ε·‖c₀‖⋯‖c_{N−1}‖`, Hadamard's bound on `|det|` scaled by a few roundings.
+/// The common case's test that `adj/det` is an accurate inverse, from `f` and `g`, the sums
+/// of the squares of the `N²` elements of the matrix and of its adjugate (formed in `T`, in any
+/// order): `det² > 2·(2ᴺε)²·(f/N)ᴺ` and `fᴺ⁻¹ ≤ 2⁸·Nᴺ⁻²·g`.
 ///
-/// Evaluated in `f64`, where the squares and products of any `f32` neither overflow nor
-/// underflow. Any NaN or infinity in `cols` makes the result true. Callers try
-/// [`frobenius_regular`] first, which is cheaper and implies the answer `false`.
-#[inline]
-pub(crate) fn hadamard_singular<T: Float, const N: usize>(det: T, cols: &[[T; N]; N]) -> bool {
-    let l2 = |c: &[T; N]| c.iter().fold(0.0, |s, &v| s + v.to_f64() * v.to_f64()).sqrt();
-    let bound = cols.iter().fold(T::EPSILON.to_f64() * (1u64 << N) as f64, |acc, c| acc * l2(c));
-    // Not `<=`: a NaN determinant or bound must count as singular.
-    det.abs().to_f64().partial_cmp(&bound) != Some(core::cmp::Ordering::Greater)
-}
-
-/// A sufficient test for [`hadamard_singular`] being false, from `f`, the sum of the squares
-/// of all `N²` elements (formed in `T`, in any order). By the AM–GM inequality
-/// `∏‖cᵢ‖² ≤ (f/N)ᴺ`, so `det² > 2·(2ᴺε)²·(f/N)ᴺ` implies `|det| > 2ᴺε∏‖cᵢ‖`, with a factor
-/// √2 to spare for this test's own roundings.
+/// The first makes `det` more than rounding noise: by the AM–GM inequality `∏‖cᵢ‖² ≤ (f/N)ᴺ`,
+/// so `|det| > 2ᴺε∏‖cᵢ‖` (Hadamard's bound scaled by a few roundings). The second says the
+/// matrix has at most one small singular value (`g` is the sum of the products of all `N − 1`
+/// squared singular values; Maclaurin's inequality makes `fᴺ⁻¹ ≥ Nᴺ⁻²·g` always, with equality
+/// for a rotation): without it the determinant's relative error, about
+/// `ε·(f/N)^{N/2}/|det|`, can exceed `κ·ε` (`κ = ‖A‖_F‖A⁻¹‖_F = √(f·g)/|det|`) by the ratio of
+/// the two largest singular values. With both, `adj/det` is within a small multiple of `κε`
+/// of the inverse (`tests/every_scale.rs` measures it), and `κ < N/(√2·2ᴺ·ε)`.
 ///
 /// The bound has `τ`, 2²⁶ times the smallest normal number, added to it, which only makes the
 /// test stricter. Where it passes, `f` is finite, so are the elements and the cofactors; and
 /// `1/det` is a normal number and the inverse `adj/det` is finite (its elements are at most
 /// about `1/(ε√f)`), so callers that pass it skip those checks: this holds for the matrix's
 /// own determinant, which cannot overflow where the test passes. False for a NaN or infinite
-/// `f` and a NaN `det`. Tight for matrices whose columns have similar lengths (the usual rotations
-/// and scalings); anything else goes to the exact test.
+/// `f` or `g` and a NaN `det`. Anything else goes to [`regular_inverse`].
+///
+/// This is the SIMD kernels' test; the scalar reference takes [`adjugate_accurate_loose`],
+/// which accepts twice the margin, so that whatever a kernel accepts (its sums rounded in
+/// another order) the reference accepts too, and the two agree bit for bit: where a kernel
+/// refuses, it calls the reference.
 #[inline(always)]
-pub(crate) fn frobenius_regular<T: Float, const N: usize>(det: T, f: T) -> bool {
+pub(crate) fn adjugate_accurate<T: Float, const N: usize>(det: T, f: T, g: T) -> bool {
+    accurate_with_slack::<T, N>(det, f, g, T::ONE)
+}
+
+/// [`adjugate_accurate`] with both bounds relaxed by 2: the scalar reference's test.
+#[inline(always)]
+pub(crate) fn adjugate_accurate_loose<T: Float, const N: usize>(det: T, f: T, g: T) -> bool {
+    accurate_with_slack::<T, N>(det, f, g, T::TWO)
+}
+
+#[inline(always)]
+fn accurate_with_slack<T: Float, const N: usize>(det: T, f: T, g: T, slack: T) -> bool {
     const { assert!(N == 3 || N == 4) };
     let k = T::from_f64(2.0 * ((1u64 << N) as f64 * T::EPSILON.to_f64()).powi(2) / (N as f64).powi(N as i32));
+    let c = T::from_f64(256.0 * (N as f64).powi(N as i32 - 2));
     let f2 = f * f;
+    let (fn0, fn1) = if N == 4 { (f2 * f2, f2 * f) } else { (f2 * f, f2) };
     // τ is added rather than compared, for one comparison: the bound is then at least τ, and
     // what its products lose to underflow is far below τ.
     let tau = T::MIN_POSITIVE * T::from_f64((1u64 << 26) as f64);
-    det * det > if N == 4 { f2 * f2 } else { f2 * f } * k + tau
+    // `&`, not `&&`: both comparisons at once, no branch between them.
+    (det * det * slack > fn0 * k + tau) & (fn1 <= g * c * slack)
 }
 
-/// The sum of the squares of all elements, for [`frobenius_regular`]: row by row across the
+/// The sum of the squares of all elements, for [`adjugate_accurate`]: row by row across the
 /// columns, then the row sums pairwise. Any order will do (every term is ≥ 0); this one keeps
 /// the chains of dependent additions short (one chain of N² took 64 cycles for an f64 4×4).
 #[inline(always)]
@@ -77,24 +89,24 @@ fn scaled<F: Float, const N: usize>(m: [[F; N]; N], s: F) -> [[F; N]; N] {
     m.map(|c| c.map(|v| v * s))
 }
 
-/// The inverse of a 3×3 matrix: the adjugate over the determinant. Singular by
-/// [`hadamard_singular`] is [`Error::Singular`] (or [`Error::NonFinite`] for non-finite
-/// input); an inverse that overflows [`Error::Overflow`].
+/// The inverse of a 3×3 matrix: the adjugate over the determinant where
+/// [`adjugate_accurate_loose`] passes, else [`regular_inverse`] (its errors: [`Error::NonFinite`], [`Error::Singular`],
+/// [`Error::Overflow`]).
 #[inline]
 pub(crate) fn mat3_inverse<F: Float>(m: [[F; 3]; 3]) -> Result<[[F; 3]; 3], Error> {
     let (adj, det) = mat3_adjugate_det(&m);
     match mat3_inverse_common(adj, det, &m) {
         Some(inv) => Ok(inv),
-        None => mat3_inverse_checked(&m),
+        None => regular_inverse(&m),
     }
 }
 
-/// The common case of [`mat3_inverse`]: the inverse when the cheap test passes, which implies
-/// that the exact one passes, that 1/det is normal and that the inverse is finite (so it is
-/// what the checked path would return), else `None`.
+/// The common case of [`mat3_inverse`]: the inverse when the test passes, which implies that
+/// 1/det is normal and that the inverse is finite and accurate, else `None`.
 #[inline(always)]
 fn mat3_inverse_common<F: Float>(adj: [[F; 3]; 3], det: F, m: &[[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
-    frobenius_regular::<F, 3>(det, sum_of_squares(m)).then(|| scaled(adj, F::ONE / det))
+    adjugate_accurate_loose::<F, 3>(det, sum_of_squares(m), sum_of_squares(&adj))
+        .then(|| scaled(adj, F::ONE / det))
 }
 
 /// The common case of [`mat3_inverse`] alone.
@@ -104,24 +116,12 @@ fn mat3_inverse_fast<F: Float>(m: &[[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
     mat3_inverse_common(adj, det, m)
 }
 
-#[cold]
-#[inline(never)]
-fn mat3_inverse_checked<F: Float>(m: &[[F; 3]; 3]) -> Result<[[F; 3]; 3], Error> {
-    let e = Equilibrated::new(m)?;
-    let (adj, det) = mat3_adjugate_det(&e.m);
-    if hadamard_singular(det, &e.m) {
-        return Err(Error::Singular);
-    }
-    e.inverse_from(scaled(adj, F::ONE / det))
-}
-
 /// A matrix with its rows, then its columns, scaled by powers of two so that the largest
 /// magnitude in each lies in `[1, 2)` (LAPACK's `xGEEQU`, with exact scalings): `B = R A C`.
 ///
-/// The checked inverses work on `B`: its determinant and cofactors neither over- nor
-/// underflow, and [`hadamard_singular`] on it (evaluated without overflow even for `f64`
-/// elements near the ends of the range) judges `A` independently of how its rows and columns
-/// are scaled. Then `A⁻¹ = C B⁻¹ R`, right wherever it is representable.
+/// [`regular_inverse`] works on `B`, whose elimination neither over- nor underflows and whose
+/// condition number judges `A` independently of how its rows and columns are scaled. Then
+/// `A⁻¹ = C B⁻¹ R`, right wherever it is representable.
 pub(crate) struct Equilibrated<F, const N: usize> {
     /// `B`, column-major.
     pub(crate) m: [[F; N]; N],
@@ -165,17 +165,89 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         Ok(Self { m, row, col })
     }
 
-    /// `A⁻¹ = C B⁻¹ R` from `B⁻¹`, or [`Error::Overflow`] where that is not finite.
-    pub(crate) fn inverse_from(&self, b_inv: [[F; N]; N]) -> Result<[[F; N]; N], Error> {
+    /// `A⁻¹ = C B⁻¹ R` from `B⁻¹` in `f64`, rounded once to `F` (after the exact scaling, so a
+    /// subnormal element of an `f32` inverse is rounded correctly), or [`Error::Overflow`]
+    /// where that is not finite. The exponents of an `f32` matrix's scalings are within ±300,
+    /// which `f64` holds.
+    fn inverse_from(&self, b_inv: [[f64; N]; N]) -> Result<[[F; N]; N], Error> {
         // Element (i, j) of C B⁻¹ R is 2^−col[i] · B⁻¹(i, j) · 2^−row[j]; column j is b_inv[j].
-        let mut inv = b_inv;
-        for (j, c) in inv.iter_mut().enumerate() {
-            for (i, v) in c.iter_mut().enumerate() {
-                *v = times_pow2(*v, -(self.col[i] + self.row[j]));
+        let mut inv = [[F::ZERO; N]; N];
+        for (j, (c, x)) in inv.iter_mut().zip(&b_inv).enumerate() {
+            for (i, (v, &x)) in c.iter_mut().zip(x).enumerate() {
+                *v = F::from_f64(times_pow2(x, -(self.col[i] + self.row[j])));
             }
         }
         if all_finite(inv.as_flattened()) { Ok(inv) } else { Err(Error::Overflow) }
     }
+}
+
+/// Matrices whose equilibrated condition number `κ₁(B) = ‖B‖₁‖B⁻¹‖₁` reaches `1/(SINGULAR·ε)`
+/// are singular to working precision. The margin to the accepted `κ₁(B) < 1/(2·SINGULAR·ε)`
+/// covers the error of the computed `‖B⁻¹‖₁`; the threshold lies far below what rounding
+/// leaves of an exactly singular matrix (pivots of a few `ε`, so `κ₁ ≳ 1/(8ε)`).
+pub(crate) const SINGULAR: f64 = 128.0;
+
+/// The inverse of any finite matrix the common case did not take: singular to working
+/// precision ([`Error::Singular`]) when the equilibrated matrix `B` ([`Equilibrated`]) has a
+/// zero pivot or `κ₁(B) ≥ 1/(SINGULAR·ε)` (LAPACK's test `RCOND < ε` of `xGECON`, here with
+/// the 1-norm of the computed inverse itself rather than an estimate of it); else
+/// `C B⁻¹ R`, with `B⁻¹` by Gaussian elimination with partial pivoting in `f64` (so an `f32`
+/// matrix's inverse is computed with 29 bits to spare), or [`Error::Overflow`] where that is
+/// beyond the type's range. Non-finite input is [`Error::NonFinite`].
+#[cold]
+#[inline(never)]
+pub(crate) fn regular_inverse<F: Float, const N: usize>(a: &[[F; N]; N]) -> Result<[[F; N]; N], Error> {
+    let e = Equilibrated::new(a)?;
+    let b = e.m.map(|c| c.map(F::to_f64));
+    let x = eliminate(&b).ok_or(Error::Singular)?;
+    let kappa = norm1(&b) * norm1(&x);
+    // A NaN or infinite κ (an inverse beyond f64) must count as singular too.
+    if (kappa * F::EPSILON.to_f64() * SINGULAR).partial_cmp(&1.0) != Some(core::cmp::Ordering::Less) {
+        return Err(Error::Singular);
+    }
+    e.inverse_from(x)
+}
+
+/// The 1-norm (the largest column sum of magnitudes) of a column-major matrix.
+fn norm1<const N: usize>(m: &[[f64; N]; N]) -> f64 {
+    m.iter().map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
+}
+
+/// `B⁻¹` (column-major) by Gauss–Jordan elimination with partial pivoting on `[B | I]`, or
+/// `None` for a zero pivot.
+fn eliminate<const N: usize>(b: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
+    // Row-major working copies: a[i] is row i of B, x[i] row i of the right-hand side.
+    let mut a: [[f64; N]; N] = core::array::from_fn(|i| core::array::from_fn(|j| b[j][i]));
+    let mut x: [[f64; N]; N] =
+        core::array::from_fn(|i| core::array::from_fn(|j| f64::from(u8::from(i == j))));
+    for k in 0..N {
+        let p = (k..N).fold(k, |p, i| if a[i][k].abs() > a[p][k].abs() { i } else { p });
+        if a[p][k] == 0.0 {
+            return None;
+        }
+        a.swap(k, p);
+        x.swap(k, p);
+        let (pivot_a, pivot_x) = (a[k], x[k]);
+        for i in k + 1..N {
+            let l = a[i][k] / pivot_a[k];
+            for (v, &p) in a[i][k..].iter_mut().zip(&pivot_a[k..]) {
+                *v -= l * p;
+            }
+            for (v, &p) in x[i].iter_mut().zip(&pivot_x) {
+                *v -= l * p;
+            }
+        }
+    }
+    for k in (0..N).rev() {
+        let mut row = x[k];
+        for m in k + 1..N {
+            for (v, &w) in row.iter_mut().zip(&x[m]) {
+                *v -= a[k][m] * w;
+            }
+        }
+        x[k] = row.map(|v| v / a[k][k]);
+    }
+    Some(core::array::from_fn(|j| core::array::from_fn(|i| x[i][j])))
 }
 
 /// The largest magnitude of `v`, 0 for none.
@@ -280,29 +352,18 @@ pub(crate) fn mat4_determinant<F: Float>(m: &[[F; 4]; 4]) -> F {
     Cofactors::new(m).det
 }
 
-/// The inverse of a 4×4 matrix by cofactors (Laplace expansion in 2×2 minors); errors as
-/// [`mat3_inverse`]'s.
+/// The inverse of a 4×4 matrix by cofactors (Laplace expansion in 2×2 minors) where
+/// [`adjugate_accurate_loose`] passes, else [`regular_inverse`].
 #[inline]
 pub(crate) fn mat4_inverse<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4], Error> {
     let c = Cofactors::new(&m);
-    // The common case. The cheap test implies that the exact one passes, that 1/det is normal
-    // and that the inverse is finite, so this is what the checked path would return.
-    if frobenius_regular::<F, 4>(c.det, sum_of_squares(&m)) {
-        return Ok(scaled(c.adjugate(&m), F::ONE / c.det));
+    // The common case: the test implies that 1/det is normal and that the inverse is finite
+    // and accurate.
+    let adj = c.adjugate(&m);
+    if adjugate_accurate_loose::<F, 4>(c.det, sum_of_squares(&m), sum_of_squares(&adj)) {
+        return Ok(scaled(adj, F::ONE / c.det));
     }
-    mat4_inverse_checked(&m)
-}
-
-#[cold]
-#[inline(never)]
-fn mat4_inverse_checked<F: Float>(m: &[[F; 4]; 4]) -> Result<[[F; 4]; 4], Error> {
-    // As `mat3_inverse_checked`: on the equilibrated matrix, then scaled back.
-    let e = Equilibrated::new(m)?;
-    let c = Cofactors::new(&e.m);
-    if hadamard_singular(c.det, &e.m) {
-        return Err(Error::Singular);
-    }
-    e.inverse_from(scaled(c.adjugate(&e.m), F::ONE / c.det))
+    regular_inverse(&m)
 }
 
 /// The upper-left 3×3 of a 4×4 matrix.
@@ -397,51 +458,79 @@ mod tests {
             .prop_map(|(m, e)| m.map(|v| v * 2f32.powi(e.min(127) - 1) * 2.0))
     }
 
+    /// Hadamard's bound on `|det|` scaled by a few roundings, `|det| ≤ k·ε·‖c₀‖⋯‖c_{N−1}‖`,
+    /// in `f64` (where the squares of any `f32` neither over- nor underflow): what
+    /// [`adjugate_accurate`] (`k = 2ᴺ`) and [`adjugate_accurate_loose`] (`k = 2ᴺ/√2`) imply is
+    /// false. NaN or infinite columns count as singular.
+    fn hadamard_singular<T: Float, const N: usize>(det: T, cols: &[[T; N]; N], k: f64) -> bool {
+        let l2 = |c: &[T; N]| c.iter().fold(0.0, |s, &v| s + v.to_f64() * v.to_f64()).sqrt();
+        let bound = cols.iter().fold(T::EPSILON.to_f64() * k, |acc, c| acc * l2(c));
+        det.abs().to_f64().partial_cmp(&bound) != Some(core::cmp::Ordering::Greater)
+    }
+
     fn l2<const N: usize>(c: &[f32; N]) -> f64 {
         c.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>().sqrt()
+    }
+
+    fn adjugate3(m: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
+        mat3_adjugate_det(m).0
+    }
+
+    fn adjugate4(m: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
+        Cofactors::new(m).adjugate(m)
     }
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 20000, ..ProptestConfig::default() })]
 
-        /// The cheap test never passes where the exact one fails, for determinants placed
-        /// around the exact bound (where the margin matters) and anywhere else; and where it
-        /// passes, `1/det` is normal and the inverse finite, as its callers assume.
+        /// The tests never pass where Hadamard's bound says the determinant is rounding noise,
+        /// for determinants placed around the bound (where the margin matters) and anywhere
+        /// else; where they pass, `1/det` is normal and the inverse finite, as their callers
+        /// assume; and what the kernels' test accepts, the reference's accepts.
         #[test]
-        fn the_cheap_test_implies_the_exact_one(
+        fn the_tests_imply_hadamards_bound(
             any in prop::array::uniform16(entry()),
             near in similar(),
             f in 0.25f64..8.0,
             free in entry(),
         ) {
+            let root2 = core::f64::consts::SQRT_2;
             for c in [any, near] {
                 let three = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
-
+                let (f3, g3) = (sum_of_squares(&three), sum_of_squares(&adjugate3(&three)));
                 let bound = 8.0 * f64::from(f32::EPSILON) * three.iter().map(l2).product::<f64>();
                 for det in [(bound * f) as f32, free, mat3_determinant(&three)] {
-                    if frobenius_regular::<f32, 3>(det, sum_of_squares(&three)) {
-                        prop_assert!(!hadamard_singular(det, &three), "{three:?}, det {det}");
+                    if adjugate_accurate::<f32, 3>(det, f3, g3) {
+                        prop_assert!(!hadamard_singular(det, &three, 8.0), "{three:?}, det {det}");
+                        prop_assert!(adjugate_accurate_loose::<f32, 3>(det, f3, g3));
+                    }
+                    if adjugate_accurate_loose::<f32, 3>(det, f3, g3) {
+                        prop_assert!(!hadamard_singular(det, &three, 8.0 / root2), "{three:?}, det {det}");
                     }
                 }
                 let four = [[c[0], c[1], c[2], c[3]], [c[4], c[5], c[6], c[7]], [c[8], c[9], c[10], c[11]], [c[12], c[13], c[14], c[15]]];
-
+                let (f4, g4) = (sum_of_squares(&four), sum_of_squares(&adjugate4(&four)));
                 let bound = 16.0 * f64::from(f32::EPSILON) * four.iter().map(l2).product::<f64>();
                 for det in [(bound * f) as f32, free, mat4_determinant(&four)] {
-                    if frobenius_regular::<f32, 4>(det, sum_of_squares(&four)) {
-                        prop_assert!(!hadamard_singular(det, &four), "{four:?}, det {det}");
+                    if adjugate_accurate::<f32, 4>(det, f4, g4) {
+                        prop_assert!(!hadamard_singular(det, &four, 16.0), "{four:?}, det {det}");
+                        prop_assert!(adjugate_accurate_loose::<f32, 4>(det, f4, g4));
+                    }
+                    if adjugate_accurate_loose::<f32, 4>(det, f4, g4) {
+                        prop_assert!(!hadamard_singular(det, &four, 16.0 / root2), "{four:?}, det {det}");
                     }
                 }
                 // With the matrices' own determinants, 1/det is normal and the inverse finite
-                // (the inverses return their fast path's result unchecked).
+                // (the inverses return their common path's result unchecked).
                 let det = mat3_determinant(&three);
-                if frobenius_regular::<f32, 3>(det, sum_of_squares(&three)) {
+                if adjugate_accurate_loose::<f32, 3>(det, f3, g3) {
                     prop_assert!((1.0 / det).is_normal());
-                    prop_assert!(mat3_inverse(three).is_ok_and(|i| all_finite(i.as_flattened())), "{three:?}");
+                    prop_assert!(all_finite(scaled(adjugate3(&three), 1.0 / det).as_flattened()), "{three:?}");
                 }
                 let det = mat4_determinant(&four);
-                if frobenius_regular::<f32, 4>(det, sum_of_squares(&four)) {
+                if adjugate_accurate_loose::<f32, 4>(det, f4, g4) {
                     prop_assert!((1.0 / det).is_normal());
-                    prop_assert!(mat4_inverse(four).is_ok_and(|i| all_finite(i.as_flattened())), "{four:?}");
+                    prop_assert!(all_finite(scaled(adjugate4(&four), 1.0 / det).as_flattened()), "{four:?}");
                 }
             }
         }
@@ -452,10 +541,28 @@ mod tests {
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             let cols = [[1.0, 0.0, 0.0], [0.0, bad, 0.0], [0.0, 0.0, 1.0]];
             for det in [1.0, bad, f32::INFINITY] {
-                assert!(!frobenius_regular::<f32, 3>(det, sum_of_squares(&cols)));
-                assert!(hadamard_singular(det, &cols));
+                for g in [1.0, bad] {
+                    assert!(!adjugate_accurate_loose::<f32, 3>(det, sum_of_squares(&cols), g));
+                }
+                assert!(hadamard_singular(det, &cols, 8.0));
             }
+            assert_eq!(regular_inverse(&cols), Err(Error::NonFinite));
         }
-        assert!(hadamard_singular(0.0f64, &[[0.0; 2]; 2]));
+        assert!(hadamard_singular(0.0f64, &[[0.0; 2]; 2], 4.0));
+    }
+
+    /// Two small singular values: the determinant is not noise, but its relative error would
+    /// be about the square of κε; the common test refuses, and the inverse is still accurate.
+    #[test]
+    fn two_small_singular_values_take_the_accurate_path() {
+        let m = [[1.0f64, 0.0, 0.0], [0.0, 1e-5, 1e-5], [0.0, -1e-5, 1e-5]];
+        let (adj, det) = mat3_adjugate_det(&m);
+        assert!(!adjugate_accurate::<f64, 3>(det, sum_of_squares(&m), sum_of_squares(&adj)));
+        let inv = mat3_inverse(m).unwrap();
+        let want = [[1.0, 0.0, 0.0], [0.0, 5e4, -5e4], [0.0, 5e4, 5e4]];
+        assert!(
+            inv.as_flattened().iter().zip(want.as_flattened()).all(|(a, b)| (a - b).abs() <= 1e-15 * 5e4),
+            "{inv:?}"
+        );
     }
 }

@@ -11,7 +11,7 @@ mod rotation;
 // The SIMD backends use these; without them (`scalar-math`, other targets) they are unused.
 #[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(unused_imports))]
 pub(crate) use inverse::{
-    Cofactors, frobenius_regular, mat3_determinant, mat3_inverse, mat4_affine_inverse, mat4_determinant,
+    Cofactors, adjugate_accurate, mat3_determinant, mat3_inverse, mat4_affine_inverse, mat4_determinant,
     mat4_inverse,
 };
 pub(crate) use inverse::{exponent, times_pow2};
