@@ -264,18 +264,25 @@ impl<T: Real> Matrix3<T> {
 
     /// The inverse, or [`Error::Singular`].
     ///
-    /// A matrix counts as singular when `|det| ≤ 8·ε·‖c₀‖‖c₁‖‖c₂‖` (Hadamard's bound on the
-    /// determinant, scaled by a few roundings) after its rows and then its columns are scaled by
-    /// powers of two so that the largest magnitude in each is in `[1, 2)` (LAPACK's `xGEEQU`;
-    /// the scalings are exact): the verdict does not depend on the matrix's scale, nor on how
-    /// its rows and columns are scaled, and it catches dependent columns whose determinant
-    /// rounded to a tiny non-zero value. The inverse is computed on the scaled matrix and scaled
-    /// back, so it is right at every scale where it is representable: for condition numbers
-    /// below 10 it is within 64·ε of the exact inverse (relative, Frobenius norm) at every
-    /// scale 2ᵉ, e in ±120 for `f32` and ±1000 for `f64` (`tests/every_scale.rs`, against
-    /// nalgebra in `f64`). The common case takes a cheaper test that implies all this, with no
-    /// scaling. Non-finite input is [`Error::NonFinite`]; an inverse too large for `T` is
-    /// [`Error::Overflow`].
+    /// **Guarantee.** For a matrix `A` whose condition number `κ = ‖A‖_F‖A⁻¹‖_F` is below
+    /// `1/(512·ε)` and whose inverse is representable, the result is `Ok` and within `16·κ·ε`
+    /// of the exact inverse (relative, in the Frobenius norm), at every scale
+    /// (`tests/every_scale.rs`: random matrices of every condition number up to that bound,
+    /// scaled by 2ᵉ, e in ±120 for `f32` and ±1000 for `f64`; the largest error measured is
+    /// below `2·κ·ε`). Otherwise a typed error:
+    ///
+    /// - [`Error::Singular`] when the matrix is singular to working precision: with its rows,
+    ///   then its columns, scaled by powers of two so that the largest magnitude in each is in
+    ///   `[1, 2)` (LAPACK's `xGEEQU`; exact scalings), the scaled matrix `B` has a zero pivot
+    ///   or `‖B‖₁‖B⁻¹‖₁ ≥ 1/(128·ε)` (LAPACK's `RCOND < ε` test). The verdict depends neither
+    ///   on the matrix's scale nor on how its rows and columns are scaled;
+    /// - [`Error::NonFinite`] for infinite or NaN elements, [`Error::Overflow`] for an inverse
+    ///   beyond the range of `T`.
+    ///
+    /// The common case (a determinant that is not rounding noise, and at most one small
+    /// singular value, decided from the sums of squares of the elements and the adjugate) is
+    /// the adjugate over the determinant; everything else is solved by Gaussian elimination
+    /// with partial pivoting on `B`, in `f64`, and scaled back.
     ///
     /// ```
     /// use frames3d::{Error, Mat3};

@@ -388,14 +388,12 @@ impl<T: Real> Matrix4<T> {
 
     /// The inverse, or [`Error::Singular`].
     ///
-    /// Computed by cofactors (Laplace expansion in 2×2 minors). A matrix counts as singular
-    /// when `|det| ≤ 16·ε·‖c₀‖‖c₁‖‖c₂‖‖c₃‖` (Hadamard's bound on the determinant, scaled by the
-    /// rounding of the computation) after its rows and columns are scaled by powers of two, as
-    /// [`Matrix3::try_inverse`] describes: the verdict does not depend on the scale of the matrix
-    /// or of its rows and columns (an affine matrix `[10¹⁵ I, d; 0 1]` inverts), and the inverse
-    /// is right at every scale where it is representable (for condition numbers below 10,
-    /// within 64·ε, tested over 2^±120 in `f32` and 2^±1000 in `f64`). Non-finite input is
-    /// [`Error::NonFinite`]; an inverse too large for `T` is [`Error::Overflow`].
+    /// Computed by cofactors (Laplace expansion in 2×2 minors) in the common case, by pivoted
+    /// elimination otherwise, with the guarantee and the errors of [`Matrix3::try_inverse`]:
+    /// for a condition number `κ` below `1/(512·ε)` and a representable inverse, `Ok` within
+    /// `16·κ·ε` of the exact inverse (relative, Frobenius norm) at every scale; `Singular`
+    /// when the equilibrated matrix has `‖B‖₁‖B⁻¹‖₁ ≥ 1/(128·ε)` (so an affine matrix
+    /// `[10¹⁵ I, d; 0 1]` inverts); `NonFinite`; `Overflow`.
     ///
     /// For affine maps whose factors are known, [`Affine`](crate::Affine) carries an exact
     /// inverse instead.
@@ -436,8 +434,9 @@ impl<T: Real> Matrix4<T> {
     ///
     /// Errors: [`Error::NonFinite`] for infinite or NaN elements, [`Error::NotAffine`] unless
     /// the last row is exactly `(0, 0, 0, 1)`, [`Error::Singular`] when `A` is singular by the
-    /// bound of [`Matrix3::try_inverse`], [`Error::Overflow`] when the inverse is not
-    /// representable. Right at every scale, as that inverse: `A⁻¹` as there, and `−A⁻¹d` with
+    /// test of [`Matrix3::try_inverse`], [`Error::Overflow`] when the inverse is not
+    /// representable. Right at every scale, as that inverse: `A⁻¹` as there (with its bound),
+    /// and `−A⁻¹d` with
     /// `d` scaled to its largest component first, so it overflows only where the result does.
     ///
     /// ```

@@ -273,18 +273,25 @@ unsafe fn transpose3(v: &[core::arch::x86_64::__m128; 3]) -> [core::arch::x86_64
     }
 }
 
-/// The test `scalar::adjugate_accurate` on the lane sums of `squares` and `adj_squares`, the
-/// squares of a matrix's elements and of its adjugate's (for the 3×3 kernels, the lanes of
-/// `squares` may add squares of elements outside the matrix: a larger sum only makes the test
-/// stricter).
+/// The test `scalar::adjugate_accurate` from `rows`, the sums of the squares of each row of
+/// a matrix in lanes 0 to N − 1 (for the 3×3 kernels, lane 3 is ignored), and, only where its
+/// first part does not decide, the lane sum of `adj_squares()`, the squares of its
+/// adjugate's elements.
 #[inline(always)]
 unsafe fn regular<const N: usize>(
     det: f32,
-    squares: core::arch::x86_64::__m128,
-    adj_squares: core::arch::x86_64::__m128,
+    rows: core::arch::x86_64::__m128,
+    adj_squares: impl FnOnce() -> core::arch::x86_64::__m128,
 ) -> bool {
-    // SAFETY: SSE2 is part of x86-64.
-    unsafe { crate::kernels::scalar::adjugate_accurate::<f32, N>(det, hsum(squares), hsum(adj_squares)) }
+    // SAFETY: SSE2 is part of x86-64; a transmute between types of the same size.
+    unsafe {
+        let r: [f32; 4] = core::mem::transmute(rows);
+        let f = if N == 4 { (r[0] + r[1]) + (r[2] + r[3]) } else { (r[0] + r[1]) + r[2] };
+        crate::kernels::scalar::adjugate_accurate::<f32, N>(det, f, || {
+            let p = if N == 4 { (r[0] * r[1]) * (r[2] * r[3]) } else { (r[0] * r[1]) * r[2] };
+            (p, hsum(adj_squares()))
+        })
+    }
 }
 
 /// The adjugate's rows `[c₁ × c₂, c₂ × c₀, c₀ × c₁]` of the columns `c` (lanes x, y, z), lane
@@ -386,15 +393,12 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
         ];
         let (r, det) = adjugate_rows(&c);
-        // Lane 3's squares only add to the sum, which makes the test stricter.
         let sq = |x: __m128| _mm_mul_ps(x, x);
         // The rare path's result joins the common one in registers (as rows), not through a
         // copy of the whole `Result` on the stack.
-        let a = if regular::<3>(
-            det,
-            _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])),
-            _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2])),
-        ) {
+        let a = if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])), || {
+            _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2]))
+        }) {
             let rv = _mm_set1_ps(1.0 / det);
             r.map(|x| _mm_mul_ps(x, rv))
         } else {
@@ -436,11 +440,9 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
         // The rare path's result joins the common one in registers, not through a copy of
         // the whole `Result` on the stack.
         let inv = 'fast: {
-            if regular::<3>(
-                det,
-                _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])),
-                _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2])),
-            ) {
+            if regular::<3>(det, _mm_add_ps(_mm_add_ps(sq(c[0]), sq(c[1])), sq(c[2])), || {
+                _mm_add_ps(_mm_add_ps(sq(r[0]), sq(r[1])), sq(r[2]))
+            }) {
                 let rv = _mm_set1_ps(1.0 / det);
                 // The inverse's rows are `r/det`; its columns by a 3×3 transpose, w lanes set to +0.
                 let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
@@ -725,7 +727,7 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         if !regular::<4>(
             det,
             _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(col[0]), sq(col[1])), sq(col[2])), sq(col[3])),
-            _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(r0), sq(r1)), sq(r2)), sq(r3)),
+            || _mm_add_ps(_mm_add_ps(_mm_add_ps(sq(r0), sq(r1)), sq(r2)), sq(r3)),
         ) {
             // Joins the common path in registers, not through a copy of the whole `Result`.
             return Ok(store(&load(&cold::mat4_inverse(m)?)));

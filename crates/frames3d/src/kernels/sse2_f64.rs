@@ -184,8 +184,11 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
         let (lo, hi) = col.iter().skip(1).fold((sq(col[0].0), sq(col[0].1)), |(l, h), &(x, y)| {
             (_mm_add_pd(l, sq(x)), _mm_add_pd(h, sq(y)))
         });
+        // The rows' sums of squares: lo holds rows 0 and 1, hi rows 2 and 3.
         let sum = _mm_add_pd(lo, hi);
         let f = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
+        let prod = _mm_mul_pd(lo, hi);
+        let p = _mm_cvtsd_f64(_mm_mul_sd(prod, _mm_unpackhi_pd(prod, prod)));
         // Adjugate rows: ((A·M1) − (B·M2)) + (C·M3), A, B, C columns with each pair's lanes
         // swapped and alternate signs flipped on the inputs; M the minors, c in the first pair
         // and s in the second (as the `f32` kernel's lanes).
@@ -210,9 +213,11 @@ pub(crate) unsafe fn inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crat
             adj_row(odd, 0, 1, 3, 4, 2, 0),
             adj_row(even, 0, 1, 2, 3, 1, 0),
         ];
-        let g = r.iter().fold(_mm_setzero_pd(), |acc, &(x, y)| _mm_add_pd(acc, _mm_add_pd(sq(x), sq(y))));
-        let g = _mm_cvtsd_f64(_mm_add_sd(g, _mm_unpackhi_pd(g, g)));
-        if !crate::kernels::scalar::adjugate_accurate::<f64, 4>(det, f, g) {
+        let rest = || {
+            let g = r.iter().fold(_mm_setzero_pd(), |acc, &(x, y)| _mm_add_pd(acc, _mm_add_pd(sq(x), sq(y))));
+            (p, _mm_cvtsd_f64(_mm_add_sd(g, _mm_unpackhi_pd(g, g))))
+        };
+        if !crate::kernels::scalar::adjugate_accurate::<f64, 4>(det, f, rest) {
             // Loaded into the registers the common result is in, so that both reach the
             // caller's result by the same eight stores (see `mat3_inverse_f64`).
             let a: [f64; 16] = core::mem::transmute(cold::mat4_inverse(m)?);
@@ -265,6 +270,25 @@ unsafe fn adjugate_f64(f: &[f64], off: [usize; 3]) -> ([core::arch::x86_64::__m1
     }
 }
 
+/// The sum and the product of the rows' sums of squares of the 3×3 matrix whose column c
+/// starts at `f[off[c]]` (rows 0 and 1 as one pair, row 2 alone).
+#[inline(always)]
+unsafe fn row_squares3(f: &[f64], off: [usize; 3]) -> (f64, f64) {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64.
+    unsafe {
+        let sq = |i: usize| {
+            let v = _mm_setr_pd(f[i], f[i + 1]);
+            _mm_mul_pd(v, v)
+        };
+        let r01 = _mm_add_pd(_mm_add_pd(sq(off[0]), sq(off[1])), sq(off[2]));
+        let (r0, r1) = (_mm_cvtsd_f64(r01), _mm_cvtsd_f64(_mm_unpackhi_pd(r01, r01)));
+        let z = |c: usize| f[off[c] + 2] * f[off[c] + 2];
+        let r2 = (z(0) + z(1)) + z(2);
+        ((r0 + r1) + r2, (r0 * r1) * r2)
+    }
+}
+
 /// The sum of the squares of a 3×3 adjugate's elements, from [`adjugate_f64`]'s pairs and z's.
 #[inline(always)]
 unsafe fn adj_squares(xy: &[core::arch::x86_64::__m128d; 3], z: &[f64; 3]) -> f64 {
@@ -291,20 +315,14 @@ pub(crate) unsafe fn affine_inverse_f64(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4
         let f: [f64; 16] = core::mem::transmute(m);
         let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
         let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 4, 8]);
-        let sq = |v: __m128d| _mm_mul_pd(v, v);
-        // The (z, w) pairs' w's are the last row: squares that only make the test stricter.
         let (zw0, zw1, zw2, zw3) = (l(2), l(6), l(10), l(14));
-        let s =
-            _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(4))), _mm_add_pd(sq(l(8)), _mm_add_pd(sq(zw0), sq(zw1))));
-        let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[10] * f[10];
+        let (sum, product) = row_squares3(&f, [0, 4, 8]);
         // The result's columns as (x, y) and (z, w) pairs. The rare path's result joins the
         // common one in these registers, not through memory (see `mat3_inverse_f64`).
         let v: [__m128d; 8] = 'fast: {
-            if crate::kernels::scalar::adjugate_accurate::<f64, 3>(
-                det,
-                squares,
-                adj_squares(&[r0, r1, r2], &z),
-            ) {
+            if crate::kernels::scalar::adjugate_accurate::<f64, 3>(det, sum, || {
+                (product, adj_squares(&[r0, r1, r2], &z))
+            }) {
                 let r = 1.0 / det;
                 let rv = _mm_set1_pd(r);
                 let zero = _mm_setzero_pd();
@@ -364,19 +382,14 @@ pub(crate) unsafe fn mat3_inverse_f64(m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3],
         // Column-major f₀…f₈: c₀ = (f₀ f₁ f₂), c₁ = (f₃ f₄ f₅), c₂ = (f₆ f₇ f₈).
         let f: [f64; 9] = core::mem::transmute(m);
         let ([r0, r1, r2], z, det) = adjugate_f64(&f, [0, 3, 6]);
-        let l = |i: usize| _mm_setr_pd(f[i], f[i + 1]);
-        let sq = |v: __m128d| _mm_mul_pd(v, v);
-        let s = _mm_add_pd(_mm_add_pd(sq(l(0)), sq(l(2))), _mm_add_pd(sq(l(4)), sq(l(6))));
-        let squares = (_mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s))) + f[8] * f[8];
+        let (sum, product) = row_squares3(&f, [0, 3, 6]);
         // The result's nine elements in column-major order as four pairs and a scalar. The
         // rare path's result joins the common one in these registers: joined through memory,
         // the compiler stored pairs and scalars to the stack and reloaded them as pairs that
         // straddled two stores, which the CPU cannot forward (2.5× glam's time).
-        let (v, last) = if crate::kernels::scalar::adjugate_accurate::<f64, 3>(
-            det,
-            squares,
-            adj_squares(&[r0, r1, r2], &z),
-        ) {
+        let (v, last) = if crate::kernels::scalar::adjugate_accurate::<f64, 3>(det, sum, || {
+            (product, adj_squares(&[r0, r1, r2], &z))
+        }) {
             let r = 1.0 / det;
             let rv = _mm_set1_pd(r);
             // The inverse's columns are (r₀ⱼ, r₁ⱼ, r₂ⱼ)/det.

@@ -4,67 +4,96 @@
 use super::{all_finite, cross, dot};
 use crate::{Error, Float};
 
-/// The common case's test that `adj/det` is an accurate inverse, from `f` and `g`, the sums
-/// of the squares of the `N²` elements of the matrix and of its adjugate (formed in `T`, in any
-/// order): `det² > 2·(2ᴺε)²·(f/N)ᴺ` and `fᴺ⁻¹ ≤ 2⁸·Nᴺ⁻²·g`.
+/// The common case's test that `adj/det` is an accurate inverse, from `f`, the sum of the
+/// squares of the matrix's elements, and, only where needed, `rest() = (p, g)`: `p` the product
+/// of the rows' sums of squares, `g` the sum of the squares of the adjugate's elements (each
+/// formed in `T`, in any order). It passes when `det² > 2·(2ᴺε)²·(f/N)ᴺ` and either
+/// `2⁶·det² ≥ (f/N)ᴺ` or `p ≤ 2⁶·f·g`.
 ///
-/// The first makes `det` more than rounding noise: by the AM–GM inequality `∏‖cᵢ‖² ≤ (f/N)ᴺ`,
-/// so `|det| > 2ᴺε∏‖cᵢ‖` (Hadamard's bound scaled by a few roundings). The second says the
-/// matrix has at most one small singular value (`g` is the sum of the products of all `N − 1`
-/// squared singular values; Maclaurin's inequality makes `fᴺ⁻¹ ≥ Nᴺ⁻²·g` always, with equality
-/// for a rotation): without it the determinant's relative error, about
-/// `ε·(f/N)^{N/2}/|det|`, can exceed `κ·ε` (`κ = ‖A‖_F‖A⁻¹‖_F = √(f·g)/|det|`) by the ratio of
-/// the two largest singular values. With both, `adj/det` is within a small multiple of `κε`
-/// of the inverse (`tests/every_scale.rs` measures it), and `κ < N/(√2·2ᴺ·ε)`.
+/// The first makes `det` more than rounding noise: by the AM–GM inequality `p ≤ (f/N)ᴺ`, so
+/// `|det| > 2ᴺε·√p` (Hadamard's bound scaled by a few roundings). The others bound the
+/// determinant's relative error, about `ε·√p/|det|`, by a small multiple of `κ·ε`, where
+/// `κ = ‖A‖_F‖A⁻¹‖_F = √(f·g)/|det| ≥ N`: the second directly (`√p/|det| ≤ 8`: rotations,
+/// scalings, most of what graphics inverts, decided without `rest`), the third for the rest.
+/// Without them, a matrix with two small singular values (a rotation of `diag(1, s, s)`) has
+/// an error near `κ²ε`. With them, `adj/det` is within a small multiple of `κε` of the inverse
+/// (`tests/every_scale.rs` measures it), and `κ < N/(√2·2ᴺ·ε)`.
 ///
-/// The bound has `τ`, 2²⁶ times the smallest normal number, added to it, which only makes the
-/// test stricter. Where it passes, `f` is finite, so are the elements and the cofactors; and
-/// `1/det` is a normal number and the inverse `adj/det` is finite (its elements are at most
-/// about `1/(ε√f)`), so callers that pass it skip those checks: this holds for the matrix's
-/// own determinant, which cannot overflow where the test passes. False for a NaN or infinite
-/// `f` or `g` and a NaN `det`. Anything else goes to [`regular_inverse`].
+/// The first bound has `τ`, 2²⁶ times the smallest normal number, added to it, which only
+/// makes the test stricter. Where it passes, `f` is finite, so are the elements and the
+/// cofactors; the rows' sums lie within `1/(2·(2ᴺε)²)` of each other, so their product
+/// neither over- nor underflows; and `1/det` is a normal number and the inverse `adj/det` is
+/// finite (its elements are at most about `1/(ε√f)`), so callers that pass it skip those
+/// checks: this holds for the matrix's own determinant, which cannot overflow where the test
+/// passes. False for a NaN or infinite `f` or `g` and a NaN `det`. Anything else goes to
+/// [`regular_inverse`].
 ///
 /// This is the SIMD kernels' test; the scalar reference takes [`adjugate_accurate_loose`],
 /// which accepts twice the margin, so that whatever a kernel accepts (its sums rounded in
 /// another order) the reference accepts too, and the two agree bit for bit: where a kernel
 /// refuses, it calls the reference.
 #[inline(always)]
-pub(crate) fn adjugate_accurate<T: Float, const N: usize>(det: T, f: T, g: T) -> bool {
-    accurate_with_slack::<T, N>(det, f, g, T::ONE)
+pub(crate) fn adjugate_accurate<T: Float, const N: usize>(
+    det: T,
+    f: T,
+    rest: impl FnOnce() -> (T, T),
+) -> bool {
+    accurate_with_slack::<T, N>(det, f, rest, T::ONE)
 }
 
-/// [`adjugate_accurate`] with both bounds relaxed by 2: the scalar reference's test.
+/// [`adjugate_accurate`] with its bounds relaxed by 2: the scalar reference's test.
 #[inline(always)]
-pub(crate) fn adjugate_accurate_loose<T: Float, const N: usize>(det: T, f: T, g: T) -> bool {
-    accurate_with_slack::<T, N>(det, f, g, T::TWO)
+pub(crate) fn adjugate_accurate_loose<T: Float, const N: usize>(
+    det: T,
+    f: T,
+    rest: impl FnOnce() -> (T, T),
+) -> bool {
+    accurate_with_slack::<T, N>(det, f, rest, T::TWO)
 }
 
 #[inline(always)]
-fn accurate_with_slack<T: Float, const N: usize>(det: T, f: T, g: T, slack: T) -> bool {
+fn accurate_with_slack<T: Float, const N: usize>(
+    det: T,
+    f: T,
+    rest: impl FnOnce() -> (T, T),
+    slack: T,
+) -> bool {
     const { assert!(N == 3 || N == 4) };
     let k = T::from_f64(2.0 * ((1u64 << N) as f64 * T::EPSILON.to_f64()).powi(2) / (N as f64).powi(N as i32));
-    let c = T::from_f64(256.0 * (N as f64).powi(N as i32 - 2));
+    let c = T::from_f64(64.0);
+    let n = T::from_f64((N as f64).powi(N as i32));
     let f2 = f * f;
-    let (fn0, fn1) = if N == 4 { (f2 * f2, f2 * f) } else { (f2 * f, f2) };
+    let fn0 = if N == 4 { f2 * f2 } else { f2 * f };
     // τ is added rather than compared, for one comparison: the bound is then at least τ, and
     // what its products lose to underflow is far below τ.
     let tau = T::MIN_POSITIVE * T::from_f64((1u64 << 26) as f64);
-    // `&`, not `&&`: both comparisons at once, no branch between them.
-    (det * det * slack > fn0 * k + tau) & (fn1 <= g * c * slack)
+    let d2 = det * det * slack;
+    d2 > fn0 * k + tau
+        && (d2 * c * n >= fn0 || {
+            let (p, g) = rest();
+            p <= f * g * c * slack
+        })
 }
 
-/// The sum of the squares of all elements, for [`adjugate_accurate`]: row by row across the
-/// columns, then the row sums pairwise. Any order will do (every term is ≥ 0); this one keeps
-/// the chains of dependent additions short (one chain of N² took 64 cycles for an f64 4×4).
+/// The sums of the squares of each row's elements, for [`adjugate_accurate`] (the lanes of a
+/// SIMD sum of squared columns).
 #[inline(always)]
-pub(crate) fn sum_of_squares<T: Float, const N: usize>(cols: &[[T; N]; N]) -> T {
+pub(crate) fn row_squares<T: Float, const N: usize>(cols: &[[T; N]; N]) -> [T; N] {
     let mut rows = cols[0].map(|v| v * v);
     for c in &cols[1..] {
         for (r, &v) in rows.iter_mut().zip(c) {
             *r += v * v;
         }
     }
-    rows.chunks(2).map(|p| p.iter().fold(T::ZERO, |s, &v| s + v)).fold(T::ZERO, |s, v| s + v)
+    rows
+}
+
+/// `Σrᵢ` and `(∏rᵢ, Σ adjᵢⱼ²)` for [`adjugate_accurate`], the rows' sums `r` of `m`'s squares.
+#[inline(always)]
+fn squares<T: Float, const N: usize>(m: &[[T; N]; N], adj: &[[T; N]; N]) -> (T, impl FnOnce() -> (T, T)) {
+    let r = row_squares(m);
+    let sum = |v: &[T; N]| v.iter().fold(T::ZERO, |s, &x| s + x);
+    (sum(&r), move || (r.iter().fold(T::ONE, |s, &x| s * x), sum(&row_squares(adj))))
 }
 
 /// `c₀ · (c₁ × c₂)`, as `Vector::dot` and `Vector::cross` form it.
@@ -105,8 +134,8 @@ pub(crate) fn mat3_inverse<F: Float>(m: [[F; 3]; 3]) -> Result<[[F; 3]; 3], Erro
 /// 1/det is normal and that the inverse is finite and accurate, else `None`.
 #[inline(always)]
 fn mat3_inverse_common<F: Float>(adj: [[F; 3]; 3], det: F, m: &[[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
-    adjugate_accurate_loose::<F, 3>(det, sum_of_squares(m), sum_of_squares(&adj))
-        .then(|| scaled(adj, F::ONE / det))
+    let (f, rest) = squares(m, &adj);
+    adjugate_accurate_loose::<F, 3>(det, f, rest).then(|| scaled(adj, F::ONE / det))
 }
 
 /// The common case of [`mat3_inverse`] alone.
@@ -360,7 +389,8 @@ pub(crate) fn mat4_inverse<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4], Erro
     // The common case: the test implies that 1/det is normal and that the inverse is finite
     // and accurate.
     let adj = c.adjugate(&m);
-    if adjugate_accurate_loose::<F, 4>(c.det, sum_of_squares(&m), sum_of_squares(&adj)) {
+    let (f, rest) = squares(&m, &adj);
+    if adjugate_accurate_loose::<F, 4>(c.det, f, rest) {
         return Ok(scaled(adj, F::ONE / c.det));
     }
     regular_inverse(&m)
@@ -472,6 +502,13 @@ mod tests {
         c.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>().sqrt()
     }
 
+    /// `(f, p, g)` of [`adjugate_accurate`] at once.
+    fn parts<T: Float, const N: usize>(m: &[[T; N]; N], adj: &[[T; N]; N]) -> (T, T, T) {
+        let (f, rest) = squares(m, adj);
+        let (p, g) = rest();
+        (f, p, g)
+    }
+
     fn adjugate3(m: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
         mat3_adjugate_det(m).0
     }
@@ -497,38 +534,38 @@ mod tests {
             let root2 = core::f64::consts::SQRT_2;
             for c in [any, near] {
                 let three = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
-                let (f3, g3) = (sum_of_squares(&three), sum_of_squares(&adjugate3(&three)));
+                let (f3, p3, g3) = parts(&three, &adjugate3(&three));
                 let bound = 8.0 * f64::from(f32::EPSILON) * three.iter().map(l2).product::<f64>();
                 for det in [(bound * f) as f32, free, mat3_determinant(&three)] {
-                    if adjugate_accurate::<f32, 3>(det, f3, g3) {
+                    if adjugate_accurate::<f32, 3>(det, f3, || (p3, g3)) {
                         prop_assert!(!hadamard_singular(det, &three, 8.0), "{three:?}, det {det}");
-                        prop_assert!(adjugate_accurate_loose::<f32, 3>(det, f3, g3));
+                        prop_assert!(adjugate_accurate_loose::<f32, 3>(det, f3, || (p3, g3)));
                     }
-                    if adjugate_accurate_loose::<f32, 3>(det, f3, g3) {
+                    if adjugate_accurate_loose::<f32, 3>(det, f3, || (p3, g3)) {
                         prop_assert!(!hadamard_singular(det, &three, 8.0 / root2), "{three:?}, det {det}");
                     }
                 }
                 let four = [[c[0], c[1], c[2], c[3]], [c[4], c[5], c[6], c[7]], [c[8], c[9], c[10], c[11]], [c[12], c[13], c[14], c[15]]];
-                let (f4, g4) = (sum_of_squares(&four), sum_of_squares(&adjugate4(&four)));
+                let (f4, p4, g4) = parts(&four, &adjugate4(&four));
                 let bound = 16.0 * f64::from(f32::EPSILON) * four.iter().map(l2).product::<f64>();
                 for det in [(bound * f) as f32, free, mat4_determinant(&four)] {
-                    if adjugate_accurate::<f32, 4>(det, f4, g4) {
+                    if adjugate_accurate::<f32, 4>(det, f4, || (p4, g4)) {
                         prop_assert!(!hadamard_singular(det, &four, 16.0), "{four:?}, det {det}");
-                        prop_assert!(adjugate_accurate_loose::<f32, 4>(det, f4, g4));
+                        prop_assert!(adjugate_accurate_loose::<f32, 4>(det, f4, || (p4, g4)));
                     }
-                    if adjugate_accurate_loose::<f32, 4>(det, f4, g4) {
+                    if adjugate_accurate_loose::<f32, 4>(det, f4, || (p4, g4)) {
                         prop_assert!(!hadamard_singular(det, &four, 16.0 / root2), "{four:?}, det {det}");
                     }
                 }
                 // With the matrices' own determinants, 1/det is normal and the inverse finite
                 // (the inverses return their common path's result unchecked).
                 let det = mat3_determinant(&three);
-                if adjugate_accurate_loose::<f32, 3>(det, f3, g3) {
+                if adjugate_accurate_loose::<f32, 3>(det, f3, || (p3, g3)) {
                     prop_assert!((1.0 / det).is_normal());
                     prop_assert!(all_finite(scaled(adjugate3(&three), 1.0 / det).as_flattened()), "{three:?}");
                 }
                 let det = mat4_determinant(&four);
-                if adjugate_accurate_loose::<f32, 4>(det, f4, g4) {
+                if adjugate_accurate_loose::<f32, 4>(det, f4, || (p4, g4)) {
                     prop_assert!((1.0 / det).is_normal());
                     prop_assert!(all_finite(scaled(adjugate4(&four), 1.0 / det).as_flattened()), "{four:?}");
                 }
@@ -541,8 +578,9 @@ mod tests {
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             let cols = [[1.0, 0.0, 0.0], [0.0, bad, 0.0], [0.0, 0.0, 1.0]];
             for det in [1.0, bad, f32::INFINITY] {
+                let (f, p, _) = parts(&cols, &cols);
                 for g in [1.0, bad] {
-                    assert!(!adjugate_accurate_loose::<f32, 3>(det, sum_of_squares(&cols), g));
+                    assert!(!adjugate_accurate_loose::<f32, 3>(det, f, || (p, g)));
                 }
                 assert!(hadamard_singular(det, &cols, 8.0));
             }
@@ -555,14 +593,34 @@ mod tests {
     /// be about the square of κε; the common test refuses, and the inverse is still accurate.
     #[test]
     fn two_small_singular_values_take_the_accurate_path() {
-        let m = [[1.0f64, 0.0, 0.0], [0.0, 1e-5, 1e-5], [0.0, -1e-5, 1e-5]];
+        // U·diag(1, s, s)·Vᵀ with U, V rotations about (1, 2, 3) and (−2, 1, 1).
+        let rotation = |axis: [f64; 3], angle: f64| -> [[f64; 3]; 3] {
+            let n = axis.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let [x, y, z] = axis.map(|v| v / n);
+            let (s, c) = angle.sin_cos();
+            let t = 1.0 - c;
+            [
+                [t * x * x + c, t * x * y + s * z, t * x * z - s * y],
+                [t * x * y - s * z, t * y * y + c, t * y * z + s * x],
+                [t * x * z + s * y, t * y * z - s * x, t * z * z + c],
+            ]
+        };
+        let product = |a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]| -> [[f64; 3]; 3] {
+            core::array::from_fn(|j| core::array::from_fn(|i| (0..3).map(|k| a[k][i] * b[j][k]).sum()))
+        };
+        let (u, v) = (rotation([1.0, 2.0, 3.0], 0.7), rotation([-2.0, 1.0, 1.0], 1.9));
+        let d = [[1.0, 0.0, 0.0], [0.0, 1e-5, 0.0], [0.0, 0.0, 1e-5]];
+        let vt: [[f64; 3]; 3] = core::array::from_fn(|j| core::array::from_fn(|i| v[i][j]));
+        let m = product(&product(&u, &d), &vt);
         let (adj, det) = mat3_adjugate_det(&m);
-        assert!(!adjugate_accurate::<f64, 3>(det, sum_of_squares(&m), sum_of_squares(&adj)));
+        let (f, p, g) = parts(&m, &adj);
+        assert!(!adjugate_accurate::<f64, 3>(det, f, || (p, g)));
         let inv = mat3_inverse(m).unwrap();
-        let want = [[1.0, 0.0, 0.0], [0.0, 5e4, -5e4], [0.0, 5e4, 5e4]];
-        assert!(
-            inv.as_flattened().iter().zip(want.as_flattened()).all(|(a, b)| (a - b).abs() <= 1e-15 * 5e4),
-            "{inv:?}"
-        );
+        let residual = product(&m, &inv);
+        for (j, c) in residual.iter().enumerate() {
+            for (i, &r) in c.iter().enumerate() {
+                assert!((r - f64::from(u8::from(i == j))).abs() < 1e-10, "{residual:?}");
+            }
+        }
     }
 }
