@@ -17,7 +17,7 @@ fuzz_target!(|data: &[u8]| {
     let v = |i: usize| Vec3::new(x(i), x(i + 1), x(i + 2));
     let p = |i: usize| Point3::new(x(i), x(i + 1), x(i + 2));
     let m4 = || Mat4::from_cols_array(&core::array::from_fn(|i| x(i)));
-    match which % 12 {
+    match which % 13 {
         0 => {
             if let Ok(q) = Quat::try_from_axis_angle(v(0), x(3)) {
                 assert!(finite(&q.to_array()), "{q:?}");
@@ -25,17 +25,17 @@ fuzz_target!(|data: &[u8]| {
         }
         1 => {
             if let Ok(b) = Basis3::try_new(v(0), v(3), v(6)) {
-                // Its inverse is finite: the local coordinates of its own vectors are.
-                for u in [v(0), v(3), v(6), Vec3::X, Vec3::Y, Vec3::Z] {
+                // Its inverse is finite: its columns, the local coordinates of the unit vectors,
+                // are. (Of other vectors they may overflow, as any matrix product may.)
+                for u in [Vec3::X, Vec3::Y, Vec3::Z] {
                     assert!(finite(&b.to_local(u).to_array()), "{b:?}");
                 }
             }
         }
         2 => {
             if let Ok(fr) = Frame::try_new(v(0), v(3), v(6), p(9)) {
-                for u in [v(0), v(3), v(6)] {
-                    assert!(finite(&fr.change_to_local(Vec4::new(u.x, u.y, u.z, 1.0)).to_array()), "{fr:?}");
-                }
+                let (to, from) = (fr.to_parent().matrix(), fr.from_parent().matrix());
+                assert!(finite(&to.to_cols_array()) && finite(&from.to_cols_array()), "{fr:?}");
             }
         }
         3 => {
@@ -88,6 +88,19 @@ fuzz_target!(|data: &[u8]| {
             }
             if let Ok(q) = Point3::try_affine_combination(&[(x(0), p(1)), (x(4), p(5)), (x(8), p(9))]) {
                 assert!(finite(&q.to_array()), "{q:?}");
+            }
+        }
+        12 => {
+            // Total: finite in, finite and unit out.
+            let (a, b) = (Quat::from_xyzw(x(0), x(1), x(2), x(3)), Quat::from_xyzw(x(4), x(5), x(6), x(7)));
+            if finite(&[a.to_array(), b.to_array()].concat()) && x(8).is_finite() {
+                for q in [a.slerp(b, x(8)), a.nlerp(b, x(8))] {
+                    assert!(
+                        finite(&q.to_array()) && (q.length() - 1.0).abs() < 1e-5,
+                        "{a:?} {b:?} {}: {q:?}",
+                        x(8)
+                    );
+                }
             }
         }
         _ => {

@@ -36,9 +36,15 @@ fn elements(data: &[u8], n: usize) -> Option<Vec<f32>> {
 fn oracle(a: &[f32], n: usize) -> Option<(f64, DMatrix<f64>)> {
     let m = DMatrix::from_iterator(n, n, a.iter().map(|&v| f64::from(v)));
     let x = m.clone().lu().try_inverse()?;
+    // Refined only where the LU itself finds κ small: for a nearly singular matrix the
+    // rounded residual makes the "refined" inverse garbage (once, one of κ ≈ 20 for κ = 10¹⁷).
+    let trusted = |x: &DMatrix<f64>| {
+        let kappa = m.norm() * x.norm();
+        (kappa.is_finite() && kappa < 1e12 && x.iter().all(|v| v.is_finite())).then_some(kappa)
+    };
+    trusted(&x)?;
     let x = &x + &x * (DMatrix::identity(n, n) - &m * &x);
-    let kappa = m.norm() * x.norm();
-    (kappa.is_finite() && kappa < 1e12 && x.iter().all(|v| v.is_finite())).then_some((kappa, x))
+    Some((trusted(&x)?, x))
 }
 
 fn check(a: &[f32], n: usize, got: Result<Vec<f32>, Error>) {

@@ -554,6 +554,11 @@ impl<T: Real> Quaternion<T> {
     /// unit quaternions. `b` is negated when `a·b` is negative (or −0), which picks the shorter
     /// arc and keeps the interpolated sum away from zero for unit inputs.
     ///
+    /// Total: inputs of any finite length are scaled before the sum is normalised where its
+    /// square would underflow or overflow; two zero quaternions (or a sum that is zero or
+    /// overflows for an extreme `t`) give the identity; a non-finite input gives NaN
+    /// components. [`slerp`](Self::slerp) does the same.
+    ///
     /// ```
     /// use frames3d::Quat;
     /// use approx::assert_abs_diff_eq;
@@ -567,7 +572,12 @@ impl<T: Real> Quaternion<T> {
         // By bits, not a branch (which way is as good as random); −0 flips, harmlessly.
         let b = b * T::ONE.copysign(self.dot(b));
         let q = self * (T::ONE - t) + b * t;
-        q * (T::ONE / q.length())
+        let n = q.length_squared();
+        if !n.is_positive_normal() {
+            let [x, y, z, w] = crate::kernels::scalar::nlerp_rescaled(self.to_array(), b.to_array(), t);
+            return Self::from_xyzw(x, y, z, w);
+        }
+        q * (T::ONE / n.sqrt())
     }
 
     /// Spherical linear interpolation along the shorter arc, at constant angular speed.

@@ -406,3 +406,87 @@ fn no_ok_infinity_from_finite_input() {
     assert!((v - Vec3::new(0.0, 1e20, 0.0)).length() < 1e14, "{v:?}");
     assert_eq!(Quat::from_wxyz(0.0, 0.0, 0.0, 0.0).try_sandwich(Vec3::X), Err(Error::ZeroQuaternion));
 }
+
+/// From `fuzz/` (`inverses`): two rows that differ only by a subnormal, at 10⁻²⁵ (κ ≈ 10¹⁷):
+/// `Err(Singular)` is right. (The fuzz oracle's refinement had turned its inverse into one of
+/// κ ≈ 20; it now trusts only what the unrefined LU already finds well-conditioned.)
+#[test]
+fn nearly_equal_rows_with_subnormals_are_singular() {
+    let a: [f32; 16] = [
+        2.3318e-41,
+        0.0,
+        2.0679678e-25,
+        1.2123873e-25,
+        1.2123873e-25,
+        1.2123873e-25,
+        -7.923e-42,
+        1.2123873e-25,
+        1.2123873e-25,
+        1.2123873e-25,
+        1.2123873e-25,
+        2.031174e-39,
+        1.2123873e-25,
+        1.2123873e-25,
+        2.0524926e-25,
+        1.2123873e-25,
+    ];
+    let m = na::DMatrix::from_iterator(4, 4, a.iter().map(|&v| f64::from(v)));
+    let kappa = m.norm() * m.clone().lu().try_inverse().unwrap().norm();
+    assert!(kappa > 1e16, "{kappa:e}");
+    assert_eq!(Mat4::from_cols_array(&a).try_inverse(), Err(Error::Singular));
+}
+
+/// `slerp` and `nlerp` are total: zero quaternions give the identity, inputs of any finite
+/// length give what their unit versions give, an extreme `t` gives a unit quaternion, and a
+/// non-finite input gives NaN (never from finite input).
+#[test]
+fn slerp_and_nlerp_at_every_length() {
+    use frames3d::{DQuat, Quat};
+    let (a, b) = (Quat::from_rotation_x(0.3), Quat::from_rotation_y(1.1));
+    assert_eq!(
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0).slerp(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.5),
+        Quat::IDENTITY
+    );
+    assert_eq!(
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0).nlerp(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.5),
+        Quat::IDENTITY
+    );
+    assert_eq!(
+        DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0).slerp(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.5),
+        DQuat::IDENTITY
+    );
+    assert_eq!(
+        DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0).nlerp(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), 0.5),
+        DQuat::IDENTITY
+    );
+    for t in [0.0f32, 0.25, 0.5, 1.0] {
+        let (s, n) = (a.slerp(b, t), a.nlerp(b, t));
+        // Down to where the components are still normal numbers (below, the inputs themselves
+        // lose their digits).
+        for k in [1e-30f32, 1e-36, 1e30, 1e38] {
+            let (sa, sb) = (a * k, b * k);
+            let (s2, n2) = (sa.slerp(sb, t), sa.nlerp(sb, t));
+            for (got, want) in [(s2, s), (n2, n)] {
+                let d = (got - want).length();
+                assert!(d < 4.0 * f32::EPSILON, "k {k}, t {t}: {got:?} vs {want:?}");
+            }
+        }
+    }
+    for t in [1e30f32, -1e30, f32::MAX] {
+        for q in [a.slerp(b, t), a.nlerp(b, t), (a * 1e38).nlerp(b * 1e38, t)] {
+            assert!(
+                q.to_array().iter().all(|v| v.is_finite()) && (q.length() - 1.0).abs() < 1e-5,
+                "t {t}: {q:?}"
+            );
+        }
+    }
+    let nan = Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0);
+    assert!(a.slerp(nan, 0.5).x.is_nan() && a.nlerp(nan, 0.5).x.is_nan() && a.slerp(b, f32::NAN).w.is_nan());
+    let (da, db) = (DQuat::from_rotation_x(0.3), DQuat::from_rotation_y(1.1));
+    for k in [1e-300f64, 1e-306, 1e300, 1e307] {
+        let d = ((da * k).slerp(db * k, 0.3) - da.slerp(db, 0.3)).length();
+        assert!(d < 4.0 * f64::EPSILON, "k {k}: {d:e}");
+        let d = ((da * k).nlerp(db * k, 0.3) - da.nlerp(db, 0.3)).length();
+        assert!(d < 4.0 * f64::EPSILON, "k {k}: {d:e}");
+    }
+}

@@ -678,7 +678,13 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
                 let n = _mm_add_ss(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q2, q2), q2);
                 let n = _mm_add_ss(n, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(q2, q2));
                 let n = _mm_add_ss(n, _mm_movehl_ps(q2, q2));
-                let r = 1.0 / _mm_cvtss_f32(n).sqrt();
+                let n = _mm_cvtss_f32(n);
+                // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
+                // the scalar code's rescaled path.
+                if !crate::Float::is_positive_normal(n) {
+                    return cold::quat_slerp(a, b, t);
+                }
+                let r = 1.0 / n.sqrt();
                 let mut out = [0.0f32; 4];
                 _mm_storeu_ps(out.as_mut_ptr(), _mm_mul_ps(q, _mm_set1_ps(r)));
                 return out;

@@ -119,7 +119,13 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
                 // |q|² = ((w² + x²) + y²) + z², then q·(1/|q|).
                 let (p0, p1) = (sq(q0), sq(q1));
                 let n = _mm_add_sd(_mm_add_sd(_mm_unpackhi_pd(p1, p1), p0), _mm_unpackhi_pd(p0, p0));
-                let r = _mm_set1_pd(1.0 / _mm_cvtsd_f64(_mm_add_sd(n, p1)).sqrt());
+                let n = _mm_cvtsd_f64(_mm_add_sd(n, p1));
+                // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
+                // the scalar code's rescaled path.
+                if !crate::Float::is_positive_normal(n) {
+                    return cold::quat_slerp(a, b, t);
+                }
+                let r = _mm_set1_pd(1.0 / n.sqrt());
                 let mut out = [0.0f64; 4];
                 _mm_storeu_pd(out.as_mut_ptr(), _mm_mul_pd(q0, r));
                 _mm_storeu_pd(out[2..].as_mut_ptr(), _mm_mul_pd(q1, r));

@@ -349,7 +349,18 @@ fn slerp_agrees<T: crate::Real>(
     let unit = |v: [T; 4]| q(v).try_normalize().unwrap_or(crate::Quaternion::IDENTITY);
     let (ua, ub) = (unit(a), unit(b));
     let close = unit([a[0] + near, a[1], a[2] - near, a[3]]);
-    for (x, y) in [(ua, ub), (ua, close), (ua, -close), (ua, ua), (q(raw), ub), (ua, q(raw))] {
+    let zero = q([T::ZERO; 4]);
+    let pairs = [
+        (ua, ub),
+        (ua, close),
+        (ua, -close),
+        (ua, ua),
+        (q(raw), ub),
+        (ua, q(raw)),
+        (zero, zero),
+        (q(raw), zero),
+    ];
+    for (x, y) in pairs {
         let (got, expected) = (x.slerp(y, t), x.slerp_scalar(y, t));
         let bits = |q: crate::Quaternion<T>| [q.x, q.y, q.z, q.w].map(|v| v.to_f64());
         let same = bits(got)

@@ -98,10 +98,23 @@ pub(crate) fn quat_from_mat3<F: Float>(m: [[F; 3]; 3]) -> Result<[F; 4], Error> 
 }
 
 /// Spherical linear interpolation of the quaternions `[x, y, z, w]` `a` and `b` along the
-/// shorter arc; see `Quaternion::slerp` for the method and its accuracy.
+/// shorter arc; see `Quaternion::slerp` for the method and its accuracy. Where the weighted sum
+/// has a zero, subnormal or infinite squared length (inputs far from unit length, or zero),
+/// [`slerp_rescaled`] decides.
 #[inline]
 pub(crate) fn quat_slerp<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {
     let (a, b) = (Q::from_xyzw(a), Q::from_xyzw(b));
+    let q = slerp_sum(a, b, t);
+    let n = q.length_squared();
+    if !n.is_positive_normal() {
+        return slerp_rescaled(a, b, t);
+    }
+    q.scale(F::ONE / n.sqrt()).to_xyzw()
+}
+
+/// The weighted sum `wa·a + wb·b` that slerp normalises.
+#[inline(always)]
+fn slerp_sum<F: Float>(a: Q<F>, b: Q<F>, t: F) -> Q<F> {
     // The shorter arc uses s·b with s = ±1 such that |a − s·b| ≤ |a + s·b| (the sign of a·b,
     // as |a + b|² − |a − b|² = 4a·b): the two lengths, their order and s come straight from
     // |a ∓ b|², with no dot product before them and no branch (which way is as good as random).
@@ -111,7 +124,48 @@ pub(crate) fn quat_slerp<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {
     // normalisation, which removes any common factor.
     let wa = (F::ONE - t) * sinc((F::ONE - t) * theta);
     let wb = t * sinc(t * theta) * F::ONE.copysign(lp - lm);
-    let q = a.scale(wa).add(b.scale(wb));
+    a.scale(wa).add(b.scale(wb))
+}
+
+/// Slerp for inputs whose weighted sum cannot be normalised as it is: [`rescaled`]'s rules,
+/// with slerp's sum.
+#[cold]
+#[inline(never)]
+fn slerp_rescaled<F: Float>(a: Q<F>, b: Q<F>, t: F) -> [F; 4] {
+    rescaled(a.to_xyzw(), b.to_xyzw(), t, |a, b| slerp_sum(Q::from_xyzw(a), Q::from_xyzw(b), t).to_xyzw())
+}
+
+/// Nlerp (`(1 − t)·a + t·b`, `b` already on the shorter arc's side) for inputs whose sum
+/// cannot be normalised as it is: [`rescaled`]'s rules.
+#[cold]
+#[inline(never)]
+pub(crate) fn nlerp_rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {
+    rescaled(a, b, t, |a, b| core::array::from_fn(|i| a[i] * (F::ONE - t) + b[i] * t))
+}
+
+/// The interpolation `sum` of `a` and `b` where its squared length is zero, subnormal or
+/// infinite: NaN for any non-finite input; the identity for two zero quaternions; otherwise
+/// `sum` of `a` and `b` scaled by a common power of two (their largest component to `[1, 2)`,
+/// which changes neither the angle nor the weights), normalised after scaling it the same way
+/// (the identity in the one case left: a sum that is zero or overflows for an extreme `t`).
+fn rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F, sum: impl FnOnce([F; 4], [F; 4]) -> [F; 4]) -> [F; 4] {
+    const IDENTITY: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
+    if !(super::all_finite(&a) && super::all_finite(&b) && t.is_finite()) {
+        return [F::NAN; 4];
+    }
+    let largest = |v: &[F]| v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
+    let m = largest(&[a, b].concat());
+    if m == F::ZERO {
+        return IDENTITY.map(F::from_f64);
+    }
+    let k = super::exponent(m);
+    let q = sum(a.map(|x| super::times_pow2(x, -k)), b.map(|x| super::times_pow2(x, -k)));
+    let m = largest(&q);
+    // (`max` passes over a NaN, hence the test of every component.)
+    if m == F::ZERO || !super::all_finite(&q) {
+        return IDENTITY.map(F::from_f64);
+    }
+    let q = Q::from_xyzw(q.map(|x| super::times_pow2(x, -super::exponent(m))));
     q.scale(F::ONE / q.length_squared().sqrt()).to_xyzw()
 }
 
