@@ -478,7 +478,8 @@ impl<T: Real> Matrix4<T> {
 
     /// `M p` followed by the division by w: the projected point.
     ///
-    /// A result with `w = 0` is [`Error::PointAtInfinity`].
+    /// A result with `w = 0` is [`Error::PointAtInfinity`]; one beyond the range of `T` (the
+    /// product `M p` included) [`Error::Overflow`]; non-finite input [`Error::NonFinite`].
     ///
     /// ```
     /// use frames3d::{Mat4, Point3};
@@ -489,7 +490,11 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn try_project_point<S>(self, p: Point<T, S>) -> Result<Point<T, S>, Error> {
-        Point::try_from_homogeneous(self * p.to_homogeneous())
+        match Point::try_from_homogeneous(self * p.to_homogeneous()) {
+            // A product that overflowed, from finite input.
+            Err(Error::NonFinite) if self.is_finite() && p.is_finite() => Err(Error::Overflow),
+            r => r,
+        }
     }
 
     /// True if no element is infinite or NaN.

@@ -207,7 +207,7 @@ impl<T: Real, S> Point<T, S> {
     /// The point of homogeneous coordinates `(x, y, z, w)`: `(x/w, y/w, z/w)`.
     ///
     /// `w = 0` is a direction, not a point, and is [`Error::PointAtInfinity`]; a point too far
-    /// for `T` (a tiny `w`) is [`Error::Overflow`].
+    /// for `T` (a tiny `w`) is [`Error::Overflow`]; non-finite coordinates [`Error::NonFinite`].
     ///
     /// ```
     /// use frames3d::{Error, Point3, Vec4};
@@ -219,10 +219,8 @@ impl<T: Real, S> Point<T, S> {
         if h.w == T::ZERO {
             return Err(Error::PointAtInfinity);
         }
-        if h.w == T::ONE {
-            return Ok(Self::new(h.x, h.y, h.z));
-        }
-        let p = Self::new(h.x / h.w, h.y / h.w, h.z / h.w);
+        let p =
+            if h.w == T::ONE { Self::new(h.x, h.y, h.z) } else { Self::new(h.x / h.w, h.y / h.w, h.z / h.w) };
         if p.is_finite() {
             Ok(p)
         } else if h.is_finite() {

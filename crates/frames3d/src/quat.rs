@@ -209,7 +209,8 @@ impl<T: Real> Quaternion<T> {
         self.dot(self)
     }
 
-    /// The magnitude `|a| = √(q₀² + q·q)`.
+    /// The magnitude `|a| = √(q₀² + q·q)`, right wherever it is representable (as
+    /// [`Vector::length`](crate::Vector::length)).
     ///
     /// ```
     /// assert_eq!(frames3d::Quat::from_wxyz(1.0, 1.0, 1.0, 1.0).length(), 2.0);
@@ -217,7 +218,13 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
-        self.length_squared().sqrt()
+        let n = self.length_squared();
+        // Where the square under- or overflows, the length is found on the rescaled components.
+        if n.is_positive_normal() {
+            n.sqrt()
+        } else {
+            crate::kernels::scalar::length_rescaled(&self.to_array())
+        }
     }
 
     /// The inverse `a⁻¹ = (q₀, −q) / |a|²`, for any non-zero quaternion.

@@ -297,7 +297,8 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// `T(translation) · R(rotation) · S(scale)`, glam's order: scale first, then the rotation
     /// of the quaternion (normalised first), then the shift. A zero scale factor is
     /// [`Error::ZeroScale`], a zero quaternion [`Error::ZeroLength`], non-finite input
-    /// [`Error::NonFinite`]; the inverse `S⁻¹ Rᵀ T(−d)` is formed from the factors.
+    /// [`Error::NonFinite`], a matrix or inverse beyond the range of `T` [`Error::Overflow`];
+    /// the inverse `S⁻¹ Rᵀ T(−d)` is formed from the factors.
     ///
     /// ```
     /// use frames3d::{Point3, Quat, Transform, Vec3};
@@ -322,7 +323,9 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         if !translation.is_finite() {
             return Err(Error::NonFinite);
         }
-        Ok(Affine::<T, Dst, Dst>::translation(translation) * r * s)
+        // The inverse's shift −S⁻¹Rᵀd overflows for tiny scale factors and a large shift.
+        let t = Affine::<T, Dst, Dst>::translation(translation) * r * s;
+        if t.is_finite() { Ok(t) } else { Err(Error::Overflow) }
     }
 
     /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,

@@ -142,15 +142,23 @@ impl<T: Real, S> Vector<T, S> {
         self.dot(self)
     }
 
-    /// Euclidean length.
+    /// Euclidean length, right wherever it is representable (components whose squares under-
+    /// or overflow are rescaled first).
     ///
     /// ```
     /// assert_eq!(frames3d::Vec3::new(1.0, 2.0, 2.0).length(), 3.0);
+    /// assert_eq!(frames3d::Vec3::new(3e30, 4e30, 0.0).length(), 5e30);
     /// ```
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
-        self.length_squared().sqrt()
+        let n = self.length_squared();
+        // Where the square under- or overflows, the length is found on the rescaled components.
+        if n.is_positive_normal() {
+            n.sqrt()
+        } else {
+            crate::kernels::scalar::length_rescaled(&self.to_array())
+        }
     }
 
     /// The unit vector in the same direction, or [`Error::ZeroLength`] for a zero vector and

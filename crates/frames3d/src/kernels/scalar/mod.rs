@@ -137,3 +137,21 @@ pub(crate) fn dot<F: Float>(a: [F; 3], b: [F; 3]) -> F {
 pub(crate) fn all_finite<F: Float>(v: &[F]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
+
+/// `√(Σvᵢ²)` where `Σvᵢ²` is zero, subnormal or infinite: `v` scaled by a power of two (its
+/// largest component to `[1, 2)`) first and the length scaled back, so it is right wherever it
+/// is representable; 0 for a zero `v`, and ∞ or NaN only for a non-finite one.
+#[cold]
+#[inline(never)]
+pub(crate) fn length_rescaled<F: Float>(v: &[F]) -> F {
+    let m = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
+    if m == F::ZERO || !all_finite(v) {
+        return v.iter().fold(F::ZERO, |s, &x| s + x * x).sqrt();
+    }
+    let k = exponent(m);
+    let s = v.iter().fold(F::ZERO, |s, &x| {
+        let y = times_pow2(x, -k);
+        s + y * y
+    });
+    times_pow2(s.sqrt(), k)
+}
