@@ -90,10 +90,9 @@ proptest! {
                 prop_assert!(finite(&Mat3::from_euler(order, angle, t, w).to_cols_array()));
             }
         }
-        for m in [try_rodrigues_matrix(axis, angle).ok(), Transform::try_from_axis_angle(axis, angle).ok().map(|t| t.matrix().to_mat3())] {
-            if let Some(m) = m {
-                prop_assert!(finite(&m.to_cols_array()), "{axis:?} {angle}: {m:?}");
-            }
+        let matrices = [try_rodrigues_matrix(axis, angle).ok(), Transform::try_from_axis_angle(axis, angle).ok().map(|t| t.matrix().to_mat3())];
+        for m in matrices.into_iter().flatten() {
+            prop_assert!(finite(&m.to_cols_array()), "{axis:?} {angle}: {m:?}");
         }
         // Unit quaternions rotate any vector whose length leaves room for the sum's terms.
         let q = unit_quat(axis, w);
