@@ -606,6 +606,20 @@ fn main() {
             },
         );
     }
+    if on("length") {
+        // Lengths rescale only where the square under- or overflows: here, never.
+        let v: Vec<[f32; 3]> = affine.iter().map(|m| m[12..15].try_into().unwrap()).collect();
+        ab(
+            "vec3 length",
+            &v,
+            |v| {
+                black_box(frames3d::Vec3::from_array(*v).length());
+            },
+            |v| {
+                black_box(glam::Vec3::from_array(*v).length());
+            },
+        );
+    }
     if on("f64-from-axis-angle") {
         let a64: Vec<([f64; 3], f64)> =
             axes.iter().map(|(u, a)| (wide(u).try_into().unwrap(), f64::from(*a))).collect();
