@@ -79,12 +79,11 @@
 #![warn(clippy::must_use_candidate)]
 
 mod aliases;
-#[cfg(feature = "approx")]
-mod approx_impls;
 pub mod axis;
 mod display;
 mod error;
 mod euler;
+mod features;
 mod float;
 mod frame;
 mod kernels;
@@ -97,6 +96,7 @@ mod quat;
 mod real;
 pub mod space;
 mod square;
+mod std140;
 mod transform;
 pub mod typed;
 mod vector;

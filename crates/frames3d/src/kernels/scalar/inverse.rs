@@ -33,6 +33,8 @@ use crate::{Error, Float};
 /// another order) the reference accepts too, and the two agree bit for bit: where a kernel
 /// refuses, it calls the reference.
 #[inline(always)]
+// Only the SIMD kernels (x86-64 without `scalar-math`) and the tests call it.
+#[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(dead_code))]
 pub(crate) fn adjugate_accurate<T: Float, const N: usize>(
     det: T,
     f: T,

@@ -1,0 +1,145 @@
+//! `nalgebra`: `From` both ways with nalgebra's types, generic over `f32` and `f64`, bit for
+//! bit. nalgebra's matrices are column-major too, so elements map one to one; its quaternion
+//! stores `(i, j, k, w)` as frames3d's does. Transforms go to nalgebra as their matrix
+//! (`Matrix4`, `Affine3`); from nalgebra, an isometry (always invertible) is `From`, an affine
+//! map `TryFrom`.
+//!
+//! | frames3d | nalgebra |
+//! |---|---|
+//! | `Vec3`, `Normal3` | `Vector3` |
+//! | `Point3` | `Point3` |
+//! | `Vec4` | `Vector4` |
+//! | `Quat` | `Quaternion`; `UnitQuaternion` to `Quat` |
+//! | `Mat3`, `Mat4` | `Matrix3`, `Matrix4` |
+//! | `Transform` | `Matrix4`, `Affine3`; from `Isometry3` and (`TryFrom`) `Affine3` |
+//!
+//! ```
+//! use frames3d::{Point3, Transform};
+//! let iso = nalgebra::Isometry3::translation(1.0f32, 2.0, 3.0);
+//! let t = Transform::from(iso);
+//! assert_eq!(nalgebra::Point3::from(t * Point3::ORIGIN), nalgebra::Point3::new(1.0, 2.0, 3.0));
+//! ```
+
+use nalgebra as na;
+
+use crate::{Affine, Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
+
+impl<T: Real + na::Scalar, S> From<Vector<T, S>> for na::Vector3<T> {
+    fn from(v: Vector<T, S>) -> Self {
+        na::Vector3::new(v.x, v.y, v.z)
+    }
+}
+
+impl<T: Real + na::Scalar, S> From<na::Vector3<T>> for Vector<T, S> {
+    fn from(v: na::Vector3<T>) -> Self {
+        Vector::new(v.x, v.y, v.z)
+    }
+}
+
+impl<T: Real + na::Scalar, S> From<Normal<T, S>> for na::Vector3<T> {
+    fn from(n: Normal<T, S>) -> Self {
+        na::Vector3::new(n.x, n.y, n.z)
+    }
+}
+
+impl<T: Real + na::Scalar, S> From<na::Vector3<T>> for Normal<T, S> {
+    fn from(v: na::Vector3<T>) -> Self {
+        Normal::new(v.x, v.y, v.z)
+    }
+}
+
+impl<T: Real + na::Scalar, S> From<Point<T, S>> for na::Point3<T> {
+    fn from(p: Point<T, S>) -> Self {
+        na::Point3::new(p.x, p.y, p.z)
+    }
+}
+
+impl<T: Real + na::Scalar, S> From<na::Point3<T>> for Point<T, S> {
+    fn from(p: na::Point3<T>) -> Self {
+        Point::new(p.x, p.y, p.z)
+    }
+}
+
+impl<T: Real + na::Scalar> From<Vector4<T>> for na::Vector4<T> {
+    fn from(v: Vector4<T>) -> Self {
+        na::Vector4::new(v.x, v.y, v.z, v.w)
+    }
+}
+
+impl<T: Real + na::Scalar> From<na::Vector4<T>> for Vector4<T> {
+    fn from(v: na::Vector4<T>) -> Self {
+        Vector4::new(v.x, v.y, v.z, v.w)
+    }
+}
+
+impl<T: Real + na::Scalar> From<Quaternion<T>> for na::Quaternion<T> {
+    fn from(q: Quaternion<T>) -> Self {
+        na::Quaternion::new(q.w, q.x, q.y, q.z)
+    }
+}
+
+impl<T: Real + na::Scalar> From<na::Quaternion<T>> for Quaternion<T> {
+    fn from(q: na::Quaternion<T>) -> Self {
+        let c = q.coords; // (i, j, k, w)
+        Quaternion::from_xyzw(c[0], c[1], c[2], c[3])
+    }
+}
+
+impl<T: Real + na::Scalar> From<na::UnitQuaternion<T>> for Quaternion<T> {
+    fn from(q: na::UnitQuaternion<T>) -> Self {
+        q.into_inner().into()
+    }
+}
+
+impl<T: Real + na::Scalar> From<Matrix3<T>> for na::Matrix3<T> {
+    fn from(m: Matrix3<T>) -> Self {
+        na::Matrix3::from_column_slice(&m.to_cols_array())
+    }
+}
+
+impl<T: Real + na::Scalar> From<na::Matrix3<T>> for Matrix3<T> {
+    fn from(m: na::Matrix3<T>) -> Self {
+        Matrix3::from_cols_array(&core::array::from_fn(|i| m[i]))
+    }
+}
+
+impl<T: Real + na::Scalar> From<Matrix4<T>> for na::Matrix4<T> {
+    fn from(m: Matrix4<T>) -> Self {
+        na::Matrix4::from_column_slice(&m.to_cols_array())
+    }
+}
+
+impl<T: Real + na::Scalar> From<na::Matrix4<T>> for Matrix4<T> {
+    fn from(m: na::Matrix4<T>) -> Self {
+        Matrix4::from_cols_array(&core::array::from_fn(|i| m[i]))
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> From<Affine<T, Src, Dst>> for na::Matrix4<T> {
+    fn from(t: Affine<T, Src, Dst>) -> Self {
+        t.matrix().into()
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> From<Affine<T, Src, Dst>> for na::Affine3<T> {
+    fn from(t: Affine<T, Src, Dst>) -> Self {
+        // The last row of a transform's matrix is (0, 0, 0, 1), as `Affine3` requires.
+        na::Affine3::from_matrix_unchecked(t.matrix().into())
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> TryFrom<na::Affine3<T>> for Affine<T, Src, Dst> {
+    type Error = Error;
+    /// The transform of nalgebra's affine map, with its inverse; errors as
+    /// [`Affine::try_from_matrix`].
+    fn try_from(a: na::Affine3<T>) -> Result<Self, Error> {
+        Affine::try_from_matrix(a.into_inner().into())
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> From<na::Isometry3<T>> for Affine<T, Src, Dst> {
+    /// An isometry is a rotation and a shift: its inverse exists and is nalgebra's own.
+    fn from(iso: na::Isometry3<T>) -> Self {
+        Affine::from_parts(iso.to_homogeneous().into(), iso.inverse().to_homogeneous().into())
+    }
+}
