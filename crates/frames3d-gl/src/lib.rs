@@ -926,3 +926,8 @@ impl Context {
 pub fn multiply(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
     mesa::matmul4(a, b)
 }
+
+/// The package README's examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

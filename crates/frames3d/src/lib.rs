@@ -133,3 +133,8 @@ pub use space::Untyped;
 pub use transform::{Affine, ShearAxes};
 pub use vector::Vector;
 pub use vector4::{DVec4, Vec4, Vector4};
+
+/// The package README's examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
