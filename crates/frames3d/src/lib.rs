@@ -84,6 +84,7 @@
 //! | `mint` | `From` both ways with mint's `Vector3`, `Point3`, `Vector4`, `Quaternion`, `ColumnMatrix3`, `ColumnMatrix4`, and `mint::IntoMint` |
 //! | `glam` | `From` both ways with glam's vectors, quaternions and matrices (`f32` and `f64`), bit for bit; a `Transform` into `Affine3A`/`Mat4`, and `TryFrom<Affine3A>` back |
 //! | `nalgebra` | `From` both ways with nalgebra's `Vector3`, `Point3`, `Vector4`, `Quaternion`, `Matrix3`, `Matrix4`; a `Transform` into `Matrix4`/`Affine3`, `From<Isometry3>` and `TryFrom<Affine3>` back |
+//! | `rand` | [`random::UnitSphere`] and [`random::UniformRotation`]: unit vectors uniform on the sphere, rotations uniform on SO(3) (as quaternions, matrices or transforms); `rng.random::<Quat>()` is the latter, as in glam |
 //! | `rayon` | `Transform::par_transform_points`, the batch transform across threads |
 //! | `scalar-math` | the scalar reference kernels everywhere, no SIMD (bit for bit what the SIMD kernels compute) |
 
@@ -106,6 +107,8 @@ mod normal;
 mod point;
 mod projection;
 mod quat;
+#[cfg(feature = "rand")]
+pub mod random;
 mod real;
 pub mod space;
 mod square;
