@@ -68,6 +68,29 @@ impl EulerOrder {
         EulerOrder::ZYZ,
     ];
 
+    /// The order's name, `"XYZ"` for [`EulerOrder::XYZ`] (its `Debug` form, without allocating).
+    ///
+    /// ```
+    /// assert_eq!(frames3d::EulerOrder::ZXZ.name(), "ZXZ");
+    /// ```
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            EulerOrder::XYZ => "XYZ",
+            EulerOrder::XZY => "XZY",
+            EulerOrder::YXZ => "YXZ",
+            EulerOrder::YZX => "YZX",
+            EulerOrder::ZXY => "ZXY",
+            EulerOrder::ZYX => "ZYX",
+            EulerOrder::XYX => "XYX",
+            EulerOrder::XZX => "XZX",
+            EulerOrder::YXY => "YXY",
+            EulerOrder::YZY => "YZY",
+            EulerOrder::ZXZ => "ZXZ",
+            EulerOrder::ZYZ => "ZYZ",
+        }
+    }
+
     /// The three axes (0 = x, 1 = y, 2 = z), first factor first.
     ///
     /// ```

@@ -264,8 +264,25 @@ pub trait Float:
     fn mul_add(self, a: Self, b: Self) -> Self;
 }
 
+/// The elementary functions from std, or from libm where the `libm` feature asks for it (it is
+/// preferred over std, as in glam, so that `--features libm` tests the no_std build's math).
+#[cfg(all(feature = "std", not(feature = "libm")))]
+macro_rules! elementary {
+    ($t:ident, $name:ident, $libm:ident, $($arg:ident),*) => {
+        $t::$name($($arg),*)
+    };
+}
+#[cfg(feature = "libm")]
+macro_rules! elementary {
+    ($t:ident, $name:ident, $libm:ident, $($arg:ident),*) => {
+        libm::$libm($($arg),*)
+    };
+}
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("frames3d needs the `std` feature (the default) or, for no_std, the `libm` feature");
+
 macro_rules! impl_float {
-    ($t:ident) => {
+    ($t:ident, $sqrt:ident, $sin:ident, $cos:ident, $sincos:ident, $tan:ident, $atan2:ident, $asin:ident, $acos:ident, $fma:ident) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -295,35 +312,35 @@ macro_rules! impl_float {
             }
             #[inline]
             fn sqrt(self) -> Self {
-                $t::sqrt(self)
+                elementary!($t, sqrt, $sqrt, self)
             }
             #[inline]
             fn sin(self) -> Self {
-                $t::sin(self)
+                elementary!($t, sin, $sin, self)
             }
             #[inline]
             fn cos(self) -> Self {
-                $t::cos(self)
+                elementary!($t, cos, $cos, self)
             }
             #[inline]
             fn sin_cos(self) -> (Self, Self) {
-                $t::sin_cos(self)
+                elementary!($t, sin_cos, $sincos, self)
             }
             #[inline]
             fn tan(self) -> Self {
-                $t::tan(self)
+                elementary!($t, tan, $tan, self)
             }
             #[inline]
             fn atan2(self, x: Self) -> Self {
-                $t::atan2(self, x)
+                elementary!($t, atan2, $atan2, self, x)
             }
             #[inline]
             fn asin(self) -> Self {
-                $t::asin(self)
+                elementary!($t, asin, $asin, self)
             }
             #[inline]
             fn acos(self) -> Self {
-                $t::acos(self)
+                elementary!($t, acos, $acos, self)
             }
             #[inline]
             fn abs(self) -> Self {
@@ -359,10 +376,10 @@ macro_rules! impl_float {
             }
             #[inline]
             fn mul_add(self, a: Self, b: Self) -> Self {
-                $t::mul_add(self, a, b)
+                elementary!($t, mul_add, $fma, self, a, b)
             }
         }
     };
 }
-impl_float!(f32);
-impl_float!(f64);
+impl_float!(f32, sqrtf, sinf, cosf, sincosf, tanf, atan2f, asinf, acosf, fmaf);
+impl_float!(f64, sqrt, sin, cos, sincos, tan, atan2, asin, acos, fma);

@@ -78,6 +78,8 @@
 //!
 //! | feature | what it adds |
 //! |---|---|
+//! | `std` (default) | the standard library's float functions; run-time detection of AVX for the batch kernels. Without it the crate is `#![no_std]` and needs `libm` |
+//! | `libm` | the float functions from libm (preferred over std's when both are on, as in glam) |
 //! | `approx` (default) | `AbsDiffEq`, `RelativeEq`, `UlpsEq` for every value type |
 //! | `serde` | `Serialize`, `Deserialize`: vectors, points and normals as `[x, y, z]`, `Vec4` and `Quat` as `[x, y, z, w]`, matrices as their elements column-major, a `Transform` as its matrix (the inverse is recomputed on reading; a matrix with none is an error), a `Basis3` as its three vectors, a `Frame` as its three vectors and origin, an `EulerOrder` as its name; a typed space does not change the format |
 //! | `bytemuck` | `Pod`, `Zeroable` for `Vec3`, `Point3`, `Normal3`, `Vec4`, `Quat`, `Mat3`, `Mat4` (in `f32`: 12, 12, 12, 16, 16, 36, 64 bytes, alignment 4, fields in declaration order; twice that in `f64`). Not for `Transform`, `Basis3`, `Frame`, whose inverse must match. For std140 uniform blocks, `Vec4`, `Quat` and `Mat4` go in as they are; a `vec3` or `mat3` member needs [`Vector::to_std140`] or [`Matrix3::to_std140`] |
@@ -85,9 +87,10 @@
 //! | `glam` | `From` both ways with glam's vectors, quaternions and matrices (`f32` and `f64`), bit for bit; a `Transform` into `Affine3A`/`Mat4`, and `TryFrom<Affine3A>` back |
 //! | `nalgebra` | `From` both ways with nalgebra's `Vector3`, `Point3`, `Vector4`, `Quaternion`, `Matrix3`, `Matrix4`; a `Transform` into `Matrix4`/`Affine3`, `From<Isometry3>` and `TryFrom<Affine3>` back |
 //! | `rand` | [`random::UnitSphere`] and [`random::UniformRotation`]: unit vectors uniform on the sphere, rotations uniform on SO(3) (as quaternions, matrices or transforms); `rng.random::<Quat>()` is the latter, as in glam |
-//! | `rayon` | `Transform::par_transform_points`, the batch transform across threads |
+//! | `rayon` | `Transform::par_transform_points`, the batch transform across threads (needs `std`; so do `glam` and `nalgebra`) |
 //! | `scalar-math` | the scalar reference kernels everywhere, no SIMD (bit for bit what the SIMD kernels compute) |
 
+#![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 #![warn(clippy::all)]
 #![warn(clippy::must_use_candidate)]

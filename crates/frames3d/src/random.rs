@@ -17,7 +17,7 @@
 use rand::Rng;
 use rand::distr::{Distribution, StandardUniform};
 
-use crate::{Affine, Matrix3, Quaternion, Real, Vector};
+use crate::{Affine, Float, Matrix3, Quaternion, Real, Vector};
 
 /// Unit vectors uniform on the sphere: `z` uniform in `[−1, 1]` and the azimuth uniform in
 /// `[0, 2π)` (Archimedes: equal bands of `z` have equal areas), computed in `f64`.
@@ -33,8 +33,8 @@ pub struct UniformRotation;
 impl<T: Real, S> Distribution<Vector<T, S>> for UnitSphere {
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Vector<T, S> {
         let z = 2.0 * rng.random::<f64>() - 1.0;
-        let (s, c) = (core::f64::consts::TAU * rng.random::<f64>()).sin_cos();
-        let r = (1.0 - z * z).max(0.0).sqrt();
+        let (s, c) = Float::sin_cos(core::f64::consts::TAU * rng.random::<f64>());
+        let r = Float::sqrt((1.0 - z * z).max(0.0));
         Vector::new(T::from_f64(r * c), T::from_f64(r * s), T::from_f64(z))
     }
 }
@@ -42,9 +42,9 @@ impl<T: Real, S> Distribution<Vector<T, S>> for UnitSphere {
 impl<T: Real> Distribution<Quaternion<T>> for UniformRotation {
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Quaternion<T> {
         let (u1, u2, u3) = (rng.random::<f64>(), rng.random::<f64>(), rng.random::<f64>());
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        let (s2, c2) = (core::f64::consts::TAU * u2).sin_cos();
-        let (s3, c3) = (core::f64::consts::TAU * u3).sin_cos();
+        let (a, b) = (Float::sqrt(1.0 - u1), Float::sqrt(u1));
+        let (s2, c2) = Float::sin_cos(core::f64::consts::TAU * u2);
+        let (s3, c3) = Float::sin_cos(core::f64::consts::TAU * u3);
         Quaternion::from_xyzw(
             T::from_f64(a * s2),
             T::from_f64(a * c2),

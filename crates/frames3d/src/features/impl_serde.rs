@@ -97,14 +97,14 @@ impl<'de, T: Real + Deserialize<'de>, L, P> Deserialize<'de> for CoordFrame<T, L
 
 impl Serialize for EulerOrder {
     fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
-        s.serialize_str(&format!("{self:?}"))
+        s.serialize_str(self.name())
     }
 }
 
 impl<'de> Deserialize<'de> for EulerOrder {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let name = <&str>::deserialize(d)?;
-        EulerOrder::ALL.into_iter().find(|o| format!("{o:?}") == name).ok_or_else(|| {
+        EulerOrder::ALL.into_iter().find(|o| o.name() == name).ok_or_else(|| {
             D::Error::custom(format_args!("unknown Euler order {name:?} (expected one of XYZ, XZY, …, ZYZ)"))
         })
     }

@@ -2,6 +2,21 @@
 //! AVX2 versions chosen at run time, for `f32`; AVX2 for `f64`. Each gives the same bits as
 //! the single-point kernel, point by point.
 
+/// Whether the CPU has a feature: detected at run time with std, else whether the build
+/// enables it (`-C target-feature` or `target-cpu`).
+#[cfg(feature = "std")]
+macro_rules! has_feature {
+    ($f:tt) => {
+        std::is_x86_feature_detected!($f)
+    };
+}
+#[cfg(not(feature = "std"))]
+macro_rules! has_feature {
+    ($f:tt) => {
+        cfg!(target_feature = $f)
+    };
+}
+
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
 /// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `scalar::mat4_affine_point`, so the same bits. AVX2 or AVX
 /// when the CPU has them (checked at run time), else SSE2; no FMA, which would round
@@ -16,9 +31,9 @@ pub(crate) unsafe fn affine_points(m: &[[f32; 4]; 4], src: *const f32, dst: *mut
     unsafe {
         let done = if n < 8 {
             0
-        } else if std::is_x86_feature_detected!("avx2") {
+        } else if has_feature!("avx2") {
             affine_points_avx2(m, src, dst, n)
-        } else if std::is_x86_feature_detected!("avx") {
+        } else if has_feature!("avx") {
             affine_points_avx(m, src, dst, n)
         } else {
             0
@@ -197,11 +212,7 @@ unsafe fn affine_points_avx2(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, 
 pub(crate) unsafe fn affine_points_f64(m: &[[f64; 4]; 4], src: *const f64, dst: *mut f64, n: usize) {
     // SAFETY: forwarded from the caller; AVX2 only when detected.
     unsafe {
-        let done = if n >= 4 && std::is_x86_feature_detected!("avx2") {
-            affine_points_f64_avx2(m, src, dst, n)
-        } else {
-            0
-        };
+        let done = if n >= 4 && has_feature!("avx2") { affine_points_f64_avx2(m, src, dst, n) } else { 0 };
         for i in done..n {
             let p = [*src.add(3 * i), *src.add(3 * i + 1), *src.add(3 * i + 2)];
             let [x, y, z] = <f64 as crate::kernels::Kernels>::mat4_affine_point(m, p);

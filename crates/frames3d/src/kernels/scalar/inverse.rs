@@ -61,9 +61,11 @@ fn accurate_with_slack<T: Float, const N: usize>(
     slack: T,
 ) -> bool {
     const { assert!(N == 3 || N == 4) };
-    let k = T::from_f64(2.0 * ((1u64 << N) as f64 * T::EPSILON.to_f64()).powi(2) / (N as f64).powi(N as i32));
+    let nn = (N as f64) * (N as f64) * (N as f64) * if N == 4 { N as f64 } else { 1.0 };
+    let r = (1u64 << N) as f64 * T::EPSILON.to_f64();
+    let k = T::from_f64(2.0 * r * r / nn);
     let c = T::from_f64(64.0);
-    let n = T::from_f64((N as f64).powi(N as i32));
+    let n = T::from_f64(nn);
     let f2 = f * f;
     let fn0 = if N == 4 { f2 * f2 } else { f2 * f };
     // τ is added rather than compared, for one comparison: the bound is then at least τ, and
@@ -304,7 +306,8 @@ pub(crate) fn times_pow2<F: Float>(x: F, k: i32) -> F {
     let (mut x, mut k) = (x, k);
     while k != 0 {
         let step = k.clamp(-100, 100);
-        x *= F::from_f64(2f64.powi(step));
+        // 2^step from its bits (|step| ≤ 100, a normal f64): no libm call, exact.
+        x *= F::from_f64(f64::from_bits(((1023 + step) as u64) << 52));
         k -= step;
     }
     x

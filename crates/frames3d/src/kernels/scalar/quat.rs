@@ -154,7 +154,7 @@ fn rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F, sum: impl FnOnce([F; 4], [F; 4
         return [F::NAN; 4];
     }
     let largest = |v: &[F]| v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
-    let m = largest(&[a, b].concat());
+    let m = largest(&a).max(largest(&b));
     if m == F::ZERO {
         return IDENTITY.map(F::from_f64);
     }
