@@ -19,13 +19,15 @@ macro_rules! has_feature {
 
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
 /// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `scalar::mat4_affine_point`, so the same bits. AVX2 or AVX
-/// when the CPU has them (checked at run time), else SSE2; no FMA, which would round
+/// when the CPU has them (checked at run time with std, else as the build targets), else SSE2; no FMA, which would round
 /// differently.
 ///
 /// # Safety
 /// `src` and `dst` must be valid for `n` points; they may be the same pointer (each block is
 /// read before it is written) but must not otherwise overlap.
 #[inline]
+// Without std both tests are compile-time constants, possibly equal.
+#[cfg_attr(not(feature = "std"), allow(clippy::ifs_same_cond))]
 pub(crate) unsafe fn affine_points(m: &[[f32; 4]; 4], src: *const f32, dst: *mut f32, n: usize) {
     // SAFETY: forwarded from the caller; AVX only when detected.
     unsafe {

@@ -7,6 +7,10 @@
 //! whole registers: returned through memory, the compiler built results on the stack in pieces
 //! and copied them out in loads that straddled those pieces, which the CPU cannot forward.
 
+// Without std, `sqrt` on f32/f64 is `Float::sqrt` (libm's, correctly rounded as std's).
+#[cfg_attr(feature = "std", allow(unused_imports))]
+use crate::Float as _;
+
 use super::cold;
 
 /// The kernel overrides for `f32`, spliced into its `impl Kernels`.

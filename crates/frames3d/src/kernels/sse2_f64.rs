@@ -6,6 +6,10 @@
 //! caller's copy of it, sixteen bytes at a time, stored whole: pairs at odd indices straddle
 //! two stores, which the CPU cannot forward.
 
+// Without std, `sqrt` on f32/f64 is `Float::sqrt` (libm's, correctly rounded as std's).
+#[cfg_attr(feature = "std", allow(unused_imports))]
+use crate::Float as _;
+
 use super::cold;
 
 /// The kernel overrides for `f64`, spliced into its `impl Kernels`.
