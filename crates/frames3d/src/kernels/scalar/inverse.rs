@@ -284,7 +284,7 @@ fn eliminate<const N: usize>(b: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
 }
 
 /// The largest magnitude of `v`, 0 for none.
-fn largest<F: Float>(v: impl Iterator<Item = F>) -> F {
+pub(crate) fn largest<F: Float>(v: impl Iterator<Item = F>) -> F {
     v.fold(F::ZERO, |m, x| m.max(x.abs()))
 }
 

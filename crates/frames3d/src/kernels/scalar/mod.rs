@@ -14,7 +14,7 @@ pub(crate) use inverse::{
     Cofactors, adjugate_accurate, mat3_determinant, mat3_inverse, mat4_affine_inverse, mat4_determinant,
     mat4_inverse,
 };
-pub(crate) use inverse::{exponent, times_pow2};
+pub(crate) use inverse::{exponent, largest, times_pow2};
 #[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(unused_imports))]
 pub(crate) use quat::{SINC, atan_octant, atan_octant_f64, nlerp_rescaled, quat_from_mat3, quat_slerp};
 pub(crate) use rotation::{rodrigues_unit, rotation_about};
@@ -144,7 +144,7 @@ pub(crate) fn all_finite<F: Float>(v: &[F]) -> bool {
 #[cold]
 #[inline(never)]
 pub(crate) fn length_rescaled<F: Float>(v: &[F]) -> F {
-    let m = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
+    let m = largest(v.iter().copied());
     if m == F::ZERO || !all_finite(v) {
         return v.iter().fold(F::ZERO, |s, &x| s + x * x).sqrt();
     }

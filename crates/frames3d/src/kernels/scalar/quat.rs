@@ -146,27 +146,21 @@ pub(crate) fn nlerp_rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {
 /// The interpolation `sum` of `a` and `b` where its squared length is zero, subnormal or
 /// infinite: NaN for any non-finite input; the identity for two zero quaternions; otherwise
 /// `sum` of `a` and `b` scaled by a common power of two (their largest component to `[1, 2)`,
-/// which changes neither the angle nor the weights), normalised after scaling it the same way
-/// (the identity in the one case left: a sum that is zero or overflows for an extreme `t`).
+/// which changes neither the angle nor the weights), normalised by `Q::normalize` (the identity
+/// in the one case left: a sum that is zero or overflows for an extreme `t`).
 fn rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F, sum: impl FnOnce([F; 4], [F; 4]) -> [F; 4]) -> [F; 4] {
     const IDENTITY: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
     if !(super::all_finite(&a) && super::all_finite(&b) && t.is_finite()) {
         return [F::NAN; 4];
     }
-    let largest = |v: &[F]| v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
-    let m = largest(&a).max(largest(&b));
+    let m = super::largest(a.iter().chain(&b).copied());
     if m == F::ZERO {
         return IDENTITY.map(F::from_f64);
     }
     let k = super::exponent(m);
     let q = sum(a.map(|x| super::times_pow2(x, -k)), b.map(|x| super::times_pow2(x, -k)));
-    let m = largest(&q);
-    // (`max` passes over a NaN, hence the test of every component.)
-    if m == F::ZERO || !super::all_finite(&q) {
-        return IDENTITY.map(F::from_f64);
-    }
-    let q = Q::from_xyzw(q.map(|x| super::times_pow2(x, -super::exponent(m))));
-    q.scale(F::ONE / q.length_squared().sqrt()).to_xyzw()
+    // A sum that is zero or not finite (NonFinite, ZeroQuaternion) is the identity.
+    Q::from_xyzw(q).normalize().map_or(IDENTITY.map(F::from_f64), Q::to_xyzw)
 }
 
 /// `atan(√s)/√s ≈ P(s)` on `[0, 1.02·tan²(π/8)]`, lowest degree first.
