@@ -24,41 +24,25 @@ use nalgebra as na;
 
 use crate::{Affine, Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
 
-impl<T: Real + na::Scalar, S> From<Vector<T, S>> for na::Vector3<T> {
-    fn from(v: Vector<T, S>) -> Self {
-        na::Vector3::new(v.x, v.y, v.z)
-    }
+/// `From` both ways between a three-coordinate type and a nalgebra type built from x, y, z.
+macro_rules! xyz {
+    ($ours:ident, $na:ident) => {
+        impl<T: Real + na::Scalar, S> From<$ours<T, S>> for na::$na<T> {
+            fn from(v: $ours<T, S>) -> Self {
+                na::$na::new(v.x, v.y, v.z)
+            }
+        }
+        impl<T: Real + na::Scalar, S> From<na::$na<T>> for $ours<T, S> {
+            fn from(v: na::$na<T>) -> Self {
+                $ours::new(v.x, v.y, v.z)
+            }
+        }
+    };
 }
 
-impl<T: Real + na::Scalar, S> From<na::Vector3<T>> for Vector<T, S> {
-    fn from(v: na::Vector3<T>) -> Self {
-        Vector::new(v.x, v.y, v.z)
-    }
-}
-
-impl<T: Real + na::Scalar, S> From<Normal<T, S>> for na::Vector3<T> {
-    fn from(n: Normal<T, S>) -> Self {
-        na::Vector3::new(n.x, n.y, n.z)
-    }
-}
-
-impl<T: Real + na::Scalar, S> From<na::Vector3<T>> for Normal<T, S> {
-    fn from(v: na::Vector3<T>) -> Self {
-        Normal::new(v.x, v.y, v.z)
-    }
-}
-
-impl<T: Real + na::Scalar, S> From<Point<T, S>> for na::Point3<T> {
-    fn from(p: Point<T, S>) -> Self {
-        na::Point3::new(p.x, p.y, p.z)
-    }
-}
-
-impl<T: Real + na::Scalar, S> From<na::Point3<T>> for Point<T, S> {
-    fn from(p: na::Point3<T>) -> Self {
-        Point::new(p.x, p.y, p.z)
-    }
-}
+xyz!(Vector, Vector3);
+xyz!(Normal, Vector3);
+xyz!(Point, Point3);
 
 impl<T: Real + na::Scalar> From<Vector4<T>> for na::Vector4<T> {
     fn from(v: Vector4<T>) -> Self {
