@@ -4,21 +4,31 @@
 
 use glow::HasContext;
 
+use frames3d::Mat4;
 use frames3d_gl::Context;
 
 use crate::cube;
 
+// The matrices arrive in one std140 uniform block. The model-view goes in as its affine parts
+// (what a `Transform` or glam's `Affine3A` holds): a `mat3` and a `vec3`, the two member types
+// that std140 pads, so their bytes come from `to_std140`.
 const VERTEX_SHADER: &str = r#"
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 colour;
-uniform mat4 u_projection;
-uniform mat4 u_modelview;
+layout(std140) uniform Matrices {
+    mat4 projection;
+    mat3 linear;
+    vec3 translation;
+};
 out vec3 v_colour;
 void main() {
     v_colour = colour;
-    gl_Position = u_projection * (u_modelview * vec4(position, 1.0));
+    gl_Position = projection * vec4(linear * position + translation, 1.0);
 }
 "#;
+
+/// The block's binding point.
+const MATRICES_BINDING: u32 = 0;
 
 const FRAGMENT_SHADER: &str = r#"
 in vec3 v_colour;
@@ -34,8 +44,8 @@ pub struct Renderer {
     program: glow::Program,
     vao: glow::VertexArray,
     vbo: glow::Buffer,
-    u_projection: Option<glow::UniformLocation>,
-    u_modelview: Option<glow::UniformLocation>,
+    /// The uniform buffer behind the `Matrices` block.
+    ubo: glow::Buffer,
     /// The OpenGL matrix state, as the C program's GL context held it.
     matrices: Context,
     background: [f32; 3],
@@ -85,20 +95,24 @@ impl Renderer {
             gl.enable_vertex_attrib_array(0);
             gl.vertex_attrib_pointer_f32(1, 3, glow::FLOAT, false, stride, 3 * 4);
             gl.enable_vertex_attrib_array(1);
-            let u_projection = gl.get_uniform_location(program, "u_projection");
-            let u_modelview = gl.get_uniform_location(program, "u_modelview");
+            let block = gl
+                .get_uniform_block_index(program, "Matrices")
+                .ok_or("the shader program has no uniform block `Matrices`")?;
+            gl.uniform_block_binding(program, block, MATRICES_BINDING);
+            let size =
+                gl.get_active_uniform_block_parameter_i32(program, block, glow::UNIFORM_BLOCK_DATA_SIZE);
+            if usize::try_from(size) != Ok(size_of::<MatricesBlock>()) {
+                return Err(format!(
+                    "the `Matrices` block is {size} bytes, its std140 layout {}",
+                    size_of::<MatricesBlock>()
+                ));
+            }
+            let ubo = gl.create_buffer()?;
+            gl.bind_buffer(glow::UNIFORM_BUFFER, Some(ubo));
+            gl.buffer_data_size(glow::UNIFORM_BUFFER, size, glow::DYNAMIC_DRAW);
+            gl.bind_buffer_base(glow::UNIFORM_BUFFER, MATRICES_BINDING, Some(ubo));
             gl.enable(glow::DEPTH_TEST);
-            Ok(Self {
-                gl,
-                program,
-                vao,
-                vbo,
-                u_projection,
-                u_modelview,
-                matrices: Context::new(),
-                background,
-                size: (1, 1),
-            })
+            Ok(Self { gl, program, vao, vbo, ubo, matrices: Context::new(), background, size: (1, 1) })
         }
     }
 
@@ -119,6 +133,7 @@ impl Renderer {
     pub fn display(&mut self, theta: [f32; 3]) {
         cube::display(&mut self.matrices, theta);
         let (projection, modelview) = cube::matrices(&self.matrices);
+        let block = MatricesBlock::new(projection, modelview);
         let [r, g, b] = self.background;
         unsafe {
             let gl = &self.gl;
@@ -127,8 +142,8 @@ impl Renderer {
             // is missing there. Both buffers are cleared here.
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
             gl.use_program(Some(self.program));
-            gl.uniform_matrix_4_f32_slice(self.u_projection.as_ref(), false, &projection);
-            gl.uniform_matrix_4_f32_slice(self.u_modelview.as_ref(), false, &modelview);
+            gl.bind_buffer(glow::UNIFORM_BUFFER, Some(self.ubo));
+            gl.buffer_sub_data_u8_slice(glow::UNIFORM_BUFFER, 0, block.as_bytes());
             gl.bind_vertex_array(Some(self.vao));
             gl.draw_arrays(glow::TRIANGLES, 0, 36);
         }
@@ -162,9 +177,66 @@ impl Renderer {
 impl Drop for Renderer {
     fn drop(&mut self) {
         unsafe {
+            self.gl.delete_buffer(self.ubo);
             self.gl.delete_buffer(self.vbo);
             self.gl.delete_vertex_array(self.vao);
             self.gl.delete_program(self.program);
         }
+    }
+}
+
+/// The `Matrices` uniform block in std140 layout: `projection` at byte 0, `linear` at 64 (three
+/// columns of 16 bytes), `translation` at 112, 128 bytes in all.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct MatricesBlock {
+    projection: [f32; 16],
+    linear: [[f32; 4]; 3],
+    translation: [f32; 4],
+}
+
+impl MatricesBlock {
+    /// The block for column-major projection and model-view matrices. The model-view is
+    /// affine (the cube's `display` only rotates), so its last row is dropped.
+    fn new(projection: [f32; 16], modelview: [f32; 16]) -> Self {
+        let modelview = Mat4::from_cols_array(&modelview);
+        debug_assert!(modelview.is_affine());
+        Self {
+            projection,
+            linear: modelview.to_mat3().to_std140(),
+            translation: modelview.translation_part().to_std140(),
+        }
+    }
+
+    fn as_bytes(&self) -> &[u8] {
+        bytemuck::bytes_of(self)
+    }
+}
+
+// SAFETY: `#[repr(C)]`, fields of `f32` arrays only, 32 floats with no padding (checked below):
+// every bit pattern is a valid value, and zero is one.
+unsafe impl bytemuck::Zeroable for MatricesBlock {}
+unsafe impl bytemuck::Pod for MatricesBlock {}
+const _: () = assert!(size_of::<MatricesBlock>() == 32 * 4);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_block_holds_the_modelview_as_std140_parts() {
+        let mut ctx = Context::new();
+        cube::reshape(&mut ctx, 200, 100);
+        cube::display(&mut ctx, [30.0, 45.0, 60.0]);
+        let (projection, modelview) = cube::matrices(&ctx);
+        let block = MatricesBlock::new(projection, modelview);
+        let floats: &[f32] = bytemuck::cast_slice(block.as_bytes());
+        assert_eq!(floats[..16], projection);
+        for c in 0..3 {
+            // Each column of the 3×3 part at 64 + 16c bytes, padded with zero.
+            assert_eq!(floats[16 + 4 * c..19 + 4 * c], modelview[4 * c..4 * c + 3]);
+            assert_eq!(floats[19 + 4 * c], 0.0);
+        }
+        assert_eq!(floats[28..31], modelview[12..15]);
     }
 }
