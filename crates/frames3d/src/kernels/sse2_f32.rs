@@ -386,15 +386,20 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; the transmutes are between types of the same size.
     unsafe {
-        // Four consecutive elements each, which the compiler loads as one vector from wherever
-        // the matrix is (a pointer load would first copy a by-value matrix to the stack).
-        // Lane 3 of each column holds another element.
+        // The nine floats as elements 0–3, 4–7 and 8, the pieces in which a 36-byte value is
+        // copied: a load that straddles two of a copy's stores cannot be forwarded from them
+        // (overlapping loads of 0–3, 3–6 and 5–8 made this 4× glam's time where the caller
+        // had just copied the matrix). The columns come from these by shuffles; lane 3 of
+        // each holds another element.
         let f: [f32; 9] = core::mem::transmute(m);
-        let c2 = _mm_setr_ps(f[5], f[6], f[7], f[8]);
+        let lo = _mm_setr_ps(f[0], f[1], f[2], f[3]);
+        let hi = _mm_setr_ps(f[4], f[5], f[6], f[7]);
+        let last = _mm_set_ss(f[8]);
+        let t = _mm_shuffle_ps::<{ lanes!(3, 3, 0, 1) }>(lo, hi); // f₃ f₃ f₄ f₅
         let c = [
-            _mm_setr_ps(f[0], f[1], f[2], f[3]),
-            _mm_setr_ps(f[3], f[4], f[5], f[6]),
-            _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2, c2),
+            lo,
+            _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(t, t),
+            _mm_shuffle_ps::<{ lanes!(2, 3, 0, 0) }>(hi, last),
         ];
         let (r, det) = adjugate_rows(&c);
         let sq = |x: __m128| _mm_mul_ps(x, x);
@@ -406,6 +411,10 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
             let rv = _mm_set1_ps(1.0 / det);
             r.map(|x| _mm_mul_ps(x, rv))
         } else {
+            // The matrix rebuilt from the registers: passing `m` would keep a copy of it in
+            // memory for this call, and the loads above would come from that copy.
+            let (l, h): ([f32; 4], [f32; 4]) = (core::mem::transmute(lo), core::mem::transmute(hi));
+            let m = [[l[0], l[1], l[2]], [l[3], h[0], h[1]], [h[2], h[3], _mm_cvtss_f32(last)]];
             let v = cold::mat3_inverse(m)?;
             [0, 1, 2].map(|i| _mm_setr_ps(v[0][i], v[1][i], v[2][i], 0.0))
         };
