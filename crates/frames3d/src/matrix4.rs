@@ -24,7 +24,9 @@ use crate::{Error, Matrix3, Point, Real, Vector, Vector4};
 /// assert_eq!(t.to_cols_array()[12], 4.0); // where glLoadMatrixf expects it
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C)]
+// Aligned to 16 bytes, as glam's SSE2 and NEON types: the value then moves as whole
+// vectors, and the kernels' loads never straddle a cache line.
+#[repr(C, align(16))]
 pub struct Matrix4<T> {
     /// The columns: `m[col][row]`.
     pub m: [[T; 4]; 4],

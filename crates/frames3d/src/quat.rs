@@ -23,7 +23,9 @@ use crate::{Error, Matrix3, Matrix4, Point, Real, Vector};
 /// assert_abs_diff_eq!(r * Vec3::X, Vec3::Y, epsilon = 1e-6); // counter-clockwise about z
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C)]
+// Aligned to 16 bytes, as glam's SSE2 and NEON types: the value then moves as whole
+// vectors, and the kernels' loads never straddle a cache line.
+#[repr(C, align(16))]
 pub struct Quaternion<T> {
     /// Vector part, i.
     pub x: T,

@@ -17,7 +17,9 @@ use crate::Real;
 /// assert_eq!(t * Vec3::X.to_homogeneous(), Vec4::new(1.0, 0.0, 0.0, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C)]
+// Aligned to 16 bytes, as glam's SSE2 and NEON types: the value then moves as whole
+// vectors, and the kernels' loads never straddle a cache line.
+#[repr(C, align(16))]
 pub struct Vector4<T> {
     /// x coordinate.
     pub x: T,
