@@ -5,6 +5,8 @@
 //!   same bits (tested in `tests.rs`, beside this file).
 //! - `sse2_f32`, `sse2_f64`: SSE2 on x86-64, where it is always present (no run-time
 //!   detection). Each overrides the kernels where it measured faster.
+//! - `neon_f32`: NEON on aarch64 (always present there): the products and the quaternion
+//!   product for `f32`, the rest scalar.
 //! - `batch`: the loops over many points, with AVX and AVX2 versions chosen at run time.
 //!
 //! [`Kernels`] is how the types reach them: a supertrait of [`Real`](crate::Real) in a private
@@ -27,6 +29,8 @@ pub(crate) mod scalar;
 mod batch;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod cold;
+#[cfg(all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math")))]
+mod neon_f32;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod sse2_f32;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
@@ -134,7 +138,14 @@ impl Kernels for f32 {
 impl Kernels for f64 {
     sse2_f64::kernels!();
 }
-#[cfg(not(all(target_arch = "x86_64", not(feature = "scalar-math"))))]
+#[cfg(all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math")))]
+impl Kernels for f32 {
+    neon_f32::kernels!();
+}
+#[cfg(not(any(
+    all(target_arch = "x86_64", not(feature = "scalar-math")),
+    all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math"))
+)))]
 impl Kernels for f32 {}
 #[cfg(not(all(target_arch = "x86_64", not(feature = "scalar-math"))))]
 impl Kernels for f64 {}

@@ -1,6 +1,7 @@
 //! The SIMD kernels agree with the scalar reference bit for bit: same operations, same order.
-//! (On targets without the SSE2 kernels, and with `scalar-math`, this tests the scalar code
-//! against itself; the rest of the suite then checks it against the oracles.)
+//! (On aarch64 this tests the NEON kernels, under qemu in CI; on targets without SIMD kernels,
+//! and with `scalar-math`, the scalar code against itself; the rest of the suite then checks
+//! it against the oracles.)
 
 use proptest::prelude::*;
 

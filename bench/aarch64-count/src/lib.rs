@@ -1,0 +1,20 @@
+//! One exported function per operation, values in memory and results stored, for counting
+//! each crate's aarch64 instructions (`f_*` frames3d, `g_*` glam).
+use frames3d as f;
+
+#[no_mangle] pub extern "C" fn f_mat4_mul_vec4(m: &f::Mat4, v: &f::Vec4, o: &mut f::Vec4) { *o = *m * *v }
+#[no_mangle] pub extern "C" fn g_mat4_mul_vec4(m: &glam::Mat4, v: &glam::Vec4, o: &mut glam::Vec4) { *o = *m * *v }
+#[no_mangle] pub extern "C" fn f_mat4_mul(a: &f::Mat4, b: &f::Mat4, o: &mut f::Mat4) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn g_mat4_mul(a: &glam::Mat4, b: &glam::Mat4, o: &mut glam::Mat4) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_mat4_point(m: &f::Mat4, p: &f::Point3, o: &mut f::Point3) { *o = m.transform_point(*p) }
+#[no_mangle] pub extern "C" fn g_mat4_point(m: &glam::Mat4, p: &glam::Vec3, o: &mut glam::Vec3) { *o = m.transform_point3(*p) }
+#[no_mangle] pub extern "C" fn f_mat4_vector(m: &f::Mat4, p: &f::Vec3, o: &mut f::Vec3) { *o = m.transform_vector(*p) }
+#[no_mangle] pub extern "C" fn g_mat4_vector(m: &glam::Mat4, p: &glam::Vec3, o: &mut glam::Vec3) { *o = m.transform_vector3(*p) }
+#[no_mangle] pub extern "C" fn f_quat_mul(a: &f::Quat, b: &f::Quat, o: &mut f::Quat) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn g_quat_mul(a: &glam::Quat, b: &glam::Quat, o: &mut glam::Quat) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_mat4_transpose(m: &f::Mat4, o: &mut f::Mat4) { *o = m.transpose() }
+#[no_mangle] pub extern "C" fn g_mat4_transpose(m: &glam::Mat4, o: &mut glam::Mat4) { *o = m.transpose() }
+#[no_mangle] pub extern "C" fn f_affine_mul(a: &f::Transform, b: &f::Transform, o: &mut f::Transform) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn g_affine_mul(a: &glam::Affine3A, b: &glam::Affine3A, o: &mut glam::Affine3A) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_transform_point(t: &f::Transform, p: &f::Point3, o: &mut f::Point3) { *o = t.transform_point(*p) }
+#[no_mangle] pub extern "C" fn g_transform_point(t: &glam::Affine3A, p: &glam::Vec3, o: &mut glam::Vec3) { *o = t.transform_point3(*p) }

@@ -1,0 +1,168 @@
+//! The NEON kernels for `f32` on aarch64, where NEON is always present. Each computes the same
+//! operations in the same order as the scalar reference (`super::scalar`), lane by lane, so the
+//! results are bit-identical (tested in `super::tests`, run under qemu in CI): a product and
+//! a sum are two instructions here (`fmul`, `fadd`), never a fused `fmla`, whose single
+//! rounding would differ.
+//!
+//! The kernels are the products and the quaternion product, the ones glam's NEON code has too;
+//! the inverses and the batch loops stay scalar on aarch64 for now.
+
+use core::arch::aarch64::*;
+
+/// The kernel overrides for `f32`, spliced into its `impl Kernels`.
+macro_rules! kernels {
+    () => {
+        #[inline]
+        fn mat4_mul_vec4(m: &[[f32; 4]; 4], v: [f32; 4]) -> [f32; 4] {
+            // SAFETY: NEON is part of aarch64; the loads and stores are of [f32; 4].
+            unsafe {
+                let c = crate::kernels::neon_f32::load(m);
+                crate::kernels::neon_f32::to_array(crate::kernels::neon_f32::column(&c, v))
+            }
+        }
+
+        #[inline]
+        fn mat4_mul(a: &[[f32; 4]; 4], b: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
+            use crate::kernels::neon_f32::{column, load, to_array};
+            // SAFETY: as above.
+            unsafe {
+                let c = load(a);
+                [
+                    to_array(column(&c, b[0])),
+                    to_array(column(&c, b[1])),
+                    to_array(column(&c, b[2])),
+                    to_array(column(&c, b[3])),
+                ]
+            }
+        }
+
+        #[inline]
+        fn mat4_affine_mul(a: &[[f32; 4]; 4], b: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
+            use crate::kernels::neon_f32::{linear, load, to_array};
+            use core::arch::aarch64::*;
+            // SAFETY: as above.
+            unsafe {
+                let c = load(a);
+                // The last row is set, as in the scalar code: lane 3 replaced by 0 or 1.
+                let set_w = |v: float32x4_t, w: f32| vsetq_lane_f32::<3>(w, v);
+                let xyz = |col: &[f32; 4]| [col[0], col[1], col[2]];
+                [
+                    to_array(set_w(linear(&c, xyz(&b[0])), 0.0)),
+                    to_array(set_w(linear(&c, xyz(&b[1])), 0.0)),
+                    to_array(set_w(linear(&c, xyz(&b[2])), 0.0)),
+                    to_array(set_w(vaddq_f32(linear(&c, xyz(&b[3])), c[3]), 1.0)),
+                ]
+            }
+        }
+
+        #[inline]
+        fn mat4_affine_point(m: &[[f32; 4]; 4], p: [f32; 3]) -> [f32; 3] {
+            use crate::kernels::neon_f32::{linear, load, to_array};
+            use core::arch::aarch64::*;
+            // SAFETY: as above. The fourth lane holds row 3 and is dropped.
+            unsafe {
+                let c = load(m);
+                let [x, y, z, _] = to_array(vaddq_f32(linear(&c, p), c[3]));
+                [x, y, z]
+            }
+        }
+
+        #[inline]
+        fn mat4_linear(m: &[[f32; 4]; 4], v: [f32; 3]) -> [f32; 3] {
+            use crate::kernels::neon_f32::{linear, load, to_array};
+            // SAFETY: as above.
+            unsafe {
+                let [x, y, z, _] = to_array(linear(&load(m), v));
+                [x, y, z]
+            }
+        }
+
+        #[inline]
+        fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::quat_mul(a, b) }
+        }
+
+        #[inline]
+        fn mat4_transpose(m: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
+            use crate::kernels::neon_f32::to_array;
+            use core::arch::aarch64::*;
+            // SAFETY: NEON is part of aarch64; `vld4q_f32` reads the sixteen floats of `m`.
+            unsafe {
+                // De-interleaving loads: element k of each column goes to register k.
+                let t = vld4q_f32(m.as_ptr().cast());
+                [to_array(t.0), to_array(t.1), to_array(t.2), to_array(t.3)]
+            }
+        }
+    };
+}
+pub(super) use kernels;
+
+/// The four columns of a column-major matrix.
+#[inline(always)]
+pub(crate) unsafe fn load(m: &[[f32; 4]; 4]) -> [float32x4_t; 4] {
+    // SAFETY: NEON is part of aarch64; loads of [f32; 4].
+    unsafe {
+        [
+            vld1q_f32(m[0].as_ptr()),
+            vld1q_f32(m[1].as_ptr()),
+            vld1q_f32(m[2].as_ptr()),
+            vld1q_f32(m[3].as_ptr()),
+        ]
+    }
+}
+
+/// The four lanes as an array.
+#[inline(always)]
+pub(crate) unsafe fn to_array(v: float32x4_t) -> [f32; 4] {
+    // SAFETY: the same size, and any bits are valid f32s.
+    unsafe { core::mem::transmute::<float32x4_t, [f32; 4]>(v) }
+}
+
+/// `(c₀·x + c₁·y) + c₂·z` on four lanes.
+#[inline(always)]
+pub(crate) unsafe fn linear(c: &[float32x4_t; 4], v: [f32; 3]) -> float32x4_t {
+    // SAFETY: NEON is part of aarch64.
+    unsafe {
+        let s = vaddq_f32(vmulq_n_f32(c[0], v[0]), vmulq_n_f32(c[1], v[1]));
+        vaddq_f32(s, vmulq_n_f32(c[2], v[2]))
+    }
+}
+
+/// `((c₀·x + c₁·y) + c₂·z) + c₃·w` on four lanes: one column of a product. `v` is loaded as
+/// one vector and multiplied by lane (`vmulq_n_f32` of its elements moved them through integer
+/// registers: 42 instructions for a 4×4 product instead of 34).
+#[inline(always)]
+pub(crate) unsafe fn column(c: &[float32x4_t; 4], v: [f32; 4]) -> float32x4_t {
+    // SAFETY: NEON is part of aarch64; a load of [f32; 4].
+    unsafe {
+        let v = vld1q_f32(v.as_ptr());
+        let s = vaddq_f32(vmulq_laneq_f32::<0>(c[0], v), vmulq_laneq_f32::<1>(c[1], v));
+        let s = vaddq_f32(s, vmulq_laneq_f32::<2>(c[2], v));
+        vaddq_f32(s, vmulq_laneq_f32::<3>(c[3], v))
+    }
+}
+
+/// The Hamilton product `[x, y, z, w]` as `scalar::quat_mul` sums it:
+/// `((a_w·b + a_x·b₁) + a_y·b₂) + a_z·b₃` with `b₁ = (b_w, −b_z, b_y, −b_x)`,
+/// `b₂ = (b_z, b_w, −b_x, −b_y)`, `b₃ = (−b_y, b_x, b_w, −b_z)`; adding a negated product is
+/// the scalar code's subtraction, bit for bit.
+#[inline(always)]
+pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    // SAFETY: NEON is part of aarch64; loads of [f32; 4].
+    unsafe {
+        let (va, vb) = (vld1q_f32(a.as_ptr()), vld1q_f32(b.as_ptr()));
+        let sign = |s: [u32; 4]| vld1q_u32(s.as_ptr());
+        let flip =
+            |v: float32x4_t, s: uint32x4_t| vreinterpretq_f32_u32(veorq_u32(vreinterpretq_u32_f32(v), s));
+        let n = 0x8000_0000;
+        let swapped = vrev64q_f32(vb); // (y, x, w, z)
+        let halves = vextq_f32::<2>(vb, vb); // (z, w, x, y)
+        let b1 = flip(vrev64q_f32(halves), sign([0, n, 0, n])); // (w, z, y, x)
+        let b2 = flip(halves, sign([0, 0, n, n]));
+        let b3 = flip(swapped, sign([n, 0, 0, n]));
+        let s = vaddq_f32(vmulq_laneq_f32::<3>(vb, va), vmulq_laneq_f32::<0>(b1, va));
+        let s = vaddq_f32(s, vmulq_laneq_f32::<1>(b2, va));
+        to_array(vaddq_f32(s, vmulq_laneq_f32::<2>(b3, va)))
+    }
+}
