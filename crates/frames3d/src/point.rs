@@ -48,6 +48,40 @@ impl_phantom_traits!(Point<T, S> { x, y, z });
 impl_xyz_common!(Point, "Point3", "point");
 
 impl<T: Real, S> Point<T, S> {
+    /// A slice of points as `[x, y, z]` arrays, without copying (a point is three `T`s and a
+    /// zero-sized space marker, `#[repr(C)]`).
+    ///
+    /// ```
+    /// use frames3d::Point3;
+    /// let pts = [Point3::new(1.0, 2.0, 3.0), Point3::new(4.0, 5.0, 6.0)];
+    /// assert_eq!(Point3::as_arrays(&pts), [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn as_arrays(points: &[Self]) -> &[[T; 3]] {
+        const { assert!(size_of::<Self>() == size_of::<[T; 3]>() && align_of::<Self>() == align_of::<[T; 3]>()) };
+        // SAFETY: the same size and alignment (checked above), and the same field layout:
+        // `#[repr(C)]` x, y, z of `T`, then a zero-sized marker.
+        unsafe { core::slice::from_raw_parts(points.as_ptr().cast(), points.len()) }
+    }
+
+    /// A mutable slice of points as `[x, y, z]` arrays, without copying; see
+    /// [`as_arrays`](Self::as_arrays).
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// let mut pts = [Point3::ORIGIN];
+    /// Transform::translation(Vec3::X).transform_points_in_place(Point3::as_arrays_mut(&mut pts));
+    /// assert_eq!(pts, [Point3::new(1.0, 0.0, 0.0)]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn as_arrays_mut(points: &mut [Self]) -> &mut [[T; 3]] {
+        const { assert!(size_of::<Self>() == size_of::<[T; 3]>() && align_of::<Self>() == align_of::<[T; 3]>()) };
+        // SAFETY: as in `as_arrays`; any `[T; 3]` written is a valid point.
+        unsafe { core::slice::from_raw_parts_mut(points.as_mut_ptr().cast(), points.len()) }
+    }
+
     /// The origin (0, 0, 0) (of the space `S`).
     ///
     /// ```

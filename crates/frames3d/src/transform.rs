@@ -567,6 +567,23 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         n
     }
 
+    /// Transforms a slice of points into `dst`, as [`transform_points`](Self::transform_points)
+    /// does for `[x, y, z]` arrays (the same kernel and bits), and returns how many were
+    /// written. The spaces are checked: `src` in `Src`, `dst` in `Dst`.
+    ///
+    /// ```
+    /// use frames3d::{Point3, Transform, Vec3};
+    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
+    /// let src = [Point3::ORIGIN, Point3::new(1.0, 1.0, 1.0)];
+    /// let mut dst = [Point3::ORIGIN; 2];
+    /// assert_eq!(t.transform_point_slice(&src, &mut dst), 2);
+    /// assert_eq!(dst, [Point3::new(1.0, 2.0, 3.0), Point3::new(2.0, 3.0, 4.0)]);
+    /// ```
+    #[inline]
+    pub fn transform_point_slice(&self, src: &[Point<T, Src>], dst: &mut [Point<T, Dst>]) -> usize {
+        self.transform_points(Point::as_arrays(src), Point::as_arrays_mut(dst))
+    }
+
     /// Transforms points given as `[x, y, z]` in place; see
     /// [`transform_points`](Self::transform_points).
     ///

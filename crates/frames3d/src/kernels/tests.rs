@@ -224,17 +224,23 @@ fn batch_agrees<T: crate::Real>(pts: &[[T; 3]], s: T, d: [T; 3]) -> Result<(), T
     prop_assert_eq!(t.transform_points(pts, &mut out), pts.len());
     let mut in_place = pts.to_vec();
     t.transform_points_in_place(&mut in_place);
+    // Typed points, through `transform_point_slice`.
+    let typed: Vec<crate::Point<T>> = pts.iter().map(|p| crate::Point::from_array(*p)).collect();
+    let mut typed_out = vec![crate::Point::<T>::ORIGIN; pts.len()];
+    prop_assert_eq!(t.transform_point_slice(&typed, &mut typed_out), pts.len());
     let same = |a: T, b: T| a.to_f64().to_bits() == b.to_f64().to_bits() || (a.is_nan() && b.is_nan());
-    for ((p, o), q) in pts.iter().zip(&out).zip(&in_place) {
+    for (((p, o), q), r) in pts.iter().zip(&out).zip(&in_place).zip(&typed_out) {
         let single = (t * crate::Point::<T>::from_array(*p)).to_array();
+        let r = r.to_array();
         for k in 0..3 {
             prop_assert!(
-                same(single[k], o[k]) && same(single[k], q[k]),
-                "{:?}: {:?} {:?} {:?}",
+                same(single[k], o[k]) && same(single[k], q[k]) && same(single[k], r[k]),
+                "{:?}: {:?} {:?} {:?} {:?}",
                 p,
                 single,
                 o,
-                q
+                q,
+                r
             );
         }
     }
