@@ -413,7 +413,8 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
         } else {
             // The matrix rebuilt from the registers: passing `m` would keep a copy of it in
             // memory for this call, and the loads above would come from that copy.
-            let (l, h): ([f32; 4], [f32; 4]) = (core::mem::transmute(lo), core::mem::transmute(hi));
+            let to_array = |v: __m128| core::mem::transmute::<__m128, [f32; 4]>(v);
+            let (l, h) = (to_array(lo), to_array(hi));
             let m = [[l[0], l[1], l[2]], [l[3], h[0], h[1]], [h[2], h[3], _mm_cvtss_f32(last)]];
             let v = cold::mat3_inverse(m)?;
             [0, 1, 2].map(|i| _mm_setr_ps(v[0][i], v[1][i], v[2][i], 0.0))
