@@ -17,7 +17,8 @@ PEERS = ["nalgebra", "cgmath", "ultraviolet"]
 
 
 def rows(root: Path) -> dict:
-    """{row name: {crate: median ns}} for every group and batch size."""
+    """{row name: {crate: median ns}} for every group and batch size; frames3d's `Transform`
+    entries (the transform rows also time it beside `Affine3A`) as rows of their own."""
     found = {}
     for est in sorted(root.glob("**/new/estimates.json")):
         if not (est.parent / "benchmark.json").exists():  # a benchmark still being measured
@@ -26,7 +27,15 @@ def rows(root: Path) -> dict:
         group, crate = bench["group_id"], bench["function_id"]
         size = bench.get("value_str")
         name = group.removeprefix("scalar ") + (f" ×{size}" if size and size != "1" else "")
-        found.setdefault(name, {})[crate] = json.loads(est.read_text())["median"]["point_estimate"]
+        ns = json.loads(est.read_text())["median"]["point_estimate"]
+        if crate == "frames3d Transform":
+            # The transform that keeps its inverse: a row of its own, against the same glam.
+            found.setdefault(f"{name} (Transform)", {})["frames3d"] = ns
+        else:
+            found.setdefault(name, {})[crate] = ns
+    for name, t in found.items():
+        if name.endswith(" (Transform)") and "glam" in found.get(name.removesuffix(" (Transform)"), {}):
+            t["glam"] = found[name.removesuffix(" (Transform)")]["glam"]
     return found
 
 

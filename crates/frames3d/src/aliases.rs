@@ -69,6 +69,25 @@ pub type Transform = crate::typed::Transform<Untyped, Untyped, f32>;
 /// ```
 pub type DTransform = crate::typed::Transform<Untyped, Untyped, f64>;
 
+/// An `f32` affine map without its inverse (glam's `Affine3A`); see
+/// [`typed::Affine3A`](crate::typed::Affine3A).
+///
+/// ```
+/// let a = frames3d::Affine3A::translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(a * frames3d::Point3::ORIGIN, frames3d::Point3::new(1.0, 2.0, 3.0));
+/// ```
+pub type Affine3A = crate::typed::Affine3A<Untyped, Untyped, f32>;
+
+/// An `f64` affine map without its inverse (glam's `DAffine3`); see
+/// [`typed::Affine3A`](crate::typed::Affine3A).
+///
+/// ```
+/// let a = frames3d::DAffine3::translation(frames3d::DVec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(a.try_inverse()? * frames3d::DPoint3::new(1.0, 2.0, 3.0), frames3d::DPoint3::ORIGIN);
+/// # Ok::<(), frames3d::Error>(())
+/// ```
+pub type DAffine3 = crate::typed::Affine3A<Untyped, Untyped, f64>;
+
 /// An `f32` basis; see [`typed::Basis3`](crate::typed::Basis3).
 ///
 /// ```

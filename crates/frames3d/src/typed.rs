@@ -1,5 +1,5 @@
 //! The types with their coordinate spaces as parameters: `Vec3<S>`, `Point3<S>`,
-//! `Normal3<S>`, `Transform<Src, Dst>`, `Basis3<Local, Parent>`, `Frame<Local, Parent>` (the
+//! `Normal3<S>`, `Transform<Src, Dst>`, `Affine3A<Src, Dst>`, `Basis3<Local, Parent>`, `Frame<Local, Parent>` (the
 //! precision is a last parameter, `f32` unless given; the `D` aliases are `f64`).
 //!
 //! The crate root's [`Vec3`](crate::Vec3), [`Point3`](crate::Point3),
@@ -23,6 +23,7 @@
 //! Mixing spaces does not compile: `to_world * q` is an error, since `q` is in `World`, and the
 //! compiler says so in these names (``expected `Point3<Body>`, found `Point3<World>` ``).
 
+pub use crate::affine3a::Affine3A;
 pub use crate::frame::{Basis3, Frame};
 pub use crate::normal::Normal3;
 pub use crate::point::Point3;
@@ -37,6 +38,8 @@ pub type DPoint3<S> = Point3<S, f64>;
 pub type DNormal3<S> = Normal3<S, f64>;
 /// An `f64` transform from the space `Src` to the space `Dst`.
 pub type DTransform<Src, Dst> = Transform<Src, Dst, f64>;
+/// An `f64` affine map (without its inverse) from the space `Src` to the space `Dst`.
+pub type DAffine3<Src, Dst> = Affine3A<Src, Dst, f64>;
 /// An `f64` basis of the space `Local`, given in `Parent`.
 pub type DBasis3<Local, Parent> = Basis3<Local, Parent, f64>;
 /// An `f64` frame of the space `Local`, given in `Parent`.

@@ -3,7 +3,8 @@
 #![cfg(feature = "glam")]
 
 use frames3d::{
-    DMat3, DMat4, DQuat, DTransform, DVec3, Error, Mat3, Mat4, Normal3, Point3, Quat, Transform, Vec3, Vec4,
+    Affine3A, DAffine3, DMat3, DMat4, DQuat, DTransform, DVec3, Error, Mat3, Mat4, Normal3, Point3, Quat,
+    Transform, Vec3, Vec4,
 };
 use proptest::prelude::*;
 
@@ -63,6 +64,14 @@ proptest! {
         let back = Transform::try_from(g).unwrap();
         prop_assert_eq!(bits32(&back.matrix().to_cols_array()), bits32(&t.matrix().to_cols_array()));
         prop_assert_eq!(bits32(&glam::Mat4::from(t).to_cols_array()), bits32(&t.matrix().to_cols_array()));
+        // `Affine3A` both ways by `From`, bit for bit, in both precisions.
+        let a = Affine3A::from(t);
+        prop_assert_eq!(glam::Affine3A::from(a), g);
+        prop_assert_eq!(bits32(&Affine3A::from(g).matrix().to_cols_array()), bits32(&a.matrix().to_cols_array()));
+        let da = DAffine3::from(DTransform::from(t.cast::<f64>()));
+        let dg = glam::DAffine3::from(da);
+        prop_assert_eq!(bits64(&DAffine3::from(dg).matrix().to_cols_array()), bits64(&da.matrix().to_cols_array()));
+        prop_assert_eq!(bits64(&glam::DMat4::from(dg).to_cols_array()), bits64(&da.matrix().to_cols_array()));
     }
 }
 

@@ -47,6 +47,9 @@ proptest! {
         prop_assert_eq!(bits(na::Affine3::from(t).matrix().as_slice()), bits(&t.matrix().to_cols_array()));
         let again = Transform::try_from(na::Affine3::from(t)).unwrap();
         prop_assert_eq!(bits(&again.matrix().to_cols_array()), bits(&t.matrix().to_cols_array()));
+        let a = frames3d::Affine3A::from(t);
+        prop_assert_eq!(bits(na::Affine3::from(a).matrix().as_slice()), bits(&t.matrix().to_cols_array()));
+        prop_assert_eq!(frames3d::Affine3A::try_from(na::Affine3::from(a)), Ok(a));
         let uq = iso.rotation;
         prop_assert_eq!(Quat::from(uq), Quat::from(uq.into_inner()));
     }
@@ -58,6 +61,13 @@ fn f64_and_a_singular_affine_map() {
     assert_eq!(DQuat::from(na::Quaternion::from(q)), q);
     let m = DMat4::from_cols_array(&core::array::from_fn(|i| i as f64));
     assert_eq!(DMat4::from(na::Matrix4::from(m)), m);
+    // nalgebra does not check an `Affine3`'s last row; frames3d does.
+    let mut projective = na::Matrix4::<f32>::identity();
+    projective[(3, 0)] = 0.5;
+    assert_eq!(
+        frames3d::Affine3A::try_from(na::Affine3::from_matrix_unchecked(projective)),
+        Err(frames3d::Error::NotAffine)
+    );
     let flat = na::Affine3::from_matrix_unchecked(na::Matrix4::new_nonuniform_scaling(&na::Vector3::new(
         1.0f32, 0.0, 1.0,
     )));

@@ -6,7 +6,8 @@
 //! the range; docs/reliability.md lists it, and it is not walked here.
 
 use frames3d::{
-    Basis3, EulerOrder, Frame, Mat3, Mat4, Point3, Quat, Transform, Vec3, Vec4, axis::try_rodrigues_matrix,
+    Affine3A, Basis3, EulerOrder, Frame, Mat3, Mat4, Point3, Quat, Transform, Vec3, Vec4,
+    axis::try_rodrigues_matrix,
 };
 use proptest::prelude::*;
 
@@ -125,6 +126,16 @@ proptest! {
         ];
         for t in transforms.into_iter().flatten() {
             prop_assert!(all(t.matrix()) && all(t.inverse().matrix()), "{t:?}");
+        }
+        let general = Affine3A::try_from_matrix(Mat4::from_cols(v4(a, 0.0), v4(b, 0.0), v4(c, 0.0), v4(p, 1.0)));
+        let maps = [
+            Affine3A::try_from_axis_angle(a, k[2]),
+            Affine3A::try_from_quat(unit_quat(b, k[3])),
+            Affine3A::try_from_scale_rotation_translation(a, unit_quat(b, k[3]), c),
+            general.and_then(|m| m.try_inverse()),
+        ];
+        for m in maps.into_iter().flatten() {
+            prop_assert!(all(m.matrix()), "{m:?}");
         }
         for m in [
             Mat4::try_perspective(k[0], k[1], k[2], k[3]),

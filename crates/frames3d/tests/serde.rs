@@ -41,6 +41,7 @@ proptest! {
         if let Ok(t) = Transform::try_from_axis_angle(Vec3::new(a[0], 1.0, 2.0), angle) {
             let t = Transform::translation(Vec3::new(1.0, angle, 3.0)) * t;
             both(&t)?;
+            both(&frames3d::Affine3A::from(t))?;
         }
         if let Ok(b) = Basis3::try_new(Vec3::new(1.0, a[1] % 1.0, 0.0), Vec3::Y, Vec3::new(0.0, angle, 1.0)) {
             both(&b)?;
@@ -61,6 +62,10 @@ fn the_documented_format() {
     assert_eq!(s(&m), "[1.0,4.0,7.0,2.0,5.0,8.0,3.0,6.0,9.0]", "column-major");
     let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
     assert_eq!(s(&t), s(&t.matrix()));
+    // An `Affine3A` is stored as a `Transform` is: either reads the other's file.
+    let a = frames3d::Affine3A::from(t);
+    assert_eq!(s(&a), s(&t));
+    assert_eq!(serde_json::from_str::<Transform>(&s(&a)).unwrap(), t);
     let f = Frame::try_new(Vec3::X, Vec3::Y, Vec3::Z, Point3::new(4.0, 5.0, 6.0)).unwrap();
     assert_eq!(s(&f), "[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0],[4.0,5.0,6.0]]");
     assert_eq!(s(&EulerOrder::ZYX), "\"ZYX\"");
@@ -78,6 +83,9 @@ fn values_that_cannot_be_are_errors() {
     assert!(e.to_string().contains("not a transform"), "{e}");
     let e = serde_json::from_str::<DTransform>(&serde_json::to_string(&DMat4::ZERO).unwrap()).unwrap_err();
     assert!(e.to_string().contains("not a transform"), "{e}");
+    let e =
+        serde_json::from_str::<frames3d::Affine3A>(&serde_json::to_string(&Mat4::ZERO).unwrap()).unwrap_err();
+    assert!(e.to_string().contains("not an affine map"), "{e}");
     let e = serde_json::from_str::<Basis3>("[[1,0,0],[2,0,0],[0,0,1]]").unwrap_err();
     assert!(e.to_string().contains("not a basis"), "{e}");
     let e = serde_json::from_str::<EulerOrder>("\"XYW\"").unwrap_err();

@@ -11,6 +11,7 @@
 
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 
+use crate::typed::Affine3A;
 use crate::{Affine, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
 
 macro_rules! impl_approx {
@@ -54,3 +55,4 @@ impl_approx!(Quaternion<T>, [], |v| v.to_wxyz());
 impl_approx!(Matrix3<T>, [], |v| v.to_cols_array());
 impl_approx!(Matrix4<T>, [], |v| v.to_cols_array());
 impl_approx!(Affine<T, A, B>, [A, B], |v| v.matrix().to_cols_array());
+impl_approx!(Affine3A<A, B, T>, [A, B], |v| v.matrix().to_cols_array());

@@ -9,6 +9,7 @@
 //! | `Quat` | `Quat` (`DQuat`) |
 //! | `Mat3`, `Mat4` | `Mat3`, `Mat4` (`DMat3`, `DMat4`) |
 //! | `Transform` | `Affine3A`, `Mat4` (`DAffine3`, `DMat4`); back by `TryFrom<Affine3A>` |
+//! | `Affine3A` (`DAffine3`) | `Affine3A` (`DAffine3`), both ways by `From` |
 //!
 //! ```
 //! use frames3d::{Point3, Transform, Vec3};
@@ -20,6 +21,7 @@
 //! assert_eq!(Vec3::from(glam::Vec3::X), Vec3::X);
 //! ```
 
+use crate::typed::Affine3A;
 use crate::{Affine, Error, Matrix3, Matrix4, Normal, Point, Quaternion, Vector, Vector4};
 
 macro_rules! conversions {
@@ -103,6 +105,17 @@ macro_rules! conversions {
             fn from(t: Affine<$t, Src, Dst>) -> Self {
                 // The last row of a transform's matrix is (0, 0, 0, 1).
                 <$aff>::from_mat4(t.matrix().into())
+            }
+        }
+        impl<Src, Dst> From<Affine3A<Src, Dst, $t>> for $aff {
+            fn from(a: Affine3A<Src, Dst, $t>) -> Self {
+                <$aff>::from_mat4(a.matrix().into())
+            }
+        }
+        impl<Src, Dst> From<$aff> for Affine3A<Src, Dst, $t> {
+            fn from(a: $aff) -> Self {
+                // glam's 4×4 of an affine map has the last row (0, 0, 0, 1).
+                Affine3A::from_affine_matrix(<$m4>::from(a).into())
             }
         }
         impl<Src, Dst> TryFrom<$aff> for Affine<$t, Src, Dst> {

@@ -12,6 +12,7 @@
 //! | `Quat` | `Quaternion`; `UnitQuaternion` to `Quat` |
 //! | `Mat3`, `Mat4` | `Matrix3`, `Matrix4` |
 //! | `Transform` | `Matrix4`, `Affine3`; from `Isometry3` and (`TryFrom`) `Affine3` |
+//! | `Affine3A` | `Affine3`; back by `TryFrom` (the last row must be `(0, 0, 0, 1)`) |
 //!
 //! ```
 //! use frames3d::{Point3, Transform};
@@ -22,6 +23,7 @@
 
 use nalgebra as na;
 
+use crate::typed::Affine3A;
 use crate::{Affine, Error, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
 
 /// `From` both ways between a three-coordinate type and a nalgebra type built from x, y, z.
@@ -125,5 +127,21 @@ impl<T: Real + na::RealField, Src, Dst> From<na::Isometry3<T>> for Affine<T, Src
     /// An isometry is a rotation and a shift: its inverse exists and is nalgebra's own.
     fn from(iso: na::Isometry3<T>) -> Self {
         Affine::from_parts(iso.to_homogeneous().into(), iso.inverse().to_homogeneous().into())
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> From<Affine3A<Src, Dst, T>> for na::Affine3<T> {
+    fn from(a: Affine3A<Src, Dst, T>) -> Self {
+        // The last row of an `Affine3A`'s matrix is (0, 0, 0, 1), as `Affine3` requires.
+        na::Affine3::from_matrix_unchecked(a.matrix().into())
+    }
+}
+
+impl<T: Real + na::RealField, Src, Dst> TryFrom<na::Affine3<T>> for Affine3A<Src, Dst, T> {
+    type Error = Error;
+    /// The map of nalgebra's affine matrix; errors as [`Affine3A::try_from_matrix`] (nalgebra
+    /// does not check the last row of `Affine3::from_matrix_unchecked`).
+    fn try_from(a: na::Affine3<T>) -> Result<Self, Error> {
+        Affine3A::try_from_matrix(a.into_inner().into())
     }
 }

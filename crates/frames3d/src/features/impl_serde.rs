@@ -7,6 +7,7 @@
 //! | `Quat` | `[x, y, z, w]` (glam's order) |
 //! | `Mat3`, `Mat4` | the 9 or 16 elements, column-major |
 //! | `Transform` | its matrix (16 elements); the inverse is recomputed on reading, so a matrix that is not an invertible affine map is an error |
+//! | `Affine3A` | its matrix (16 elements), as `Transform`: a file written from one reads as the other; a last row other than `(0, 0, 0, 1)` is an error |
 //! | `Basis3` | its three vectors, `[[x, y, z], …]`; dependent vectors are an error |
 //! | `Frame` | its three vectors and origin, `[[x, y, z], …, [ox, oy, oz]]` |
 //! | `EulerOrder` | its name, `"XYZ"` |
@@ -23,6 +24,7 @@
 use serde::de::{Deserialize, Deserializer, Error as _};
 use serde::ser::{Serialize, Serializer};
 
+use crate::typed::Affine3A;
 use crate::{
     Affine, Basis, CoordFrame, EulerOrder, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4,
 };
@@ -52,6 +54,19 @@ as_array!(Vector4, 4, |v| v.to_array(), Vector4::from_array);
 as_array!(Quaternion, 4, |q| q.to_array(), Quaternion::from_array);
 as_array!(Matrix3, 9, |m| m.to_cols_array(), |a| Matrix3::from_cols_array(&a));
 as_array!(Matrix4, 16, |m| m.to_cols_array(), |a| Matrix4::from_cols_array(&a));
+
+impl<T: Real + Serialize, Src, Dst> Serialize for Affine3A<Src, Dst, T> {
+    fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        self.matrix().serialize(s)
+    }
+}
+
+impl<'de, T: Real + Deserialize<'de>, Src, Dst> Deserialize<'de> for Affine3A<Src, Dst, T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let m = Matrix4::deserialize(d)?;
+        Affine3A::try_from_matrix(m).map_err(|e| D::Error::custom(format_args!("not an affine map: {e}")))
+    }
+}
 
 impl<T: Real + Serialize, Src, Dst> Serialize for Affine<T, Src, Dst> {
     fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
