@@ -25,5 +25,5 @@ for op in $(echo "$neon" | sed -n 's/^f_\([^ ]*\) .*/\1/p'); do
     n=$(echo "$neon" | awk -v k="f_$op" '$1 == k {print $2}')
     s=$(echo "$scalar" | awk -v k="f_$op" '$1 == k {print $2}')
     g=$(echo "$neon" | awk -v k="g_$op" '$1 == k {print $2}')
-    echo "| $op | $n | $s | $g |"
+    echo "| $op | $n | $s | ${g:-—} |"
 done

@@ -71,9 +71,10 @@ def every_row(table: dict) -> str:
 
 def svg(table: dict) -> str:
     names = sorted(table)
-    width, left, row_h, top = 760, 230, 18, 40
+    width, left, row_h, top = 900, 280, 18, 44
+    right = 60  # the column of frames3d's ratios
     top_ratio = 3.0
-    scale = (width - left - 20) / top_ratio
+    scale = (width - left - right - 10) / top_ratio
     height = top + row_h * len(names) + 30
     x = lambda r: left + min(r, top_ratio) * scale
     parts = [
@@ -82,8 +83,8 @@ def svg(table: dict) -> str:
         f'<rect width="{width}" height="{height}" fill="white"/>',
         f'<text x="{left}" y="16" font-size="13">mathbench-rs: time relative to glam (1.0 = glam; '
         f'shorter is faster)</text>',
-        f'<text x="{left}" y="31" fill="#555">bar: frames3d (green where at or below glam); '
-        f'marks: n nalgebra, c cgmath, u ultraviolet (clipped at {top_ratio:.0f}×)</text>',
+        f'<text x="{left}" y="32" fill="#555">bar: frames3d (green: at or below glam); '
+        f'n nalgebra, c cgmath, u ultraviolet; clipped at {top_ratio:.0f}×</text>',
     ]
     for i, name in enumerate(names):
         y = top + i * row_h
@@ -94,7 +95,7 @@ def svg(table: dict) -> str:
             parts.append(
                 f'<rect x="{left}" y="{y + 3}" width="{x(r) - left:.1f}" height="{row_h - 6}" fill="{colour}"/>'
             )
-            parts.append(f'<text x="{x(r) + 3:.1f}" y="{y + 12}" fill="#222">{r:.2f}</text>')
+            parts.append(f'<text x="{width - 10}" y="{y + 12}" text-anchor="end" fill="#222">{r:.2f}×</text>')
         for c in PEERS:
             p = ratio(table[name], c)
             if p is not None:

@@ -1,5 +1,6 @@
 //! One exported function per operation, values in memory and results stored, for counting
-//! each crate's aarch64 instructions (`f_*` frames3d, `g_*` glam).
+//! each crate's aarch64 instructions (`f_*` frames3d, `g_*` glam; `Transform` has no glam
+//! counterpart: compare its rows with the `affine3a` ones).
 use frames3d as f;
 
 #[no_mangle] pub extern "C" fn f_mat4_mul_vec4(m: &f::Mat4, v: &f::Vec4, o: &mut f::Vec4) { *o = *m * *v }
@@ -15,6 +16,8 @@ use frames3d as f;
 #[no_mangle] pub extern "C" fn f_mat4_transpose(m: &f::Mat4, o: &mut f::Mat4) { *o = m.transpose() }
 #[no_mangle] pub extern "C" fn g_mat4_transpose(m: &glam::Mat4, o: &mut glam::Mat4) { *o = m.transpose() }
 #[no_mangle] pub extern "C" fn f_affine_mul(a: &f::Transform, b: &f::Transform, o: &mut f::Transform) { *o = *a * *b }
-#[no_mangle] pub extern "C" fn g_affine_mul(a: &glam::Affine3A, b: &glam::Affine3A, o: &mut glam::Affine3A) { *o = *a * *b }
 #[no_mangle] pub extern "C" fn f_transform_point(t: &f::Transform, p: &f::Point3, o: &mut f::Point3) { *o = t.transform_point(*p) }
-#[no_mangle] pub extern "C" fn g_transform_point(t: &glam::Affine3A, p: &glam::Vec3, o: &mut glam::Vec3) { *o = t.transform_point3(*p) }
+#[no_mangle] pub extern "C" fn f_affine3a_mul(a: &f::Affine3A, b: &f::Affine3A, o: &mut f::Affine3A) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn g_affine3a_mul(a: &glam::Affine3A, b: &glam::Affine3A, o: &mut glam::Affine3A) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_affine3a_point(t: &f::Affine3A, p: &f::Point3, o: &mut f::Point3) { *o = t.transform_point(*p) }
+#[no_mangle] pub extern "C" fn g_affine3a_point(t: &glam::Affine3A, p: &glam::Vec3, o: &mut glam::Vec3) { *o = t.transform_point3(*p) }
