@@ -308,89 +308,6 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
         self.m.try_inverse_affine().map(Affine3A::from_affine_matrix)
     }
 
-    /// `self` followed by `next`: the same as `next * self`.
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Point3, Vec3};
-    /// let a = Affine3A::translation(Vec3::X).then(Affine3A::from_scale(Vec3::splat(2.0)));
-    /// assert_eq!(a * Point3::ORIGIN, Point3::new(2.0, 0.0, 0.0));
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn then<D2>(&self, next: Affine3A<Dst, D2, T>) -> Affine3A<Src, D2, T> {
-        next * *self
-    }
-
-    /// Applies the map to a point (`w = 1`).
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Point3, Vec3};
-    /// assert_eq!(Affine3A::translation(Vec3::X).transform_point(Point3::ORIGIN), Point3::new(1.0, 0.0, 0.0));
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn transform_point(&self, p: Point<T, Src>) -> Point<T, Dst> {
-        self.m.transform_point(p).with_space()
-    }
-
-    /// Applies the map to a vector (`w = 0`: the shift does not apply).
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Vec3};
-    /// assert_eq!(Affine3A::translation(Vec3::X).transform_vector(Vec3::Y), Vec3::Y);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn transform_vector(&self, v: Vector<T, Src>) -> Vector<T, Dst> {
-        self.m.transform_vector(v).with_space()
-    }
-
-    /// Maps a slice of points given as `[x, y, z]` into `dst` and returns how many were written
-    /// (the shorter length): the batch kernel of
-    /// [`Transform::transform_points`](crate::typed::Transform::transform_points), the same
-    /// bits as [`transform_point`](Self::transform_point).
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Vec3};
-    /// let mut dst = [[0.0; 3]; 2];
-    /// assert_eq!(Affine3A::translation(Vec3::X).transform_points(&[[0.0; 3], [1.0; 3]], &mut dst), 2);
-    /// assert_eq!(dst, [[1.0, 0.0, 0.0], [2.0, 1.0, 1.0]]);
-    /// ```
-    #[inline]
-    pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
-        let n = src.len().min(dst.len());
-        T::mat4_affine_points(&self.m.m, &src[..n], &mut dst[..n]);
-        n
-    }
-
-    /// Maps a slice of points into `dst`, as [`transform_points`](Self::transform_points) (the
-    /// spaces checked).
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Point3, Vec3};
-    /// let mut dst = [Point3::ORIGIN];
-    /// Affine3A::translation(Vec3::X).transform_point_slice(&[Point3::ORIGIN], &mut dst);
-    /// assert_eq!(dst, [Point3::new(1.0, 0.0, 0.0)]);
-    /// ```
-    #[inline]
-    pub fn transform_point_slice(&self, src: &[Point<T, Src>], dst: &mut [Point<T, Dst>]) -> usize {
-        self.transform_points(Point::as_arrays(src), Point::as_arrays_mut(dst))
-    }
-
-    /// Maps points given as `[x, y, z]` in place; see
-    /// [`transform_points`](Self::transform_points).
-    ///
-    /// ```
-    /// use frames3d::{Affine3A, Vec3};
-    /// let mut pts = [[1.0, 0.0, 0.0]];
-    /// Affine3A::from_scale(Vec3::splat(2.0)).transform_points_in_place(&mut pts);
-    /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
-    /// ```
-    #[inline]
-    pub fn transform_points_in_place(&self, points: &mut [[T; 3]]) {
-        T::mat4_affine_points_in_place(&self.m.m, points);
-    }
-
     /// The same map with other space markers (no arithmetic).
     ///
     /// ```
@@ -430,6 +347,8 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
         self.m.is_finite()
     }
 }
+
+crate::apply::impl_apply!(Affine3A, "Affine3A");
 
 impl<A, B, C, T: Real> Mul<Affine3A<A, B, T>> for Affine3A<B, C, T> {
     type Output = Affine3A<A, C, T>;

@@ -106,6 +106,7 @@
 
 mod affine3a;
 mod aliases;
+mod apply;
 pub mod axis;
 mod display;
 mod error;

@@ -490,43 +490,6 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         Affine::from_parts(self.inv, self.m)
     }
 
-    /// `self` followed by `next`: the same as `next * self`.
-    ///
-    /// ```
-    /// use frames3d::{Point3, Transform, Vec3};
-    /// let t = Transform::translation(Vec3::X).then(Transform::try_uniform_scaling(2.0).unwrap());
-    /// assert_eq!(t * Point3::ORIGIN, Point3::new(2.0, 0.0, 0.0));
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn then<D2>(&self, next: Affine<T, Dst, D2>) -> Affine<T, Src, D2> {
-        next * *self
-    }
-
-    /// Applies the transform to a point (`w = 1`).
-    ///
-    /// ```
-    /// use frames3d::{Point3, Transform, Vec3};
-    /// assert_eq!(Transform::translation(Vec3::X).transform_point(Point3::ORIGIN), Point3::new(1.0, 0.0, 0.0));
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn transform_point(&self, p: Point<T, Src>) -> Point<T, Dst> {
-        self.m.transform_point(p).with_space()
-    }
-
-    /// Applies the transform to a vector (`w = 0`: translation does not apply).
-    ///
-    /// ```
-    /// use frames3d::{Transform, Vec3};
-    /// assert_eq!(Transform::translation(Vec3::X).transform_vector(Vec3::Y), Vec3::Y);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn transform_vector(&self, v: Vector<T, Src>) -> Vector<T, Dst> {
-        self.m.transform_vector(v).with_space()
-    }
-
     /// Applies the transform to a normal: by the transpose of the inverse's linear part, so
     /// the normal stays perpendicular to transformed tangents. The result is not renormalised.
     ///
@@ -541,61 +504,6 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         let i = self.inv.m;
         let col = |j: usize| i[j][0] * n.x + i[j][1] * n.y + i[j][2] * n.z;
         Normal::new(col(0), col(1), col(2))
-    }
-
-    /// Transforms a slice of points given as `[x, y, z]` into `dst`, and returns how many were
-    /// written (the shorter of the two lengths).
-    ///
-    /// The batch path, with the arithmetic of [`transform_point`](Self::transform_point) (so
-    /// the same bits) and no allocation. For `f32` on x86-64 it runs eight points at a time
-    /// with AVX2 or AVX when the CPU has them (detected at run time) and four with SSE2
-    /// otherwise; no FMA, which would round differently. With the `rayon` feature,
-    /// `par_transform_points` splits it across threads.
-    ///
-    /// ```
-    /// use frames3d::{Transform, Vec3};
-    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
-    /// let src = [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]];
-    /// let mut dst = [[0.0; 3]; 2];
-    /// assert_eq!(t.transform_points(&src, &mut dst), 2);
-    /// assert_eq!(dst, [[1.0, 2.0, 3.0], [2.0, 3.0, 4.0]]);
-    /// ```
-    #[inline]
-    pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
-        let n = src.len().min(dst.len());
-        T::mat4_affine_points(&self.m.m, &src[..n], &mut dst[..n]);
-        n
-    }
-
-    /// Transforms a slice of points into `dst`, as [`transform_points`](Self::transform_points)
-    /// does for `[x, y, z]` arrays (the same kernel and bits), and returns how many were
-    /// written. The spaces are checked: `src` in `Src`, `dst` in `Dst`.
-    ///
-    /// ```
-    /// use frames3d::{Point3, Transform, Vec3};
-    /// let t = Transform::translation(Vec3::new(1.0, 2.0, 3.0));
-    /// let src = [Point3::ORIGIN, Point3::new(1.0, 1.0, 1.0)];
-    /// let mut dst = [Point3::ORIGIN; 2];
-    /// assert_eq!(t.transform_point_slice(&src, &mut dst), 2);
-    /// assert_eq!(dst, [Point3::new(1.0, 2.0, 3.0), Point3::new(2.0, 3.0, 4.0)]);
-    /// ```
-    #[inline]
-    pub fn transform_point_slice(&self, src: &[Point<T, Src>], dst: &mut [Point<T, Dst>]) -> usize {
-        self.transform_points(Point::as_arrays(src), Point::as_arrays_mut(dst))
-    }
-
-    /// Transforms points given as `[x, y, z]` in place; see
-    /// [`transform_points`](Self::transform_points).
-    ///
-    /// ```
-    /// use frames3d::Transform;
-    /// let mut pts = [[1.0, 0.0, 0.0]];
-    /// Transform::try_uniform_scaling(2.0).unwrap().transform_points_in_place(&mut pts);
-    /// assert_eq!(pts, [[2.0, 0.0, 0.0]]);
-    /// ```
-    #[inline]
-    pub fn transform_points_in_place(&self, points: &mut [[T; 3]]) {
-        T::mat4_affine_points_in_place(&self.m.m, points);
     }
 
     /// [`transform_points`](Self::transform_points) split across rayon's threads, in chunks
@@ -721,6 +629,8 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         self.m.is_finite() && self.inv.is_finite()
     }
 }
+
+crate::apply::impl_apply!(Transform, "Transform");
 
 /// Points per rayon task: 192 KiB of `f32` input, enough to dwarf the cost of a task.
 #[cfg(feature = "rayon")]
