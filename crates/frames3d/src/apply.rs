@@ -66,9 +66,7 @@ macro_rules! impl_apply {
             /// ```
             #[inline]
             pub fn transform_points(&self, src: &[[T; 3]], dst: &mut [[T; 3]]) -> usize {
-                let n = src.len().min(dst.len());
-                T::mat4_affine_points(&self.m.m, &src[..n], &mut dst[..n]);
-                n
+                self.m.transform_points(src, dst)
             }
 
             /// Maps a slice of points into `dst`, as [`transform_points`](Self::transform_points)
