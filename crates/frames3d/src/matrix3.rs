@@ -274,8 +274,10 @@ impl<T: Real> Matrix3<T> {
     /// - [`Error::Singular`] when the matrix is singular to working precision: with its rows,
     ///   then its columns, scaled by powers of two so that the largest magnitude in each is in
     ///   `[1, 2)` (LAPACK's `xGEEQU`; exact scalings), the scaled matrix `B` has a zero pivot
-    ///   or `‖B‖₁‖B⁻¹‖₁ ≥ 1/(128·ε)` (LAPACK's `RCOND < ε` test). The verdict depends neither
-    ///   on the matrix's scale nor on how its rows and columns are scaled;
+    ///   or `‖B‖₁‖B⁻¹‖₁ ≥ 1/(128·ε)` (LAPACK's `RCOND < ε` test), and so has the matrix as
+    ///   given (equilibration can raise the condition number; `κ₁ ≤ N·κ` keeps the guarantee's
+    ///   matrices clear of this). The verdict depends neither on the matrix's scale nor on how
+    ///   its rows and columns are scaled;
     /// - [`Error::NonFinite`] for infinite or NaN elements, [`Error::Overflow`] for an inverse
     ///   beyond the range of `T`.
     ///

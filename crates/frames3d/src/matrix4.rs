@@ -395,7 +395,7 @@ impl<T: Real> Matrix4<T> {
     /// for a condition number `κ` below `1/(512·ε)` and a representable inverse, `Ok` within
     /// `16·κ·ε` of the exact inverse (relative, Frobenius norm) at every scale; `Singular`
     /// when the equilibrated matrix has `‖B‖₁‖B⁻¹‖₁ ≥ 1/(128·ε)` (so an affine matrix
-    /// `[10¹⁵ I, d; 0 1]` inverts); `NonFinite`; `Overflow`.
+    /// `[10¹⁵ I, d; 0 1]` inverts) and the matrix as given does too; `NonFinite`; `Overflow`.
     ///
     /// For affine maps whose factors are known, [`Affine`](crate::Affine) carries an exact
     /// inverse instead.

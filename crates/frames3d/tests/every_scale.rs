@@ -436,6 +436,32 @@ fn nearly_equal_rows_with_subnormals_are_singular() {
     assert_eq!(Mat4::from_cols_array(&a).try_inverse(), Err(Error::Singular));
 }
 
+/// From CI (`inverses_within_the_stated_bound_at_every_condition`): a 4×4 `f32` matrix with
+/// `κ₂ ≈ 1.6·10⁴` (below `1/(512ε)`) and `κ₁ ≈ 4.6·10⁴` was `Err(Singular)`: equilibrating its
+/// rows and columns raised `κ₁` past `1/(128ε)`. The test now passes where either the
+/// equilibrated matrix or the matrix as given is regular.
+#[test]
+fn equilibration_that_raises_the_condition_is_not_singular() {
+    let rows: [[f32; 4]; 4] = [
+        [-0.087_508_19, 0.349_070_58, -0.002_496_830_7, 0.108_559_48],
+        [-0.465_408_53, 0.493_302_67, -0.186_641_45, -0.200_379_95],
+        [0.131_371_9, -0.504_474_5, 0.002_266_592_6, -0.148_845_37],
+        [-0.197_197_38, -0.495_716_36, -0.176_243_96, -0.481_040_54],
+    ];
+    let a = na::Matrix4::from_fn(|i, j| f64::from(rows[i][j]));
+    let exact = a.try_inverse().unwrap();
+    let kappa = a.norm() * exact.norm();
+    assert!(kappa < 1.0 / (512.0 * f64::from(f32::EPSILON)) * 2.0, "{kappa:e}");
+    for e in [-100, -7, 0, 9, 120] {
+        let s = 2f32.powi(e);
+        let inv = Mat4::from_rows(rows.map(|r| r.map(|v| v * s))).try_inverse();
+        let inv = inv.unwrap_or_else(|err| panic!("2^{e}: {err:?}"));
+        let got: Vec<f64> = inv.to_cols_array().iter().map(|&v| f64::from(v)).collect();
+        let err = rel_error(&got, exact.as_slice(), e);
+        assert!(err < K * kappa * f64::from(f32::EPSILON), "2^{e}: {err:e}");
+    }
+}
+
 /// `slerp` and `nlerp` are total: zero quaternions give the identity, inputs of any finite
 /// length give what their unit versions give, an extreme `t` gives a unit quaternion, and a
 /// non-finite input gives NaN (never from finite input).

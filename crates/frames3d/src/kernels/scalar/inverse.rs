@@ -149,36 +149,35 @@ fn mat3_inverse_fast<F: Float>(m: &[[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
     mat3_inverse_common(adj, det, m)
 }
 
-/// A matrix with its rows, then its columns, scaled by powers of two so that the largest
-/// magnitude in each lies in `[1, 2)` (LAPACK's `xGEEQU`, with exact scalings): `B = R A C`.
-///
-/// [`regular_inverse`] works on `B`, whose elimination neither over- nor underflows and whose
-/// condition number judges `A` independently of how its rows and columns are scaled. Then
-/// `A⁻¹ = C B⁻¹ R`, right wherever it is representable.
-pub(crate) struct Equilibrated<F, const N: usize> {
+/// A matrix scaled by powers of two, in `f64`: `B = R A C` with `R = diag(2^−row[i])`,
+/// `C = diag(2^−col[j])`, so that `A⁻¹ = C B⁻¹ R`. The scalings are exact (an `f32` matrix's
+/// exponents, within ±300, fit `f64`), so `B`'s elimination neither over- nor underflows and
+/// `C B⁻¹ R` is right wherever it is representable.
+pub(crate) struct Scaled<const N: usize> {
     /// `B`, column-major.
-    pub(crate) m: [[F; N]; N],
-    /// `R = diag(2^−row[i])`, `C = diag(2^−col[j])`.
+    m: [[f64; N]; N],
     row: [i32; N],
     col: [i32; N],
 }
 
-impl<F: Float, const N: usize> Equilibrated<F, N> {
-    /// `B` for `A`; non-finite input is [`Error::NonFinite`], a zero row or column
+impl<const N: usize> Scaled<N> {
+    /// Rows, then columns, scaled so that the largest magnitude in each lies in `[1, 2)`
+    /// (LAPACK's `xGEEQU`), whose condition number judges `A` independently of how its rows
+    /// and columns are scaled. Non-finite input is [`Error::NonFinite`], a zero row or column
     /// [`Error::Singular`].
-    pub(crate) fn new(a: &[[F; N]; N]) -> Result<Self, Error> {
+    pub(crate) fn equilibrated<F: Float>(a: &[[F; N]; N]) -> Result<Self, Error> {
         if !all_finite(a.as_flattened()) {
             return Err(Error::NonFinite);
         }
+        let mut m = a.map(|c| c.map(F::to_f64));
         let mut row = [0; N];
         for (i, r) in row.iter_mut().enumerate() {
-            let max = largest(a.iter().map(|c| c[i]));
-            if max == F::ZERO {
+            let max = largest(m.iter().map(|c| c[i]));
+            if max == 0.0 {
                 return Err(Error::Singular);
             }
             *r = exponent(max);
         }
-        let mut m = *a;
         for c in &mut m {
             for (v, &k) in c.iter_mut().zip(&row) {
                 *v = times_pow2(*v, -k);
@@ -187,7 +186,7 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         let mut col = [0; N];
         for (c, l) in m.iter_mut().zip(&mut col) {
             let max = largest(c.iter().copied());
-            if max == F::ZERO {
+            if max == 0.0 {
                 return Err(Error::Singular);
             }
             *l = exponent(max);
@@ -198,11 +197,27 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
         Ok(Self { m, row, col })
     }
 
-    /// `A⁻¹ = C B⁻¹ R` from `B⁻¹` in `f64`, rounded once to `F` (after the exact scaling, so a
+    /// `A` itself at one scale, its largest magnitude in `[1, 2)`: the same condition number
+    /// as `A`. For a finite, non-zero `a`.
+    fn uniform<F: Float>(a: &[[F; N]; N]) -> Self {
+        let k = exponent(largest(a.iter().flatten().map(|v| v.to_f64())));
+        Self { m: a.map(|c| c.map(|v| times_pow2(v.to_f64(), -k))), row: [k; N], col: [0; N] }
+    }
+
+    /// `A⁻¹`, or `None` when `B` is singular to working precision: a zero pivot, or
+    /// `κ₁(B) = ‖B‖₁‖B⁻¹‖₁ ≥ 1/(SINGULAR·ε)` (a NaN or infinite `κ₁` too).
+    fn inverse<F: Float>(&self) -> Option<Result<[[F; N]; N], Error>> {
+        let x = eliminate(&self.m)?;
+        let kappa = norm1(&self.m) * norm1(&x);
+        let regular =
+            (kappa * F::EPSILON.to_f64() * SINGULAR).partial_cmp(&1.0) == Some(core::cmp::Ordering::Less);
+        regular.then(|| self.inverse_from(x))
+    }
+
+    /// `A⁻¹ = C B⁻¹ R` from `B⁻¹`, rounded once to `F` (after the exact scaling, so a
     /// subnormal element of an `f32` inverse is rounded correctly), or [`Error::Overflow`]
-    /// where that is not finite. The exponents of an `f32` matrix's scalings are within ±300,
-    /// which `f64` holds.
-    fn inverse_from(&self, b_inv: [[f64; N]; N]) -> Result<[[F; N]; N], Error> {
+    /// where that is not finite.
+    fn inverse_from<F: Float>(&self, b_inv: [[f64; N]; N]) -> Result<[[F; N]; N], Error> {
         // Element (i, j) of C B⁻¹ R is 2^−col[i] · B⁻¹(i, j) · 2^−row[j]; column j is b_inv[j].
         let mut inv = [[F::ZERO; N]; N];
         for (j, (c, x)) in inv.iter_mut().zip(&b_inv).enumerate() {
@@ -214,31 +229,28 @@ impl<F: Float, const N: usize> Equilibrated<F, N> {
     }
 }
 
-/// Matrices whose equilibrated condition number `κ₁(B) = ‖B‖₁‖B⁻¹‖₁` reaches `1/(SINGULAR·ε)`
-/// are singular to working precision. The margin to the accepted `κ₁(B) < 1/(2·SINGULAR·ε)`
-/// covers the error of the computed `‖B⁻¹‖₁`; the threshold lies far below what rounding
-/// leaves of an exactly singular matrix (pivots of a few `ε`, so `κ₁ ≳ 1/(8ε)`).
+/// Matrices whose condition number `κ₁ = ‖·‖₁‖·⁻¹‖₁` reaches `1/(SINGULAR·ε)` both
+/// equilibrated and as given are singular to working precision. Since `κ₁ ≤ N·κ_F`, every
+/// matrix with `κ_F < 1/(4·SINGULAR·ε)` (the inverses' guarantee) passes; the threshold lies
+/// far below what rounding leaves of an exactly singular matrix (pivots of a few `ε`, so
+/// `κ₁ ≳ 1/(8ε)`).
 pub(crate) const SINGULAR: f64 = 128.0;
 
 /// The inverse of any finite matrix the common case did not take: singular to working
-/// precision ([`Error::Singular`]) when the equilibrated matrix `B` ([`Equilibrated`]) has a
-/// zero pivot or `κ₁(B) ≥ 1/(SINGULAR·ε)` (LAPACK's test `RCOND < ε` of `xGECON`, here with
-/// the 1-norm of the computed inverse itself rather than an estimate of it); else
-/// `C B⁻¹ R`, with `B⁻¹` by Gaussian elimination with partial pivoting in `f64` (so an `f32`
-/// matrix's inverse is computed with 29 bits to spare), or [`Error::Overflow`] where that is
-/// beyond the type's range. Non-finite input is [`Error::NonFinite`].
+/// precision ([`Error::Singular`]) when the equilibrated matrix `B` ([`Scaled::equilibrated`])
+/// has a zero pivot or `κ₁(B) ≥ 1/(SINGULAR·ε)` (LAPACK's test `RCOND < ε` of `xGECON`, here
+/// with the 1-norm of the computed inverse itself rather than an estimate of it), and the
+/// matrix as given fails the same test: equilibration usually lowers the condition number
+/// but can raise it (a 4×4 with `κ₂ ≈ 1.6·10⁴` and `κ₁ ≈ 4.6·10⁴` passed the test only
+/// unscaled). Else `C B⁻¹ R`, with `B⁻¹` by Gaussian elimination with partial pivoting in
+/// `f64` (so an `f32` matrix's inverse is computed with 29 bits to spare), or
+/// [`Error::Overflow`] where that is beyond the type's range. Non-finite input is
+/// [`Error::NonFinite`].
 #[cold]
 #[inline(never)]
 pub(crate) fn regular_inverse<F: Float, const N: usize>(a: &[[F; N]; N]) -> Result<[[F; N]; N], Error> {
-    let e = Equilibrated::new(a)?;
-    let b = e.m.map(|c| c.map(F::to_f64));
-    let x = eliminate(&b).ok_or(Error::Singular)?;
-    let kappa = norm1(&b) * norm1(&x);
-    // A NaN or infinite κ (an inverse beyond f64) must count as singular too.
-    if (kappa * F::EPSILON.to_f64() * SINGULAR).partial_cmp(&1.0) != Some(core::cmp::Ordering::Less) {
-        return Err(Error::Singular);
-    }
-    e.inverse_from(x)
+    let e = Scaled::equilibrated(a)?;
+    e.inverse().or_else(|| Scaled::uniform(a).inverse()).unwrap_or(Err(Error::Singular))
 }
 
 /// The 1-norm (the largest column sum of magnitudes) of a column-major matrix.
