@@ -1,0 +1,823 @@
+//! The frame graph: named frames in a forest, each edge a static or a time-stamped transform,
+//! and lookups between any two frames through their lowest common ancestor.
+
+use std::collections::HashMap;
+use std::sync::{PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
+
+use frames3d::DTransform;
+
+use crate::GraphError;
+use crate::history::{History, TimeError};
+use crate::names::closest;
+
+/// tf2's default: how many seconds of stamped transforms each edge keeps.
+pub const DEFAULT_CACHE_DURATION: f64 = 10.0;
+
+/// Named coordinate frames, each with at most one parent, joined by transforms; lookups of the
+/// transform between any two frames of a tree, now or at a time.
+///
+/// **The convention.** An edge `parent → child` holds the transform `T` that maps coordinates
+/// in the child's frame to coordinates in the parent's: in the lecture's terms, the child's
+/// frame expressed in the parent's (its columns are the child's axes and origin in parent
+/// coordinates), so a point `p` of the child is `T p` in the parent. `lookup(target, source)`
+/// returns the transform that maps coordinates in `source` to coordinates in `target` (tf2's
+/// `lookupTransform(target, source)`), and `lookup(parent, child)` is the edge itself.
+///
+/// **Time.** An edge is static ([`set_transform`](Self::set_transform)) or holds a history of
+/// stamped transforms ([`set_transform_at`](Self::set_transform_at), times in seconds), at
+/// most [`cache_duration`](Self::cache_duration) behind its newest stamp. [`lookup_at`](Self::lookup_at)
+/// evaluates each stamped edge at the time asked for, interpolating between the two stamps
+/// around it (translation linearly, rotation by slerp; both must be rigid) and never
+/// extrapolating; [`lookup`](Self::lookup) takes the latest time at which every stamped edge on
+/// the path has data, as tf2 does for time 0.
+///
+/// **Threads.** Every method takes `&self`: share the graph as an `Arc<FrameGraph>`. Readers
+/// never block one another; a new stamp on an existing stamped edge blocks only the readers of
+/// that edge, for the time of the insertion; a change of the graph's shape (a new frame or
+/// edge, a static transform, a removal) waits for the readers in progress and blocks the
+/// others while it lasts.
+///
+/// ```
+/// use frames3d::{DPoint3, DTransform, DVec3};
+/// use frames3d_graph::FrameGraph;
+///
+/// let g = FrameGraph::new();
+/// // The robot's base stands at (1, 0, 0) in the world; the camera 0.5 above the base.
+/// g.set_transform("world", "base", DTransform::translation(DVec3::new(1.0, 0.0, 0.0))).unwrap();
+/// g.set_transform("base", "camera", DTransform::translation(DVec3::new(0.0, 0.0, 0.5))).unwrap();
+/// // The camera's origin, in world coordinates:
+/// let t = g.lookup("world", "camera").unwrap();
+/// assert_eq!(t * DPoint3::ORIGIN, DPoint3::new(1.0, 0.0, 0.5));
+/// // and the world's origin in camera coordinates, through the exact inverse:
+/// assert_eq!(g.lookup("camera", "world").unwrap() * DPoint3::ORIGIN, DPoint3::new(-1.0, 0.0, -0.5));
+/// ```
+pub struct FrameGraph {
+    tree: RwLock<Tree>,
+    cache_duration: f64,
+}
+
+/// What an edge holds.
+enum Edge {
+    Static(DTransform),
+    Stamped(RwLock<History>),
+}
+
+struct Node {
+    name: String,
+    /// The parent and the edge to it.
+    parent: Option<(usize, Edge)>,
+    /// The number of edges up to the root.
+    depth: usize,
+    children: Vec<usize>,
+}
+
+/// The frames, by index; removed frames leave a `None` that a new frame reuses.
+#[derive(Default)]
+struct Tree {
+    ids: HashMap<String, usize>,
+    nodes: Vec<Option<Node>>,
+    free: Vec<usize>,
+}
+
+/// An edge as [`FrameGraph::edges`] lists it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EdgeInfo {
+    /// The parent frame.
+    pub parent: String,
+    /// The child frame.
+    pub child: String,
+    /// Static, or the stamps kept.
+    pub kind: EdgeKind,
+}
+
+/// Whether an edge is static or stamped.
+#[derive(Clone, Debug, PartialEq)]
+// A listing holds one per edge; boxing the static transform would cost an allocation each.
+#[allow(clippy::large_enum_variant)]
+pub enum EdgeKind {
+    /// One transform for all times.
+    Static(DTransform),
+    /// Stamped transforms, oldest first: `(time, transform)`.
+    Stamped(Vec<(f64, DTransform)>),
+}
+
+fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
+    // The graph is never left half-changed by a panic (none of its code panics), so a poisoned
+    // lock still holds a whole graph.
+    l.read().unwrap_or_else(PoisonError::into_inner)
+}
+
+fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
+    l.write().unwrap_or_else(PoisonError::into_inner)
+}
+
+fn check_transform(t: &DTransform) -> Result<(), GraphError> {
+    if t.is_finite() { Ok(()) } else { Err(GraphError::NonFinite { what: "a transform" }) }
+}
+
+fn check_time(time: f64) -> Result<(), GraphError> {
+    if time.is_finite() { Ok(()) } else { Err(GraphError::NonFinite { what: "a time" }) }
+}
+
+fn check_name(name: &str) -> Result<(), GraphError> {
+    if name.is_empty() { Err(GraphError::EmptyName) } else { Ok(()) }
+}
+
+impl Default for FrameGraph {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl core::fmt::Debug for FrameGraph {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("FrameGraph")
+            .field("frames", &self.len())
+            .field("cache_duration", &self.cache_duration)
+            .finish()
+    }
+}
+
+impl Tree {
+    fn node(&self, id: usize) -> &Node {
+        // Every id in `ids` and every parent or child index names a live node.
+        self.nodes[id].as_ref().unwrap_or_else(|| unreachable!("a live frame index"))
+    }
+
+    fn node_mut(&mut self, id: usize) -> &mut Node {
+        self.nodes[id].as_mut().unwrap_or_else(|| unreachable!("a live frame index"))
+    }
+
+    fn id(&self, name: &str) -> Result<usize, GraphError> {
+        self.ids.get(name).copied().ok_or_else(|| GraphError::UnknownFrame {
+            name: name.to_owned(),
+            closest: closest(name, self.ids.keys().map(String::as_str)),
+        })
+    }
+
+    fn name(&self, id: usize) -> &str {
+        &self.node(id).name
+    }
+
+    fn parent(&self, id: usize) -> Option<usize> {
+        self.node(id).parent.as_ref().map(|(p, _)| *p)
+    }
+
+    fn root(&self, mut id: usize) -> usize {
+        while let Some(p) = self.parent(id) {
+            id = p;
+        }
+        id
+    }
+
+    fn get_or_add(&mut self, name: &str) -> usize {
+        if let Some(&id) = self.ids.get(name) {
+            return id;
+        }
+        let node = Node { name: name.to_owned(), parent: None, depth: 0, children: Vec::new() };
+        let id = match self.free.pop() {
+            Some(id) => {
+                self.nodes[id] = Some(node);
+                id
+            }
+            None => {
+                self.nodes.push(Some(node));
+                self.nodes.len() - 1
+            }
+        };
+        self.ids.insert(name.to_owned(), id);
+        id
+    }
+
+    /// Checks that `parent → child` may be added (or replaced): not the same frame, no second
+    /// parent, no cycle.
+    fn check_edge(&self, parent: &str, child: &str) -> Result<(), GraphError> {
+        let cycle = || GraphError::Cycle { parent: parent.to_owned(), child: child.to_owned() };
+        if parent == child {
+            return Err(cycle());
+        }
+        let Some(&c) = self.ids.get(child) else {
+            return Ok(());
+        };
+        let p = self.ids.get(parent).copied();
+        match self.parent(c) {
+            Some(existing) if Some(existing) == p => return Ok(()),
+            Some(existing) => {
+                return Err(GraphError::SecondParent {
+                    child: child.to_owned(),
+                    parent: self.name(existing).to_owned(),
+                    requested: parent.to_owned(),
+                });
+            }
+            None => {}
+        }
+        // A cycle exactly when the child is an ancestor of the parent.
+        let mut a = p;
+        while let Some(id) = a {
+            if id == c {
+                return Err(cycle());
+            }
+            a = self.parent(id);
+        }
+        Ok(())
+    }
+
+    /// Sets the edge `parent → child`, after [`check_edge`](Self::check_edge) passed.
+    fn set_edge(&mut self, parent: &str, child: &str, edge: Edge) {
+        let p = self.get_or_add(parent);
+        let c = self.get_or_add(child);
+        let attached = self.parent(c) == Some(p);
+        self.node_mut(c).parent = Some((p, edge));
+        if !attached {
+            self.node_mut(p).children.push(c);
+            self.set_depths(c, self.node(p).depth + 1);
+        }
+    }
+
+    /// Sets the depth of `id` and its subtree.
+    fn set_depths(&mut self, id: usize, depth: usize) {
+        let mut stack = vec![(id, depth)];
+        while let Some((id, depth)) = stack.pop() {
+            let node = self.node_mut(id);
+            node.depth = depth;
+            stack.extend(node.children.iter().map(|&c| (c, depth + 1)));
+        }
+    }
+
+    /// Detaches `child` from its parent; it becomes a root.
+    fn detach(&mut self, child: usize) {
+        if let Some((p, _)) = self.node_mut(child).parent.take() {
+            self.node_mut(p).children.retain(|&c| c != child);
+            self.set_depths(child, 0);
+        }
+    }
+
+    /// The two halves of the path from `source` to `target`: the frames from each up to (not
+    /// including) their lowest common ancestor.
+    fn path(&self, target: usize, source: usize) -> Result<(Vec<usize>, Vec<usize>), GraphError> {
+        let (mut a, mut b) = (target, source);
+        let (mut up_target, mut up_source) = (Vec::new(), Vec::new());
+        while self.node(a).depth > self.node(b).depth {
+            up_target.push(a);
+            a = self.parent(a).unwrap_or_else(|| unreachable!("depth > 0 has a parent"));
+        }
+        while self.node(b).depth > self.node(a).depth {
+            up_source.push(b);
+            b = self.parent(b).unwrap_or_else(|| unreachable!("depth > 0 has a parent"));
+        }
+        while a != b {
+            match (self.parent(a), self.parent(b)) {
+                (Some(pa), Some(pb)) => {
+                    up_target.push(a);
+                    up_source.push(b);
+                    a = pa;
+                    b = pb;
+                }
+                _ => {
+                    return Err(GraphError::DifferentTrees {
+                        target: self.name(target).to_owned(),
+                        target_root: self.name(self.root(target)).to_owned(),
+                        source: self.name(source).to_owned(),
+                        source_root: self.name(self.root(source)).to_owned(),
+                    });
+                }
+            }
+        }
+        Ok((up_target, up_source))
+    }
+
+    /// The edge from `id` to its parent, and the parent.
+    fn edge(&self, id: usize) -> (usize, &Edge) {
+        let (p, e) =
+            self.node(id).parent.as_ref().unwrap_or_else(|| unreachable!("a frame on a path has a parent"));
+        (*p, e)
+    }
+
+    /// The transform of the edge above `id` at `time` (`None`: the static ones only).
+    fn edge_at(&self, id: usize, time: Option<f64>) -> Result<DTransform, GraphError> {
+        let (p, edge) = self.edge(id);
+        match edge {
+            Edge::Static(t) => Ok(*t),
+            Edge::Stamped(h) => {
+                let h = read(h);
+                let time = match time {
+                    Some(t) => t,
+                    None => h.range().map_or(f64::NAN, |(_, latest)| latest),
+                };
+                h.at(time).map_err(|e| self.time_error(p, id, time, e))
+            }
+        }
+    }
+
+    fn time_error(&self, parent: usize, child: usize, time: f64, e: TimeError) -> GraphError {
+        let (parent, child) = (self.name(parent).to_owned(), self.name(child).to_owned());
+        match e {
+            TimeError::OutOfRange { earliest, latest } => {
+                GraphError::TimeOutOfRange { parent, child, time, earliest, latest }
+            }
+            TimeError::NotRigid => GraphError::NotRigid { parent, child, time },
+        }
+    }
+
+    /// The latest time at which every stamped edge on the path has data (`None` if none is
+    /// stamped).
+    fn latest_common_time(
+        &self,
+        path: &[usize],
+        target: usize,
+        source: usize,
+    ) -> Result<Option<f64>, GraphError> {
+        let mut window: Option<(f64, f64)> = None;
+        for &id in path {
+            if let (_, Edge::Stamped(h)) = self.edge(id)
+                && let Some((earliest, latest)) = read(h).range()
+            {
+                window = Some(match window {
+                    None => (earliest, latest),
+                    Some((lo, hi)) => (lo.max(earliest), hi.min(latest)),
+                });
+            }
+        }
+        match window {
+            Some((lo, hi)) if lo > hi => Err(GraphError::NoCommonTime {
+                target: self.name(target).to_owned(),
+                source: self.name(source).to_owned(),
+            }),
+            w => Ok(w.map(|(_, hi)| hi)),
+        }
+    }
+
+    /// `lookup_at` on the locked tree; `time` `None` for the latest common time.
+    fn lookup(&self, target: &str, source: &str, time: Option<f64>) -> Result<DTransform, GraphError> {
+        let (t, s) = (self.id(target)?, self.id(source)?);
+        let (up_target, up_source) = self.path(t, s)?;
+        let time = match time {
+            Some(time) => Some(time),
+            None => {
+                let all: Vec<usize> = up_target.iter().chain(&up_source).copied().collect();
+                self.latest_common_time(&all, t, s)?
+            }
+        };
+        // ancestor ← source and ancestor ← target, each composed upwards.
+        let compose = |up: &[usize]| -> Result<Option<DTransform>, GraphError> {
+            let mut acc: Option<DTransform> = None;
+            for &id in up {
+                let e = self.edge_at(id, time)?;
+                acc = Some(match acc {
+                    None => e,
+                    Some(a) => e * a,
+                });
+            }
+            Ok(acc)
+        };
+        let from_source = compose(&up_source)?;
+        let from_target = compose(&up_target)?;
+        Ok(match (from_target, from_source) {
+            (None, None) => DTransform::IDENTITY,
+            (None, Some(s)) => s,
+            (Some(t), None) => t.inverse(),
+            (Some(t), Some(s)) => t.inverse() * s,
+        })
+    }
+}
+
+impl FrameGraph {
+    /// An empty graph whose stamped edges keep [`DEFAULT_CACHE_DURATION`] seconds.
+    ///
+    /// ```
+    /// assert!(frames3d_graph::FrameGraph::new().is_empty());
+    /// ```
+    #[must_use]
+    pub fn new() -> Self {
+        Self { tree: RwLock::new(Tree::default()), cache_duration: DEFAULT_CACHE_DURATION }
+    }
+
+    /// An empty graph whose stamped edges keep `seconds` (finite and positive, else
+    /// [`GraphError::NonFinite`]).
+    ///
+    /// ```
+    /// use frames3d_graph::FrameGraph;
+    /// assert_eq!(FrameGraph::with_cache_duration(2.5).unwrap().cache_duration(), 2.5);
+    /// assert!(FrameGraph::with_cache_duration(0.0).is_err());
+    /// ```
+    pub fn with_cache_duration(seconds: f64) -> Result<Self, GraphError> {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return Err(GraphError::NonFinite { what: "a cache duration (positive)" });
+        }
+        Ok(Self { tree: RwLock::new(Tree::default()), cache_duration: seconds })
+    }
+
+    /// How many seconds of stamps each edge keeps behind its newest.
+    ///
+    /// ```
+    /// assert_eq!(frames3d_graph::FrameGraph::new().cache_duration(), 10.0);
+    /// ```
+    #[must_use]
+    pub fn cache_duration(&self) -> f64 {
+        self.cache_duration
+    }
+
+    /// Adds a frame with no parent (a root); true if it is new, false if it was there.
+    ///
+    /// ```
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// assert_eq!(g.add_frame("world"), Ok(true));
+    /// assert_eq!(g.add_frame("world"), Ok(false));
+    /// ```
+    pub fn add_frame(&self, name: &str) -> Result<bool, GraphError> {
+        check_name(name)?;
+        let mut tree = write(&self.tree);
+        let new = !tree.ids.contains_key(name);
+        tree.get_or_add(name);
+        Ok(new)
+    }
+
+    /// Sets the static transform of the edge `parent → child` (mapping child coordinates to
+    /// parent coordinates), adding the frames and the edge where they are new and replacing
+    /// the edge's transform or history where it exists.
+    ///
+    /// Errors, with the graph unchanged: [`GraphError::SecondParent`] when the child has
+    /// another parent, [`GraphError::Cycle`] when the parent is the child or one of its
+    /// descendants, [`GraphError::NonFinite`], [`GraphError::EmptyName`].
+    ///
+    /// ```
+    /// use frames3d::{DTransform, DVec3};
+    /// use frames3d_graph::{FrameGraph, GraphError};
+    /// let g = FrameGraph::new();
+    /// let t = DTransform::translation(DVec3::new(0.0, 0.0, 1.0));
+    /// g.set_transform("a", "b", t).unwrap();
+    /// assert!(matches!(g.set_transform("b", "a", t), Err(GraphError::Cycle { .. })));
+    /// assert!(matches!(g.set_transform("c", "b", t), Err(GraphError::SecondParent { .. })));
+    /// assert!(!g.contains("c"));
+    /// ```
+    pub fn set_transform(&self, parent: &str, child: &str, transform: DTransform) -> Result<(), GraphError> {
+        check_name(parent)?;
+        check_name(child)?;
+        check_transform(&transform)?;
+        let mut tree = write(&self.tree);
+        tree.check_edge(parent, child)?;
+        tree.set_edge(parent, child, Edge::Static(transform));
+        Ok(())
+    }
+
+    /// Adds the transform of `parent → child` at `time` (seconds) to the edge's history,
+    /// adding the frames and the edge where they are new; a static edge becomes stamped. A
+    /// stamp at the same time is replaced; stamps more than
+    /// [`cache_duration`](Self::cache_duration) older than the newest are dropped.
+    ///
+    /// Errors, with the graph unchanged: those of [`set_transform`](Self::set_transform),
+    /// [`GraphError::NonFinite`] for the time, and [`GraphError::TimeOutOfRange`] for a time
+    /// older than the window kept.
+    ///
+    /// ```
+    /// use frames3d::{DPoint3, DTransform, DVec3};
+    /// use frames3d_graph::FrameGraph;
+    /// let g = FrameGraph::new();
+    /// for (t, x) in [(0.0, 0.0), (1.0, 2.0)] {
+    ///     g.set_transform_at("world", "robot", DTransform::translation(DVec3::new(x, 0.0, 0.0)), t).unwrap();
+    /// }
+    /// let halfway = g.lookup_at("world", "robot", 0.25).unwrap();
+    /// assert_eq!(halfway * DPoint3::ORIGIN, DPoint3::new(0.5, 0.0, 0.0));
+    /// ```
+    pub fn set_transform_at(
+        &self,
+        parent: &str,
+        child: &str,
+        transform: DTransform,
+        time: f64,
+    ) -> Result<(), GraphError> {
+        check_name(parent)?;
+        check_name(child)?;
+        check_transform(&transform)?;
+        check_time(time)?;
+        // The frequent case, a new stamp on a stamped edge: the shape stays, readers go on.
+        {
+            let tree = read(&self.tree);
+            if let (Some(&p), Some(&c)) = (tree.ids.get(parent), tree.ids.get(child))
+                && let Some((existing, Edge::Stamped(h))) = &tree.node(c).parent
+                && *existing == p
+            {
+                return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
+            }
+        }
+        let mut tree = write(&self.tree);
+        tree.check_edge(parent, child)?;
+        // Re-check under the write lock: another writer may have made the edge stamped.
+        if let (Some(&p), Some(&c)) = (tree.ids.get(parent), tree.ids.get(child))
+            && let Some((existing, Edge::Stamped(h))) = &tree.node(c).parent
+            && *existing == p
+        {
+            return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
+        }
+        let mut h = History::new(self.cache_duration);
+        // An empty history takes any time.
+        let _ = h.insert(time, transform);
+        tree.set_edge(parent, child, Edge::Stamped(RwLock::new(h)));
+        Ok(())
+    }
+
+    /// The transform mapping coordinates in `source` to coordinates in `target`, composed
+    /// along the path through their lowest common ancestor (exact inverses on the way up from
+    /// the target); stamped edges at the latest time they all have data.
+    ///
+    /// Errors: [`GraphError::UnknownFrame`] (with the closest names),
+    /// [`GraphError::DifferentTrees`], [`GraphError::NoCommonTime`].
+    ///
+    /// ```
+    /// use frames3d::{DPoint3, DTransform, DVec3};
+    /// use frames3d_graph::FrameGraph;
+    /// let g = FrameGraph::new();
+    /// g.set_transform("world", "left", DTransform::translation(DVec3::new(-1.0, 0.0, 0.0))).unwrap();
+    /// g.set_transform("world", "right", DTransform::translation(DVec3::new(1.0, 0.0, 0.0))).unwrap();
+    /// // The right frame's origin seen from the left frame:
+    /// assert_eq!(g.lookup("left", "right").unwrap() * DPoint3::ORIGIN, DPoint3::new(2.0, 0.0, 0.0));
+    /// assert_eq!(g.lookup("left", "left").unwrap(), DTransform::IDENTITY);
+    /// ```
+    pub fn lookup(&self, target: &str, source: &str) -> Result<DTransform, GraphError> {
+        read(&self.tree).lookup(target, source, None)
+    }
+
+    /// [`lookup`](Self::lookup) with every stamped edge at `time` (seconds): a stamp's own
+    /// transform at its time, else the rigid interpolation of the two stamps around it; static
+    /// edges hold at every time.
+    ///
+    /// Errors: those of `lookup`, [`GraphError::TimeOutOfRange`] (how far before or after an
+    /// edge's history), [`GraphError::NotRigid`], [`GraphError::NonFinite`].
+    ///
+    /// ```
+    /// use frames3d::{DTransform, DVec3};
+    /// use frames3d_graph::{FrameGraph, GraphError};
+    /// let g = FrameGraph::new();
+    /// g.set_transform_at("map", "odom", DTransform::IDENTITY, 5.0).unwrap();
+    /// g.set_transform_at("map", "odom", DTransform::IDENTITY, 6.0).unwrap();
+    /// let e = g.lookup_at("map", "odom", 7.5).unwrap_err();
+    /// assert!(matches!(e, GraphError::TimeOutOfRange { .. }));
+    /// assert!(e.to_string().contains("1.5 s after the latest"));
+    /// ```
+    pub fn lookup_at(&self, target: &str, source: &str, time: f64) -> Result<DTransform, GraphError> {
+        check_time(time)?;
+        read(&self.tree).lookup(target, source, Some(time))
+    }
+
+    /// [`lookup`](Self::lookup) as a transform between typed spaces, where the frames' spaces
+    /// are known at compile time (see `frames3d::typed`).
+    ///
+    /// ```
+    /// use frames3d::{DTransform, DVec3, typed};
+    /// use frames3d_graph::FrameGraph;
+    /// struct World;
+    /// struct Camera;
+    /// let g = FrameGraph::new();
+    /// g.set_transform("world", "camera", DTransform::translation(DVec3::new(0.0, 1.0, 0.0))).unwrap();
+    /// let t: typed::DTransform<Camera, World> = g.lookup_typed("world", "camera").unwrap();
+    /// let p = t * typed::DPoint3::<Camera>::ORIGIN;
+    /// assert_eq!(p, typed::DPoint3::<World>::new(0.0, 1.0, 0.0));
+    /// ```
+    pub fn lookup_typed<Source, Target>(
+        &self,
+        target: &str,
+        source: &str,
+    ) -> Result<frames3d::typed::DTransform<Source, Target>, GraphError> {
+        Ok(self.lookup(target, source)?.with_spaces())
+    }
+
+    /// [`lookup_at`](Self::lookup_at) between typed spaces.
+    ///
+    /// ```
+    /// use frames3d::{DTransform, typed};
+    /// use frames3d_graph::FrameGraph;
+    /// struct A;
+    /// struct B;
+    /// let g = FrameGraph::new();
+    /// g.set_transform_at("a", "b", DTransform::rotation_z(0.5), 1.0).unwrap();
+    /// let t: typed::DTransform<B, A> = g.lookup_typed_at("a", "b", 1.0).unwrap();
+    /// assert_eq!(t.matrix(), DTransform::rotation_z(0.5).matrix());
+    /// ```
+    pub fn lookup_typed_at<Source, Target>(
+        &self,
+        target: &str,
+        source: &str,
+        time: f64,
+    ) -> Result<frames3d::typed::DTransform<Source, Target>, GraphError> {
+        Ok(self.lookup_at(target, source, time)?.with_spaces())
+    }
+
+    /// True if [`lookup`](Self::lookup) would answer.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// g.add_frame("c").unwrap();
+    /// assert!(g.can_lookup("b", "a") && !g.can_lookup("a", "c") && !g.can_lookup("a", "x"));
+    /// ```
+    #[must_use]
+    pub fn can_lookup(&self, target: &str, source: &str) -> bool {
+        self.lookup(target, source).is_ok()
+    }
+
+    /// True if [`lookup_at`](Self::lookup_at) would answer at `time`.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform_at("a", "b", DTransform::IDENTITY, 1.0).unwrap();
+    /// assert!(g.can_lookup_at("a", "b", 1.0) && !g.can_lookup_at("a", "b", 2.0));
+    /// ```
+    #[must_use]
+    pub fn can_lookup_at(&self, target: &str, source: &str, time: f64) -> bool {
+        self.lookup_at(target, source, time).is_ok()
+    }
+
+    /// Removes the edge `parent → child`; the child (with its subtree) becomes a root.
+    /// [`GraphError::NoEdge`] if there is no such edge, [`GraphError::UnknownFrame`].
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// g.remove_edge("a", "b").unwrap();
+    /// assert!(!g.can_lookup("a", "b") && g.contains("b"));
+    /// assert!(g.remove_edge("a", "b").is_err());
+    /// ```
+    pub fn remove_edge(&self, parent: &str, child: &str) -> Result<(), GraphError> {
+        let mut tree = write(&self.tree);
+        let (p, c) = (tree.id(parent)?, tree.id(child)?);
+        if tree.parent(c) != Some(p) {
+            return Err(GraphError::NoEdge { parent: parent.to_owned(), child: child.to_owned() });
+        }
+        tree.detach(c);
+        Ok(())
+    }
+
+    /// Removes a frame with its edges: the edge to its parent and those to its children, which
+    /// become roots. [`GraphError::UnknownFrame`] if there is none.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// g.set_transform("b", "c", DTransform::IDENTITY).unwrap();
+    /// g.remove_frame("b").unwrap();
+    /// assert_eq!(g.frames(), ["a", "c"]);
+    /// assert_eq!(g.parent("c"), Ok(None));
+    /// ```
+    pub fn remove_frame(&self, name: &str) -> Result<(), GraphError> {
+        let mut tree = write(&self.tree);
+        let id = tree.id(name)?;
+        tree.detach(id);
+        for c in core::mem::take(&mut tree.node_mut(id).children) {
+            tree.node_mut(c).parent = None;
+            tree.set_depths(c, 0);
+        }
+        tree.nodes[id] = None;
+        tree.free.push(id);
+        tree.ids.remove(name);
+        Ok(())
+    }
+
+    /// True if a frame has this name.
+    ///
+    /// ```
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.add_frame("world").unwrap();
+    /// assert!(g.contains("world") && !g.contains("map"));
+    /// ```
+    #[must_use]
+    pub fn contains(&self, name: &str) -> bool {
+        read(&self.tree).ids.contains_key(name)
+    }
+
+    /// The number of frames.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// assert_eq!(g.len(), 2);
+    /// ```
+    #[must_use]
+    pub fn len(&self) -> usize {
+        read(&self.tree).ids.len()
+    }
+
+    /// True if there are no frames.
+    ///
+    /// ```
+    /// assert!(frames3d_graph::FrameGraph::new().is_empty());
+    /// ```
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The frames' names, parents before their children (each tree from its root, breadth
+    /// first), the roots in the order they were added.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("b", "c", DTransform::IDENTITY).unwrap();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// assert_eq!(g.frames(), ["a", "b", "c"]);
+    /// ```
+    #[must_use]
+    pub fn frames(&self) -> Vec<String> {
+        let tree = read(&self.tree);
+        tree.order().into_iter().map(|id| tree.name(id).to_owned()).collect()
+    }
+
+    /// Every edge, parents before children as in [`frames`](Self::frames), with its transform
+    /// or its stamps.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// use frames3d_graph::{EdgeKind, FrameGraph};
+    /// let g = FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// let e = &g.edges()[0];
+    /// assert_eq!((e.parent.as_str(), e.child.as_str()), ("a", "b"));
+    /// assert_eq!(e.kind, EdgeKind::Static(DTransform::IDENTITY));
+    /// ```
+    #[must_use]
+    pub fn edges(&self) -> Vec<EdgeInfo> {
+        let tree = read(&self.tree);
+        tree.order()
+            .into_iter()
+            .filter_map(|c| {
+                let (p, edge) = tree.node(c).parent.as_ref()?;
+                let kind = match edge {
+                    Edge::Static(t) => EdgeKind::Static(*t),
+                    Edge::Stamped(h) => {
+                        EdgeKind::Stamped(read(h).stamps().map(|s| (s.time, s.transform)).collect())
+                    }
+                };
+                Some(EdgeInfo { parent: tree.name(*p).to_owned(), child: tree.name(c).to_owned(), kind })
+            })
+            .collect()
+    }
+
+    /// The parent of a frame (`None` for a root), or [`GraphError::UnknownFrame`].
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// assert_eq!(g.parent("b"), Ok(Some("a".to_owned())));
+    /// assert_eq!(g.parent("a"), Ok(None));
+    /// ```
+    pub fn parent(&self, name: &str) -> Result<Option<String>, GraphError> {
+        let tree = read(&self.tree);
+        let id = tree.id(name)?;
+        Ok(tree.parent(id).map(|p| tree.name(p).to_owned()))
+    }
+
+    /// The children of a frame, in the order their edges were added.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// g.set_transform("a", "c", DTransform::IDENTITY).unwrap();
+    /// assert_eq!(g.children("a").unwrap(), ["b", "c"]);
+    /// ```
+    pub fn children(&self, name: &str) -> Result<Vec<String>, GraphError> {
+        let tree = read(&self.tree);
+        let id = tree.id(name)?;
+        Ok(tree.node(id).children.iter().map(|&c| tree.name(c).to_owned()).collect())
+    }
+
+    /// The root of the tree a frame is in.
+    ///
+    /// ```
+    /// use frames3d::DTransform;
+    /// let g = frames3d_graph::FrameGraph::new();
+    /// g.set_transform("a", "b", DTransform::IDENTITY).unwrap();
+    /// g.set_transform("b", "c", DTransform::IDENTITY).unwrap();
+    /// assert_eq!(g.root("c").unwrap(), "a");
+    /// ```
+    pub fn root(&self, name: &str) -> Result<String, GraphError> {
+        let tree = read(&self.tree);
+        let id = tree.id(name)?;
+        Ok(tree.name(tree.root(id)).to_owned())
+    }
+}
+
+impl Tree {
+    /// Every live frame, each tree breadth first from its root, the roots by index.
+    fn order(&self) -> Vec<usize> {
+        let mut out = Vec::with_capacity(self.ids.len());
+        for (id, node) in self.nodes.iter().enumerate() {
+            if node.as_ref().is_some_and(|n| n.parent.is_none()) {
+                let start = out.len();
+                out.push(id);
+                let mut i = start;
+                while i < out.len() {
+                    out.extend(self.node(out[i]).children.iter().copied());
+                    i += 1;
+                }
+            }
+        }
+        out
+    }
+}
