@@ -4,8 +4,11 @@
 //!   model-view matrix `C = T(4,5,6) R(45°, (1,2,3)) T(−4,−5,−6)`.
 //! - `frames gl` replays a script of OpenGL matrix calls from standard input (see
 //!   [`gl_script`]).
+//! - `frames graph FILE lookup|draw|dot|json` works on a frame graph or a URDF robot (see
+//!   [`graph_cmd`]).
 
 mod gl_script;
+mod graph_cmd;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -46,6 +49,8 @@ enum Cmd {
     /// Replay OpenGL matrix calls read from standard input, one per line
     #[command(long_about = GL_HELP)]
     Gl,
+    /// Look up, draw or convert a frame graph (JSON) or a URDF robot
+    Graph(graph_cmd::GraphArgs),
 }
 
 /// The status of a program whose standard output was closed under it: what a shell reports
@@ -141,6 +146,27 @@ fn main() -> ExitCode {
                 Err(LectureError::Math(e)) => {
                     eprintln!("frames: {e}");
                     ExitCode::FAILURE
+                }
+            }
+        }
+        Cmd::Graph(args) => {
+            let mut out = std::io::stdout().lock();
+            match graph_cmd::run(&args, &mut out)
+                .and_then(|()| out.flush().map_err(graph_cmd::Failure::Output))
+            {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(graph_cmd::Failure::Output(e)) => output_failed(&e, "frames graph"),
+                Err(graph_cmd::Failure::Graph(e)) => {
+                    eprintln!("frames graph: {e}");
+                    ExitCode::FAILURE
+                }
+                Err(graph_cmd::Failure::File(path, e)) => {
+                    eprintln!("frames graph: {}: {e}", path.display());
+                    ExitCode::FAILURE
+                }
+                Err(graph_cmd::Failure::Usage(m)) => {
+                    eprintln!("frames graph: {m}");
+                    ExitCode::from(2)
                 }
             }
         }

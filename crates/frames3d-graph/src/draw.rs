@@ -25,7 +25,7 @@ pub struct DrawOptions {
     pub elevation_degrees: f64,
     /// The tree to draw, by its root or any frame in it; `None`: the largest tree.
     pub frame: Option<String>,
-    /// The length of each triad's axes, in the root's units; `None`: a sixth of the spread of
+    /// The length of each triad's axes, in the root's units; `None`: an eighth of the spread of
     /// the frames' origins (1 for a single frame).
     pub axis_length: Option<f64>,
     /// Evaluate stamped edges at this time; `None`: the latest common time.
@@ -175,12 +175,12 @@ fn render(graph: &FrameGraph, o: &DrawOptions) -> Result<Pixmap, GraphError> {
     if placed.is_empty() {
         return Ok(pixmap);
     }
-    // The axes' length: given, or a sixth of the origins' spread.
+    // The axes' length: given, or an eighth of the origins' spread.
     let spread = placed
         .iter()
         .flat_map(|a| placed.iter().map(move |b| (a.origin - b.origin).length()))
         .fold(0.0f64, f64::max);
-    let length = o.axis_length.unwrap_or(if spread > 0.0 { spread / 6.0 } else { 1.0 });
+    let length = o.axis_length.unwrap_or(if spread > 0.0 { spread / 8.0 } else { 1.0 });
     for p in &mut placed {
         for tip in &mut p.tips {
             *tip = p.origin + (*tip - p.origin).normalize_or_zero() * length;
@@ -241,9 +241,25 @@ fn render(graph: &FrameGraph, o: &DrawOptions) -> Result<Pixmap, GraphError> {
             line(&mut pixmap, (o.0, o.1), (t.0, t.1), RGB[k], 2.5);
         }
     }
+    // One label for the frames that share an origin on the picture (a fixed joint's two links).
+    let mut labels: Vec<((f32, f32), String)> = Vec::new();
     for p in &placed {
         let (x, y, _) = to_px(p.origin);
-        text(&mut pixmap, &p.name, x + 4.0, y + 4.0);
+        match labels.iter_mut().find(|((lx, ly), _)| (lx - x).abs() < 3.0 && (ly - y).abs() < 3.0) {
+            Some((_, names)) => {
+                names.push_str(", ");
+                names.push_str(&p.name);
+            }
+            None => labels.push(((x, y), p.name.clone())),
+        }
+    }
+    let cell = 8.0 * TEXT_SCALE;
+    for ((x, y), names) in labels {
+        // Inside the picture: to the left of the origin where the right edge would cut it.
+        let width = names.chars().count() as f32 * cell;
+        let x = if x + 4.0 + width > o.width as f32 { (x - 4.0 - width).max(0.0) } else { x + 4.0 };
+        let y = if y + 4.0 + cell > o.height as f32 { y - 4.0 - cell } else { y + 4.0 };
+        text(&mut pixmap, &names, x, y);
     }
     Ok(pixmap)
 }

@@ -45,4 +45,5 @@ mod urdf;
 
 pub use error::GraphError;
 pub use graph::{DEFAULT_CACHE_DURATION, EdgeInfo, EdgeKind, FrameGraph};
+pub use rigid::rigid_parts;
 pub use urdf::{Joint, JointKind, Robot};

@@ -38,6 +38,23 @@ impl Rigid {
     }
 }
 
+/// The rotation (a unit quaternion) and the translation of a rigid transform, or `None` where
+/// its linear part is not a rotation (`RᵀR` within 10⁻⁶ of `I` elementwise, `det R` within 10⁻⁶
+/// of 1): what interpolation between stamps needs, and what `frames graph … lookup` prints.
+///
+/// ```
+/// use frames3d::{DQuat, DTransform, DVec3};
+/// let t = DTransform::translation(DVec3::new(1.0, 2.0, 3.0)) * DTransform::rotation_x(0.5);
+/// let (q, d) = frames3d_graph::rigid_parts(&t).unwrap();
+/// assert!((q.dot(DQuat::from_rotation_x(0.5)).abs() - 1.0).abs() < 1e-15);
+/// assert_eq!(d, DVec3::new(1.0, 2.0, 3.0));
+/// assert!(frames3d_graph::rigid_parts(&DTransform::try_uniform_scaling(2.0).unwrap()).is_none());
+/// ```
+#[must_use]
+pub fn rigid_parts(t: &DTransform) -> Option<(DQuat, DVec3)> {
+    Rigid::from_transform(t).map(|r| (r.rotation, r.translation))
+}
+
 /// True if `RᵀR ≈ I` and `det R ≈ 1`.
 fn is_rotation(r: DMat3) -> bool {
     let g = (r.transpose() * r).to_cols_array();

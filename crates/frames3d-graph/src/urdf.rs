@@ -134,7 +134,8 @@ fn joint_from(j: &urdf_rs::Joint) -> Result<Joint, GraphError> {
 
 impl Robot {
     /// A robot from the text of a URDF description. Errors ([`GraphError::Urdf`] unless
-    /// named): XML that does not parse or is not a URDF robot, a joint whose links are not
+    /// named): XML that does not parse or is not a URDF robot (a `<robot>` with a name and a
+    /// link), a joint whose links are not
     /// defined, a `floating` or `planar` joint, a non-finite origin or axis, and the graph's
     /// [`GraphError::SecondParent`] or [`GraphError::Cycle`] when the joints do not form a
     /// tree.
@@ -147,6 +148,10 @@ impl Robot {
     /// ```
     pub fn from_urdf(text: &str) -> Result<Self, GraphError> {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| GraphError::Urdf(e.to_string()))?;
+        // The parser reads any root element; a robot has a name and at least one link.
+        if urdf.name.is_empty() || urdf.links.is_empty() {
+            return Err(GraphError::Urdf("not a robot: no <robot name=\"…\"> with a <link>".into()));
+        }
         let graph = FrameGraph::new();
         for link in &urdf.links {
             graph.add_frame(&link.name).map_err(|e| GraphError::Urdf(format!("link: {e}")))?;
