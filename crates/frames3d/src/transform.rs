@@ -328,6 +328,42 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         if t.is_finite() { Ok(t) } else { Err(Error::Overflow) }
     }
 
+    /// The rigid transform `T(d) R(q)`: the rotation of a unit quaternion (normalised first),
+    /// then the translation `d`, formed directly as `[R | d]` with the exact inverse
+    /// `[Rᵀ | −Rᵀd]` (no matrix products; glam's `from_rotation_translation`). Errors: a zero
+    /// quaternion [`Error::ZeroQuaternion`], non-finite input [`Error::NonFinite`], `−Rᵀd`
+    /// beyond the range of `T` [`Error::Overflow`].
+    ///
+    /// ```
+    /// use frames3d::{Point3, Quat, Transform, Vec3};
+    /// use approx::assert_abs_diff_eq;
+    /// let t = Transform::try_from_rotation_translation(Quat::from_rotation_z(std::f32::consts::FRAC_PI_2), Vec3::Z)?;
+    /// assert_abs_diff_eq!(t * Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 1.0), epsilon = 1e-6);
+    /// assert_abs_diff_eq!(t.inverse() * Point3::new(0.0, 1.0, 1.0), Point3::new(1.0, 0.0, 0.0), epsilon = 1e-6);
+    /// assert_eq!(Transform::try_from_rotation_translation(Quat::IDENTITY, Vec3::X)?, Transform::translation(Vec3::X));
+    /// # Ok::<(), frames3d::Error>(())
+    /// ```
+    #[inline]
+    pub fn try_from_rotation_translation(
+        rotation: Quaternion<T>,
+        translation: Vector<T, Dst>,
+    ) -> Result<Self, Error> {
+        if !(rotation.is_finite() && translation.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        let r = rotation.try_normalize()?.to_mat3();
+        let rt = r.transpose();
+        let d = translation.to_array();
+        let mut m = Matrix4::from_mat3(r);
+        m.m[3] = [d[0], d[1], d[2], T::ONE];
+        let mut inv = Matrix4::from_mat3(rt);
+        // −Rᵀd, each component 0 − (row of Rᵀ)·d, as Matrix3 * Vector sums it.
+        let back = rt * Vector::<T>::new(d[0], d[1], d[2]);
+        inv.m[3] = [T::ZERO - back.x, T::ZERO - back.y, T::ZERO - back.z, T::ONE];
+        let t = Self::from_parts(m, inv);
+        if t.is_finite() { Ok(t) } else { Err(Error::Overflow) }
+    }
+
     /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,
     /// `center` and `up` are given) to the view space `Dst`; the matrix is
     /// [`Matrix4::try_look_at`]'s, the inverse its transpose-and-shift. Errors as there.

@@ -152,6 +152,16 @@ fn transforms_from_scale_rotation_translation() {
     assert!(((t * p) - (m * p)).length() < 1e-6);
     assert!((t.inverse() * (t * p) - p).length() < 1e-5);
     assert!(Transform::try_from_scale_rotation_translation(Vec3::new(1.0, 0.0, 1.0), r, d).is_err());
+    // glam: Affine3A::from_rotation_translation(r, d); the inverse formed directly, exactly Rᵀ.
+    let rigid = Transform::try_from_rotation_translation(r, d).unwrap();
+    let g = Mat4::from_scale_rotation_translation(Vec3::new(1.0, 1.0, 1.0), r, d);
+    assert!(((rigid * p) - (g * p)).length() < 1e-6);
+    assert_eq!(rigid.inverse().matrix().to_mat3(), rigid.matrix().to_mat3().transpose());
+    assert!((rigid.inverse() * (rigid * p) - p).length() < 1e-6);
+    assert_eq!(
+        Transform::try_from_rotation_translation(frames3d::Quat::from_wxyz(0.0, 0.0, 0.0, 0.0), d),
+        Err(frames3d::Error::ZeroQuaternion)
+    );
     // The rotation-only and translation-only forms.
     assert_eq!(Transform::from_axis_angle(Vec3::Z, 0.0), Transform::IDENTITY);
     assert_eq!(Transform::translation(d) * Point3::ORIGIN, Point3::from_vector(d));
