@@ -1,14 +1,13 @@
 //! The frame graph: named frames in a forest, each edge a static or a time-stamped transform,
 //! and lookups between any two frames through their lowest common ancestor.
 
-use std::collections::HashMap;
-use std::sync::{PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
+use std::sync::{PoisonError, RwLock, RwLockWriteGuard};
 
 use frames3d::DTransform;
 
 use crate::GraphError;
-use crate::history::{History, TimeError};
-use crate::names::closest;
+use crate::history::History;
+use crate::tree::{Edge, Tree, read};
 
 /// tf2's default: how many seconds of stamped transforms each edge keeps.
 pub const DEFAULT_CACHE_DURATION: f64 = 10.0;
@@ -56,29 +55,6 @@ pub struct FrameGraph {
     cache_duration: f64,
 }
 
-/// What an edge holds.
-enum Edge {
-    Static(DTransform),
-    Stamped(RwLock<History>),
-}
-
-struct Node {
-    name: String,
-    /// The parent and the edge to it.
-    parent: Option<(usize, Edge)>,
-    /// The number of edges up to the root.
-    depth: usize,
-    children: Vec<usize>,
-}
-
-/// The frames, by index; removed frames leave a `None` that a new frame reuses.
-#[derive(Default)]
-struct Tree {
-    ids: HashMap<String, usize>,
-    nodes: Vec<Option<Node>>,
-    free: Vec<usize>,
-}
-
 /// An edge as [`FrameGraph::edges`] lists it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EdgeInfo {
@@ -99,12 +75,6 @@ pub enum EdgeKind {
     Static(DTransform),
     /// Stamped transforms, oldest first: `(time, transform)`.
     Stamped(Vec<(f64, DTransform)>),
-}
-
-fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
-    // The graph is never left half-changed by a panic (none of its code panics), so a poisoned
-    // lock still holds a whole graph.
-    l.read().unwrap_or_else(PoisonError::into_inner)
 }
 
 fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
@@ -135,249 +105,6 @@ impl core::fmt::Debug for FrameGraph {
             .field("frames", &self.len())
             .field("cache_duration", &self.cache_duration)
             .finish()
-    }
-}
-
-impl Tree {
-    fn node(&self, id: usize) -> &Node {
-        // Every id in `ids` and every parent or child index names a live node.
-        self.nodes[id].as_ref().unwrap_or_else(|| unreachable!("a live frame index"))
-    }
-
-    fn node_mut(&mut self, id: usize) -> &mut Node {
-        self.nodes[id].as_mut().unwrap_or_else(|| unreachable!("a live frame index"))
-    }
-
-    fn id(&self, name: &str) -> Result<usize, GraphError> {
-        self.ids.get(name).copied().ok_or_else(|| GraphError::UnknownFrame {
-            name: name.to_owned(),
-            closest: closest(name, self.ids.keys().map(String::as_str)),
-        })
-    }
-
-    fn name(&self, id: usize) -> &str {
-        &self.node(id).name
-    }
-
-    fn parent(&self, id: usize) -> Option<usize> {
-        self.node(id).parent.as_ref().map(|(p, _)| *p)
-    }
-
-    fn root(&self, mut id: usize) -> usize {
-        while let Some(p) = self.parent(id) {
-            id = p;
-        }
-        id
-    }
-
-    fn get_or_add(&mut self, name: &str) -> usize {
-        if let Some(&id) = self.ids.get(name) {
-            return id;
-        }
-        let node = Node { name: name.to_owned(), parent: None, depth: 0, children: Vec::new() };
-        let id = match self.free.pop() {
-            Some(id) => {
-                self.nodes[id] = Some(node);
-                id
-            }
-            None => {
-                self.nodes.push(Some(node));
-                self.nodes.len() - 1
-            }
-        };
-        self.ids.insert(name.to_owned(), id);
-        id
-    }
-
-    /// Checks that `parent → child` may be added (or replaced): not the same frame, no second
-    /// parent, no cycle.
-    fn check_edge(&self, parent: &str, child: &str) -> Result<(), GraphError> {
-        let cycle = || GraphError::Cycle { parent: parent.to_owned(), child: child.to_owned() };
-        if parent == child {
-            return Err(cycle());
-        }
-        let Some(&c) = self.ids.get(child) else {
-            return Ok(());
-        };
-        let p = self.ids.get(parent).copied();
-        match self.parent(c) {
-            Some(existing) if Some(existing) == p => return Ok(()),
-            Some(existing) => {
-                return Err(GraphError::SecondParent {
-                    child: child.to_owned(),
-                    parent: self.name(existing).to_owned(),
-                    requested: parent.to_owned(),
-                });
-            }
-            None => {}
-        }
-        // A cycle exactly when the child is an ancestor of the parent.
-        let mut a = p;
-        while let Some(id) = a {
-            if id == c {
-                return Err(cycle());
-            }
-            a = self.parent(id);
-        }
-        Ok(())
-    }
-
-    /// Sets the edge `parent → child`, after [`check_edge`](Self::check_edge) passed.
-    fn set_edge(&mut self, parent: &str, child: &str, edge: Edge) {
-        let p = self.get_or_add(parent);
-        let c = self.get_or_add(child);
-        let attached = self.parent(c) == Some(p);
-        self.node_mut(c).parent = Some((p, edge));
-        if !attached {
-            self.node_mut(p).children.push(c);
-            self.set_depths(c, self.node(p).depth + 1);
-        }
-    }
-
-    /// Sets the depth of `id` and its subtree.
-    fn set_depths(&mut self, id: usize, depth: usize) {
-        let mut stack = vec![(id, depth)];
-        while let Some((id, depth)) = stack.pop() {
-            let node = self.node_mut(id);
-            node.depth = depth;
-            stack.extend(node.children.iter().map(|&c| (c, depth + 1)));
-        }
-    }
-
-    /// Detaches `child` from its parent; it becomes a root.
-    fn detach(&mut self, child: usize) {
-        if let Some((p, _)) = self.node_mut(child).parent.take() {
-            self.node_mut(p).children.retain(|&c| c != child);
-            self.set_depths(child, 0);
-        }
-    }
-
-    /// The two halves of the path from `source` to `target`: the frames from each up to (not
-    /// including) their lowest common ancestor.
-    fn path(&self, target: usize, source: usize) -> Result<(Vec<usize>, Vec<usize>), GraphError> {
-        let (mut a, mut b) = (target, source);
-        let (mut up_target, mut up_source) = (Vec::new(), Vec::new());
-        while self.node(a).depth > self.node(b).depth {
-            up_target.push(a);
-            a = self.parent(a).unwrap_or_else(|| unreachable!("depth > 0 has a parent"));
-        }
-        while self.node(b).depth > self.node(a).depth {
-            up_source.push(b);
-            b = self.parent(b).unwrap_or_else(|| unreachable!("depth > 0 has a parent"));
-        }
-        while a != b {
-            match (self.parent(a), self.parent(b)) {
-                (Some(pa), Some(pb)) => {
-                    up_target.push(a);
-                    up_source.push(b);
-                    a = pa;
-                    b = pb;
-                }
-                _ => {
-                    return Err(GraphError::DifferentTrees {
-                        target: self.name(target).to_owned(),
-                        target_root: self.name(self.root(target)).to_owned(),
-                        source: self.name(source).to_owned(),
-                        source_root: self.name(self.root(source)).to_owned(),
-                    });
-                }
-            }
-        }
-        Ok((up_target, up_source))
-    }
-
-    /// The edge from `id` to its parent, and the parent.
-    fn edge(&self, id: usize) -> (usize, &Edge) {
-        let (p, e) =
-            self.node(id).parent.as_ref().unwrap_or_else(|| unreachable!("a frame on a path has a parent"));
-        (*p, e)
-    }
-
-    /// The transform of the edge above `id` at `time` (`None`: the static ones only).
-    fn edge_at(&self, id: usize, time: Option<f64>) -> Result<DTransform, GraphError> {
-        let (p, edge) = self.edge(id);
-        match edge {
-            Edge::Static(t) => Ok(*t),
-            Edge::Stamped(h) => {
-                let h = read(h);
-                let time = match time {
-                    Some(t) => t,
-                    None => h.range().map_or(f64::NAN, |(_, latest)| latest),
-                };
-                h.at(time).map_err(|e| self.time_error(p, id, time, e))
-            }
-        }
-    }
-
-    fn time_error(&self, parent: usize, child: usize, time: f64, e: TimeError) -> GraphError {
-        let (parent, child) = (self.name(parent).to_owned(), self.name(child).to_owned());
-        match e {
-            TimeError::OutOfRange { earliest, latest } => {
-                GraphError::TimeOutOfRange { parent, child, time, earliest, latest }
-            }
-            TimeError::NotRigid => GraphError::NotRigid { parent, child, time },
-        }
-    }
-
-    /// The latest time at which every stamped edge on the path has data (`None` if none is
-    /// stamped).
-    fn latest_common_time(
-        &self,
-        path: &[usize],
-        target: usize,
-        source: usize,
-    ) -> Result<Option<f64>, GraphError> {
-        let mut window: Option<(f64, f64)> = None;
-        for &id in path {
-            if let (_, Edge::Stamped(h)) = self.edge(id)
-                && let Some((earliest, latest)) = read(h).range()
-            {
-                window = Some(match window {
-                    None => (earliest, latest),
-                    Some((lo, hi)) => (lo.max(earliest), hi.min(latest)),
-                });
-            }
-        }
-        match window {
-            Some((lo, hi)) if lo > hi => Err(GraphError::NoCommonTime {
-                target: self.name(target).to_owned(),
-                source: self.name(source).to_owned(),
-            }),
-            w => Ok(w.map(|(_, hi)| hi)),
-        }
-    }
-
-    /// `lookup_at` on the locked tree; `time` `None` for the latest common time.
-    fn lookup(&self, target: &str, source: &str, time: Option<f64>) -> Result<DTransform, GraphError> {
-        let (t, s) = (self.id(target)?, self.id(source)?);
-        let (up_target, up_source) = self.path(t, s)?;
-        let time = match time {
-            Some(time) => Some(time),
-            None => {
-                let all: Vec<usize> = up_target.iter().chain(&up_source).copied().collect();
-                self.latest_common_time(&all, t, s)?
-            }
-        };
-        // ancestor ← source and ancestor ← target, each composed upwards.
-        let compose = |up: &[usize]| -> Result<Option<DTransform>, GraphError> {
-            let mut acc: Option<DTransform> = None;
-            for &id in up {
-                let e = self.edge_at(id, time)?;
-                acc = Some(match acc {
-                    None => e,
-                    Some(a) => e * a,
-                });
-            }
-            Ok(acc)
-        };
-        let from_source = compose(&up_source)?;
-        let from_target = compose(&up_target)?;
-        Ok(match (from_target, from_source) {
-            (None, None) => DTransform::IDENTITY,
-            (None, Some(s)) => s,
-            (Some(t), None) => t.inverse(),
-            (Some(t), Some(s)) => t.inverse() * s,
-        })
     }
 }
 
@@ -427,7 +154,7 @@ impl FrameGraph {
     pub fn add_frame(&self, name: &str) -> Result<bool, GraphError> {
         check_name(name)?;
         let mut tree = write(&self.tree);
-        let new = !tree.ids.contains_key(name);
+        let new = !tree.contains(name);
         tree.get_or_add(name);
         Ok(new)
     }
@@ -456,14 +183,17 @@ impl FrameGraph {
         check_transform(&transform)?;
         let mut tree = write(&self.tree);
         tree.check_edge(parent, child)?;
-        tree.set_edge(parent, child, Edge::Static(transform));
+        tree.set_edge(parent, child, Edge::fixed(transform));
         Ok(())
     }
 
     /// Adds the transform of `parent → child` at `time` (seconds) to the edge's history,
     /// adding the frames and the edge where they are new; a static edge becomes stamped. A
     /// stamp at the same time is replaced; stamps more than
-    /// [`cache_duration`](Self::cache_duration) older than the newest are dropped.
+    /// [`cache_duration`](Self::cache_duration) older than the newest are dropped. A rigid
+    /// transform (within 10⁻⁶ of a rotation and a translation) is kept as a unit quaternion
+    /// and a translation, as tf2 keeps it, so a lookup at its time gives it back rebuilt from
+    /// those (within a few ulps); any other transform is kept as it is.
     ///
     /// Errors, with the graph unchanged: those of [`set_transform`](Self::set_transform),
     /// [`GraphError::NonFinite`] for the time, and [`GraphError::TimeOutOfRange`] for a time
@@ -493,9 +223,9 @@ impl FrameGraph {
         // The frequent case, a new stamp on a stamped edge: the shape stays, readers go on.
         {
             let tree = read(&self.tree);
-            if let (Some(&p), Some(&c)) = (tree.ids.get(parent), tree.ids.get(child))
-                && let Some((existing, Edge::Stamped(h))) = &tree.node(c).parent
-                && *existing == p
+            if let (Some(p), Some(c)) = (tree.get(parent), tree.get(child))
+                && tree.parent(c) == Some(p)
+                && let Edge::Stamped(h) = tree.edge(c)
             {
                 return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
             }
@@ -503,16 +233,16 @@ impl FrameGraph {
         let mut tree = write(&self.tree);
         tree.check_edge(parent, child)?;
         // Re-check under the write lock: another writer may have made the edge stamped.
-        if let (Some(&p), Some(&c)) = (tree.ids.get(parent), tree.ids.get(child))
-            && let Some((existing, Edge::Stamped(h))) = &tree.node(c).parent
-            && *existing == p
+        if let (Some(p), Some(c)) = (tree.get(parent), tree.get(child))
+            && tree.parent(c) == Some(p)
+            && let Edge::Stamped(h) = tree.edge(c)
         {
             return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
         }
         let mut h = History::new(self.cache_duration);
         // An empty history takes any time.
         let _ = h.insert(time, transform);
-        tree.set_edge(parent, child, Edge::Stamped(RwLock::new(h)));
+        tree.set_edge(parent, child, Edge::Stamped(Box::new(RwLock::new(h))));
         Ok(())
     }
 
@@ -584,14 +314,14 @@ impl FrameGraph {
     /// [`lookup_at`](Self::lookup_at) between typed spaces.
     ///
     /// ```
-    /// use frames3d::{DTransform, typed};
+    /// use frames3d::{DTransform, DVec3, typed};
     /// use frames3d_graph::FrameGraph;
     /// struct A;
     /// struct B;
     /// let g = FrameGraph::new();
-    /// g.set_transform_at("a", "b", DTransform::rotation_z(0.5), 1.0).unwrap();
+    /// g.set_transform_at("a", "b", DTransform::translation(DVec3::X), 1.0).unwrap();
     /// let t: typed::DTransform<B, A> = g.lookup_typed_at("a", "b", 1.0).unwrap();
-    /// assert_eq!(t.matrix(), DTransform::rotation_z(0.5).matrix());
+    /// assert_eq!(t * typed::DPoint3::<B>::ORIGIN, typed::DPoint3::<A>::new(1.0, 0.0, 0.0));
     /// ```
     pub fn lookup_typed_at<Source, Target>(
         &self,
@@ -665,14 +395,7 @@ impl FrameGraph {
     pub fn remove_frame(&self, name: &str) -> Result<(), GraphError> {
         let mut tree = write(&self.tree);
         let id = tree.id(name)?;
-        tree.detach(id);
-        for c in core::mem::take(&mut tree.node_mut(id).children) {
-            tree.node_mut(c).parent = None;
-            tree.set_depths(c, 0);
-        }
-        tree.nodes[id] = None;
-        tree.free.push(id);
-        tree.ids.remove(name);
+        tree.remove(id);
         Ok(())
     }
 
@@ -685,7 +408,7 @@ impl FrameGraph {
     /// ```
     #[must_use]
     pub fn contains(&self, name: &str) -> bool {
-        read(&self.tree).ids.contains_key(name)
+        read(&self.tree).contains(name)
     }
 
     /// The number of frames.
@@ -698,7 +421,7 @@ impl FrameGraph {
     /// ```
     #[must_use]
     pub fn len(&self) -> usize {
-        read(&self.tree).ids.len()
+        read(&self.tree).len()
     }
 
     /// True if there are no frames.
@@ -745,14 +468,12 @@ impl FrameGraph {
         tree.order()
             .into_iter()
             .filter_map(|c| {
-                let (p, edge) = tree.node(c).parent.as_ref()?;
-                let kind = match edge {
-                    Edge::Static(t) => EdgeKind::Static(*t),
-                    Edge::Stamped(h) => {
-                        EdgeKind::Stamped(read(h).stamps().map(|s| (s.time, s.transform)).collect())
-                    }
+                let p = tree.parent(c)?;
+                let kind = match tree.edge(c) {
+                    Edge::Stamped(h) => EdgeKind::Stamped(read(h).stamps().collect()),
+                    e => EdgeKind::Static(e.fixed_transform()?),
                 };
-                Some(EdgeInfo { parent: tree.name(*p).to_owned(), child: tree.name(c).to_owned(), kind })
+                Some(EdgeInfo { parent: tree.name(p).to_owned(), child: tree.name(c).to_owned(), kind })
             })
             .collect()
     }
@@ -784,7 +505,7 @@ impl FrameGraph {
     pub fn children(&self, name: &str) -> Result<Vec<String>, GraphError> {
         let tree = read(&self.tree);
         let id = tree.id(name)?;
-        Ok(tree.node(id).children.iter().map(|&c| tree.name(c).to_owned()).collect())
+        Ok(tree.children(id).iter().map(|&c| tree.name(c).to_owned()).collect())
     }
 
     /// The root of the tree a frame is in.
@@ -800,24 +521,5 @@ impl FrameGraph {
         let tree = read(&self.tree);
         let id = tree.id(name)?;
         Ok(tree.name(tree.root(id)).to_owned())
-    }
-}
-
-impl Tree {
-    /// Every live frame, each tree breadth first from its root, the roots by index.
-    fn order(&self) -> Vec<usize> {
-        let mut out = Vec::with_capacity(self.ids.len());
-        for (id, node) in self.nodes.iter().enumerate() {
-            if node.as_ref().is_some_and(|n| n.parent.is_none()) {
-                let start = out.len();
-                out.push(id);
-                let mut i = start;
-                while i < out.len() {
-                    out.extend(self.node(out[i]).children.iter().copied());
-                    i += 1;
-                }
-            }
-        }
-        out
     }
 }

@@ -36,11 +36,13 @@ mod dot;
 #[cfg(feature = "draw")]
 pub mod draw;
 mod error;
+mod fold_hash;
 mod graph;
 mod history;
 pub mod json;
 mod names;
 mod rigid;
+mod tree;
 mod urdf;
 
 pub use error::GraphError;

@@ -1,13 +1,18 @@
-//! Rigid transforms as a rotation and a translation, for interpolating between stamps.
+//! Rigid transforms as a rotation and a translation (what interpolation needs, and a cheaper
+//! product than a pair of matrices), and poses that are rigid or general.
 
-use frames3d::{DMat3, DQuat, DTransform, DVec3};
+use frames3d::{DAffine3, DMat3, DQuat, DTransform, DVec3};
 
-/// How far `RᵀR` may be from `I` (largest element) and `det R` from 1 for `R` to count as a
-/// rotation: loose enough for a rotation that went through `f32` or a few products, tight
-/// enough that a scaling or a shear of a thousandth is refused.
-pub(crate) const RIGID_TOLERANCE: f64 = 1e-6;
+/// How far `RᵀR` may be from `I` (largest element) and `det R` from 1 for a stamped `R` to
+/// count as a rotation: loose enough for a rotation that went through `f32` or a few products,
+/// tight enough that a scaling or a shear of a thousandth is refused.
+pub(crate) const STAMP_TOLERANCE: f64 = 1e-6;
 
-/// `x ↦ q x q* + d`.
+/// The same for a static edge to be kept as a quaternion: rounding only (64 ε), so that what
+/// a lookup gives back is the transform set, to rounding.
+pub(crate) const STATIC_TOLERANCE: f64 = 64.0 * f64::EPSILON;
+
+/// `x ↦ q x q* + d`, `q` a unit quaternion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Rigid {
     pub(crate) rotation: DQuat,
@@ -16,25 +21,67 @@ pub(crate) struct Rigid {
 
 impl Rigid {
     /// The rotation and the translation of `t`, or `None` if its linear part is not a
-    /// rotation (within [`RIGID_TOLERANCE`]).
-    pub(crate) fn from_transform(t: &DTransform) -> Option<Self> {
+    /// rotation within `tolerance`.
+    pub(crate) fn from_transform(t: &DTransform, tolerance: f64) -> Option<Self> {
         let m = t.matrix();
         let r = m.to_mat3();
-        if !is_rotation(r) {
+        if !is_rotation(r, tolerance) {
             return None;
         }
-        let rotation = DQuat::try_from_mat3(r).ok()?;
+        let rotation = DQuat::try_from_mat3(r).ok()?.try_normalize().ok()?;
         Some(Self { rotation, translation: m.translation_part() })
     }
 
     /// The rigid transform a fraction `s` of the way from `self` to `b`: the translation
     /// linearly, the rotation by slerp along the shorter arc (as tf2 interpolates).
-    pub(crate) fn interpolate(&self, b: &Self, s: f64) -> DTransform {
+    pub(crate) fn interpolate(&self, b: &Self, s: f64) -> Self {
         let rotation = self.rotation.slerp(b.rotation, s);
         let translation = self.translation + (b.translation - self.translation) * s;
-        // slerp returns a unit quaternion, which try_from_quat takes.
-        let r = DTransform::try_from_quat(rotation).unwrap_or(DTransform::IDENTITY);
-        DTransform::translation(translation) * r
+        Self { rotation, translation }
+    }
+}
+
+/// A transform on a path: a rigid map as its matrix alone (`[R | d]`, 128 bytes; one affine
+/// product to compose, and an inverse `[Rᵀ | −Rᵀd]` known without a product), any other with
+/// its exact inverse.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Pose {
+    Rigid(DAffine3),
+    General(DTransform),
+}
+
+impl Rigid {
+    /// `[R(q) | d]`.
+    pub(crate) fn affine(&self) -> DAffine3 {
+        DAffine3::from_mat3_translation(self.rotation.to_mat3(), self.translation)
+    }
+}
+
+/// The inverse of a rigid `[R | d]`: `[Rᵀ | −Rᵀd]`.
+fn rigid_inverse(a: &DAffine3) -> DAffine3 {
+    let rt = a.matrix3().transpose();
+    DAffine3::from_mat3_translation(rt, -(rt * a.translation_part()))
+}
+
+impl Pose {
+    /// `self⁻¹ ∘ b`.
+    pub(crate) fn inverse_after(&self, b: &Self) -> DTransform {
+        match (self, b) {
+            (Self::Rigid(a), Self::Rigid(b)) => Self::Rigid(rigid_inverse(a) * *b).transform(),
+            _ => self.transform().inverse() * b.transform(),
+        }
+    }
+
+    /// The transform, with its inverse: a rigid map's `[Rᵀ | −Rᵀd]`.
+    pub(crate) fn transform(&self) -> DTransform {
+        match self {
+            // A product of rotations to rounding (far fewer than the few hundred that
+            // try_from_rigid_matrix allows); the general inverse stands in for the unreachable.
+            Self::Rigid(a) => DTransform::try_from_rigid_matrix(a.matrix())
+                .or_else(|_| DTransform::try_from(*a))
+                .unwrap_or(DTransform::IDENTITY),
+            Self::General(t) => *t,
+        }
     }
 }
 
@@ -52,15 +99,15 @@ impl Rigid {
 /// ```
 #[must_use]
 pub fn rigid_parts(t: &DTransform) -> Option<(DQuat, DVec3)> {
-    Rigid::from_transform(t).map(|r| (r.rotation, r.translation))
+    Rigid::from_transform(t, STAMP_TOLERANCE).map(|r| (r.rotation, r.translation))
 }
 
-/// True if `RᵀR ≈ I` and `det R ≈ 1`.
-fn is_rotation(r: DMat3) -> bool {
+/// True if `RᵀR ≈ I` and `det R ≈ 1` within `tolerance`.
+fn is_rotation(r: DMat3, tolerance: f64) -> bool {
     let g = (r.transpose() * r).to_cols_array();
     let identity = DMat3::IDENTITY.to_cols_array();
-    let orthonormal = g.iter().zip(&identity).all(|(a, b)| (a - b).abs() <= RIGID_TOLERANCE);
-    orthonormal && (r.determinant() - 1.0).abs() <= RIGID_TOLERANCE
+    let orthonormal = g.iter().zip(&identity).all(|(a, b)| (a - b).abs() <= tolerance);
+    orthonormal && (r.determinant() - 1.0).abs() <= tolerance
 }
 
 #[cfg(test)]
@@ -70,25 +117,43 @@ mod tests {
     #[test]
     fn rotations_and_translations_are_rigid_scalings_are_not() {
         let t = DTransform::translation(DVec3::new(1.0, 2.0, 3.0)) * DTransform::rotation_z(0.7);
-        let r = Rigid::from_transform(&t).unwrap();
+        let r = Rigid::from_transform(&t, STATIC_TOLERANCE).unwrap();
         assert_eq!(r.translation, DVec3::new(1.0, 2.0, 3.0));
         assert!((r.rotation.to_mat3().to_cols_array()[1] - 0.7f64.sin()).abs() < 1e-15);
-        assert!(Rigid::from_transform(&DTransform::try_uniform_scaling(1.001).unwrap()).is_none());
-        assert!(Rigid::from_transform(&DTransform::try_scaling(1.0, 1.0, -1.0).unwrap()).is_none());
-        assert!(Rigid::from_transform(&DTransform::try_shear_x(0.01).unwrap()).is_none());
+        for tol in [STATIC_TOLERANCE, STAMP_TOLERANCE] {
+            assert!(Rigid::from_transform(&DTransform::try_uniform_scaling(1.001).unwrap(), tol).is_none());
+            assert!(Rigid::from_transform(&DTransform::try_scaling(1.0, 1.0, -1.0).unwrap(), tol).is_none());
+            assert!(Rigid::from_transform(&DTransform::try_shear_x(0.01).unwrap(), tol).is_none());
+        }
+        // A rotation through f32: rigid enough to interpolate, not to be kept as a quaternion.
+        let f32_rotation = frames3d::Transform::rotation_z(0.7).cast::<f64>();
+        assert!(Rigid::from_transform(&f32_rotation, STAMP_TOLERANCE).is_some());
+        assert!(Rigid::from_transform(&f32_rotation, STATIC_TOLERANCE).is_none());
     }
 
     #[test]
     fn halfway() {
-        let a = Rigid::from_transform(&DTransform::rotation_x(0.2)).unwrap();
-        let b = Rigid::from_transform(
-            &(DTransform::translation(DVec3::new(2.0, 0.0, 0.0)) * DTransform::rotation_x(1.0)),
-        )
-        .unwrap();
-        let m = a.interpolate(&b, 0.5).matrix();
+        let a = Rigid::from_transform(&DTransform::rotation_x(0.2), STAMP_TOLERANCE).unwrap();
+        let b = DTransform::translation(DVec3::new(2.0, 0.0, 0.0)) * DTransform::rotation_x(1.0);
+        let b = Rigid::from_transform(&b, STAMP_TOLERANCE).unwrap();
+        let m = Pose::Rigid(a.interpolate(&b, 0.5).affine()).transform().matrix();
         let want =
             (DTransform::translation(DVec3::new(1.0, 0.0, 0.0)) * DTransform::rotation_x(0.6)).matrix();
-        let diff = (m - want).to_cols_array().iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        assert!(diff < 1e-15, "{m:?}");
+        assert!(diff(m, want) < 1e-15, "{m:?}");
+    }
+
+    fn diff(x: frames3d::DMat4, y: frames3d::DMat4) -> f64 {
+        (x - y).to_cols_array().iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    }
+
+    #[test]
+    fn rigid_poses_invert_by_transposing() {
+        let a = DTransform::translation(DVec3::new(1.0, -2.0, 0.5)) * DTransform::rotation_y(0.4);
+        let b = DTransform::translation(DVec3::new(0.0, 3.0, 1.0)) * DTransform::rotation_z(-1.1);
+        let (pa, pb) = (Pose::Rigid(DAffine3::from(a)), Pose::Rigid(DAffine3::from(b)));
+        assert!(diff(pa.inverse_after(&pb).matrix(), (a.inverse() * b).matrix()) < 1e-15);
+        assert_eq!(pa.transform().inverse_matrix().to_mat3(), a.matrix().to_mat3().transpose());
+        let s = DTransform::try_uniform_scaling(2.0).unwrap();
+        assert!(diff(Pose::General(s).inverse_after(&pa).matrix(), (s.inverse() * a).matrix()) < 1e-15);
     }
 }

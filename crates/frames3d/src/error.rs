@@ -35,7 +35,8 @@ pub enum Error {
     NotAffine,
     /// The quaternion is zero, so it has no inverse and no direction.
     ZeroQuaternion,
-    /// The matrix is not a rotation (its determinant is not positive).
+    /// The matrix is not a rotation (its determinant is not positive, or, where a rigid map is
+    /// asked for, its columns are not orthonormal to rounding).
     NotRotation,
     /// Affine-combination weights do not sum to 1.
     WeightsNotAffine,
@@ -58,7 +59,9 @@ impl fmt::Display for Error {
             Error::Singular => "matrix is singular",
             Error::NotAffine => "matrix is not affine (last row is not 0 0 0 1)",
             Error::ZeroQuaternion => "quaternion is zero",
-            Error::NotRotation => "matrix is not a rotation (determinant is not positive)",
+            Error::NotRotation => {
+                "matrix is not a rotation (determinant not positive, or columns not orthonormal)"
+            }
             Error::WeightsNotAffine => "affine combination weights do not sum to 1",
             Error::PointAtInfinity => "homogeneous w is 0: a direction, not a point",
             Error::DegenerateProjection(why) => return write!(f, "degenerate projection: {why}"),

@@ -364,6 +364,46 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         if t.is_finite() { Ok(t) } else { Err(Error::Overflow) }
     }
 
+    /// The transform of a rigid matrix `[R | d]` (last row `0 0 0 1`, `R` a rotation), with
+    /// the inverse `[Rᵀ | −Rᵀd]` formed without an inversion: cheaper than
+    /// [`try_from_matrix`](Self::try_from_matrix), and exact for a rotation. `R` counts as a
+    /// rotation when every element of `RᵀR − I` and `det R − 1` is within `1024·ε` (what a few
+    /// hundred products of rotations leave); else [`Error::NotRotation`]. Non-finite elements
+    /// are [`Error::NonFinite`], another last row [`Error::NotAffine`].
+    ///
+    /// ```
+    /// use frames3d::{Error, Mat4, Transform, Vec3};
+    /// let m = (Transform::translation(Vec3::new(1.0, 2.0, 3.0)) * Transform::rotation_x(0.5)).matrix();
+    /// let t = Transform::try_from_rigid_matrix(m)?;
+    /// assert_eq!(t.inverse().matrix().to_mat3(), m.to_mat3().transpose());
+    /// assert_eq!(Transform::try_from_rigid_matrix(Mat4::from_scale(Vec3::splat(2.0))), Err(Error::NotRotation));
+    /// # Ok::<(), Error>(())
+    /// ```
+    #[inline]
+    pub fn try_from_rigid_matrix(m: Matrix4<T>) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        let z = T::ZERO;
+        if m.m[0][3] != z || m.m[1][3] != z || m.m[2][3] != z || m.m[3][3] != T::ONE {
+            return Err(Error::NotAffine);
+        }
+        let r = m.to_mat3();
+        let rt = r.transpose();
+        let tolerance = T::EPSILON * T::from_f64(1024.0);
+        let g = (rt * r).to_cols_array();
+        let identity = Matrix3::<T>::IDENTITY.to_cols_array();
+        let orthonormal = g.iter().zip(&identity).all(|(&a, &b)| (a - b).abs() <= tolerance);
+        if !(orthonormal && (r.determinant() - T::ONE).abs() <= tolerance) {
+            return Err(Error::NotRotation);
+        }
+        let d = m.translation_part();
+        let back = rt * d;
+        let mut inv = Matrix4::from_mat3(rt);
+        inv.m[3] = [T::ZERO - back.x, T::ZERO - back.y, T::ZERO - back.z, T::ONE];
+        Ok(Self::from_parts(m, inv))
+    }
+
     /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,
     /// `center` and `up` are given) to the view space `Dst`; the matrix is
     /// [`Matrix4::try_look_at`]'s, the inverse its transpose-and-shift. Errors as there.

@@ -122,6 +122,7 @@ proptest! {
             Transform::try_look_at(Point3::from_vector(a), Point3::from_vector(b), c),
             Transform::try_from_scale_rotation_translation(a, unit_quat(b, k[3]), c),
             Transform::try_from_rotation_translation(unit_quat(b, k[3]), c),
+            Transform::try_from_rigid_matrix(Mat4::from_cols(v4(a, 0.0), v4(b, 0.0), v4(c, 0.0), v4(p, 1.0))),
             Transform::try_from_mat3_translation(Mat3::from_cols(a, b, c), p),
             Transform::try_from_matrix(Mat4::from_cols(v4(a, 0.0), v4(b, 0.0), v4(c, 0.0), v4(p, 1.0))),
         ];

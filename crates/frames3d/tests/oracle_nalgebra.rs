@@ -120,6 +120,30 @@ proptest! {
         prop_assert!(max_diff(&[y2, p2, r2], &[y3, p3, r3]) < 1e-12);
     }
 
+    /// Rigid maps from a quaternion and a translation, against nalgebra's isometry: the matrix,
+    /// and the inverse both constructors form without an inversion; a scaled or reflected
+    /// matrix is not rigid.
+    #[test]
+    fn rigid_transforms_match_nalgebra(q in unit_quat(), d in vec3(), k in -6i32..6) {
+        let d = d * 10f64.powi(k);
+        let iso = na::Isometry3::from_parts(
+            na::Translation3::new(d.x, d.y, d.z),
+            na::UnitQuaternion::from_quaternion(na::Quaternion::new(q.w, q.x, q.y, q.z)),
+        );
+        let scale = d.length().max(1.0);
+        let a = frames3d::DTransform::try_from_rotation_translation(q, d).unwrap();
+        let b = frames3d::DTransform::try_from_rigid_matrix(a.matrix()).unwrap();
+        for t in [a, b] {
+            prop_assert!(max_diff(&t.matrix().to_cols_array(), iso.to_homogeneous().as_slice()) < 8.0 * f64::EPSILON * scale);
+            prop_assert!(max_diff(&t.inverse_matrix().to_cols_array(), iso.inverse().to_homogeneous().as_slice()) < 8.0 * f64::EPSILON * scale);
+        }
+        prop_assert_eq!(b.inverse_matrix().to_mat3(), a.matrix().to_mat3().transpose());
+        let scaled = a.matrix() * DMat4::from_scale(DVec3::new(1.0, 1.0 + 1e-9, 1.0));
+        prop_assert_eq!(frames3d::DTransform::try_from_rigid_matrix(scaled), Err(frames3d::Error::NotRotation));
+        let mirrored = a.matrix() * DMat4::from_scale(DVec3::new(1.0, 1.0, -1.0));
+        prop_assert_eq!(frames3d::DTransform::try_from_rigid_matrix(mirrored), Err(frames3d::Error::NotRotation));
+    }
+
     #[test]
     fn slerp_matches_nalgebra(a in unit_quat(), b in unit_quat(), t in 0.0..1.0f64) {
         let b = if a.dot(b) < 0.0 { -b } else { b }; // both take the shorter arc from here

@@ -1,0 +1,408 @@
+//! The forest behind a [`FrameGraph`](crate::FrameGraph): frames by index in flat arrays (the
+//! parents and depths a lookup walks are 8 bytes a frame, so a path through a large graph
+//! stays in cache), the edges beside them, and the lookup through the lowest common ancestor.
+
+use std::collections::HashMap;
+use std::sync::{PoisonError, RwLock, RwLockReadGuard};
+
+use frames3d::{DAffine3, DTransform};
+
+use crate::GraphError;
+use crate::fold_hash::FoldBuild;
+use crate::history::{History, TimeError};
+use crate::names::closest;
+use crate::rigid::{Pose, Rigid, STATIC_TOLERANCE};
+
+/// No parent.
+const NONE: u32 = u32::MAX;
+
+/// What the edge from a frame to its parent holds: 64 bytes, so that the edges of a path
+/// through a large graph take a cache line each.
+pub(crate) enum Edge {
+    /// A root, or a free slot.
+    None,
+    /// A static rigid transform (to rounding) as its matrix alone.
+    Rigid(DAffine3),
+    /// Any other static transform.
+    General(Box<DTransform>),
+    Stamped(Box<RwLock<History>>),
+}
+
+impl Edge {
+    /// A static edge holding `t`.
+    pub(crate) fn fixed(t: DTransform) -> Self {
+        match Rigid::from_transform(&t, STATIC_TOLERANCE) {
+            Some(_) => Self::Rigid(DAffine3::from(t)),
+            None => Self::General(Box::new(t)),
+        }
+    }
+
+    /// The static transform, if the edge is static.
+    pub(crate) fn fixed_transform(&self) -> Option<DTransform> {
+        match self {
+            Self::Rigid(a) => Some(Pose::Rigid(*a).transform()),
+            Self::General(t) => Some(**t),
+            _ => None,
+        }
+    }
+}
+
+/// The frames by index; a removed frame leaves a free slot (an empty name) for the next.
+#[derive(Default)]
+pub(crate) struct Tree {
+    ids: HashMap<String, u32, FoldBuild>,
+    names: Vec<String>,
+    parent: Vec<u32>,
+    depth: Vec<u32>,
+    edge: Vec<Edge>,
+    children: Vec<Vec<u32>>,
+    free: Vec<u32>,
+}
+
+pub(crate) fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
+    // The graph is never left half-changed by a panic (none of its code panics), so a poisoned
+    // lock still holds a whole graph.
+    l.read().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// The index as a `usize`, for the arrays.
+fn at(id: u32) -> usize {
+    id as usize
+}
+
+impl Tree {
+    pub(crate) fn len(&self) -> usize {
+        self.ids.len()
+    }
+
+    pub(crate) fn contains(&self, name: &str) -> bool {
+        self.ids.contains_key(name)
+    }
+
+    /// The frame of this name, or [`GraphError::UnknownFrame`] with the closest names.
+    pub(crate) fn id(&self, name: &str) -> Result<u32, GraphError> {
+        self.ids.get(name).copied().ok_or_else(|| GraphError::UnknownFrame {
+            name: name.to_owned(),
+            closest: closest(name, self.ids.keys().map(String::as_str)),
+        })
+    }
+
+    pub(crate) fn get(&self, name: &str) -> Option<u32> {
+        self.ids.get(name).copied()
+    }
+
+    pub(crate) fn name(&self, id: u32) -> &str {
+        &self.names[at(id)]
+    }
+
+    pub(crate) fn parent(&self, id: u32) -> Option<u32> {
+        let p = self.parent[at(id)];
+        (p != NONE).then_some(p)
+    }
+
+    pub(crate) fn children(&self, id: u32) -> &[u32] {
+        &self.children[at(id)]
+    }
+
+    pub(crate) fn edge(&self, id: u32) -> &Edge {
+        &self.edge[at(id)]
+    }
+
+    pub(crate) fn root(&self, mut id: u32) -> u32 {
+        while let Some(p) = self.parent(id) {
+            id = p;
+        }
+        id
+    }
+
+    /// The frame of this name, added as a root if it is new.
+    pub(crate) fn get_or_add(&mut self, name: &str) -> u32 {
+        if let Some(id) = self.get(name) {
+            return id;
+        }
+        let id = match self.free.pop() {
+            Some(id) => {
+                self.names[at(id)] = name.to_owned();
+                id
+            }
+            None => {
+                self.names.push(name.to_owned());
+                self.parent.push(NONE);
+                self.depth.push(0);
+                self.edge.push(Edge::None);
+                self.children.push(Vec::new());
+                // More frames than u32 indices would need 4 × 10⁹ frames of memory first.
+                u32::try_from(self.names.len() - 1).unwrap_or(NONE - 1)
+            }
+        };
+        self.ids.insert(name.to_owned(), id);
+        id
+    }
+
+    /// Checks that `parent → child` may be added (or replaced): not the same frame, no second
+    /// parent, no cycle.
+    pub(crate) fn check_edge(&self, parent: &str, child: &str) -> Result<(), GraphError> {
+        let cycle = || GraphError::Cycle { parent: parent.to_owned(), child: child.to_owned() };
+        if parent == child {
+            return Err(cycle());
+        }
+        let Some(c) = self.get(child) else {
+            return Ok(());
+        };
+        let p = self.get(parent);
+        match self.parent(c) {
+            Some(existing) if Some(existing) == p => return Ok(()),
+            Some(existing) => {
+                return Err(GraphError::SecondParent {
+                    child: child.to_owned(),
+                    parent: self.name(existing).to_owned(),
+                    requested: parent.to_owned(),
+                });
+            }
+            None => {}
+        }
+        // A cycle exactly when the child is an ancestor of the parent.
+        let mut a = p;
+        while let Some(id) = a {
+            if id == c {
+                return Err(cycle());
+            }
+            a = self.parent(id);
+        }
+        Ok(())
+    }
+
+    /// Sets the edge `parent → child`, after [`check_edge`](Self::check_edge) passed.
+    pub(crate) fn set_edge(&mut self, parent: &str, child: &str, edge: Edge) {
+        let p = self.get_or_add(parent);
+        let c = self.get_or_add(child);
+        self.edge[at(c)] = edge;
+        if self.parent[at(c)] != p {
+            self.parent[at(c)] = p;
+            self.children[at(p)].push(c);
+            self.set_depths(c, self.depth[at(p)] + 1);
+        }
+    }
+
+    /// Sets the depth of `id` and its subtree.
+    fn set_depths(&mut self, id: u32, depth: u32) {
+        let mut stack = vec![(id, depth)];
+        while let Some((id, depth)) = stack.pop() {
+            self.depth[at(id)] = depth;
+            stack.extend(self.children[at(id)].iter().map(|&c| (c, depth + 1)));
+        }
+    }
+
+    /// Detaches `child` from its parent; it becomes a root.
+    pub(crate) fn detach(&mut self, child: u32) {
+        if let Some(p) = self.parent(child) {
+            self.children[at(p)].retain(|&c| c != child);
+            self.parent[at(child)] = NONE;
+            self.edge[at(child)] = Edge::None;
+            self.set_depths(child, 0);
+        }
+    }
+
+    /// Removes a frame: its edges go, its children become roots, its slot is free.
+    pub(crate) fn remove(&mut self, id: u32) {
+        self.detach(id);
+        for c in core::mem::take(&mut self.children[at(id)]) {
+            self.parent[at(c)] = NONE;
+            self.edge[at(c)] = Edge::None;
+            self.set_depths(c, 0);
+        }
+        let name = core::mem::take(&mut self.names[at(id)]);
+        self.ids.remove(&name);
+        self.free.push(id);
+    }
+
+    /// Every live frame, each tree breadth first from its root, the roots by index.
+    pub(crate) fn order(&self) -> Vec<u32> {
+        let mut out = Vec::with_capacity(self.len());
+        for (id, name) in self.names.iter().enumerate() {
+            if !name.is_empty() && self.parent[id] == NONE {
+                let start = out.len();
+                out.push(id as u32);
+                let mut i = start;
+                while i < out.len() {
+                    out.extend_from_slice(&self.children[at(out[i])]);
+                    i += 1;
+                }
+            }
+        }
+        out
+    }
+
+    pub(crate) fn time_error(&self, parent: u32, child: u32, time: f64, e: TimeError) -> GraphError {
+        let (parent, child) = (self.name(parent).to_owned(), self.name(child).to_owned());
+        match e {
+            TimeError::OutOfRange { earliest, latest } => {
+                GraphError::TimeOutOfRange { parent, child, time, earliest, latest }
+            }
+            TimeError::NotRigid => GraphError::NotRigid { parent, child, time },
+        }
+    }
+
+    /// Calls `visit` on each frame of the path from `source` and from `target` up to (not
+    /// including) their lowest common ancestor, or fails with [`GraphError::DifferentTrees`].
+    fn walk(&self, target: u32, source: u32, mut visit: impl FnMut(u32)) -> Result<(), GraphError> {
+        let (mut a, mut b) = (target, source);
+        while self.depth[at(a)] > self.depth[at(b)] {
+            visit(a);
+            a = self.parent[at(a)];
+        }
+        while self.depth[at(b)] > self.depth[at(a)] {
+            visit(b);
+            b = self.parent[at(b)];
+        }
+        while a != b {
+            if self.parent[at(a)] == NONE {
+                return Err(GraphError::DifferentTrees {
+                    target: self.name(target).to_owned(),
+                    target_root: self.name(self.root(target)).to_owned(),
+                    source: self.name(source).to_owned(),
+                    source_root: self.name(self.root(source)).to_owned(),
+                });
+            }
+            visit(a);
+            visit(b);
+            a = self.parent[at(a)];
+            b = self.parent[at(b)];
+        }
+        Ok(())
+    }
+
+    /// The latest time at which every stamped edge on the path has data (`None` if none is
+    /// stamped); [`GraphError::NoCommonTime`] if their histories do not overlap.
+    fn latest_common_time(&self, target: u32, source: u32) -> Result<Option<f64>, GraphError> {
+        let mut window: Option<(f64, f64)> = None;
+        self.walk(target, source, |id| {
+            if let Edge::Stamped(h) = self.edge(id)
+                && let Some((earliest, latest)) = read(h).range()
+            {
+                window = Some(match window {
+                    None => (earliest, latest),
+                    Some((lo, hi)) => (lo.max(earliest), hi.min(latest)),
+                });
+            }
+        })?;
+        match window {
+            Some((lo, hi)) if lo > hi => Err(GraphError::NoCommonTime {
+                target: self.name(target).to_owned(),
+                source: self.name(source).to_owned(),
+            }),
+            w => Ok(w.map(|(_, hi)| hi)),
+        }
+    }
+
+    /// `acc ← edge · acc` for the edge above `id` (a path upwards), in place; a stamped edge
+    /// at `time`.
+    fn up(&self, id: u32, acc: &mut Acc, time: Option<f64>) -> Result<(), GraphError> {
+        match self.edge(id) {
+            Edge::Rigid(e) => acc.rigid_up(e),
+            Edge::General(e) => acc.general_up(e),
+            Edge::Stamped(h) => {
+                // A stamped edge on a path with no time is given one by latest_common_time.
+                let time = time.unwrap_or(f64::NAN);
+                match read(h).at(time) {
+                    Ok(Pose::Rigid(e)) => acc.rigid_up(&e),
+                    Ok(Pose::General(e)) => acc.general_up(&e),
+                    Err(e) => return Err(self.time_error(self.parent[at(id)], id, time, e)),
+                }
+            }
+            Edge::None => unreachable!("a frame below the common ancestor has a parent"),
+        }
+        Ok(())
+    }
+
+    /// The transform mapping `source` coordinates to `target` coordinates, with the stamped
+    /// edges at `time` (`None`: the latest common time).
+    pub(crate) fn lookup(
+        &self,
+        target: &str,
+        source: &str,
+        time: Option<f64>,
+    ) -> Result<DTransform, GraphError> {
+        let (t, s) = (self.id(target)?, self.id(source)?);
+        // The first walk finds the trees different, or the common time, before any product.
+        let time = match time {
+            Some(time) => {
+                self.walk(t, s, |_| {})?;
+                Some(time)
+            }
+            None => self.latest_common_time(t, s)?,
+        };
+        // One order for both directions, so that lookup(b, a) is exactly lookup(a, b)'s inverse.
+        if t > s {
+            return Ok(self.compose(s, t, time)?.inverse());
+        }
+        self.compose(t, s, time)
+    }
+
+    /// [`lookup`](Self::lookup) after its checks: ancestor ← source and ancestor ← target, each
+    /// composed upwards as the walk goes, then the one inverted into the other.
+    fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<DTransform, GraphError> {
+        let (mut a, mut b) = (t, s);
+        let (mut from_target, mut from_source) = (Acc::Identity, Acc::Identity);
+        while self.depth[at(a)] > self.depth[at(b)] {
+            self.up(a, &mut from_target, time)?;
+            a = self.parent[at(a)];
+        }
+        while self.depth[at(b)] > self.depth[at(a)] {
+            self.up(b, &mut from_source, time)?;
+            b = self.parent[at(b)];
+        }
+        while a != b {
+            self.up(a, &mut from_target, time)?;
+            self.up(b, &mut from_source, time)?;
+            a = self.parent[at(a)];
+            b = self.parent[at(b)];
+        }
+        Ok(from_target.inverse_after(&from_source))
+    }
+}
+
+/// A product of edges on the way up, composed in place: nothing yet, rigid maps (matrices
+/// alone), or general ones (with their inverses).
+enum Acc {
+    Identity,
+    Rigid(DAffine3),
+    General(DTransform),
+}
+
+impl Acc {
+    /// `self ← e · self` for a rigid `e`.
+    #[inline]
+    fn rigid_up(&mut self, e: &DAffine3) {
+        match self {
+            Self::Identity => *self = Self::Rigid(*e),
+            Self::Rigid(a) => *a = *e * *a,
+            Self::General(a) => *a = Pose::Rigid(*e).transform() * *a,
+        }
+    }
+
+    /// `self ← e · self` for a general `e`.
+    #[inline]
+    fn general_up(&mut self, e: &DTransform) {
+        match self {
+            Self::Identity => *self = Self::General(*e),
+            Self::Rigid(a) => *self = Self::General(*e * Pose::Rigid(*a).transform()),
+            Self::General(a) => *a = *e * *a,
+        }
+    }
+
+    /// `self⁻¹ · b`.
+    fn inverse_after(&self, b: &Self) -> DTransform {
+        let pose = |x: &Self| match x {
+            Self::Identity => None,
+            Self::Rigid(a) => Some(Pose::Rigid(*a)),
+            Self::General(t) => Some(Pose::General(*t)),
+        };
+        match (pose(self), pose(b)) {
+            (None, None) => DTransform::IDENTITY,
+            (None, Some(s)) => s.transform(),
+            (Some(t), None) => t.transform().inverse(),
+            (Some(t), Some(s)) => t.inverse_after(&s),
+        }
+    }
+}
