@@ -3,8 +3,8 @@
 
 use frames3d::{DAffine3, DMat3, DQuat, DTransform, DVec3};
 
-/// How far `RᵀR` may be from `I` (largest element) and `det R` from 1 for a stamped `R` to
-/// count as a rotation: loose enough for a rotation that went through `f32` or a few products,
+/// How far `RᵀR` may be from `I` (largest element) for a stamped `R` (of positive determinant)
+/// to count as a rotation: loose enough for a rotation that went through `f32` or a few products,
 /// tight enough that a scaling or a shear of a thousandth is refused.
 pub(crate) const STAMP_TOLERANCE: f64 = 1e-6;
 
@@ -25,10 +25,12 @@ impl Rigid {
     pub(crate) fn from_transform(t: &DTransform, tolerance: f64) -> Option<Self> {
         let m = t.matrix();
         let r = m.to_mat3();
-        if !is_rotation(r, tolerance) {
+        if !is_orthonormal(r, tolerance) {
             return None;
         }
-        let rotation = DQuat::try_from_mat3(r).ok()?.try_normalize().ok()?;
+        // Orthonormal columns: a rotation or a reflection, which this refuses; the result is
+        // a unit quaternion.
+        let rotation = DQuat::try_from_mat3(r).ok()?;
         Some(Self { rotation, translation: m.translation_part() })
     }
 
@@ -86,8 +88,8 @@ impl Pose {
 }
 
 /// The rotation (a unit quaternion) and the translation of a rigid transform, or `None` where
-/// its linear part is not a rotation (`RᵀR` within 10⁻⁶ of `I` elementwise, `det R` within 10⁻⁶
-/// of 1): what interpolation between stamps needs, and what `frames graph … lookup` prints.
+/// its linear part is not a rotation (`RᵀR` within 10⁻⁶ of `I` elementwise, and a positive
+/// determinant): what interpolation between stamps needs, and what `frames graph … lookup` prints.
 ///
 /// ```
 /// use frames3d::{DQuat, DTransform, DVec3};
@@ -102,12 +104,13 @@ pub fn rigid_parts(t: &DTransform) -> Option<(DQuat, DVec3)> {
     Rigid::from_transform(t, STAMP_TOLERANCE).map(|r| (r.rotation, r.translation))
 }
 
-/// True if `RᵀR ≈ I` and `det R ≈ 1` within `tolerance`.
-fn is_rotation(r: DMat3, tolerance: f64) -> bool {
-    let g = (r.transpose() * r).to_cols_array();
-    let identity = DMat3::IDENTITY.to_cols_array();
-    let orthonormal = g.iter().zip(&identity).all(|(a, b)| (a - b).abs() <= tolerance);
-    orthonormal && (r.determinant() - 1.0).abs() <= tolerance
+/// True if the columns of `r` are orthonormal within `tolerance` (every element of `RᵀR − I`,
+/// from the six distinct dot products); the sign of the determinant is
+/// `DQuat::try_from_mat3`'s to check.
+fn is_orthonormal(r: DMat3, tolerance: f64) -> bool {
+    let c = [r.col(0), r.col(1), r.col(2)];
+    let near = |i: usize, j: usize| (c[i].dot(c[j]) - if i == j { 1.0 } else { 0.0 }).abs() <= tolerance;
+    near(0, 0) && near(1, 1) && near(2, 2) && near(0, 1) && near(0, 2) && near(1, 2)
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::sync::{PoisonError, RwLock, RwLockReadGuard};
 
-use frames3d::{DAffine3, DTransform};
+use frames3d::{DAffine3, DMat3, DTransform, DVec3};
 
 use crate::GraphError;
 use crate::fold_hash::FoldBuild;
@@ -22,7 +22,7 @@ pub(crate) enum Edge {
     /// A root, or a free slot.
     None,
     /// A static rigid transform (to rounding) as its matrix alone.
-    Rigid(DAffine3),
+    Rigid(Packed),
     /// Any other static transform.
     General(Box<DTransform>),
     Stamped(Box<RwLock<History>>),
@@ -32,7 +32,7 @@ impl Edge {
     /// A static edge holding `t`.
     pub(crate) fn fixed(t: DTransform) -> Self {
         match Rigid::from_transform(&t, STATIC_TOLERANCE) {
-            Some(_) => Self::Rigid(DAffine3::from(t)),
+            Some(_) => Self::Rigid(Packed::new(&DAffine3::from(t))),
             None => Self::General(Box::new(t)),
         }
     }
@@ -40,10 +40,28 @@ impl Edge {
     /// The static transform, if the edge is static.
     pub(crate) fn fixed_transform(&self) -> Option<DTransform> {
         match self {
-            Self::Rigid(a) => Some(Pose::Rigid(*a).transform()),
+            Self::Rigid(a) => Some(Pose::Rigid(a.unpack()).transform()),
             Self::General(t) => Some(**t),
             _ => None,
         }
+    }
+}
+
+/// An affine map's 12 elements, columns of 3 (96 bytes, where `DAffine3` keeps 128): the edges
+/// of a path through a large graph come from memory, and fewer bytes come sooner.
+#[derive(Clone, Copy)]
+pub(crate) struct Packed([[f64; 3]; 4]);
+
+impl Packed {
+    fn new(a: &DAffine3) -> Self {
+        let m = a.matrix().to_cols_array_2d();
+        Self(core::array::from_fn(|j| [m[j][0], m[j][1], m[j][2]]))
+    }
+
+    #[inline]
+    fn unpack(&self) -> DAffine3 {
+        let [c0, c1, c2, d] = self.0;
+        DAffine3::from_mat3_translation(DMat3::from_cols_array_2d(&[c0, c1, c2]), DVec3::from_array(d))
     }
 }
 
@@ -299,7 +317,7 @@ impl Tree {
     /// at `time`.
     fn up(&self, id: u32, acc: &mut Acc, time: Option<f64>) -> Result<(), GraphError> {
         match self.edge(id) {
-            Edge::Rigid(e) => acc.rigid_up(e),
+            Edge::Rigid(e) => acc.rigid_up(&e.unpack()),
             Edge::General(e) => acc.general_up(e),
             Edge::Stamped(h) => {
                 // A stamped edge on a path with no time is given one by latest_common_time.
