@@ -45,6 +45,11 @@ mod rigid;
 mod tree;
 mod urdf;
 
+/// The package README's example, run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
+
 pub use error::GraphError;
 pub use graph::{DEFAULT_CACHE_DURATION, EdgeInfo, EdgeKind, FrameGraph};
 pub use rigid::rigid_parts;

@@ -75,6 +75,8 @@ pub(crate) struct Tree {
     edge: Vec<Edge>,
     children: Vec<Vec<u32>>,
     free: Vec<u32>,
+    /// How many edges are stamped: none, and a lookup needs no common time.
+    stamped: usize,
 }
 
 pub(crate) fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
@@ -194,12 +196,19 @@ impl Tree {
     pub(crate) fn set_edge(&mut self, parent: &str, child: &str, edge: Edge) {
         let p = self.get_or_add(parent);
         let c = self.get_or_add(child);
-        self.edge[at(c)] = edge;
+        self.put_edge(c, edge);
         if self.parent[at(c)] != p {
             self.parent[at(c)] = p;
             self.children[at(p)].push(c);
             self.set_depths(c, self.depth[at(p)] + 1);
         }
+    }
+
+    /// Sets the edge above `id`, keeping the count of stamped edges.
+    fn put_edge(&mut self, id: u32, edge: Edge) {
+        let stamped = |e: &Edge| usize::from(matches!(e, Edge::Stamped(_)));
+        self.stamped = self.stamped + stamped(&edge) - stamped(&self.edge[at(id)]);
+        self.edge[at(id)] = edge;
     }
 
     /// Sets the depth of `id` and its subtree.
@@ -216,7 +225,7 @@ impl Tree {
         if let Some(p) = self.parent(child) {
             self.children[at(p)].retain(|&c| c != child);
             self.parent[at(child)] = NONE;
-            self.edge[at(child)] = Edge::None;
+            self.put_edge(child, Edge::None);
             self.set_depths(child, 0);
         }
     }
@@ -226,7 +235,7 @@ impl Tree {
         self.detach(id);
         for c in core::mem::take(&mut self.children[at(id)]) {
             self.parent[at(c)] = NONE;
-            self.edge[at(c)] = Edge::None;
+            self.put_edge(c, Edge::None);
             self.set_depths(c, 0);
         }
         let name = core::mem::take(&mut self.names[at(id)]);
@@ -275,12 +284,7 @@ impl Tree {
         }
         while a != b {
             if self.parent[at(a)] == NONE {
-                return Err(GraphError::DifferentTrees {
-                    target: self.name(target).to_owned(),
-                    target_root: self.name(self.root(target)).to_owned(),
-                    source: self.name(source).to_owned(),
-                    source_root: self.name(self.root(source)).to_owned(),
-                });
+                return Err(self.different_trees(target, source));
             }
             visit(a);
             visit(b);
@@ -288,6 +292,15 @@ impl Tree {
             b = self.parent[at(b)];
         }
         Ok(())
+    }
+
+    fn different_trees(&self, target: u32, source: u32) -> GraphError {
+        GraphError::DifferentTrees {
+            target: self.name(target).to_owned(),
+            target_root: self.name(self.root(target)).to_owned(),
+            source: self.name(source).to_owned(),
+            source_root: self.name(self.root(source)).to_owned(),
+        }
     }
 
     /// The latest time at which every stamped edge on the path has data (`None` if none is
@@ -315,7 +328,7 @@ impl Tree {
 
     /// `acc ← edge · acc` for the edge above `id` (a path upwards), in place; a stamped edge
     /// at `time`.
-    fn up(&self, id: u32, acc: &mut Acc, time: Option<f64>) -> Result<(), GraphError> {
+    fn up(&self, id: u32, acc: &mut Acc, time: Option<f64>) -> Result<(), Option<GraphError>> {
         match self.edge(id) {
             Edge::Rigid(e) => acc.rigid_up(&e.unpack()),
             Edge::General(e) => acc.general_up(e),
@@ -325,7 +338,7 @@ impl Tree {
                 match read(h).at(time) {
                     Ok(Pose::Rigid(e)) => acc.rigid_up(&e),
                     Ok(Pose::General(e)) => acc.general_up(&e),
-                    Err(e) => return Err(self.time_error(self.parent[at(id)], id, time, e)),
+                    Err(e) => return Err(Some(self.time_error(self.parent[at(id)], id, time, e))),
                 }
             }
             Edge::None => unreachable!("a frame below the common ancestor has a parent"),
@@ -342,24 +355,30 @@ impl Tree {
         time: Option<f64>,
     ) -> Result<DTransform, GraphError> {
         let (t, s) = (self.id(target)?, self.id(source)?);
-        // The first walk finds the trees different, or the common time, before any product.
         let time = match time {
-            Some(time) => {
-                self.walk(t, s, |_| {})?;
-                Some(time)
-            }
+            Some(time) => Some(time),
+            // A graph without stamped edges needs no walk for the time.
+            None if self.stamped == 0 => None,
             None => self.latest_common_time(t, s)?,
         };
         // One order for both directions, so that lookup(b, a) is exactly lookup(a, b)'s inverse.
-        if t > s {
-            return Ok(self.compose(s, t, time)?.inverse());
+        let (lo, hi) = (t.min(s), t.max(s));
+        match self.compose(lo, hi, time) {
+            Ok(r) if t > s => Ok(r.inverse()),
+            Ok(r) => Ok(r),
+            Err(None) => Err(self.different_trees(t, s)),
+            // Different trees come first where an edge's time is wrong too.
+            Err(Some(e)) => {
+                self.walk(t, s, |_| {})?;
+                Err(e)
+            }
         }
-        self.compose(t, s, time)
     }
 
-    /// [`lookup`](Self::lookup) after its checks: ancestor ← source and ancestor ← target, each
-    /// composed upwards as the walk goes, then the one inverted into the other.
-    fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<DTransform, GraphError> {
+    /// `target ← source` by composing upwards from each to their lowest common ancestor:
+    /// ancestor ← source and ancestor ← target, then the one inverted into the other.
+    /// `Err(None)` if they are in different trees, `Err(Some(e))` for an edge's time error.
+    fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<DTransform, Option<GraphError>> {
         let (mut a, mut b) = (t, s);
         let (mut from_target, mut from_source) = (Acc::Identity, Acc::Identity);
         while self.depth[at(a)] > self.depth[at(b)] {
@@ -371,6 +390,9 @@ impl Tree {
             b = self.parent[at(b)];
         }
         while a != b {
+            if self.parent[at(a)] == NONE {
+                return Err(None);
+            }
             self.up(a, &mut from_target, time)?;
             self.up(b, &mut from_source, time)?;
             a = self.parent[at(a)];
