@@ -204,9 +204,10 @@ fn measure(n: usize, rng: &mut Rng) -> Row {
     Row { frames: n, lookup_ns, naive_ns, bytes_per_frame, mean_path }
 }
 
-/// `set_transform_at` on existing stamped edges of a 100,000-frame tree, times increasing;
+/// `set_transform_at` on existing stamped edges of a 100,000-frame tree, times increasing
+/// (random edges, and the same 8 edges over and over as a sensor writes them);
 /// then interpolated lookups in a 100-frame tree whose every edge keeps 1,000 stamps.
-fn stamped(rng: &mut Rng) -> (f64, f64, f64) {
+fn stamped(rng: &mut Rng) -> (f64, f64, f64, f64) {
     let (names, parents, ts) = tree(100_000, rng);
     let g = FrameGraph::with_cache_duration(1e9).unwrap();
     for (c, p) in parents.iter().enumerate() {
@@ -222,6 +223,16 @@ fn stamped(rng: &mut Rng) -> (f64, f64, f64) {
             time += 1e-3;
             let p = parents[c].unwrap_or(0);
             g.set_transform_at(&names[p], &names[c], ts[c], time).unwrap();
+        }
+    });
+    // A sensor's way: the same few edges again and again (names held by the caller).
+    let sensors: Vec<(String, String, DTransform)> =
+        edges[..8].iter().map(|&c| (names[parents[c].unwrap_or(0)].clone(), names[c].clone(), ts[c])).collect();
+    let set_hot_ns = median_per_call(21, PER, |_| {
+        for k in 0..PER {
+            time += 1e-3;
+            let (p, c, t) = &sensors[k % sensors.len()];
+            g.set_transform_at(p, c, *t, time).unwrap();
         }
     });
 
@@ -242,7 +253,7 @@ fn stamped(rng: &mut Rng) -> (f64, f64, f64) {
             black_box(g.lookup_at(&names[t], &names[s], time).unwrap());
         }
     });
-    (set_ns, interpolated_ns, bytes_per_stamp)
+    (set_ns, set_hot_ns, interpolated_ns, bytes_per_stamp)
 }
 
 fn main() {
@@ -252,7 +263,7 @@ fn main() {
     let mut rng = Rng(0x5EED_F4A3_E5D0_0001);
     let sizes: Vec<usize> = [10, 100, 1_000, 10_000, 100_000, 1_000_000].into_iter().filter(|&n| n <= max).collect();
     let rows: Vec<Row> = sizes.iter().map(|&n| measure(n, &mut rng)).collect();
-    let (set_ns, interpolated_ns, bytes_per_stamp) = stamped(&mut rng);
+    let (set_ns, set_hot_ns, interpolated_ns, bytes_per_stamp) = stamped(&mut rng);
     if json {
         let rows: Vec<String> = rows
             .iter()
@@ -268,7 +279,7 @@ fn main() {
             })
             .collect();
         println!(
-            "{{\"sizes\": [{}], \"set_transform_at_ns\": {set_ns:.1}, \"interpolated_lookup_ns\": {interpolated_ns:.1}, \"bytes_per_stamp\": {bytes_per_stamp:.0}}}",
+            "{{\"sizes\": [{}], \"set_transform_at_ns\": {set_ns:.1}, \"set_transform_at_hot_ns\": {set_hot_ns:.1}, \"interpolated_lookup_ns\": {interpolated_ns:.1}, \"bytes_per_stamp\": {bytes_per_stamp:.0}}}",
             rows.join(", ")
         );
         return;
@@ -279,6 +290,6 @@ fn main() {
         let naive = r.naive_ns.map_or("—".to_owned(), |v| format!("{:.0} ns", v));
         println!("| {} | {:.1} | {:.0} ns | {naive} | {:.0} B |", r.frames, r.mean_path, r.lookup_ns, r.bytes_per_frame);
     }
-    println!("\nset_transform_at (existing stamped edge, 100,000 frames): {set_ns:.0} ns");
+    println!("\nset_transform_at (existing stamped edge, 100,000 frames): {set_ns:.0} ns random edges, {set_hot_ns:.0} ns the same 8 edges");
     println!("lookup_at with 1,000 stamps per edge (100 frames): {interpolated_ns:.0} ns; {bytes_per_stamp:.0} B per stamp");
 }

@@ -2,7 +2,7 @@
 frame i's parent a uniformly chosen earlier frame of depth below 30, rigid transforms, lookups
 between random pairs. Prints JSON: {"sizes": [{"frames": N, "lookup_ns": T, "add_ns": A}, ...]}.
 
-    python3 bench/graph/pytransform3d_bench.py [--max 10000]
+    python3 bench/graph/pytransform3d_bench.py [--max 1000]
 """
 
 import argparse
@@ -57,7 +57,7 @@ def measure(n, rng, budget):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--max", type=int, default=10_000)
+    parser.add_argument("--max", type=int, default=1_000)
     parser.add_argument("--budget", type=float, default=10.0, help="seconds of lookups per size")
     args = parser.parse_args()
     rng = np.random.default_rng(0x5EED)

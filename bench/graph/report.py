@@ -37,7 +37,9 @@ def ns(v):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--max", type=int, default=1_000_000)
-    parser.add_argument("--pytransform3d-max", type=int, default=10_000)
+    # Its add_transform grows with the graph (29 ms a frame at 1,000 frames here): 10,000 would
+    # take most of an hour to build.
+    parser.add_argument("--pytransform3d-max", type=int, default=1_000)
     args = parser.parse_args()
     rust = run(["cargo", "run", "--quiet", "--release", "--example", "graph", "--", "--max", str(args.max), "--json"], HERE.parent)
     py = run(["python3", str(HERE / "pytransform3d_bench.py"), "--max", str(args.pytransform3d_max)], ROOT)
@@ -55,7 +57,8 @@ def main():
             f"{ns(p['lookup_ns']) if p else '—'} | {r['bytes_per_frame']:.0f} B |"
         )
     lines.append("")
-    lines.append(f"`set_transform_at` on an existing stamped edge of a 100,000-frame tree (random edges): {ns(rust['set_transform_at_ns'])}; "
+    lines.append(f"`set_transform_at` on an existing stamped edge of a 100,000-frame tree: {ns(rust['set_transform_at_hot_ns'])} "
+                 f"on the same 8 edges over and over (a sensor's way), {ns(rust['set_transform_at_ns'])} on random edges; "
                  f"`lookup_at` with 1,000 stamps per edge (random pairs of a 100-frame tree, random times): {ns(rust['interpolated_lookup_ns'])}; "
                  f"{rust['bytes_per_stamp']:.0f} B per stamp.")
     table = "\n".join(lines)
