@@ -1,13 +1,13 @@
 //! The frame graph: named frames in a forest, each edge a static or a time-stamped transform,
 //! and lookups between any two frames through their lowest common ancestor.
 
-use std::sync::{PoisonError, RwLock, RwLockWriteGuard};
+use std::sync::RwLock;
 
 use frames3d::DTransform;
 
 use crate::GraphError;
 use crate::history::History;
-use crate::tree::{Edge, Tree, read};
+use crate::tree::{Edge, Tree, read, write};
 
 /// tf2's default: how many seconds of stamped transforms each edge keeps.
 pub const DEFAULT_CACHE_DURATION: f64 = 10.0;
@@ -75,10 +75,6 @@ pub enum EdgeKind {
     Static(DTransform),
     /// Stamped transforms, oldest first: `(time, transform)`.
     Stamped(Vec<(f64, DTransform)>),
-}
-
-fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
-    l.write().unwrap_or_else(PoisonError::into_inner)
 }
 
 fn check_transform(t: &DTransform) -> Result<(), GraphError> {
@@ -247,8 +243,10 @@ impl FrameGraph {
     }
 
     /// The transform mapping coordinates in `source` to coordinates in `target`, composed
-    /// along the path through their lowest common ancestor (exact inverses on the way up from
-    /// the target); stamped edges at the latest time they all have data.
+    /// along the path through their lowest common ancestor, with no matrix inversion: the
+    /// target's half is inverted by transposition where its edges are rigid, else through the
+    /// inverses the edges carry. Stamped edges are taken at the latest time they all have data.
+    /// `lookup(b, a)` is exactly `lookup(a, b).inverse()`.
     ///
     /// Errors: [`GraphError::UnknownFrame`] (with the closest names),
     /// [`GraphError::DifferentTrees`], [`GraphError::NoCommonTime`].
@@ -435,7 +433,8 @@ impl FrameGraph {
     }
 
     /// The frames' names, parents before their children (each tree from its root, breadth
-    /// first), the roots in the order they were added.
+    /// first), the roots by their index (the order they were added, a removed frame's slot
+    /// going to the next new one).
     ///
     /// ```
     /// use frames3d::DTransform;

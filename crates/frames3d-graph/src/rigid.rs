@@ -104,6 +104,13 @@ pub fn rigid_parts(t: &DTransform) -> Option<(DQuat, DVec3)> {
     Rigid::from_transform(t, STAMP_TOLERANCE).map(|r| (r.rotation, r.translation))
 }
 
+/// True if the linear part of `t` is a rotation: columns orthonormal within `tolerance`, and a
+/// positive determinant.
+pub(crate) fn is_rigid(t: &DTransform, tolerance: f64) -> bool {
+    let r = t.matrix().to_mat3();
+    is_orthonormal(r, tolerance) && r.determinant() > 0.0
+}
+
 /// True if the columns of `r` are orthonormal within `tolerance` (every element of `RᵀR − I`,
 /// from the six distinct dot products); the sign of the determinant is
 /// `DQuat::try_from_mat3`'s to check.

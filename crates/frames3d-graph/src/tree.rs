@@ -3,7 +3,7 @@
 //! stays in cache), the edges beside them, and the lookup through the lowest common ancestor.
 
 use std::collections::HashMap;
-use std::sync::{PoisonError, RwLock, RwLockReadGuard};
+use std::sync::{PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
 
 use frames3d::{DAffine3, DMat3, DTransform, DVec3};
 
@@ -11,7 +11,7 @@ use crate::GraphError;
 use crate::fold_hash::FoldBuild;
 use crate::history::{History, TimeError};
 use crate::names::closest;
-use crate::rigid::{Pose, Rigid, STATIC_TOLERANCE};
+use crate::rigid::{Pose, STATIC_TOLERANCE, is_rigid};
 
 /// No parent.
 const NONE: u32 = u32::MAX;
@@ -31,9 +31,10 @@ pub(crate) enum Edge {
 impl Edge {
     /// A static edge holding `t`.
     pub(crate) fn fixed(t: DTransform) -> Self {
-        match Rigid::from_transform(&t, STATIC_TOLERANCE) {
-            Some(_) => Self::Rigid(Packed::new(&DAffine3::from(t))),
-            None => Self::General(Box::new(t)),
+        if is_rigid(&t, STATIC_TOLERANCE) {
+            Self::Rigid(Packed::new(&DAffine3::from(t)))
+        } else {
+            Self::General(Box::new(t))
         }
     }
 
@@ -83,6 +84,10 @@ pub(crate) fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
     // The graph is never left half-changed by a panic (none of its code panics), so a poisoned
     // lock still holds a whole graph.
     l.read().unwrap_or_else(PoisonError::into_inner)
+}
+
+pub(crate) fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
+    l.write().unwrap_or_else(PoisonError::into_inner)
 }
 
 /// The index as a `usize`, for the arrays.
