@@ -36,10 +36,10 @@ mod dot;
 #[cfg(feature = "draw")]
 pub mod draw;
 mod error;
-mod fold_hash;
 mod graph;
 mod history;
 pub mod json;
+mod name_table;
 mod names;
 mod rigid;
 mod tree;

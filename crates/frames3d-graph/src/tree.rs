@@ -2,14 +2,13 @@
 //! parents and depths a lookup walks are 8 bytes a frame, so a path through a large graph
 //! stays in cache), the edges beside them, and the lookup through the lowest common ancestor.
 
-use std::collections::HashMap;
 use std::sync::{PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
 
 use frames3d::{DAffine3, DMat3, DTransform, DVec3};
 
 use crate::GraphError;
-use crate::fold_hash::FoldBuild;
 use crate::history::{History, TimeError};
+use crate::name_table::NameTable;
 use crate::names::closest;
 use crate::rigid::{Pose, STATIC_TOLERANCE, is_rigid};
 
@@ -69,7 +68,7 @@ impl Packed {
 /// The frames by index; a removed frame leaves a free slot (an empty name) for the next.
 #[derive(Default)]
 pub(crate) struct Tree {
-    ids: HashMap<String, u32, FoldBuild>,
+    ids: NameTable,
     names: Vec<String>,
     parent: Vec<u32>,
     depth: Vec<u32>,
@@ -90,6 +89,28 @@ pub(crate) fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
     l.write().unwrap_or_else(PoisonError::into_inner)
 }
 
+/// Graphs with more frames than this have their edges fetched ahead of a lookup's products
+/// (smaller ones stay in the caches).
+const PREFETCH_FROM: usize = 4096;
+
+/// Asks the CPU to bring `x`'s cache lines (an edge spans two) into the cache.
+#[inline(always)]
+fn prefetch<T>(x: &T) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use core::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        let p = (x as *const T).cast::<i8>();
+        // SAFETY: SSE is part of x86-64; a prefetch is a hint that reads nothing and cannot
+        // fault, whatever the address.
+        unsafe {
+            _mm_prefetch::<_MM_HINT_T0>(p);
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(64));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = x;
+}
+
 /// The index as a `usize`, for the arrays.
 fn at(id: u32) -> usize {
     id as usize
@@ -101,19 +122,19 @@ impl Tree {
     }
 
     pub(crate) fn contains(&self, name: &str) -> bool {
-        self.ids.contains_key(name)
+        self.get(name).is_some()
     }
 
     /// The frame of this name, or [`GraphError::UnknownFrame`] with the closest names.
     pub(crate) fn id(&self, name: &str) -> Result<u32, GraphError> {
-        self.ids.get(name).copied().ok_or_else(|| GraphError::UnknownFrame {
+        self.get(name).ok_or_else(|| GraphError::UnknownFrame {
             name: name.to_owned(),
-            closest: closest(name, self.ids.keys().map(String::as_str)),
+            closest: closest(name, self.names.iter().map(String::as_str).filter(|n| !n.is_empty())),
         })
     }
 
     pub(crate) fn get(&self, name: &str) -> Option<u32> {
-        self.ids.get(name).copied()
+        self.ids.get(name, &self.names)
     }
 
     pub(crate) fn name(&self, id: u32) -> &str {
@@ -160,7 +181,7 @@ impl Tree {
                 u32::try_from(self.names.len() - 1).unwrap_or(NONE - 1)
             }
         };
-        self.ids.insert(name.to_owned(), id);
+        self.ids.insert(name, id);
         id
     }
 
@@ -243,8 +264,9 @@ impl Tree {
             self.put_edge(c, Edge::None);
             self.set_depths(c, 0);
         }
-        let name = core::mem::take(&mut self.names[at(id)]);
-        self.ids.remove(&name);
+        // The table reads a long name from the frame's: remove it from the table first.
+        self.ids.remove(&self.names[at(id)], &self.names);
+        self.names[at(id)] = String::new();
         self.free.push(id);
     }
 
@@ -366,6 +388,11 @@ impl Tree {
             None if self.stamped == 0 => None,
             None => self.latest_common_time(t, s)?,
         };
+        // The edges of a path through a large graph come from memory: ask for them all before
+        // the products need them (the walk reads only the small arrays of parents and depths).
+        if self.names.len() > PREFETCH_FROM {
+            let _ = self.walk(t, s, |id| prefetch(&self.edge[at(id)]));
+        }
         // One order for both directions, so that lookup(b, a) is exactly lookup(a, b)'s inverse.
         let (lo, hi) = (t.min(s), t.max(s));
         match self.compose(lo, hi, time) {

@@ -1,0 +1,238 @@
+//! Frame names to frame indices: an open-addressing table (linear probing, deletion by
+//! shifting back) whose 32-byte slots hold the name's hash, the index and, for names of up to
+//! 16 bytes, the name itself — so that finding a frame in a large graph reads one cache line,
+//! where a map of `String`s reads its control bytes, its bucket and the key's heap block.
+
+/// The longest name kept in its slot; longer ones are compared with the frame's own name.
+const INLINE: usize = 16;
+
+#[derive(Clone, Copy)]
+struct Slot {
+    /// 0 for an empty slot (a name's hash never is: its top bit is set).
+    hash: u64,
+    id: u32,
+    len: u32,
+    inline: [u8; INLINE],
+}
+
+const EMPTY: Slot = Slot { hash: 0, id: 0, len: 0, inline: [0; INLINE] };
+
+/// Names to indices. The names themselves live with the frames (`names[id]`); the table is
+/// told them again where it needs them.
+#[derive(Default)]
+pub(crate) struct NameTable {
+    slots: Vec<Slot>,
+    len: usize,
+}
+
+/// Odd constants with well-spread bits (wyhash's).
+const SEED: u64 = 0xa076_1d64_78bd_642f;
+const SEED2: u64 = 0xe703_7ed1_a0b4_28db;
+
+/// The 128-bit product of `a` and `b`, its halves xored.
+#[inline]
+fn folded_multiply(a: u64, b: u64) -> u64 {
+    let p = u128::from(a) * u128::from(b);
+    (p as u64) ^ ((p >> 64) as u64)
+}
+
+/// The name's hash, its top bit set: the length, then one folded multiply (as wyhash and
+/// foldhash mix) per 8 bytes, the last zero-padded; several times quicker than SipHash on short
+/// names. It does not resist crafted collisions, which frame names need not.
+fn hash(name: &str) -> u64 {
+    let add = |h: u64, word: u64| folded_multiply(h ^ word ^ SEED2, SEED);
+    let bytes = name.as_bytes();
+    let mut h = add(0, bytes.len() as u64);
+    let mut chunks = bytes.chunks_exact(8);
+    for c in &mut chunks {
+        let mut w = [0u8; 8];
+        w.copy_from_slice(c);
+        h = add(h, u64::from_le_bytes(w));
+    }
+    let rest = chunks.remainder();
+    if !rest.is_empty() {
+        let mut w = [0u8; 8];
+        w[..rest.len()].copy_from_slice(rest);
+        h = add(h, u64::from_le_bytes(w));
+    }
+    h | (1 << 63)
+}
+
+impl Slot {
+    fn new(name: &str, hash: u64, id: u32) -> Self {
+        let mut inline = [0; INLINE];
+        if name.len() <= INLINE {
+            inline[..name.len()].copy_from_slice(name.as_bytes());
+        }
+        // Names longer than u32::MAX bytes do not fit in memory beside 4 × 10⁹ others.
+        Self { hash, id, len: u32::try_from(name.len()).unwrap_or(u32::MAX), inline }
+    }
+
+    /// True if this slot holds `name` (`names` gives the names too long to be inline).
+    #[inline]
+    fn holds(&self, name: &str, hash: u64, names: &[String]) -> bool {
+        self.hash == hash
+            && self.len as usize == name.len()
+            && if name.len() <= INLINE {
+                &self.inline[..name.len()] == name.as_bytes()
+            } else {
+                names[self.id as usize] == name
+            }
+    }
+}
+
+impl NameTable {
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+
+    fn mask(&self) -> usize {
+        self.slots.len() - 1
+    }
+
+    /// The index of `name`, if it is there.
+    #[inline]
+    pub(crate) fn get(&self, name: &str, names: &[String]) -> Option<u32> {
+        if self.slots.is_empty() {
+            return None;
+        }
+        let h = hash(name);
+        let mut i = h as usize & self.mask();
+        loop {
+            let s = &self.slots[i];
+            if s.hash == 0 {
+                return None;
+            }
+            if s.holds(name, h, names) {
+                return Some(s.id);
+            }
+            i = (i + 1) & self.mask();
+        }
+    }
+
+    /// Adds `name → id`; `name` must not be there.
+    pub(crate) fn insert(&mut self, name: &str, id: u32) {
+        // At most three quarters full, so that probes stay short.
+        if (self.len + 1) * 4 > self.slots.len() * 3 {
+            self.grow();
+        }
+        self.place(Slot::new(name, hash(name), id));
+        self.len += 1;
+    }
+
+    fn place(&mut self, slot: Slot) {
+        let mut i = slot.hash as usize & self.mask();
+        while self.slots[i].hash != 0 {
+            i = (i + 1) & self.mask();
+        }
+        self.slots[i] = slot;
+    }
+
+    fn grow(&mut self) {
+        let size = (self.slots.len() * 2).max(16);
+        let old = core::mem::replace(&mut self.slots, vec![EMPTY; size]);
+        for s in old.into_iter().filter(|s| s.hash != 0) {
+            self.place(s);
+        }
+    }
+
+    /// Removes `name`, if it is there, shifting back the slots after it that probed past it.
+    pub(crate) fn remove(&mut self, name: &str, names: &[String]) {
+        if self.slots.is_empty() {
+            return;
+        }
+        let h = hash(name);
+        let mask = self.mask();
+        let mut i = h as usize & mask;
+        loop {
+            let s = &self.slots[i];
+            if s.hash == 0 {
+                return;
+            }
+            if s.holds(name, h, names) {
+                break;
+            }
+            i = (i + 1) & mask;
+        }
+        // Backward-shift deletion: the hole at i takes the next slot whose home is not in
+        // (i, j], until an empty slot ends the run.
+        let mut hole = i;
+        let mut j = (i + 1) & mask;
+        while self.slots[j].hash != 0 {
+            let home = self.slots[j].hash as usize & mask;
+            // Is home cyclically in (hole, j]? Then the slot must stay.
+            let stays = if hole <= j { hole < home && home <= j } else { hole < home || home <= j };
+            if !stays {
+                self.slots[hole] = self.slots[j];
+                hole = j;
+            }
+            j = (j + 1) & mask;
+        }
+        self.slots[hole] = EMPTY;
+        self.len -= 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use std::collections::HashMap;
+
+    proptest! {
+        /// Against a `HashMap` on random inserts, removals and lookups, names short and long,
+        /// in a small alphabet so that removals and probes collide often.
+        #[test]
+        fn behaves_as_a_map(ops in prop::collection::vec((0u8..3, 0usize..64, 0usize..40), 1..400)) {
+            let mut table = NameTable::default();
+            let mut names: Vec<String> = Vec::new();
+            let mut model: HashMap<String, u32> = HashMap::new();
+            for (op, k, len) in ops {
+                let name: String = format!("{k}-").repeat(1 + len / 4);
+                match op {
+                    0 if !model.contains_key(&name) => {
+                        let id = names.len() as u32;
+                        names.push(name.clone());
+                        table.insert(&name, id);
+                        model.insert(name, id);
+                    }
+                    1 => {
+                        table.remove(&name, &names);
+                        model.remove(&name);
+                    }
+                    _ => prop_assert_eq!(table.get(&name, &names), model.get(&name).copied()),
+                }
+                prop_assert_eq!(table.len(), model.len());
+            }
+            for (name, id) in &model {
+                prop_assert_eq!(table.get(name, &names), Some(*id));
+            }
+        }
+    }
+
+    #[test]
+    fn hashes_of_neighbouring_names_differ() {
+        let hashes: std::collections::HashSet<u64> =
+            (0..100_000).map(|i| hash(&format!("frame_{i}"))).collect();
+        assert_eq!(hashes.len(), 100_000);
+        // The zero padding of the last word cannot collide: the length is hashed first.
+        assert_ne!(hash("a"), hash("a\0"));
+        assert_ne!(hash(""), hash("\0"));
+    }
+
+    #[test]
+    fn many_names() {
+        let names: Vec<String> = (0..100_000).map(|i| format!("frame_{i}")).collect();
+        let mut t = NameTable::default();
+        for (i, n) in names.iter().enumerate() {
+            t.insert(n, i as u32);
+        }
+        assert!(names.iter().enumerate().all(|(i, n)| t.get(n, &names) == Some(i as u32)));
+        assert_eq!(t.get("frame_100000", &names), None);
+        for n in names.iter().step_by(2) {
+            t.remove(n, &names);
+        }
+        assert_eq!(t.len(), 50_000);
+        assert!(names.iter().enumerate().all(|(i, n)| t.get(n, &names) == (i % 2 == 1).then_some(i as u32)));
+    }
+}
