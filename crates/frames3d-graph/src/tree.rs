@@ -15,8 +15,9 @@ use crate::rigid::{Pose, STATIC_TOLERANCE, is_rigid};
 /// No parent.
 const NONE: u32 = u32::MAX;
 
-/// What the edge from a frame to its parent holds: 64 bytes, so that the edges of a path
-/// through a large graph take a cache line each.
+/// What the edge from a frame to its parent holds: 104 bytes (a rigid edge's 96 and the tag;
+/// the rarer kinds behind a pointer), so that the edges of a path through a large graph take
+/// two cache lines each.
 pub(crate) enum Edge {
     /// A root, or a free slot.
     None,
@@ -109,6 +110,12 @@ fn prefetch<T>(x: &T) {
     }
     #[cfg(not(target_arch = "x86_64"))]
     let _ = x;
+}
+
+#[cfg(test)]
+#[test]
+fn an_edge_is_104_bytes() {
+    assert_eq!(core::mem::size_of::<Edge>(), 104);
 }
 
 /// The index as a `usize`, for the arrays.
