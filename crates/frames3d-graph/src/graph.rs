@@ -217,23 +217,14 @@ impl FrameGraph {
         check_transform(&transform)?;
         check_time(time)?;
         // The frequent case, a new stamp on a stamped edge: the shape stays, readers go on.
-        {
-            let tree = read(&self.tree);
-            if let (Some(p), Some(c)) = (tree.get(parent), tree.get(child))
-                && tree.parent(c) == Some(p)
-                && let Edge::Stamped(h) = tree.edge(c)
-            {
-                return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
-            }
+        if let Some(done) = read(&self.tree).stamp_existing(parent, child, transform, time) {
+            return done;
         }
         let mut tree = write(&self.tree);
         tree.check_edge(parent, child)?;
-        // Re-check under the write lock: another writer may have made the edge stamped.
-        if let (Some(p), Some(c)) = (tree.get(parent), tree.get(child))
-            && tree.parent(c) == Some(p)
-            && let Edge::Stamped(h) = tree.edge(c)
-        {
-            return write(h).insert(time, transform).map_err(|e| tree.time_error(p, c, time, e));
+        // Again under the write lock: another writer may have made the edge stamped meanwhile.
+        if let Some(done) = tree.stamp_existing(parent, child, transform, time) {
+            return done;
         }
         let mut h = History::new(self.cache_duration);
         // An empty history takes any time.

@@ -295,6 +295,24 @@ impl Tree {
         out
     }
 
+    /// Adds a stamp to the edge `parent → child` if that edge exists and is stamped (`None`
+    /// otherwise); the edge's own lock is enough, the tree's may be shared.
+    pub(crate) fn stamp_existing(
+        &self,
+        parent: &str,
+        child: &str,
+        transform: DTransform,
+        time: f64,
+    ) -> Option<Result<(), GraphError>> {
+        let (p, c) = (self.get(parent)?, self.get(child)?);
+        match self.edge(c) {
+            Edge::Stamped(h) if self.parent(c) == Some(p) => {
+                Some(write(h).insert(time, transform).map_err(|e| self.time_error(p, c, time, e)))
+            }
+            _ => None,
+        }
+    }
+
     pub(crate) fn time_error(&self, parent: u32, child: u32, time: f64, e: TimeError) -> GraphError {
         let (parent, child) = (self.name(parent).to_owned(), self.name(child).to_owned());
         match e {
