@@ -1,0 +1,215 @@
+//! numpy arrays in and out: float32 or float64 in any strides, borrowed when contiguous,
+//! converted (once, by numpy) when they are lists or integers.
+
+use std::borrow::Cow;
+
+use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyFloat, PyInt};
+
+/// An input array of floats, as numpy gave it.
+pub enum Floats<'py> {
+    F64(PyReadonlyArrayDyn<'py, f64>),
+    F32(PyReadonlyArrayDyn<'py, f32>),
+}
+
+impl<'py> Floats<'py> {
+    /// `obj` as an array of floats: float32 and float64 arrays as they are, anything else
+    /// (lists, tuples, integers, other dtypes) through `numpy.asarray(obj, float64)`.
+    pub fn new(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Self> {
+        if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+            return Ok(Floats::F64(a.readonly()));
+        }
+        if let Ok(a) = obj.cast::<PyArrayDyn<f32>>() {
+            return Ok(Floats::F32(a.readonly()));
+        }
+        let py = obj.py();
+        let np = py.import("numpy")?;
+        let converted = np
+            .getattr("asarray")?
+            .call1((obj, np.getattr("float64")?))
+            .map_err(|e| PyValueError::new_err(format!("`{name}` must be an array of numbers: {e}")))?;
+        match converted.cast_into::<PyArrayDyn<f64>>() {
+            Ok(a) => Ok(Floats::F64(a.readonly())),
+            Err(_) => Err(PyValueError::new_err(format!("`{name}` must be an array of numbers"))),
+        }
+    }
+
+    pub fn shape(&self) -> &[usize] {
+        match self {
+            Floats::F64(a) => a.shape(),
+            Floats::F32(a) => a.shape(),
+        }
+    }
+
+    pub fn is_f32(&self) -> bool {
+        matches!(self, Floats::F32(_))
+    }
+
+    /// The elements in C order as `f64`, borrowed when they already are.
+    pub fn f64s(&self) -> Cow<'_, [f64]> {
+        match self {
+            Floats::F64(a) => c_order(a),
+            Floats::F32(a) => Cow::Owned(a.as_array().iter().map(|&x| f64::from(x)).collect()),
+        }
+    }
+
+    /// The elements in C order as `f32`, rounded when they are `f64`.
+    pub fn f32s(&self) -> Cow<'_, [f32]> {
+        match self {
+            Floats::F32(a) => c_order(a),
+            Floats::F64(a) => Cow::Owned(a.as_array().iter().map(|&x| x as f32).collect()),
+        }
+    }
+}
+
+fn c_order<'a, T: Element + Copy>(a: &'a PyReadonlyArrayDyn<'_, T>) -> Cow<'a, [T]> {
+    match a.as_slice() {
+        Ok(s) => Cow::Borrowed(s),
+        Err(_) => Cow::Owned(a.as_array().iter().copied().collect()),
+    }
+}
+
+/// Checks that `shape` ends in `tail` (for instance `[3]` for vectors, `[3, 3]` for
+/// matrices) and returns the batch shape before it.
+pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResult<&'a [usize]> {
+    if shape.len() >= tail.len() && shape[shape.len() - tail.len()..] == *tail {
+        Ok(&shape[..shape.len() - tail.len()])
+    } else {
+        let want = tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ");
+        Err(PyValueError::new_err(format!(
+            "Expected `{name}` to have shape ({want}) or (..., {want}), got {}",
+            shape_text(shape)
+        )))
+    }
+}
+
+/// A shape as Python prints a tuple.
+pub fn shape_text(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!("({})", shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+/// A new numpy array of `shape` holding `data` (C order), without copying it.
+pub fn to_numpy<'py, T: Element>(
+    py: Python<'py>,
+    data: Vec<T>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
+    let array = numpy::ndarray::Array::from_shape_vec(numpy::ndarray::IxDyn(shape), data)
+        .map_err(|e| PyValueError::new_err(format!("internal shape error: {e}")))?;
+    Ok(PyArrayDyn::from_owned_array(py, array).into_any())
+}
+
+/// `data` (computed in `f64`) as a numpy array of `shape`, in float32 when `f32` is set.
+pub fn to_numpy_as<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    shape: &[usize],
+    f32: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    if f32 {
+        to_numpy(py, data.into_iter().map(|x| x as f32).collect(), shape)
+    } else {
+        to_numpy(py, data, shape)
+    }
+}
+
+/// A Python float or int (never a bool or an array) as `f64`.
+pub fn scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyInt>() {
+        return obj.extract::<f64>();
+    }
+    let floats = Floats::new(obj, name)?;
+    if floats.shape().iter().product::<usize>() == 1 && floats.shape().len() <= 1 {
+        Ok(floats.f64s()[0])
+    } else {
+        Err(PyValueError::new_err(format!(
+            "Expected `{name}` to be a number, got an array of shape {}",
+            shape_text(floats.shape())
+        )))
+    }
+}
+
+/// The output shape of numpy's broadcasting of two batch shapes.
+pub fn broadcast_shapes(a: &[usize], b: &[usize], what: &str) -> PyResult<Vec<usize>> {
+    let n = a.len().max(b.len());
+    let mut out = vec![0; n];
+    for i in 0..n {
+        let da = if i + a.len() >= n { a[i + a.len() - n] } else { 1 };
+        let db = if i + b.len() >= n { b[i + b.len() - n] } else { 1 };
+        out[i] = match (da, db) {
+            (x, y) if x == y => x,
+            (1, y) => y,
+            (x, 1) => x,
+            _ => {
+                return Err(PyValueError::new_err(format!(
+                    "Cannot broadcast {what}: shapes {} and {}",
+                    shape_text(a),
+                    shape_text(b)
+                )));
+            }
+        };
+    }
+    Ok(out)
+}
+
+/// For each element of the broadcast shape `out` (C order), the index into an operand of
+/// shape `a`. The common cases (same shape, one element) take no table.
+pub enum Index {
+    Same,
+    One,
+    Table(Vec<usize>),
+}
+
+impl Index {
+    pub fn new(a: &[usize], out: &[usize]) -> Index {
+        let count: usize = a.iter().product();
+        let total: usize = out.iter().product();
+        // `a` broadcasts to `out`: with as many elements it can differ only by leading ones.
+        if count == total {
+            return Index::Same;
+        }
+        if count == 1 {
+            return Index::One;
+        }
+        // Strides of `a` aligned to `out`'s axes, zero where `a` is broadcast.
+        let offset = out.len() - a.len();
+        let mut strides = vec![0; out.len()];
+        let mut s = 1;
+        for i in (0..a.len()).rev() {
+            if a[i] != 1 {
+                strides[i + offset] = s;
+            }
+            s *= a[i];
+        }
+        let mut table = Vec::with_capacity(total);
+        let mut counter = vec![0; out.len()];
+        let mut idx = 0;
+        for _ in 0..total {
+            table.push(idx);
+            for ax in (0..out.len()).rev() {
+                counter[ax] += 1;
+                idx += strides[ax];
+                if counter[ax] < out[ax] {
+                    break;
+                }
+                idx -= strides[ax] * counter[ax];
+                counter[ax] = 0;
+            }
+        }
+        Index::Table(table)
+    }
+
+    #[inline]
+    pub fn at(&self, k: usize) -> usize {
+        match self {
+            Index::Same => k,
+            Index::One => 0,
+            Index::Table(t) => t[k],
+        }
+    }
+}

@@ -1,0 +1,430 @@
+//! Unit quaternions `[x, y, z, w]` (scalar last, scipy's order) and the rotation forms
+//! scipy converts them to, on top of frames3d's `DQuat`. Where scipy fixes a convention (the
+//! Euler angles' ranges and gimbal lock, the rotation vector's small-angle series, the
+//! canonical sign) these functions follow it, so that results agree with scipy's.
+
+use frames3d::{DMat3, DQuat};
+
+pub type Q = [f64; 4];
+
+pub const IDENTITY: Q = [0.0, 0.0, 0.0, 1.0];
+
+#[inline]
+pub fn dq(q: Q) -> DQuat {
+    DQuat::from_array(q)
+}
+
+/// `p * q`: `q` first, then `p`.
+#[inline]
+pub fn compose(p: Q, q: Q) -> Q {
+    (dq(p) * dq(q)).to_array()
+}
+
+#[inline]
+pub fn inverse(q: Q) -> Q {
+    [-q[0], -q[1], -q[2], q[3]]
+}
+
+/// The rotation matrix, rows first (`m[row][col]`).
+#[inline]
+pub fn to_rows(q: Q) -> [[f64; 3]; 3] {
+    dq(q).to_mat3().to_rows()
+}
+
+/// `q` scaled to unit length; `None` if its length is zero or not finite.
+#[inline]
+pub fn normalize(q: Q) -> Option<Q> {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if n > 0.0 && n.is_finite() {
+        Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
+    } else if n == 0.0 {
+        None
+    } else {
+        // Overflowing squares: scale first.
+        let m = q.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+        if !m.is_finite() || m == 0.0 {
+            return None;
+        }
+        let s = [q[0] / m, q[1] / m, q[2] / m, q[3] / m];
+        normalize(s)
+    }
+}
+
+/// scipy's canonical sign: `w > 0`, or the first non-zero of `w, x, y, z` positive.
+#[inline]
+pub fn canonical(q: Q) -> Q {
+    let flip = if q[3] != 0.0 {
+        q[3] < 0.0
+    } else if q[0] != 0.0 {
+        q[0] < 0.0
+    } else if q[1] != 0.0 {
+        q[1] < 0.0
+    } else {
+        q[2] < 0.0
+    };
+    if flip { [-q[0], -q[1], -q[2], -q[3]] } else { q }
+}
+
+/// The rotation angle in [0, π].
+#[inline]
+pub fn magnitude(q: Q) -> f64 {
+    let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    2.0 * s.atan2(q[3].abs())
+}
+
+/// The rotation vector (axis × angle, angle in [0, π]).
+pub fn to_rotvec(q: Q) -> [f64; 3] {
+    let q = canonical(q);
+    let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    let angle = 2.0 * s.atan2(q[3]);
+    let scale = if angle <= 1e-3 {
+        // angle / sin(angle / 2), by its Taylor series where the quotient would lose digits.
+        let a2 = angle * angle;
+        2.0 + a2 / 12.0 + 7.0 * a2 * a2 / 2880.0
+    } else {
+        angle / (angle / 2.0).sin()
+    };
+    [scale * q[0], scale * q[1], scale * q[2]]
+}
+
+/// The unit quaternion of a rotation vector.
+pub fn from_rotvec(v: [f64; 3]) -> Q {
+    let angle = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let scale = if angle <= 1e-3 {
+        let a2 = angle * angle;
+        0.5 - a2 / 48.0 + a2 * a2 / 3840.0
+    } else {
+        (angle / 2.0).sin() / angle
+    };
+    [v[0] * scale, v[1] * scale, v[2] * scale, (angle / 2.0).cos()]
+}
+
+/// The rotation by `angle` about axis number `axis` (0, 1, 2 for x, y, z).
+#[inline]
+pub fn elementary(axis: usize, angle: f64) -> Q {
+    let (s, c) = (angle / 2.0).sin_cos();
+    let mut q = [0.0, 0.0, 0.0, c];
+    q[axis] = s;
+    q
+}
+
+/// An Euler-angle sequence: axes 0..3 and whether they are intrinsic (upper case, rotating
+/// axes) or extrinsic (lower case, fixed axes), as scipy writes them.
+#[derive(Clone, Copy, Debug)]
+pub struct Sequence {
+    pub axes: [usize; 3],
+    pub len: usize,
+    pub intrinsic: bool,
+}
+
+impl Sequence {
+    /// Parses `seq`; `Err` holds the message of scipy's `ValueError`.
+    pub fn parse(seq: &str, exactly_three: bool) -> Result<Sequence, String> {
+        let n = seq.chars().count();
+        if exactly_three && n != 3 {
+            return Err(format!("Expected 3 axes, got {seq}."));
+        }
+        if !(1..=3).contains(&n) {
+            return Err(format!(
+                "Expected axis specification to be a non-empty string of up to 3 characters, got {seq}"
+            ));
+        }
+        let upper = seq.chars().all(|c| matches!(c, 'X' | 'Y' | 'Z'));
+        let lower = seq.chars().all(|c| matches!(c, 'x' | 'y' | 'z'));
+        if !upper && !lower {
+            return Err(format!(
+                "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}"
+            ));
+        }
+        let mut axes = [0; 3];
+        for (i, c) in seq.chars().enumerate() {
+            axes[i] = match c.to_ascii_lowercase() {
+                'x' => 0,
+                'y' => 1,
+                _ => 2,
+            };
+        }
+        if (1..n).any(|i| axes[i] == axes[i - 1]) {
+            return Err(format!("Expected consecutive axes to be different, got {seq}"));
+        }
+        Ok(Sequence { axes, len: n, intrinsic: upper })
+    }
+
+    /// The frames3d order of a three-axis intrinsic sequence.
+    fn order(axes: [usize; 3]) -> frames3d::EulerOrder {
+        use frames3d::EulerOrder as O;
+        match axes {
+            [0, 1, 2] => O::XYZ,
+            [0, 2, 1] => O::XZY,
+            [1, 0, 2] => O::YXZ,
+            [1, 2, 0] => O::YZX,
+            [2, 0, 1] => O::ZXY,
+            [2, 1, 0] => O::ZYX,
+            [0, 1, 0] => O::XYX,
+            [0, 2, 0] => O::XZX,
+            [1, 0, 1] => O::YXY,
+            [1, 2, 1] => O::YZY,
+            [2, 0, 2] => O::ZXZ,
+            _ => O::ZYZ,
+        }
+    }
+
+    /// The rotation of the angles (radians, `len` of them).
+    pub fn rotation(self, angles: &[f64]) -> Q {
+        if self.len == 3 {
+            // Intrinsic a-b-c is the product R_a R_b R_c; extrinsic a-b-c is R_c R_b R_a.
+            let (axes, [a, b, c]) = if self.intrinsic {
+                (self.axes, [angles[0], angles[1], angles[2]])
+            } else {
+                ([self.axes[2], self.axes[1], self.axes[0]], [angles[2], angles[1], angles[0]])
+            };
+            return DQuat::from_euler(Self::order(axes), a, b, c).to_array();
+        }
+        let mut q = elementary(self.axes[0], angles[0]);
+        for i in 1..self.len {
+            let e = elementary(self.axes[i], angles[i]);
+            q = if self.intrinsic { compose(q, e) } else { compose(e, q) };
+        }
+        q
+    }
+
+    /// The Euler angles of `q` in scipy's ranges (first and third in [−π, π), the second in
+    /// [−π/2, π/2] or [0, π]); in gimbal lock the third is zero and `true` is returned.
+    ///
+    /// The quaternion method of Bernardes and Viollet (2022), which scipy uses: the second
+    /// angle from the lengths of two pairs of permuted components, the other two from their
+    /// half-sum and half-difference.
+    pub fn angles(self, q: Q) -> ([f64; 3], bool) {
+        let extrinsic = !self.intrinsic;
+        let [mut i, j, mut k] = self.axes;
+        if !extrinsic {
+            std::mem::swap(&mut i, &mut k);
+        }
+        let symmetric = i == k;
+        if symmetric {
+            k = 3 - i - j;
+        }
+        // The Levi-Civita symbol of (i, j, k): +1 for a cyclic order, −1 otherwise.
+        let sign = ((i as i64 - j as i64) * (j as i64 - k as i64) * (k as i64 - i as i64) / 2) as f64;
+        let (a, b, c, d) = if symmetric {
+            (q[3], q[i], q[j], q[k] * sign)
+        } else {
+            (q[3] - q[j], q[i] + q[k] * sign, q[j] + q[3], q[k] * sign - q[i])
+        };
+        let half_sum = b.atan2(a);
+        let half_diff = d.atan2(c);
+        let mut angles = [0.0; 3];
+        angles[1] = 2.0 * c.hypot(d).atan2(a.hypot(b));
+        let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
+        const EPS: f64 = 1e-7;
+        let near_zero = angles[1].abs() <= EPS;
+        let near_pi = (angles[1] - std::f64::consts::PI).abs() <= EPS;
+        let locked = near_zero || near_pi;
+        if near_zero {
+            angles[0] = 2.0 * half_sum;
+        } else if near_pi {
+            angles[0] = 2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 };
+        } else {
+            angles[first] = half_sum - half_diff;
+            angles[third] = half_sum + half_diff;
+        }
+        if !symmetric {
+            angles[third] *= sign;
+            angles[1] -= std::f64::consts::FRAC_PI_2;
+        }
+        for a in &mut angles {
+            *a = wrap(*a);
+        }
+        (angles, locked)
+    }
+}
+
+/// `a` moved into [−π, π) as scipy does, `(a + π) mod 2π − π` with a non-negative modulo.
+#[inline]
+fn wrap(a: f64) -> f64 {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let r = (a + std::f64::consts::PI) % two_pi;
+    let r = if r < 0.0 { r + two_pi } else { r };
+    r - std::f64::consts::PI
+}
+
+/// The eigenvalues and eigenvectors (the columns of the second) of a symmetric 4×4 matrix,
+/// by cyclic Jacobi rotations: accurate to rounding for every symmetric matrix.
+pub fn jacobi(mut a: [[f64; 4]; 4]) -> ([f64; 4], [[f64; 4]; 4]) {
+    let mut v = [[0.0; 4]; 4];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for _sweep in 0..64 {
+        let off: f64 =
+            (0..4).flat_map(|p| ((p + 1)..4).map(move |q| (p, q))).map(|(p, q)| a[p][q] * a[p][q]).sum();
+        let diag: f64 = (0..4).map(|p| a[p][p] * a[p][p]).sum();
+        if off == 0.0 || off <= diag * 1e-36 {
+            break;
+        }
+        for p in 0..4 {
+            for q in (p + 1)..4 {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                // The rotation that zeroes a[p][q], its tangent the smaller root.
+                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = if theta.is_finite() {
+                    theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+                } else {
+                    0.0
+                };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for r in 0..4 {
+                    let (x, y) = (a[r][p], a[r][q]);
+                    a[r][p] = c * x - s * y;
+                    a[r][q] = s * x + c * y;
+                }
+                for r in 0..4 {
+                    let (x, y) = (a[p][r], a[q][r]);
+                    a[p][r] = c * x - s * y;
+                    a[q][r] = s * x + c * y;
+                }
+                for row in &mut v {
+                    let (x, y) = (row[p], row[q]);
+                    row[p] = c * x - s * y;
+                    row[q] = s * x + c * y;
+                }
+            }
+        }
+    }
+    ([a[0][0], a[1][1], a[2][2], a[3][3]], v)
+}
+
+/// The eigenvector of the largest eigenvalue of a symmetric 4×4 matrix, and that eigenvalue.
+pub fn top_eigenvector(a: [[f64; 4]; 4]) -> ([f64; 4], f64) {
+    let (d, v) = jacobi(a);
+    let best = (0..4).fold(0, |b, i| if d[i] > d[b] { i } else { b });
+    ([v[0][best], v[1][best], v[2][best], v[3][best]], d[best])
+}
+
+/// The unit quaternion of the rotation `R` that maximises `tr(Rᵀ M)` — the rotation nearest
+/// to `M` (rows first) in the Frobenius norm, the polar factor when `det M > 0` — and that
+/// maximum (Davenport's q-method). `M = Σ wᵢ aᵢ bᵢᵀ` gives Wahba's solution: the rotation
+/// taking the `bᵢ` closest to the `aᵢ`.
+pub fn nearest_rotation(m: [[f64; 3]; 3]) -> (Q, f64) {
+    // The gain tr(Rᵀ M) of R(q) is qᵀ K q with K built from M's symmetric part, its trace
+    // and the axial vector of its antisymmetric part.
+    let b = m;
+    let sigma = b[0][0] + b[1][1] + b[2][2];
+    let z = [b[2][1] - b[1][2], b[0][2] - b[2][0], b[1][0] - b[0][1]];
+    let mut k = [[0.0; 4]; 4];
+    for i in 0..3 {
+        for j in 0..3 {
+            k[i][j] = b[i][j] + b[j][i] - if i == j { sigma } else { 0.0 };
+        }
+        k[i][3] = z[i];
+        k[3][i] = z[i];
+    }
+    k[3][3] = sigma;
+    let (q, gain) = top_eigenvector(k);
+    (normalize(q).unwrap_or(IDENTITY), gain)
+}
+
+/// Whether `M Mᵀ` is the identity to scipy's tolerance (numpy's `isclose` with `atol=1e-12`
+/// and its default `rtol=1e-5`): a matrix that passes is converted directly, one that does
+/// not is replaced by the nearest rotation first.
+pub fn is_orthogonal(m: &[[f64; 3]; 3]) -> bool {
+    for i in 0..3 {
+        for j in 0..3 {
+            let g = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+            let e = if i == j { 1.0 } else { 0.0 };
+            if (g - e).abs().is_nan() || (g - e).abs() > 1e-12 + 1e-5 * e {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// The quaternion of a 3×3 matrix (rows first) as scipy's `from_matrix`: a matrix with a
+/// non-positive determinant is refused; one that is not orthogonal is replaced by the nearest
+/// rotation.
+pub fn from_rows(m: [[f64; 3]; 3]) -> Result<Q, frames3d::Error> {
+    if !m.iter().flatten().all(|x| x.is_finite()) {
+        return Err(frames3d::Error::NonFinite);
+    }
+    let mat = DMat3::from_rows(m);
+    if mat.determinant().is_nan() || mat.determinant() <= 0.0 {
+        return Err(frames3d::Error::NotRotation);
+    }
+    if is_orthogonal(&m) { Ok(DQuat::try_from_mat3(mat)?.to_array()) } else { Ok(nearest_rotation(m).0) }
+}
+
+/// SplitMix64 and Box–Muller: normal deviates for `Rotation.random`, reproducible by seed.
+pub struct Normals {
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl Normals {
+    pub fn new(seed: u64) -> Self {
+        Normals { state: seed ^ 0x9E37_79B9_7F4A_7C15, spare: None }
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in (0, 1].
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) + 1) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    pub fn next(&mut self) -> f64 {
+        if let Some(s) = self.spare.take() {
+            return s;
+        }
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let (s, c) = (2.0 * std::f64::consts::PI * self.uniform()).sin_cos();
+        self.spare = Some(r * s);
+        r * c
+    }
+
+    /// A rotation uniform on SO(3): four normal deviates, normalised.
+    pub fn rotation(&mut self) -> Q {
+        loop {
+            let q = [self.next(), self.next(), self.next(), self.next()];
+            if let Some(u) = normalize(q) {
+                return u;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_rotation_of_a_rotation_is_itself() {
+        let q = normalize([0.3, -0.2, 0.5, 0.7]).unwrap();
+        let (n, gain) = nearest_rotation(to_rows(q));
+        let d = (n[0] * q[0] + n[1] * q[1] + n[2] * q[2] + n[3] * q[3]).abs();
+        assert!((d - 1.0).abs() < 1e-14, "{n:?} {q:?}");
+        assert!((gain - 3.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn euler_round_trip_every_sequence() {
+        let q = normalize([0.1, 0.2, -0.3, 0.9]).unwrap();
+        for seq in ["xyz", "XYZ", "zxz", "ZXZ", "yzy", "YXZ", "xzy", "ZYX"] {
+            let s = Sequence::parse(seq, true).unwrap();
+            let (angles, locked) = s.angles(q);
+            assert!(!locked);
+            let back = s.rotation(&angles);
+            let d = (back[0] * q[0] + back[1] * q[1] + back[2] * q[2] + back[3] * q[3]).abs();
+            assert!((d - 1.0).abs() < 1e-14, "{seq}: {angles:?}");
+        }
+    }
+}

@@ -1,0 +1,827 @@
+//! `frames3d.Rotation`: a batch of rotations of any shape, with scipy's names and
+//! conventions (quaternions scalar last unless `scalar_first=True`, Euler sequences upper case
+//! intrinsic and lower case extrinsic, `apply` broadcasting).
+
+use frames3d::{Affine3A, DAffine3, DVec3, Vec3};
+use pyo3::exceptions::{PyIndexError, PyTypeError, PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
+
+use crate::arrays::{
+    Floats, Index, batch_shape, broadcast_shapes, scalar, shape_text, to_numpy, to_numpy_as,
+};
+use crate::errors;
+use crate::qmath::{self, Q, Sequence};
+
+/// Batches this long or longer are computed with the GIL released.
+pub const DETACH_AT: usize = 4096;
+
+/// Runs `f` with the GIL released when the batch is long enough to be worth it.
+pub fn maybe_detach<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, n: usize, f: F) -> T {
+    if n >= DETACH_AT { py.detach(f) } else { f() }
+}
+
+/// A rotation or a batch of rotations (any shape), stored as unit quaternions.
+///
+/// Construct one with a ``from_*`` method; ``Rotation(quat)`` is ``Rotation.from_quat(quat)``.
+///
+/// >>> import numpy as np
+/// >>> from frames3d import Rotation
+/// >>> r = Rotation.from_euler("z", 90, degrees=True)
+/// >>> np.round(r.apply([1.0, 0.0, 0.0]), 12)
+/// array([0., 1., 0.])
+/// >>> len(Rotation.from_rotvec(np.zeros((5, 3))))
+/// 5
+#[pyclass(module = "frames3d", frozen)]
+#[derive(Clone)]
+pub struct Rotation {
+    pub q: Vec<Q>,
+    pub shape: Vec<usize>,
+    /// Built from float32 input: the `as_*` arrays are float32 too.
+    pub f32: bool,
+}
+
+impl Rotation {
+    pub fn one(q: Q) -> Rotation {
+        Rotation { q: vec![q], shape: Vec::new(), f32: false }
+    }
+
+    fn same_shape(&self, q: Vec<Q>) -> Rotation {
+        Rotation { q, shape: self.shape.clone(), f32: self.f32 }
+    }
+
+    fn out_shape(&self, tail: &[usize]) -> Vec<usize> {
+        let mut s = self.shape.clone();
+        s.extend_from_slice(tail);
+        s
+    }
+
+    /// Quaternions from a `(..., 4)` array, normalised.
+    fn from_quat_array(quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<Rotation> {
+        let f = Floats::new(quat, "quat")?;
+        let shape = batch_shape(f.shape(), &[4], "quat")?.to_vec();
+        let data = f.f64s();
+        let (chunks, _) = data.as_chunks::<4>();
+        let py = quat.py();
+        let q = maybe_detach(py, chunks.len(), || {
+            chunks
+                .iter()
+                .map(|&c| {
+                    let c = if scalar_first { [c[1], c[2], c[3], c[0]] } else { c };
+                    if !c.iter().all(|x| x.is_finite()) {
+                        return Err(true);
+                    }
+                    qmath::normalize(c).ok_or(false)
+                })
+                .collect::<Result<Vec<Q>, bool>>()
+        });
+        match q {
+            Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
+            Err(true) => Err(errors::NonFiniteError::new_err("Found non-finite values in `quat`.")),
+            Err(false) => Err(errors::NotRotationError::new_err("Found zero norm quaternions in `quat`.")),
+        }
+    }
+
+    /// `self[i]` composed with `other[j]` over the broadcast of the two shapes.
+    fn pairwise(
+        &self,
+        other: &Rotation,
+        what: &str,
+        f: impl Fn(Q, Q) -> Q + Sync,
+    ) -> PyResult<(Vec<Q>, Vec<usize>)> {
+        let shape = broadcast_shapes(&self.shape, &other.shape, what)?;
+        let total: usize = shape.iter().product();
+        let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
+        let out = (0..total).map(|k| f(self.q[ia.at(k)], other.q[ib.at(k)])).collect();
+        Ok((out, shape))
+    }
+
+    fn check_not_empty(&self, what: &str) -> PyResult<()> {
+        if self.q.is_empty() {
+            Err(PyValueError::new_err(format!("{what} of an empty rotation set is undefined.")))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+fn degrees_to_radians(x: f64, degrees: bool) -> f64 {
+    if degrees { x.to_radians() } else { x }
+}
+
+/// The batch (and its shape) of a `Rotation` or a list of them, for `concatenate`.
+fn rotation_list(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Rotation>> {
+    if let Ok(r) = obj.cast::<Rotation>() {
+        return Ok(vec![r.get().clone()]);
+    }
+    let mut out = Vec::new();
+    for item in obj.try_iter()? {
+        let item = item?;
+        let r = item
+            .cast::<Rotation>()
+            .map_err(|_| PyTypeError::new_err("input must contain Rotation objects only"))?;
+        out.push(r.get().clone());
+    }
+    Ok(out)
+}
+
+#[pymethods]
+impl Rotation {
+    /// ``Rotation(quat, scalar_first=False)`` is ``Rotation.from_quat(quat, scalar_first=...)``.
+    ///
+    /// >>> Rotation([0, 0, 0, 2]).as_quat()
+    /// array([0., 0., 0., 1.])
+    #[new]
+    #[pyo3(signature = (quat, *, scalar_first = false))]
+    fn py_new(quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<Rotation> {
+        Rotation::from_quat_array(quat, scalar_first)
+    }
+
+    /// From quaternions, shape (4,) or (..., 4): ``[x, y, z, w]``, or ``[w, x, y, z]`` with
+    /// ``scalar_first=True``. They are normalised; a zero quaternion raises
+    /// ``NotRotationError`` (a ``ValueError``), as scipy raises ``ValueError``.
+    ///
+    /// >>> Rotation.from_quat([0, 0, 1, 1]).as_quat().round(6)
+    /// array([0.      , 0.      , 0.707107, 0.707107])
+    /// >>> Rotation.from_quat([1, 0, 0, 0], scalar_first=True).magnitude()
+    /// 0.0
+    #[staticmethod]
+    #[pyo3(signature = (quat, *, scalar_first = false))]
+    fn from_quat(quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<Rotation> {
+        Rotation::from_quat_array(quat, scalar_first)
+    }
+
+    /// From rotation matrices, shape (3, 3) or (..., 3, 3). A matrix with a non-positive
+    /// determinant raises ``NotRotationError``; one that is not orthogonal (to scipy's
+    /// tolerance) is replaced by the nearest rotation, as scipy does. ``assume_valid=True``
+    /// skips those checks for matrices known to be rotations.
+    ///
+    /// >>> Rotation.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]).as_rotvec().round(6)
+    /// array([0.      , 0.      , 1.570796])
+    #[staticmethod]
+    #[pyo3(signature = (matrix, *, assume_valid = false))]
+    fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>, assume_valid: bool) -> PyResult<Rotation> {
+        let f = Floats::new(matrix, "matrix")?;
+        let shape = batch_shape(f.shape(), &[3, 3], "matrix")?.to_vec();
+        let data = f.f64s();
+        let (chunks, _) = data.as_chunks::<9>();
+        let result = maybe_detach(py, chunks.len(), || {
+            chunks
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+                    let q = if assume_valid {
+                        frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_rows(m)).map(|q| q.to_array())
+                    } else {
+                        qmath::from_rows(m)
+                    };
+                    q.map_err(|e| (i, e))
+                })
+                .collect::<Result<Vec<Q>, _>>()
+        });
+        match result {
+            Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
+            Err((i, frames3d::Error::NotRotation)) => Err(errors::NotRotationError::new_err(format!(
+                "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}"
+            ))),
+            Err((i, e)) => Err(errors::library(e, &format!("rotation matrix {i}"))),
+        }
+    }
+
+    /// From rotation vectors (axis × angle), shape (3,) or (..., 3), in radians or, with
+    /// ``degrees=True``, degrees.
+    ///
+    /// >>> Rotation.from_rotvec([0, 0, 90], degrees=True).as_euler("xyz", degrees=True).round(9)
+    /// array([ 0.,  0., 90.])
+    #[staticmethod]
+    #[pyo3(signature = (rotvec, degrees = false))]
+    fn from_rotvec(py: Python<'_>, rotvec: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Rotation> {
+        let f = Floats::new(rotvec, "rot_vec")?;
+        let shape = batch_shape(f.shape(), &[3], "rot_vec")?.to_vec();
+        let data = f.f64s();
+        if !data.iter().all(|x| x.is_finite()) {
+            return Err(errors::NonFiniteError::new_err("Found non-finite values in `rot_vec`."));
+        }
+        let (chunks, _) = data.as_chunks::<3>();
+        let q = maybe_detach(py, chunks.len(), || {
+            chunks.iter().map(|c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees)))).collect()
+        });
+        Ok(Rotation { q, shape, f32: f.is_f32() })
+    }
+
+    /// From Euler angles. ``seq`` is 1 to 3 axes, upper case for intrinsic rotations (about
+    /// the rotating axes), lower case for extrinsic (about the fixed axes): ``"XYZ"``,
+    /// ``"zyx"``, ``"ZXZ"``, … — all 12 sequences of three. ``angles`` has shape
+    /// (..., len(seq)) (a number for one axis).
+    ///
+    /// >>> r = Rotation.from_euler("ZYX", [90, 45, 30], degrees=True)
+    /// >>> r.as_euler("ZYX", degrees=True).round(9)
+    /// array([90., 45., 30.])
+    #[staticmethod]
+    #[pyo3(signature = (seq, angles, degrees = false))]
+    fn from_euler(py: Python<'_>, seq: &str, angles: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Rotation> {
+        let s = Sequence::parse(seq, false).map_err(PyValueError::new_err)?;
+        let f = Floats::new(angles, "angles")?;
+        let data = f.f64s();
+        let full = f.shape();
+        // One axis: a number or shape (N,) as well as (..., 1); more axes: (..., len).
+        let shape: Vec<usize> = if s.len == 1 && full.last() != Some(&1) {
+            full.to_vec()
+        } else if full.last() == Some(&s.len) {
+            full[..full.len() - 1].to_vec()
+        } else {
+            return Err(PyValueError::new_err(format!(
+                "Expected `angles` to have shape (..., {}), got {}.",
+                s.len,
+                shape_text(full)
+            )));
+        };
+        if !data.iter().all(|x| x.is_finite()) {
+            return Err(errors::NonFiniteError::new_err("Found non-finite values in `angles`."));
+        }
+        let n = s.len;
+        let q = maybe_detach(py, data.len() / n.max(1), || {
+            data.chunks_exact(n)
+                .map(|c| {
+                    let mut a = [0.0; 3];
+                    for (dst, &src) in a.iter_mut().zip(c) {
+                        *dst = degrees_to_radians(src, degrees);
+                    }
+                    s.rotation(&a[..n])
+                })
+                .collect()
+        });
+        Ok(Rotation { q, shape, f32: f.is_f32() })
+    }
+
+    /// From an axis (any non-zero length) and an angle: shapes (3,) and () or (..., 3) and
+    /// (...), broadcast. A zero axis raises ``DegenerateError``.
+    ///
+    /// >>> Rotation.from_axis_angle([0, 0, 2], 90, degrees=True).as_rotvec(degrees=True).round(9)
+    /// array([ 0.,  0., 90.])
+    #[staticmethod]
+    #[pyo3(signature = (axis, angle, degrees = false))]
+    fn from_axis_angle(
+        axis: &Bound<'_, PyAny>,
+        angle: &Bound<'_, PyAny>,
+        degrees: bool,
+    ) -> PyResult<Rotation> {
+        let fa = Floats::new(axis, "axis")?;
+        let fb = Floats::new(angle, "angle")?;
+        let sa = batch_shape(fa.shape(), &[3], "axis")?;
+        let shape = broadcast_shapes(sa, fb.shape(), "axes and angles")?;
+        let (ia, ib) = (Index::new(sa, &shape), Index::new(fb.shape(), &shape));
+        let (axes, angles) = (fa.f64s(), fb.f64s());
+        let (axes, _) = axes.as_chunks::<3>();
+        let total: usize = shape.iter().product();
+        let q = (0..total)
+            .map(|k| {
+                let [x, y, z] = axes[ia.at(k)];
+                let angle = degrees_to_radians(angles[ib.at(k)], degrees);
+                frames3d::DQuat::try_from_axis_angle(DVec3::new(x, y, z), angle)
+                    .map(|q| q.to_array())
+                    .map_err(|e| errors::library(e, &format!("axis {k}")))
+            })
+            .collect::<PyResult<Vec<Q>>>()?;
+        Ok(Rotation { q, shape, f32: fa.is_f32() && fb.is_f32() })
+    }
+
+    /// The identity: one rotation, or ``num`` of them, or an array of ``shape``.
+    ///
+    /// >>> Rotation.identity().as_quat()
+    /// array([0., 0., 0., 1.])
+    /// >>> Rotation.identity(3).shape
+    /// (3,)
+    #[staticmethod]
+    #[pyo3(signature = (num = None, *, shape = None))]
+    fn identity(num: Option<usize>, shape: Option<Vec<usize>>) -> Rotation {
+        let shape = shape.or(num.map(|n| vec![n])).unwrap_or_default();
+        let n = shape.iter().product();
+        Rotation { q: vec![qmath::IDENTITY; n], shape, f32: false }
+    }
+
+    /// Rotations drawn uniformly from all rotations (four normal deviates, normalised):
+    /// one, or ``num`` of them, reproducibly when ``seed`` is given.
+    ///
+    /// >>> Rotation.random(4, seed=1).shape
+    /// (4,)
+    /// >>> bool(Rotation.random(seed=7).approx_equal(Rotation.random(seed=7)))
+    /// True
+    #[staticmethod]
+    #[pyo3(signature = (num = None, seed = None))]
+    fn random(num: Option<usize>, seed: Option<u64>) -> Rotation {
+        let seed = seed.unwrap_or_else(|| {
+            use std::time::{SystemTime, UNIX_EPOCH};
+            SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64)
+        });
+        let mut g = qmath::Normals::new(seed);
+        let shape = num.map(|n| vec![n]).unwrap_or_default();
+        let n = shape.iter().product();
+        Rotation { q: (0..n).map(|_| g.rotation()).collect(), shape, f32: false }
+    }
+
+    /// The quaternions, shape (4,) or (..., 4), ``[x, y, z, w]`` (``[w, x, y, z]`` with
+    /// ``scalar_first=True``). ``canonical=True`` picks the sign with ``w > 0`` (or the first
+    /// non-zero component positive).
+    ///
+    /// >>> Rotation.from_quat([0, 0, 0, -1]).as_quat(canonical=True)
+    /// array([0., 0., 0., 1.])
+    #[pyo3(signature = (canonical = false, *, scalar_first = false))]
+    fn as_quat<'py>(
+        &self,
+        py: Python<'py>,
+        canonical: bool,
+        scalar_first: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let mut out = Vec::with_capacity(self.q.len() * 4);
+        for &q in &self.q {
+            let q = if canonical { qmath::canonical(q) } else { q };
+            if scalar_first {
+                out.extend_from_slice(&[q[3], q[0], q[1], q[2]]);
+            } else {
+                out.extend_from_slice(&q);
+            }
+        }
+        to_numpy_as(py, out, &self.out_shape(&[4]), self.f32)
+    }
+
+    /// The rotation matrices, shape (3, 3) or (..., 3, 3).
+    ///
+    /// >>> Rotation.from_euler("x", 180, degrees=True).as_matrix().round(12)
+    /// array([[ 1.,  0.,  0.],
+    ///        [ 0., -1., -0.],
+    ///        [ 0.,  0., -1.]])
+    fn as_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let q = &self.q;
+        let out: Vec<f64> = maybe_detach(py, q.len(), || {
+            q.iter().flat_map(|&q| qmath::to_rows(q).into_iter().flatten()).collect()
+        });
+        to_numpy_as(py, out, &self.out_shape(&[3, 3]), self.f32)
+    }
+
+    /// The rotation vectors (axis × angle, angle in [0, π]), shape (3,) or (..., 3).
+    ///
+    /// >>> Rotation.from_euler("y", -30, degrees=True).as_rotvec(degrees=True).round(9)
+    /// array([  0., -30.,   0.])
+    #[pyo3(signature = (degrees = false))]
+    fn as_rotvec<'py>(&self, py: Python<'py>, degrees: bool) -> PyResult<Bound<'py, PyAny>> {
+        let q = &self.q;
+        let out: Vec<f64> = maybe_detach(py, q.len(), || {
+            q.iter()
+                .flat_map(|&q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
+                .collect()
+        });
+        to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
+    }
+
+    /// Euler angles for a sequence of three axes (see ``from_euler``), in scipy's ranges:
+    /// the first and last in [-180°, 180°), the middle in [-90°, 90°] (or [0°, 180°] when the
+    /// first and last axes are the same). In gimbal lock the last angle is set to zero and a
+    /// ``UserWarning`` is given (``suppress_warnings=True`` silences it).
+    ///
+    /// >>> Rotation.from_euler("xyz", [10, 20, 30], degrees=True).as_euler("xyz", degrees=True).round(9)
+    /// array([10., 20., 30.])
+    #[pyo3(signature = (seq, degrees = false, *, suppress_warnings = false))]
+    fn as_euler<'py>(
+        &self,
+        py: Python<'py>,
+        seq: &str,
+        degrees: bool,
+        suppress_warnings: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let s = Sequence::parse(seq, true).map_err(PyValueError::new_err)?;
+        let q = &self.q;
+        let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
+            let mut locked = false;
+            let mut out = Vec::with_capacity(q.len() * 3);
+            for &q in q {
+                let (a, l) = s.angles(q);
+                locked |= l;
+                out.extend(a.map(|x| if degrees { x.to_degrees() } else { x }));
+            }
+            (out, locked)
+        });
+        if locked && !suppress_warnings {
+            PyErr::warn(
+                py,
+                &py.get_type::<PyUserWarning>(),
+                c"Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles.",
+                1,
+            )?;
+        }
+        to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
+    }
+
+    /// Axes (unit length) and angles in [0, π] (or degrees): a tuple of arrays of shapes
+    /// (..., 3) and (...). The identity's axis is (1, 0, 0).
+    ///
+    /// >>> axis, angle = Rotation.from_rotvec([0, 0, -1]).as_axis_angle()
+    /// >>> axis.round(9), round(float(angle), 9)
+    /// (array([ 0.,  0., -1.]), 1.0)
+    #[pyo3(signature = (degrees = false))]
+    fn as_axis_angle<'py>(&self, py: Python<'py>, degrees: bool) -> PyResult<Bound<'py, PyTuple>> {
+        let mut axes = Vec::with_capacity(self.q.len() * 3);
+        let mut angles = Vec::with_capacity(self.q.len());
+        for &q in &self.q {
+            let v = qmath::to_rotvec(q);
+            let angle = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            if angle > 0.0 {
+                axes.extend(v.map(|x| x / angle));
+            } else {
+                axes.extend([1.0, 0.0, 0.0]);
+            }
+            angles.push(if degrees { angle.to_degrees() } else { angle });
+        }
+        let a = to_numpy_as(py, axes, &self.out_shape(&[3]), self.f32)?;
+        let b = if self.shape.is_empty() {
+            pyo3::types::PyFloat::new(py, angles[0]).into_any()
+        } else {
+            to_numpy_as(py, angles, &self.shape, self.f32)?
+        };
+        PyTuple::new(py, [a, b])
+    }
+
+    /// Rotates vectors (shape (3,) or (..., 3)), broadcasting the rotations' shape against
+    /// the vectors' as numpy does; ``inverse=True`` applies the inverse rotations. The result
+    /// has the vectors' dtype (float32 or float64).
+    ///
+    /// >>> import numpy as np
+    /// >>> r = Rotation.from_rotvec([0, 0, np.pi / 2])
+    /// >>> r.apply([[1, 0, 0], [0, 1, 0]]).round(12)
+    /// array([[ 0.,  1.,  0.],
+    ///        [-1.,  0.,  0.]])
+    /// >>> r.apply([0, 1, 0], inverse=True).round(12)
+    /// array([ 1., -0.,  0.])
+    #[pyo3(signature = (vectors, inverse = false))]
+    fn apply<'py>(
+        &self,
+        py: Python<'py>,
+        vectors: &Bound<'py, PyAny>,
+        inverse: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let f = Floats::new(vectors, "vectors")?;
+        let vb = batch_shape(f.shape(), &[3], "vectors")?;
+        let shape = broadcast_shapes(&self.shape, vb, "rotations to vectors")?;
+        let total: usize = shape.iter().product();
+        let mut out_shape = shape.clone();
+        out_shape.push(3);
+        let pick = |q: Q| if inverse { qmath::inverse(q) } else { q };
+        if f.is_f32() {
+            let src = f.f32s();
+            let (src, _) = src.as_chunks::<3>();
+            let mut dst = vec![[0.0f32; 3]; total];
+            if self.q.len() == 1 {
+                let m = frames3d::DQuat::from_array(pick(self.q[0])).to_mat3().cast::<f32>();
+                let a = Affine3A::from_mat3_translation(m, Vec3::ZERO);
+                maybe_detach(py, total, || a.transform_points(src, &mut dst));
+            } else {
+                let (ir, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
+                let q = &self.q;
+                maybe_detach(py, total, || {
+                    for (k, d) in dst.iter_mut().enumerate() {
+                        let r = frames3d::DQuat::from_array(pick(q[ir.at(k)])).cast::<f32>();
+                        let [x, y, z] = src[iv.at(k)];
+                        *d = r.rotate_vector(Vec3::new(x, y, z)).to_array();
+                    }
+                });
+            }
+            return to_numpy(py, dst.into_flattened(), &out_shape);
+        }
+        let src = f.f64s();
+        let (src, _) = src.as_chunks::<3>();
+        let mut dst = vec![[0.0f64; 3]; total];
+        if self.q.len() == 1 {
+            let m = frames3d::DQuat::from_array(pick(self.q[0])).to_mat3();
+            let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
+            maybe_detach(py, total, || a.transform_points(src, &mut dst));
+        } else {
+            let (ir, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
+            let q = &self.q;
+            maybe_detach(py, total, || {
+                for (k, d) in dst.iter_mut().enumerate() {
+                    let r = frames3d::DQuat::from_array(pick(q[ir.at(k)]));
+                    let [x, y, z] = src[iv.at(k)];
+                    *d = r.rotate_vector(DVec3::new(x, y, z)).to_array();
+                }
+            });
+        }
+        to_numpy(py, dst.into_flattened(), &out_shape)
+    }
+
+    /// ``p * q`` is the rotation that applies ``q`` first, then ``p`` (shapes broadcast).
+    ///
+    /// >>> p = Rotation.from_euler("z", 30, degrees=True)
+    /// >>> (p * p * p).as_euler("xyz", degrees=True).round(9)
+    /// array([ 0.,  0., 90.])
+    fn __mul__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let Ok(other) = other.cast::<Rotation>() else {
+            return Ok(py.NotImplemented());
+        };
+        let other = other.get();
+        let (q, shape) =
+            if self.q.len() == 1 && other.q.len() == 1 && self.shape.is_empty() && other.shape.is_empty() {
+                (vec![qmath::compose(self.q[0], other.q[0])], Vec::new())
+            } else {
+                let total = self.q.len().max(other.q.len());
+                maybe_detach_pairwise(py, total, self, other)?
+            };
+        Ok(Rotation { q, shape, f32: self.f32 && other.f32 }.into_pyobject(py)?.into_any().unbind())
+    }
+
+    /// ``r ** n``: the rotation about the same axis by ``n`` times the angle (the angle taken
+    /// in [0, π]); ``n = -1`` is the inverse, ``0`` the identity.
+    ///
+    /// >>> (Rotation.from_rotvec([0, 0, 0.5]) ** 3).as_rotvec().round(12)
+    /// array([0. , 0. , 1.5])
+    fn __pow__(&self, n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+        if modulus.is_some_and(|m| !m.is_none()) {
+            return Err(PyTypeError::new_err("modular exponentiation is not supported for rotations"));
+        }
+        let n = scalar(n, "n")?;
+        if !n.is_finite() {
+            return Err(errors::NonFiniteError::new_err("the exponent is not finite"));
+        }
+        let q = if n == 0.0 {
+            vec![qmath::IDENTITY; self.q.len()]
+        } else if n == 1.0 {
+            self.q.clone()
+        } else if n == -1.0 {
+            self.q.iter().map(|&q| qmath::inverse(q)).collect()
+        } else {
+            self.q.iter().map(|&q| qmath::from_rotvec(qmath::to_rotvec(q).map(|x| x * n))).collect()
+        };
+        Ok(self.same_shape(q))
+    }
+
+    /// The inverse rotations.
+    ///
+    /// >>> r = Rotation.from_euler("xyz", [1, 2, 3])
+    /// >>> bool((r * r.inv()).approx_equal(Rotation.identity()))
+    /// True
+    fn inv(&self) -> Rotation {
+        self.same_shape(self.q.iter().map(|&q| qmath::inverse(q)).collect())
+    }
+
+    /// The rotation angles in radians, in [0, π]: a float for one rotation, else an array.
+    ///
+    /// >>> round(Rotation.from_euler("z", 270, degrees=True).magnitude(), 12)
+    /// 1.570796326795
+    fn magnitude<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        if self.shape.is_empty() {
+            return Ok(pyo3::types::PyFloat::new(py, qmath::magnitude(self.q[0])).into_any());
+        }
+        to_numpy_as(py, self.q.iter().map(|&q| qmath::magnitude(q)).collect(), &self.shape, self.f32)
+    }
+
+    /// Whether each rotation is within ``atol`` (radians, default 1e-8; degrees with
+    /// ``degrees=True``) of the other's, shapes broadcast: a bool or an array of bools.
+    ///
+    /// >>> a = Rotation.from_euler("z", 10, degrees=True)
+    /// >>> bool(a.approx_equal(Rotation.from_euler("z", 10.5, degrees=True), atol=1, degrees=True))
+    /// True
+    #[pyo3(signature = (other, atol = None, degrees = false))]
+    fn approx_equal<'py>(
+        &self,
+        py: Python<'py>,
+        other: &Rotation,
+        atol: Option<f64>,
+        degrees: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let atol = match atol {
+            None => {
+                if degrees {
+                    PyErr::warn(
+                        py,
+                        &py.get_type::<PyUserWarning>(),
+                        c"atol must be set to use the degrees flag, defaulting to 1e-8 radians.",
+                        1,
+                    )?;
+                }
+                1e-8
+            }
+            Some(a) if degrees => a.to_radians(),
+            Some(a) => a,
+        };
+        let (diff, shape) = self.pairwise(other, "rotations", |a, b| qmath::compose(b, qmath::inverse(a)))?;
+        let close: Vec<bool> = diff.iter().map(|&q| qmath::magnitude(q) < atol).collect();
+        if shape.is_empty() {
+            return Ok(pyo3::types::PyBool::new(py, close[0]).to_owned().into_any());
+        }
+        to_numpy(py, close, &shape)
+    }
+
+    /// The mean rotation (optionally weighted): the rotation whose quaternion is the
+    /// principal eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley's mean, as scipy).
+    ///
+    /// >>> r = Rotation.from_euler("z", [-10, 10], degrees=True)
+    /// >>> r.mean().as_euler("xyz", degrees=True).round(9)
+    /// array([0., 0., 0.])
+    #[pyo3(signature = (weights = None))]
+    fn mean(&self, weights: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+        self.check_not_empty("Mean")?;
+        let w: Option<Vec<f64>> = match weights {
+            None => None,
+            Some(w) if w.is_none() => None,
+            Some(w) => {
+                let f = Floats::new(w, "weights")?;
+                if f.shape() != self.shape.as_slice()
+                    && !(self.shape.is_empty() && f.shape().iter().product::<usize>() == 1)
+                {
+                    return Err(PyValueError::new_err(format!(
+                        "Expected `weights` to have shape {}, got {}",
+                        shape_text(&self.shape),
+                        shape_text(f.shape())
+                    )));
+                }
+                let w = f.f64s().into_owned();
+                if w.iter().any(|&x| !x.is_finite() || x < 0.0) {
+                    return Err(PyValueError::new_err("`weights` must be non-negative and finite."));
+                }
+                Some(w)
+            }
+        };
+        let mut k = [[0.0; 4]; 4];
+        for (i, q) in self.q.iter().enumerate() {
+            let wi = w.as_ref().map_or(1.0, |w| w[i]);
+            for a in 0..4 {
+                for b in 0..4 {
+                    k[a][b] += wi * q[a] * q[b];
+                }
+            }
+        }
+        let (q, _) = qmath::top_eigenvector(k);
+        let q = qmath::normalize(q).ok_or_else(|| PyValueError::new_err("the weights are all zero"))?;
+        Ok(Rotation { q: vec![q], shape: Vec::new(), f32: self.f32 })
+    }
+
+    /// Rotations between pairs ``r.slerp(other, t)``: along the shorter arc from ``self``
+    /// (t = 0) to ``other`` (t = 1); the three shapes broadcast.
+    ///
+    /// >>> a, b = Rotation.identity(), Rotation.from_rotvec([0, 0, 1.0])
+    /// >>> a.slerp(b, 0.25).as_rotvec().round(12)
+    /// array([0.  , 0.  , 0.25])
+    fn slerp(&self, py: Python<'_>, other: &Rotation, t: &Bound<'_, PyAny>) -> PyResult<Rotation> {
+        let ft = Floats::new(t, "t")?;
+        let ts = ft.f64s();
+        if !ts.iter().all(|x| x.is_finite()) {
+            return Err(errors::NonFiniteError::new_err("Found non-finite values in `t`."));
+        }
+        let shape = broadcast_shapes(
+            &broadcast_shapes(&self.shape, &other.shape, "rotations")?,
+            ft.shape(),
+            "rotations and t",
+        )?;
+        let (ia, ib, it) = (
+            Index::new(&self.shape, &shape),
+            Index::new(&other.shape, &shape),
+            Index::new(ft.shape(), &shape),
+        );
+        let total: usize = shape.iter().product();
+        let (qa, qb) = (&self.q, &other.q);
+        let q = maybe_detach(py, total, || {
+            (0..total)
+                .map(|k| qmath::dq(qa[ia.at(k)]).slerp(qmath::dq(qb[ib.at(k)]), ts[it.at(k)]).to_array())
+                .collect()
+        });
+        Ok(Rotation { q, shape, f32: self.f32 && other.f32 })
+    }
+
+    /// The rotations selected by a numpy index (an int, a slice, an array of ints or bools).
+    ///
+    /// >>> r = Rotation.from_euler("z", [0, 10, 20, 30], degrees=True)
+    /// >>> r[1:3].as_euler("xyz", degrees=True)[:, 2].round(9)
+    /// array([10., 20.])
+    /// >>> r[-1].single
+    /// True
+    fn __getitem__(&self, py: Python<'_>, index: &Bound<'_, PyAny>) -> PyResult<Rotation> {
+        if self.shape.is_empty() {
+            return Err(PyTypeError::new_err("Single rotation is not subscriptable."));
+        }
+        let np = py.import("numpy")?;
+        let positions = np
+            .getattr("arange")?
+            .call1((self.q.len() as i64,))?
+            .call_method1("reshape", (PyTuple::new(py, &self.shape)?,))?;
+        let picked = positions.get_item(index).map_err(|e| {
+            if e.is_instance_of::<PyIndexError>(py) { e } else { PyIndexError::new_err(e.to_string()) }
+        })?;
+        let picked = np.getattr("asarray")?.call1((picked, np.getattr("int64")?))?;
+        let shape: Vec<usize> = picked.getattr("shape")?.extract()?;
+        let flat: Vec<i64> = picked.call_method0("ravel")?.call_method0("tolist")?.extract()?;
+        let q = flat.into_iter().map(|i| self.q[i as usize]).collect();
+        Ok(Rotation { q, shape, f32: self.f32 })
+    }
+
+    /// The number of rotations along the first axis; a single rotation has no length.
+    ///
+    /// >>> len(Rotation.identity(4))
+    /// 4
+    fn __len__(&self) -> PyResult<usize> {
+        self.shape.first().copied().ok_or_else(|| PyTypeError::new_err("Single rotation has no len()."))
+    }
+
+    /// Iterates over the first axis.
+    ///
+    /// >>> [r.single for r in Rotation.identity(2)]
+    /// [True, True]
+    fn __iter__(slf: &Bound<'_, Self>) -> PyResult<Py<PyAny>> {
+        let py = slf.py();
+        let r = slf.get();
+        let n = r.__len__()?;
+        let items = (0..n)
+            .map(|i| r.__getitem__(py, &(i as i64).into_pyobject(py)?.into_any()))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(PyList::new(py, items)?.try_iter()?.into_any().unbind())
+    }
+
+    /// Whether this is one rotation (not a batch).
+    ///
+    /// >>> Rotation.identity().single, Rotation.identity(1).single
+    /// (True, False)
+    #[getter]
+    fn single(&self) -> bool {
+        self.shape.is_empty()
+    }
+
+    /// The batch shape: ``()`` for one rotation.
+    ///
+    /// >>> Rotation.identity(shape=(2, 3)).shape
+    /// (2, 3)
+    #[getter]
+    fn shape<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, &self.shape)
+    }
+
+    /// The rotations of a list (or a Rotation) joined along the first axis.
+    ///
+    /// >>> Rotation.concatenate([Rotation.identity(), Rotation.identity(2)]).shape
+    /// (3,)
+    #[staticmethod]
+    fn concatenate(rotations: &Bound<'_, PyAny>) -> PyResult<Rotation> {
+        let list = rotation_list(rotations)?;
+        let tail: Option<Vec<usize>> = list.iter().find(|r| r.shape.len() > 1).map(|r| r.shape[1..].to_vec());
+        let mut q = Vec::new();
+        let mut first = 0;
+        for r in &list {
+            let this_tail = if r.shape.len() > 1 { r.shape[1..].to_vec() } else { Vec::new() };
+            if tail.as_ref().is_some_and(|t| *t != this_tail) {
+                return Err(PyValueError::new_err(
+                    "all rotations must have the same shape after the first axis",
+                ));
+            }
+            first += r.shape.first().copied().unwrap_or(1);
+            q.extend_from_slice(&r.q);
+        }
+        let mut shape = vec![first];
+        shape.extend(tail.unwrap_or_default());
+        let f32 = !list.is_empty() && list.iter().all(|r| r.f32);
+        Ok(Rotation { q, shape, f32 })
+    }
+
+    /// The rotation that best maps the vectors ``b`` onto ``a`` (Wahba's problem, weighted
+    /// least squares: the minimum of ``Σ wᵢ |aᵢ − R bᵢ|²``), and the root of that minimum.
+    /// An infinite weight makes its pair exact (one pair: the shortest rotation between
+    /// them). With ``return_sensitivity=True`` also the sensitivity matrix, as scipy.
+    ///
+    /// >>> r, rssd = Rotation.align_vectors([[0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 0, 1]])
+    /// >>> r.as_euler("xyz", degrees=True).round(9), round(rssd, 12)
+    /// (array([ 0.,  0., 90.]), 0.0)
+    #[staticmethod]
+    #[pyo3(signature = (a, b, weights = None, return_sensitivity = false))]
+    fn align_vectors<'py>(
+        py: Python<'py>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+        weights: Option<&Bound<'py, PyAny>>,
+        return_sensitivity: bool,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        crate::align::align_vectors(py, a, b, weights, return_sensitivity)
+    }
+
+    fn __repr__(&self) -> String {
+        if self.shape.is_empty() {
+            let q = self.q[0];
+            format!("Rotation.from_quat([{}, {}, {}, {}])", q[0], q[1], q[2], q[3])
+        } else {
+            format!("<Rotation of shape {}>", shape_text(&self.shape))
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let r = slf.get();
+        let quats = r.as_quat(py, false, false)?;
+        let ctor = py.get_type::<Rotation>().getattr("from_quat")?;
+        PyTuple::new(py, [ctor, PyTuple::new(py, [quats])?.into_any()])
+    }
+}
+
+fn maybe_detach_pairwise(
+    py: Python<'_>,
+    total: usize,
+    a: &Rotation,
+    b: &Rotation,
+) -> PyResult<(Vec<Q>, Vec<usize>)> {
+    maybe_detach(py, total, || a.pairwise(b, "rotations", qmath::compose))
+}
