@@ -16,5 +16,6 @@ mod rotation;
 fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<rotation::Rotation>()?;
+    m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
     Ok(())
 }

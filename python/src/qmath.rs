@@ -188,7 +188,7 @@ impl Sequence {
         q
     }
 
-    /// The Euler angles of `q` in scipy's ranges (first and third in [−π, π), the second in
+    /// The Euler angles of `q` in scipy's ranges (first and third in [−π, π], the second in
     /// [−π/2, π/2] or [0, π]); in gimbal lock the third is zero and `true` is returned.
     ///
     /// The quaternion method of Bernardes and Viollet (2022), which scipy uses: the second
@@ -239,13 +239,18 @@ impl Sequence {
     }
 }
 
-/// `a` moved into [−π, π) as scipy does, `(a + π) mod 2π − π` with a non-negative modulo.
+/// `a` (in [−2π, 2π]) moved into [−π, π] as scipy's compiled backend does: shifted by a
+/// turn only when outside, so that ±π stay as they are.
 #[inline]
 fn wrap(a: f64) -> f64 {
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let r = (a + std::f64::consts::PI) % two_pi;
-    let r = if r < 0.0 { r + two_pi } else { r };
-    r - std::f64::consts::PI
+    use std::f64::consts::PI;
+    if a < -PI {
+        a + 2.0 * PI
+    } else if a > PI {
+        a - 2.0 * PI
+    } else {
+        a
+    }
 }
 
 /// The eigenvalues and eigenvectors (the columns of the second) of a symmetric 4×4 matrix,

@@ -376,7 +376,7 @@ impl Rotation {
     }
 
     /// Euler angles for a sequence of three axes (see ``from_euler``), in scipy's ranges:
-    /// the first and last in [-180°, 180°), the middle in [-90°, 90°] (or [0°, 180°] when the
+    /// the first and last in [-180°, 180°], the middle in [-90°, 90°] (or [0°, 180°] when the
     /// first and last axes are the same). In gimbal lock the last angle is set to zero and a
     /// ``UserWarning`` is given (``suppress_warnings=True`` silences it).
     ///
@@ -808,13 +808,23 @@ impl Rotation {
         }
     }
 
+    /// Pickles exactly: the stored quaternions, not renormalised on loading.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
         let r = slf.get();
-        let quats = r.as_quat(py, false, false)?;
-        let ctor = py.get_type::<Rotation>().getattr("from_quat")?;
-        PyTuple::new(py, [ctor, PyTuple::new(py, [quats])?.into_any()])
+        let quats = to_numpy(py, r.q.as_flattened().to_vec(), &r.out_shape(&[4]))?;
+        let ctor = py.import("frames3d._frames3d")?.getattr("_rotation_from_state")?;
+        let args = PyTuple::new(py, [quats, pyo3::types::PyBool::new(py, r.f32).to_owned().into_any()])?;
+        PyTuple::new(py, [ctor, args.into_any()])
     }
+}
+
+/// A `Rotation` from the state `__reduce__` gave (unit quaternions as stored).
+#[pyfunction]
+pub fn _rotation_from_state(quat: &Bound<'_, PyAny>, f32: bool) -> PyResult<Rotation> {
+    let f = Floats::new(quat, "quat")?;
+    let shape = batch_shape(f.shape(), &[4], "quat")?.to_vec();
+    Ok(Rotation { q: f.f64s().as_chunks::<4>().0.to_vec(), shape, f32 })
 }
 
 fn maybe_detach_pairwise(
