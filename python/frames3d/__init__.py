@@ -21,7 +21,10 @@ from frames3d._frames3d import (
     NotRotationError,
     Rotation,
     SingularMatrixError,
+    Slerp,
+    Transform,
 )
+from frames3d import gl
 
 __version__ = "1.0.0"
 
@@ -35,4 +38,7 @@ __all__ = [
     "NotRotationError",
     "Rotation",
     "SingularMatrixError",
+    "Slerp",
+    "Transform",
+    "gl",
 ]

@@ -213,3 +213,30 @@ impl Index {
         }
     }
 }
+
+/// The flat positions (C order) that a numpy index (an int, a slice, an array of ints or
+/// bools, a tuple of them) selects from an array of `shape`, and the shape of the selection:
+/// numpy itself interprets the index, on an array of positions.
+pub fn numpy_index(
+    py: Python<'_>,
+    shape: &[usize],
+    index: &Bound<'_, PyAny>,
+) -> PyResult<(Vec<usize>, Vec<usize>)> {
+    let np = py.import("numpy")?;
+    let count: usize = shape.iter().product();
+    let positions = np
+        .getattr("arange")?
+        .call1((count as i64,))?
+        .call_method1("reshape", (pyo3::types::PyTuple::new(py, shape)?,))?;
+    let picked = positions.get_item(index).map_err(|e| {
+        if e.is_instance_of::<pyo3::exceptions::PyIndexError>(py) {
+            e
+        } else {
+            pyo3::exceptions::PyIndexError::new_err(e.to_string())
+        }
+    })?;
+    let picked = np.getattr("asarray")?.call1((picked, np.getattr("int64")?))?;
+    let out_shape: Vec<usize> = picked.getattr("shape")?.extract()?;
+    let flat: Vec<i64> = picked.call_method0("ravel")?.call_method0("tolist")?.extract()?;
+    Ok((flat.into_iter().map(|i| i as usize).collect(), out_shape))
+}

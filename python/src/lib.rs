@@ -3,19 +3,27 @@
 
 // Index loops read as the formulas they implement.
 #![allow(clippy::needless_range_loop)]
+// The GL calls take the GL arguments, one Python argument each.
+#![allow(clippy::too_many_arguments)]
 
 use pyo3::prelude::*;
 
 mod align;
 mod arrays;
 mod errors;
+mod gl;
 mod qmath;
 mod rotation;
+mod slerp;
+mod transform;
 
 #[pymodule]
 fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<rotation::Rotation>()?;
+    m.add_class::<transform::Transform>()?;
+    m.add_class::<slerp::Slerp>()?;
+    gl::register(m)?;
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
     Ok(())
 }

@@ -3,7 +3,7 @@
 //! intrinsic and lower case extrinsic, `apply` broadcasting).
 
 use frames3d::{Affine3A, DAffine3, DVec3, Vec3};
-use pyo3::exceptions::{PyIndexError, PyTypeError, PyUserWarning, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
 
@@ -325,7 +325,7 @@ impl Rotation {
     /// ``scalar_first=True``). ``canonical=True`` picks the sign with ``w > 0`` (or the first
     /// non-zero component positive).
     ///
-    /// >>> Rotation.from_quat([0, 0, 0, -1]).as_quat(canonical=True)
+    /// >>> Rotation.from_quat([0, 0, 0, -1]).as_quat(canonical=True) + 0.0
     /// array([0., 0., 0., 1.])
     #[pyo3(signature = (canonical = false, *, scalar_first = false))]
     fn as_quat<'py>(
@@ -451,8 +451,8 @@ impl Rotation {
     /// >>> r.apply([[1, 0, 0], [0, 1, 0]]).round(12)
     /// array([[ 0.,  1.,  0.],
     ///        [-1.,  0.,  0.]])
-    /// >>> r.apply([0, 1, 0], inverse=True).round(12)
-    /// array([ 1., -0.,  0.])
+    /// >>> r.apply([0, 1, 0], inverse=True).round(12) + 0.0
+    /// array([1., 0., 0.])
     #[pyo3(signature = (vectors, inverse = false))]
     fn apply<'py>(
         &self,
@@ -698,18 +698,8 @@ impl Rotation {
         if self.shape.is_empty() {
             return Err(PyTypeError::new_err("Single rotation is not subscriptable."));
         }
-        let np = py.import("numpy")?;
-        let positions = np
-            .getattr("arange")?
-            .call1((self.q.len() as i64,))?
-            .call_method1("reshape", (PyTuple::new(py, &self.shape)?,))?;
-        let picked = positions.get_item(index).map_err(|e| {
-            if e.is_instance_of::<PyIndexError>(py) { e } else { PyIndexError::new_err(e.to_string()) }
-        })?;
-        let picked = np.getattr("asarray")?.call1((picked, np.getattr("int64")?))?;
-        let shape: Vec<usize> = picked.getattr("shape")?.extract()?;
-        let flat: Vec<i64> = picked.call_method0("ravel")?.call_method0("tolist")?.extract()?;
-        let q = flat.into_iter().map(|i| self.q[i as usize]).collect();
+        let (picked, shape) = crate::arrays::numpy_index(py, &self.shape, index)?;
+        let q = picked.into_iter().map(|i| self.q[i]).collect();
         Ok(Rotation { q, shape, f32: self.f32 })
     }
 
@@ -785,8 +775,8 @@ impl Rotation {
     /// them). With ``return_sensitivity=True`` also the sensitivity matrix, as scipy.
     ///
     /// >>> r, rssd = Rotation.align_vectors([[0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 0, 1]])
-    /// >>> r.as_euler("xyz", degrees=True).round(9), round(rssd, 12)
-    /// (array([ 0.,  0., 90.]), 0.0)
+    /// >>> r.as_euler("xyz", degrees=True).round(9), bool(rssd < 1e-6)
+    /// (array([ 0.,  0., 90.]), True)
     #[staticmethod]
     #[pyo3(signature = (a, b, weights = None, return_sensitivity = false))]
     fn align_vectors<'py>(

@@ -1,11 +1,14 @@
 //! The Python package's tests, run from `cargo test`: builds the wheel of `python/` with
 //! maturin, installs it into `target/python-site` (not into the interpreter's packages), and
-//! runs its pytest suite (scipy as the oracle, hypothesis, the docstrings' examples, the
-//! notebook). Without python3 and those packages the test is reported as ignored, with the
+//! runs its pytest suite (scipy as the oracle, Mesa for `frames3d.gl`, hypothesis, the
+//! docstrings' examples). Without python3 and those packages the test is reported as ignored, with the
 //! command that installs them.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+#[path = "../../../oracle/support.rs"]
+mod support;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -20,8 +23,8 @@ fn run(cmd: &mut Command, what: &str) -> String {
 
 #[test]
 #[cfg_attr(
-    not(frames_python),
-    ignore = "needs python3 with maturin, pytest, hypothesis, scipy, nbclient and ipykernel (pip install maturin pytest hypothesis scipy nbclient ipykernel)"
+    not(all(frames_python, frames_mesa)),
+    ignore = "needs python3 with maturin, pytest, hypothesis, scipy, nbclient and ipykernel (pip install maturin pytest hypothesis scipy nbclient ipykernel), and Mesa for frames3d.gl's oracle (see oracle/probe.rs)"
 )]
 fn the_python_package_passes_its_tests() {
     let repo = repo();
@@ -58,7 +61,8 @@ fn the_python_package_passes_its_tests() {
             .args(["-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider", "."])
             .current_dir(python.join("tests"))
             .env("PYTHONPATH", &site)
-            .env("FRAMES3D_REPO", &repo),
+            .env("FRAMES3D_REPO", &repo)
+            .env("FRAMES_GL_ORACLE", support::oracles_here().gl_replay),
         "pytest",
     );
     println!("{log}");

@@ -1,0 +1,87 @@
+//! `frames3d.Slerp`: spherical linear interpolation of rotations at known times, as scipy's
+//! `Slerp`.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use crate::arrays::Floats;
+use crate::qmath;
+use crate::rotation::{Rotation, maybe_detach};
+
+/// Interpolates between rotations given at increasing times: between two neighbours the
+/// rotation turns at a constant rate about a fixed axis (the shorter way).
+///
+/// >>> from frames3d import Rotation, Slerp
+/// >>> s = Slerp([0, 1, 3], Rotation.from_euler("z", [0, 90, 90], degrees=True))
+/// >>> s([0.5, 2]).as_euler("xyz", degrees=True)[:, 2].round(9)
+/// array([45., 90.])
+#[pyclass(module = "frames3d", frozen)]
+pub struct Slerp {
+    times: Vec<f64>,
+    q: Vec<qmath::Q>,
+}
+
+#[pymethods]
+impl Slerp {
+    /// ``times``: 1-D, strictly increasing; ``rotations``: as many, one per time.
+    ///
+    /// >>> from frames3d import Rotation, Slerp
+    /// >>> Slerp([0, 0], Rotation.identity(2))
+    /// Traceback (most recent call last):
+    /// ...
+    /// ValueError: Times must be in strictly increasing order.
+    #[new]
+    fn new(times: &Bound<'_, PyAny>, rotations: &Rotation) -> PyResult<Slerp> {
+        let f = Floats::new(times, "times")?;
+        if f.shape().len() != 1 {
+            return Err(PyValueError::new_err("Expected times to be specified in a 1 dimensional array"));
+        }
+        let times = f.f64s().into_owned();
+        if rotations.shape.len() != 1 || rotations.q.len() < 2 {
+            return Err(PyValueError::new_err("`rotations` must be a sequence of at least 2 rotations"));
+        }
+        if times.len() != rotations.q.len() {
+            return Err(PyValueError::new_err(format!(
+                "Expected number of rotations to be equal to number of timestamps given, got {} rotations and {} timestamps.",
+                rotations.q.len(),
+                times.len()
+            )));
+        }
+        if !times.iter().all(|t| t.is_finite()) {
+            return Err(crate::errors::NonFiniteError::new_err("Found non-finite values in `times`."));
+        }
+        if times.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(PyValueError::new_err("Times must be in strictly increasing order."));
+        }
+        Ok(Slerp { times, q: rotations.q.clone() })
+    }
+
+    /// The rotations at ``times`` (a number or an array), each within the given range.
+    ///
+    /// >>> from frames3d import Rotation, Slerp
+    /// >>> Slerp([0, 1], Rotation.identity(2))(0.5).single
+    /// True
+    fn __call__(&self, py: Python<'_>, times: &Bound<'_, PyAny>) -> PyResult<Rotation> {
+        let f = Floats::new(times, "times")?;
+        let shape = f.shape().to_vec();
+        let ts = f.f64s();
+        let (first, last) = (self.times[0], self.times[self.times.len() - 1]);
+        if ts.iter().any(|&t| !(first..=last).contains(&t)) {
+            return Err(PyValueError::new_err(format!(
+                "Interpolation times must be within the range [{first}, {last}], both inclusive."
+            )));
+        }
+        let (known, q) = (&self.times, &self.q);
+        let out = maybe_detach(py, ts.len(), || {
+            ts.iter()
+                .map(|&t| {
+                    // The interval [known[i], known[i + 1]] holding t.
+                    let i = known.partition_point(|&k| k <= t).clamp(1, known.len() - 1) - 1;
+                    let u = (t - known[i]) / (known[i + 1] - known[i]);
+                    qmath::dq(q[i]).slerp(qmath::dq(q[i + 1]), u).to_array()
+                })
+                .collect()
+        });
+        Ok(Rotation { q: out, shape, f32: false })
+    }
+}

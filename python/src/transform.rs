@@ -1,0 +1,321 @@
+//! `frames3d.Transform`: a batch of affine transforms, each carrying its exact inverse (the
+//! library's `DTransform`), so that `inv()` is free and exact.
+
+use frames3d::{DMat4, DPoint3, DTransform, DVec3};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, numpy_index, shape_text, to_numpy};
+use crate::errors;
+use crate::rotation::{Rotation, maybe_detach};
+
+/// An affine transform, or a batch of them (any shape), with exact inverses.
+///
+/// Points transform with the translation, vectors without it (the lecture's ``w = 1`` and
+/// ``w = 0``). ``Transform(matrix)`` is ``Transform.from_matrix(matrix)``.
+///
+/// >>> import numpy as np
+/// >>> from frames3d import Rotation, Transform
+/// >>> t = Transform.from_components([4, 5, 6], Rotation.from_euler("z", 90, degrees=True))
+/// >>> t.apply([1, 0, 0]).round(12)
+/// array([4., 6., 6.])
+/// >>> t.inv().apply(t.apply([1, 2, 3])).round(12)
+/// array([1., 2., 3.])
+#[pyclass(module = "frames3d", frozen)]
+#[derive(Clone)]
+pub struct Transform {
+    t: Vec<DTransform>,
+    shape: Vec<usize>,
+}
+
+impl Transform {
+    fn with(&self, t: Vec<DTransform>) -> Transform {
+        Transform { t, shape: self.shape.clone() }
+    }
+
+    fn out_shape(&self, tail: &[usize]) -> Vec<usize> {
+        let mut s = self.shape.clone();
+        s.extend_from_slice(tail);
+        s
+    }
+
+    fn apply_with(
+        &self,
+        py: Python<'_>,
+        points: &Bound<'_, PyAny>,
+        inverse: bool,
+        vectors: bool,
+    ) -> PyResult<Py<PyAny>> {
+        let name = if vectors { "vectors" } else { "points" };
+        let f = Floats::new(points, name)?;
+        let vb = batch_shape(f.shape(), &[3], name)?;
+        let shape = broadcast_shapes(&self.shape, vb, &format!("transforms to {name}"))?;
+        let total: usize = shape.iter().product();
+        let mut out_shape = shape.clone();
+        out_shape.push(3);
+        let pick = |t: &DTransform| if inverse { t.inverse() } else { *t };
+        let src = f.f64s();
+        let (src, _) = src.as_chunks::<3>();
+        let mut dst = vec![[0.0f64; 3]; total];
+        if self.t.len() == 1 && !vectors {
+            let t = pick(&self.t[0]);
+            maybe_detach(py, total, || t.transform_points(src, &mut dst));
+        } else {
+            let (it, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
+            let all = &self.t;
+            maybe_detach(py, total, || {
+                for (k, d) in dst.iter_mut().enumerate() {
+                    let t = pick(&all[it.at(k)]);
+                    let [x, y, z] = src[iv.at(k)];
+                    *d = if vectors {
+                        t.transform_vector(DVec3::new(x, y, z)).to_array()
+                    } else {
+                        t.transform_point(DPoint3::new(x, y, z)).to_array()
+                    };
+                }
+            });
+        }
+        let flat = dst.into_flattened();
+        Ok(if f.is_f32() {
+            to_numpy(py, flat.into_iter().map(|x| x as f32).collect(), &out_shape)?
+        } else {
+            to_numpy(py, flat, &out_shape)?
+        }
+        .unbind())
+    }
+}
+
+fn matrix_rows(t: &DTransform, inverse: bool) -> [[f64; 4]; 4] {
+    if inverse { t.inverse_matrix().to_rows() } else { t.matrix().to_rows() }
+}
+
+#[pymethods]
+impl Transform {
+    /// ``Transform(matrix)`` is ``Transform.from_matrix(matrix)``.
+    ///
+    /// >>> Transform([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]).apply([0, 0, 0])
+    /// array([2., 0., 0.])
+    #[new]
+    fn py_new(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        Transform::from_matrix(py, matrix)
+    }
+
+    /// From 4×4 matrices, shape (4, 4) or (..., 4, 4), rows as printed (``m[row, col]``). The
+    /// last row must be (0, 0, 0, 1) (``NotAffineError``) and the matrix invertible
+    /// accurately (``SingularMatrixError``): the inverse is computed once, here.
+    ///
+    /// >>> import numpy as np
+    /// >>> Transform.from_matrix(np.diag([2.0, 4.0, 8.0, 1.0])).inv().as_matrix().diagonal()
+    /// array([0.5  , 0.25 , 0.125, 1.   ])
+    /// >>> Transform.from_matrix(np.diag([1.0, 1.0, 0.0, 1.0]))
+    /// Traceback (most recent call last):
+    /// ...
+    /// frames3d.SingularMatrixError: matrix 0: matrix is singular
+    #[staticmethod]
+    fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        let f = Floats::new(matrix, "matrix")?;
+        let shape = batch_shape(f.shape(), &[4, 4], "matrix")?.to_vec();
+        let data = f.f64s();
+        let (chunks, _) = data.as_chunks::<16>();
+        let t = maybe_detach(py, chunks.len(), || {
+            chunks
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let rows = [
+                        [c[0], c[1], c[2], c[3]],
+                        [c[4], c[5], c[6], c[7]],
+                        [c[8], c[9], c[10], c[11]],
+                        [c[12], c[13], c[14], c[15]],
+                    ];
+                    DTransform::try_from_matrix(DMat4::from_rows(rows)).map_err(|e| (i, e))
+                })
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
+        Ok(Transform { t, shape })
+    }
+
+    /// The rigid transforms ``p ↦ R p + t``: rotate first, then translate, as scipy's
+    /// ``RigidTransform.from_components``. Either may be omitted; shapes broadcast.
+    ///
+    /// >>> Transform.from_components(translation=[1, 2, 3]).apply([0, 0, 0])
+    /// array([1., 2., 3.])
+    #[staticmethod]
+    #[pyo3(signature = (translation = None, rotation = None))]
+    fn from_components(
+        translation: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Rotation>,
+    ) -> PyResult<Transform> {
+        let (d, ds): (Vec<[f64; 3]>, Vec<usize>) = match translation {
+            Some(t) if !t.is_none() => {
+                let f = Floats::new(t, "translation")?;
+                let s = batch_shape(f.shape(), &[3], "translation")?.to_vec();
+                (f.f64s().as_chunks::<3>().0.to_vec(), s)
+            }
+            _ => (vec![[0.0; 3]], Vec::new()),
+        };
+        let identity = Rotation::one(crate::qmath::IDENTITY);
+        let r = rotation.unwrap_or(&identity);
+        let shape = broadcast_shapes(&ds, &r.shape, "translations and rotations")?;
+        let (id, ir) = (Index::new(&ds, &shape), Index::new(&r.shape, &shape));
+        let total: usize = shape.iter().product();
+        let t = (0..total)
+            .map(|k| {
+                let [x, y, z] = d[id.at(k)];
+                DTransform::try_from_rotation_translation(
+                    crate::qmath::dq(r.q[ir.at(k)]),
+                    DVec3::new(x, y, z),
+                )
+                .map_err(|e| errors::library(e, &format!("transform {k}")))
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(Transform { t, shape })
+    }
+
+    /// The identity: one, ``num`` of them, or an array of ``shape``.
+    ///
+    /// >>> Transform.identity(2).shape
+    /// (2,)
+    #[staticmethod]
+    #[pyo3(signature = (num = None, *, shape = None))]
+    fn identity(num: Option<usize>, shape: Option<Vec<usize>>) -> Transform {
+        let shape = shape.or(num.map(|n| vec![n])).unwrap_or_default();
+        Transform { t: vec![DTransform::IDENTITY; shape.iter().product()], shape }
+    }
+
+    /// Transforms points (shape (3,) or (..., 3)); ``inverse=True`` applies the exact
+    /// inverses. Shapes broadcast; the result has the points' dtype.
+    ///
+    /// >>> Transform.from_components([1, 0, 0]).apply([[0, 0, 0], [1, 1, 1]], inverse=True)
+    /// array([[-1.,  0.,  0.],
+    ///        [ 0.,  1.,  1.]])
+    #[pyo3(signature = (points, inverse = false))]
+    fn apply(&self, py: Python<'_>, points: &Bound<'_, PyAny>, inverse: bool) -> PyResult<Py<PyAny>> {
+        self.apply_with(py, points, inverse, false)
+    }
+
+    /// Transforms vectors (differences of points): the linear part only, no translation.
+    ///
+    /// >>> Transform.from_components([1, 0, 0]).apply_vectors([0, 0, 1])
+    /// array([0., 0., 1.])
+    #[pyo3(signature = (vectors, inverse = false))]
+    fn apply_vectors(
+        &self,
+        py: Python<'_>,
+        vectors: &Bound<'_, PyAny>,
+        inverse: bool,
+    ) -> PyResult<Py<PyAny>> {
+        self.apply_with(py, vectors, inverse, true)
+    }
+
+    /// The 4×4 matrices, shape (4, 4) or (..., 4, 4), rows as printed; ``inverse=True`` for
+    /// the inverses' matrices.
+    ///
+    /// >>> Transform.from_components([1, 2, 3]).as_matrix()[:3, 3]
+    /// array([1., 2., 3.])
+    #[pyo3(signature = (inverse = false))]
+    fn as_matrix<'py>(&self, py: Python<'py>, inverse: bool) -> PyResult<Bound<'py, PyAny>> {
+        let flat: Vec<f64> =
+            self.t.iter().flat_map(|t| matrix_rows(t, inverse).into_iter().flatten()).collect();
+        to_numpy(py, flat, &self.out_shape(&[4, 4]))
+    }
+
+    /// The translations (the last column), shape (3,) or (..., 3).
+    ///
+    /// >>> Transform.from_components([1, 2, 3]).translation
+    /// array([1., 2., 3.])
+    #[getter]
+    fn translation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let flat: Vec<f64> = self
+            .t
+            .iter()
+            .flat_map(|t| {
+                let r = t.matrix().to_rows();
+                [r[0][3], r[1][3], r[2][3]]
+            })
+            .collect();
+        to_numpy(py, flat, &self.out_shape(&[3]))
+    }
+
+    /// The exact inverses (swapping the matrix and the inverse each transform holds).
+    ///
+    /// >>> t = Transform.from_components([1, 2, 3])
+    /// >>> (t * t.inv()).as_matrix().round(12).tolist() == Transform.identity().as_matrix().tolist()
+    /// True
+    fn inv(&self) -> Transform {
+        self.with(self.t.iter().map(|t| t.inverse()).collect())
+    }
+
+    /// ``a * b`` applies ``b`` first, then ``a`` (shapes broadcast).
+    ///
+    /// >>> a, b = Transform.from_components([1, 0, 0]), Transform.from_components([0, 1, 0])
+    /// >>> (a * b).apply([0, 0, 0])
+    /// array([1., 1., 0.])
+    fn __mul__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let Ok(other) = other.cast::<Transform>() else {
+            return Ok(py.NotImplemented());
+        };
+        let other = other.get();
+        let shape = broadcast_shapes(&self.shape, &other.shape, "transforms")?;
+        let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
+        let total: usize = shape.iter().product();
+        let t =
+            maybe_detach(py, total, || (0..total).map(|k| self.t[ia.at(k)] * other.t[ib.at(k)]).collect());
+        Ok(Transform { t, shape }.into_pyobject(py)?.into_any().unbind())
+    }
+
+    /// The transforms selected by a numpy index.
+    ///
+    /// >>> Transform.identity(5)[1:3].shape
+    /// (2,)
+    fn __getitem__(&self, py: Python<'_>, index: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        if self.shape.is_empty() {
+            return Err(PyTypeError::new_err("Single transform is not subscriptable."));
+        }
+        let (picked, shape) = numpy_index(py, &self.shape, index)?;
+        Ok(Transform { t: picked.into_iter().map(|i| self.t[i]).collect(), shape })
+    }
+
+    /// The number of transforms along the first axis; a single one has no length.
+    ///
+    /// >>> len(Transform.identity(3))
+    /// 3
+    fn __len__(&self) -> PyResult<usize> {
+        self.shape.first().copied().ok_or_else(|| PyTypeError::new_err("Single transform has no len()."))
+    }
+
+    /// Whether this is one transform (not a batch).
+    ///
+    /// >>> Transform.identity().single
+    /// True
+    #[getter]
+    fn single(&self) -> bool {
+        self.shape.is_empty()
+    }
+
+    /// The batch shape: ``()`` for one transform.
+    ///
+    /// >>> Transform.identity(shape=(2, 2)).shape
+    /// (2, 2)
+    #[getter]
+    fn shape<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, &self.shape)
+    }
+
+    fn __repr__(&self) -> String {
+        if self.shape.is_empty() {
+            format!("Transform.from_matrix({:?})", self.t[0].matrix().to_rows())
+        } else {
+            format!("<Transform of shape {}>", shape_text(&self.shape))
+        }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let m = slf.get().as_matrix(py, false)?;
+        let ctor = py.get_type::<Transform>().getattr("from_matrix")?;
+        PyTuple::new(py, [ctor, PyTuple::new(py, [m])?.into_any()])
+    }
+}
