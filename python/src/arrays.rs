@@ -8,10 +8,52 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyInt};
 
+/// Arrays this small are copied rather than borrowed.
+const SMALL: usize = 64;
+
 /// An input array of floats, as numpy gave it.
 pub enum Floats<'py> {
     F64(PyReadonlyArrayDyn<'py, f64>),
     F32(PyReadonlyArrayDyn<'py, f32>),
+    /// A short list or tuple of numbers (or of such lists), read without numpy: a call on
+    /// one point or one quaternion must not pay for `numpy.asarray`.
+    Short(Vec<f64>, Vec<usize>),
+}
+
+/// The numbers of a flat list or tuple of at most 16 Python floats or ints, or of a list of
+/// such lists of equal length (up to 16 of them); `None` for anything else.
+fn short_sequence(obj: &Bound<'_, PyAny>) -> Option<(Vec<f64>, Vec<usize>)> {
+    fn items<'py>(obj: &Bound<'py, PyAny>) -> Option<Vec<Bound<'py, PyAny>>> {
+        if let Ok(t) = obj.cast::<pyo3::types::PyTuple>() {
+            (t.len() <= 16).then(|| t.iter().collect())
+        } else if let Ok(l) = obj.cast::<pyo3::types::PyList>() {
+            (l.len() <= 16).then(|| l.iter().collect())
+        } else {
+            None
+        }
+    }
+    fn number(x: &Bound<'_, PyAny>) -> Option<f64> {
+        let plain = x.is_instance_of::<PyFloat>()
+            || (x.is_instance_of::<PyInt>() && !x.is_instance_of::<pyo3::types::PyBool>());
+        if plain { x.extract::<f64>().ok() } else { None }
+    }
+    let outer = items(obj)?;
+    if let Some(flat) = outer.iter().map(number).collect::<Option<Vec<f64>>>() {
+        let n = flat.len();
+        return Some((flat, vec![n]));
+    }
+    let mut data = Vec::new();
+    let mut width = None;
+    for row in &outer {
+        let row = items(row)?;
+        if *width.get_or_insert(row.len()) != row.len() {
+            return None;
+        }
+        for x in &row {
+            data.push(number(x)?);
+        }
+    }
+    Some((data, vec![outer.len(), width.unwrap_or(0)]))
 }
 
 impl<'py> Floats<'py> {
@@ -19,10 +61,23 @@ impl<'py> Floats<'py> {
     /// (lists, tuples, integers, other dtypes) through `numpy.asarray(obj, float64)`.
     pub fn new(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Self> {
         if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+            if a.len() <= SMALL {
+                // SAFETY: the GIL is held and the elements are copied at once, so nothing
+                // can write the array while it is read (numpy's borrow registry, which costs
+                // more than the copy, is for borrows that outlive the GIL).
+                let data = match unsafe { a.as_slice() } {
+                    Ok(s) => s.to_vec(),
+                    Err(_) => unsafe { a.as_array() }.iter().copied().collect(),
+                };
+                return Ok(Floats::Short(data, a.shape().to_vec()));
+            }
             return Ok(Floats::F64(a.readonly()));
         }
         if let Ok(a) = obj.cast::<PyArrayDyn<f32>>() {
             return Ok(Floats::F32(a.readonly()));
+        }
+        if let Some((data, shape)) = short_sequence(obj) {
+            return Ok(Floats::Short(data, shape));
         }
         let py = obj.py();
         let np = py.import("numpy")?;
@@ -40,6 +95,7 @@ impl<'py> Floats<'py> {
         match self {
             Floats::F64(a) => a.shape(),
             Floats::F32(a) => a.shape(),
+            Floats::Short(_, shape) => shape,
         }
     }
 
@@ -52,6 +108,7 @@ impl<'py> Floats<'py> {
         match self {
             Floats::F64(a) => c_order(a),
             Floats::F32(a) => Cow::Owned(a.as_array().iter().map(|&x| f64::from(x)).collect()),
+            Floats::Short(data, _) => Cow::Borrowed(data),
         }
     }
 
@@ -60,6 +117,7 @@ impl<'py> Floats<'py> {
         match self {
             Floats::F32(a) => c_order(a),
             Floats::F64(a) => Cow::Owned(a.as_array().iter().map(|&x| x as f32).collect()),
+            Floats::Short(data, _) => Cow::Owned(data.iter().map(|&x| x as f32).collect()),
         }
     }
 }
@@ -99,6 +157,14 @@ pub fn to_numpy<'py, T: Element>(
     data: Vec<T>,
     shape: &[usize],
 ) -> PyResult<Bound<'py, PyAny>> {
+    if let [n] = shape
+        && *n == data.len()
+        && data.len() <= SMALL
+    {
+        // Small results are copied into a fresh array: cheaper than handing numpy the
+        // vector (which takes a container object).
+        return Ok(numpy::PyArray1::from_slice(py, &data).into_any());
+    }
     let array = numpy::ndarray::Array::from_shape_vec(numpy::ndarray::IxDyn(shape), data)
         .map_err(|e| PyValueError::new_err(format!("internal shape error: {e}")))?;
     Ok(PyArrayDyn::from_owned_array(py, array).into_any())
@@ -111,11 +177,7 @@ pub fn to_numpy_as<'py>(
     shape: &[usize],
     f32: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    if f32 {
-        to_numpy(py, data.into_iter().map(|x| x as f32).collect(), shape)
-    } else {
-        to_numpy(py, data, shape)
-    }
+    if f32 { to_numpy(py, crate::batch::map(&data, |x| x as f32), shape) } else { to_numpy(py, data, shape) }
 }
 
 /// A Python float or int (never a bool or an array) as `f64`.

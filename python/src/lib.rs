@@ -10,6 +10,7 @@ use pyo3::prelude::*;
 
 mod align;
 mod arrays;
+mod batch;
 mod errors;
 mod gl;
 mod qmath;

@@ -10,6 +10,7 @@ use pyo3::types::{PyList, PyTuple};
 use crate::arrays::{
     Floats, Index, batch_shape, broadcast_shapes, scalar, shape_text, to_numpy, to_numpy_as,
 };
+use crate::batch;
 use crate::errors;
 use crate::qmath::{self, Q, Sequence};
 
@@ -64,21 +65,22 @@ impl Rotation {
         let (chunks, _) = data.as_chunks::<4>();
         let py = quat.py();
         let q = maybe_detach(py, chunks.len(), || {
-            chunks
-                .iter()
-                .map(|&c| {
-                    let c = if scalar_first { [c[1], c[2], c[3], c[0]] } else { c };
-                    if !c.iter().all(|x| x.is_finite()) {
-                        return Err(true);
-                    }
-                    qmath::normalize(c).ok_or(false)
-                })
-                .collect::<Result<Vec<Q>, bool>>()
+            batch::try_map(chunks, |c| {
+                let c = if scalar_first { [c[1], c[2], c[3], c[0]] } else { c };
+                if !c.iter().all(|x| x.is_finite()) {
+                    return Err(true);
+                }
+                qmath::normalize(c).ok_or(false)
+            })
         });
         match q {
             Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
-            Err(true) => Err(errors::NonFiniteError::new_err("Found non-finite values in `quat`.")),
-            Err(false) => Err(errors::NotRotationError::new_err("Found zero norm quaternions in `quat`.")),
+            Err((i, true)) => {
+                Err(errors::NonFiniteError::new_err(format!("Found non-finite values in `quat` {i}.")))
+            }
+            Err((i, false)) => {
+                Err(errors::NotRotationError::new_err(format!("Found zero norm quaternions in `quat` {i}.")))
+            }
         }
     }
 
@@ -92,8 +94,7 @@ impl Rotation {
         let shape = broadcast_shapes(&self.shape, &other.shape, what)?;
         let total: usize = shape.iter().product();
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
-        let out = (0..total).map(|k| f(self.q[ia.at(k)], other.q[ib.at(k)])).collect();
-        Ok((out, shape))
+        Ok((batch::map2(&self.q, &ia, &other.q, &ib, total, f), shape))
     }
 
     fn check_not_empty(&self, what: &str) -> PyResult<()> {
@@ -166,19 +167,14 @@ impl Rotation {
         let data = f.f64s();
         let (chunks, _) = data.as_chunks::<9>();
         let result = maybe_detach(py, chunks.len(), || {
-            chunks
-                .iter()
-                .enumerate()
-                .map(|(i, c)| {
-                    let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
-                    let q = if assume_valid {
-                        frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_rows(m)).map(|q| q.to_array())
-                    } else {
-                        qmath::from_rows(m)
-                    };
-                    q.map_err(|e| (i, e))
-                })
-                .collect::<Result<Vec<Q>, _>>()
+            batch::try_map(chunks, |c| {
+                let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+                if assume_valid {
+                    frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_rows(m)).map(|q| q.to_array())
+                } else {
+                    qmath::from_rows(m)
+                }
+            })
         });
         match result {
             Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
@@ -205,7 +201,7 @@ impl Rotation {
         }
         let (chunks, _) = data.as_chunks::<3>();
         let q = maybe_detach(py, chunks.len(), || {
-            chunks.iter().map(|c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees)))).collect()
+            batch::map(chunks, |c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees))))
         });
         Ok(Rotation { q, shape, f32: f.is_f32() })
     }
@@ -334,15 +330,11 @@ impl Rotation {
         canonical: bool,
         scalar_first: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let mut out = Vec::with_capacity(self.q.len() * 4);
-        for &q in &self.q {
+        let out = batch::map(&self.q, |q| {
             let q = if canonical { qmath::canonical(q) } else { q };
-            if scalar_first {
-                out.extend_from_slice(&[q[3], q[0], q[1], q[2]]);
-            } else {
-                out.extend_from_slice(&q);
-            }
-        }
+            if scalar_first { [q[3], q[0], q[1], q[2]] } else { q }
+        })
+        .into_flattened();
         to_numpy_as(py, out, &self.out_shape(&[4]), self.f32)
     }
 
@@ -354,10 +346,8 @@ impl Rotation {
     ///        [ 0.,  0., -1.]])
     fn as_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let q = &self.q;
-        let out: Vec<f64> = maybe_detach(py, q.len(), || {
-            q.iter().flat_map(|&q| qmath::to_rows(q).into_iter().flatten()).collect()
-        });
-        to_numpy_as(py, out, &self.out_shape(&[3, 3]), self.f32)
+        let out = maybe_detach(py, q.len(), || batch::map(q, qmath::to_rows));
+        to_numpy_as(py, out.into_flattened().into_flattened(), &self.out_shape(&[3, 3]), self.f32)
     }
 
     /// The rotation vectors (axis × angle, angle in [0, π]), shape (3,) or (..., 3).
@@ -367,12 +357,10 @@ impl Rotation {
     #[pyo3(signature = (degrees = false))]
     fn as_rotvec<'py>(&self, py: Python<'py>, degrees: bool) -> PyResult<Bound<'py, PyAny>> {
         let q = &self.q;
-        let out: Vec<f64> = maybe_detach(py, q.len(), || {
-            q.iter()
-                .flat_map(|&q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
-                .collect()
+        let out = maybe_detach(py, q.len(), || {
+            batch::map(q, |q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
         });
-        to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
+        to_numpy_as(py, out.into_flattened(), &self.out_shape(&[3]), self.f32)
     }
 
     /// Euler angles for a sequence of three axes (see ``from_euler``), in scipy's ranges:
@@ -393,14 +381,15 @@ impl Rotation {
         let s = Sequence::parse(seq, true).map_err(PyValueError::new_err)?;
         let q = &self.q;
         let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
-            let mut locked = false;
-            let mut out = Vec::with_capacity(q.len() * 3);
-            for &q in q {
+            let locked = std::cell::Cell::new(false);
+            let out = batch::map(q, |q| {
                 let (a, l) = s.angles(q);
-                locked |= l;
-                out.extend(a.map(|x| if degrees { x.to_degrees() } else { x }));
-            }
-            (out, locked)
+                if l {
+                    locked.set(true);
+                }
+                a.map(|x| if degrees { x.to_degrees() } else { x })
+            });
+            (out.into_flattened(), locked.get())
         });
         if locked && !suppress_warnings {
             PyErr::warn(
@@ -467,45 +456,42 @@ impl Rotation {
         let mut out_shape = shape.clone();
         out_shape.push(3);
         let pick = |q: Q| if inverse { qmath::inverse(q) } else { q };
+        let ir = Index::new(&self.shape, &shape);
+        let iv = Index::new(vb, &shape);
+        let q = &self.q;
         if f.is_f32() {
             let src = f.f32s();
             let (src, _) = src.as_chunks::<3>();
-            let mut dst = vec![[0.0f32; 3]; total];
-            if self.q.len() == 1 {
-                let m = frames3d::DQuat::from_array(pick(self.q[0])).to_mat3().cast::<f32>();
-                let a = Affine3A::from_mat3_translation(m, Vec3::ZERO);
-                maybe_detach(py, total, || a.transform_points(src, &mut dst));
-            } else {
-                let (ir, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
-                let q = &self.q;
-                maybe_detach(py, total, || {
-                    for (k, d) in dst.iter_mut().enumerate() {
-                        let r = frames3d::DQuat::from_array(pick(q[ir.at(k)])).cast::<f32>();
-                        let [x, y, z] = src[iv.at(k)];
-                        *d = r.rotate_vector(Vec3::new(x, y, z)).to_array();
-                    }
-                });
-            }
+            let dst = maybe_detach(py, total, || {
+                if q.len() == 1 {
+                    // One rotation: its matrix once, then the library's affine map per point.
+                    let m = frames3d::DQuat::from_array(pick(q[0])).to_mat3().cast::<f32>();
+                    let a = Affine3A::from_mat3_translation(m, Vec3::ZERO);
+                    batch::map(src, |[x, y, z]| a.transform_vector(Vec3::new(x, y, z)).to_array())
+                } else {
+                    batch::map2(q, &ir, src, &iv, total, |q, [x, y, z]| {
+                        frames3d::DQuat::from_array(pick(q))
+                            .cast::<f32>()
+                            .rotate_vector(Vec3::new(x, y, z))
+                            .to_array()
+                    })
+                }
+            });
             return to_numpy(py, dst.into_flattened(), &out_shape);
         }
         let src = f.f64s();
         let (src, _) = src.as_chunks::<3>();
-        let mut dst = vec![[0.0f64; 3]; total];
-        if self.q.len() == 1 {
-            let m = frames3d::DQuat::from_array(pick(self.q[0])).to_mat3();
-            let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
-            maybe_detach(py, total, || a.transform_points(src, &mut dst));
-        } else {
-            let (ir, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
-            let q = &self.q;
-            maybe_detach(py, total, || {
-                for (k, d) in dst.iter_mut().enumerate() {
-                    let r = frames3d::DQuat::from_array(pick(q[ir.at(k)]));
-                    let [x, y, z] = src[iv.at(k)];
-                    *d = r.rotate_vector(DVec3::new(x, y, z)).to_array();
-                }
-            });
-        }
+        let dst = maybe_detach(py, total, || {
+            if q.len() == 1 {
+                let m = frames3d::DQuat::from_array(pick(q[0])).to_mat3();
+                let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
+                batch::map(src, |[x, y, z]| a.transform_vector(DVec3::new(x, y, z)).to_array())
+            } else {
+                batch::map2(q, &ir, src, &iv, total, |q, [x, y, z]| {
+                    frames3d::DQuat::from_array(pick(q)).rotate_vector(DVec3::new(x, y, z)).to_array()
+                })
+            }
+        });
         to_numpy(py, dst.into_flattened(), &out_shape)
     }
 
@@ -560,7 +546,7 @@ impl Rotation {
     /// >>> bool((r * r.inv()).approx_equal(Rotation.identity()))
     /// True
     fn inv(&self) -> Rotation {
-        self.same_shape(self.q.iter().map(|&q| qmath::inverse(q)).collect())
+        self.same_shape(batch::map(&self.q, qmath::inverse))
     }
 
     /// The rotation angles in radians, in [0, π]: a float for one rotation, else an array.
@@ -571,7 +557,7 @@ impl Rotation {
         if self.shape.is_empty() {
             return Ok(pyo3::types::PyFloat::new(py, qmath::magnitude(self.q[0])).into_any());
         }
-        to_numpy_as(py, self.q.iter().map(|&q| qmath::magnitude(q)).collect(), &self.shape, self.f32)
+        to_numpy_as(py, batch::map(&self.q, qmath::magnitude), &self.shape, self.f32)
     }
 
     /// Whether each rotation is within ``atol`` (radians, default 1e-8; degrees with
@@ -680,9 +666,9 @@ impl Rotation {
         let total: usize = shape.iter().product();
         let (qa, qb) = (&self.q, &other.q);
         let q = maybe_detach(py, total, || {
-            (0..total)
-                .map(|k| qmath::dq(qa[ia.at(k)]).slerp(qmath::dq(qb[ib.at(k)]), ts[it.at(k)]).to_array())
-                .collect()
+            batch::map3((qa, &ia), (qb, &ib), (&ts[..], &it), total, |a, b, t| {
+                qmath::dq(a).slerp(qmath::dq(b), t).to_array()
+            })
         });
         Ok(Rotation { q, shape, f32: self.f32 && other.f32 })
     }

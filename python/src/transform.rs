@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, numpy_index, shape_text, to_numpy};
+use crate::batch;
 use crate::errors;
 use crate::rotation::{Rotation, maybe_detach};
 
@@ -54,31 +55,22 @@ impl Transform {
         let total: usize = shape.iter().product();
         let mut out_shape = shape.clone();
         out_shape.push(3);
-        let pick = |t: &DTransform| if inverse { t.inverse() } else { *t };
         let src = f.f64s();
         let (src, _) = src.as_chunks::<3>();
-        let mut dst = vec![[0.0f64; 3]; total];
-        if self.t.len() == 1 && !vectors {
-            let t = pick(&self.t[0]);
-            maybe_detach(py, total, || t.transform_points(src, &mut dst));
-        } else {
-            let (it, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
-            let all = &self.t;
-            maybe_detach(py, total, || {
-                for (k, d) in dst.iter_mut().enumerate() {
-                    let t = pick(&all[it.at(k)]);
-                    let [x, y, z] = src[iv.at(k)];
-                    *d = if vectors {
-                        t.transform_vector(DVec3::new(x, y, z)).to_array()
-                    } else {
-                        t.transform_point(DPoint3::new(x, y, z)).to_array()
-                    };
-                }
-            });
-        }
+        let (it, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
+        let apply = move |t: DTransform, [x, y, z]: [f64; 3]| {
+            let t = if inverse { t.inverse() } else { t };
+            if vectors {
+                t.transform_vector(DVec3::new(x, y, z)).to_array()
+            } else {
+                t.transform_point(DPoint3::new(x, y, z)).to_array()
+            }
+        };
+        let all = &self.t;
+        let dst = maybe_detach(py, total, || batch::map2(all, &it, src, &iv, total, apply));
         let flat = dst.into_flattened();
         Ok(if f.is_f32() {
-            to_numpy(py, flat.into_iter().map(|x| x as f32).collect(), &out_shape)?
+            to_numpy(py, batch::map(&flat, |x| x as f32), &out_shape)?
         } else {
             to_numpy(py, flat, &out_shape)?
         }
@@ -119,19 +111,15 @@ impl Transform {
         let data = f.f64s();
         let (chunks, _) = data.as_chunks::<16>();
         let t = maybe_detach(py, chunks.len(), || {
-            chunks
-                .iter()
-                .enumerate()
-                .map(|(i, c)| {
-                    let rows = [
-                        [c[0], c[1], c[2], c[3]],
-                        [c[4], c[5], c[6], c[7]],
-                        [c[8], c[9], c[10], c[11]],
-                        [c[12], c[13], c[14], c[15]],
-                    ];
-                    DTransform::try_from_matrix(DMat4::from_rows(rows)).map_err(|e| (i, e))
-                })
-                .collect::<Result<Vec<_>, _>>()
+            batch::try_map(chunks, |c| {
+                let rows = [
+                    [c[0], c[1], c[2], c[3]],
+                    [c[4], c[5], c[6], c[7]],
+                    [c[8], c[9], c[10], c[11]],
+                    [c[12], c[13], c[14], c[15]],
+                ];
+                DTransform::try_from_matrix(DMat4::from_rows(rows))
+            })
         })
         .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
         Ok(Transform { t, shape })

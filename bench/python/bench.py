@@ -1,0 +1,189 @@
+"""frames3d's Python package against its peers, in one run: scipy's Rotation, numpy's matrix
+products, numpy-quaternion and PyGLM. One thread, CPU time (``time.process_time``), float64,
+1,000,000 elements; every operation is timed ``--repeat`` times, the peers and frames3d
+alternating, and the median is reported (the machines here are shared: compare within a run).
+Writes docs/python-benchmarks.md (the table) and docs/python-benchmarks.svg (the chart).
+
+    pip install ./python numpy-quaternion pyglm matplotlib
+    python3 bench/python/bench.py [--n 1000000] [--repeat 7]
+"""
+
+import argparse
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import time
+
+# One thread for numpy's BLAS too, before numpy is imported.
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, "1")
+
+import numpy as np  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def per_element(f, n, repeat):
+    times = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        f()
+        times.append(time.process_time() - t0)
+    return statistics.median(times) / n * 1e9
+
+
+def per_call(f, calls=200_000, repeat=5):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            f()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times) / calls * 1e9
+
+
+def import_time(module, repeat=7):
+    """Wall time of `python -c "import module"` minus that of `python -c pass`, in ms."""
+
+    def run(code):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], check=True)
+        return time.perf_counter() - t0
+
+    base = statistics.median(run("pass") for _ in range(repeat))
+    return (statistics.median(run(f"import {module}") for _ in range(repeat)) - base) * 1e3
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--n", type=int, default=1_000_000)
+    parser.add_argument("--repeat", type=int, default=7)
+    args = parser.parse_args()
+    n, rep = args.n, args.repeat
+
+    import glm
+    import quaternion
+    from scipy.spatial.transform import Rotation as S
+    from scipy.spatial.transform import Slerp as SSlerp  # noqa: F401 (imported for the import row)
+
+    import frames3d
+    from frames3d import Rotation as R
+    from frames3d import Transform as T
+
+    g = np.random.default_rng(0)
+    points = g.standard_normal((n, 3))
+    q1, q2 = g.standard_normal((n, 4)), g.standard_normal((n, 4))
+    q1 /= np.linalg.norm(q1, axis=1, keepdims=True)
+    q2 /= np.linalg.norm(q2, axis=1, keepdims=True)
+    t = g.uniform(0, 1, n)
+    r1, r2, s1, s2 = R.from_quat(q1), R.from_quat(q2), S.from_quat(q1), S.from_quat(q2)
+    n1, n2 = quaternion.as_quat_array(q1[:, [3, 0, 1, 2]]), quaternion.as_quat_array(q2[:, [3, 0, 1, 2]])
+    mats = s1.as_matrix()
+    one_r, one_s = R.from_quat(q1[0]), S.from_quat(q1[0])
+    rot = one_s.as_matrix()
+    tf = T.from_components([1.0, 2.0, 3.0], one_r)
+    tm = tf.as_matrix()
+    homogeneous = np.hstack([points, np.ones((n, 1))])
+
+    rows = []  # (operation, [(peer, ns)], frames3d ns, target)
+
+    def row(name, target, frames, peers, k=n, r=rep):
+        measured = {"frames3d": []} | {p: [] for p in peers}
+        for _ in range(r):  # alternate, so that a slow moment hits every contender
+            measured["frames3d"].append(per_element(frames, k, 1))
+            for p, f in peers.items():
+                measured[p].append(per_element(f, k, 1))
+        med = {p: statistics.median(v) for p, v in measured.items()}
+        rows.append((name, [(p, med[p]) for p in peers], med["frames3d"], target))
+        print(f"{name}: " + ", ".join(f"{p} {v:.2f}" for p, v in med.items()), flush=True)
+
+    row("rotate points (one rotation, N points)", 2.5, lambda: one_r.apply(points),
+        {"scipy `apply`": lambda: one_s.apply(points), "numpy `P @ R.T`": lambda: points @ rot.T})
+    row("4×4 transform of points", 3, lambda: tf.apply(points),
+        {"numpy `Ph @ T.T`": lambda: homogeneous @ tm.T})
+    row("compose rotations pairwise", 4, lambda: r1 * r2,
+        {"numpy-quaternion": lambda: n1 * n2, "scipy": lambda: s1[: n // 10] * s2[: n // 10]})
+    row("quaternion → matrix", 10, lambda: r1.as_matrix(), {"scipy": lambda: s1.as_matrix()})
+    row("matrix → quaternion", 15, lambda: R.from_matrix(mats).as_quat(),
+        {"scipy": lambda: S.from_matrix(mats).as_quat(),
+         "scipy `assume_valid`": lambda: S.from_matrix(mats, assume_valid=True).as_quat()})
+    row("matrix → quaternion, `assume_valid`", 15, lambda: R.from_matrix(mats, assume_valid=True).as_quat(),
+        {"scipy `assume_valid`": lambda: S.from_matrix(mats, assume_valid=True).as_quat()})
+    row("Euler 'xyz' from matrices", 20, lambda: R.from_matrix(mats).as_euler("xyz"),
+        {"scipy": lambda: S.from_matrix(mats).as_euler("xyz")})
+    row("slerp pairs", 20, lambda: r1.slerp(r2, t),
+        {"numpy-quaternion": lambda: quaternion.slerp(n1, n2, 0.0, 1.0, t)})
+    # scipy's pairwise compose is 500 ns an element: a tenth of the batch, scaled.
+    name, peers, fr, target = rows[2]
+    rows[2] = (name, [(p, v * 10 if p == "scipy" else v) for p, v in peers], fr, target)
+
+    p = np.array([1.0, 2.0, 3.0])
+    ra, rb = R.from_quat(q1[1]), R.from_quat(q2[1])
+    sa, sb = S.from_quat(q1[1]), S.from_quat(q2[1])
+    ga, gb, gv = glm.quat(*q1[1, [3, 0, 1, 2]]), glm.quat(*q2[1, [3, 0, 1, 2]]), glm.vec3(1, 2, 3)
+    small = {}
+    for _ in range(3):
+        for k, f in (("frames3d", lambda: (ra * rb).apply(p)), ("PyGLM", lambda: (ga * gb) * gv)):
+            small.setdefault(k, []).append(per_call(f, repeat=1))
+        small.setdefault("scipy", []).append(per_call(lambda: (sa * sb).apply(p), calls=5000, repeat=1))
+    small = {k: statistics.median(v) for k, v in small.items()}
+    print("small op:", small, flush=True)
+
+    imports = {m: import_time(m) for m in ("frames3d", "scipy.spatial.transform", "numpy")}
+    print("import:", imports, flush=True)
+
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    lines = [
+        "# frames3d for Python: speed against its peers",
+        "",
+        f"Written by `bench/python/bench.py` on commit `{commit}`: one thread, CPU time, float64, "
+        f"{n:,} elements, the median of {rep} runs in which frames3d and the peers alternate; "
+        f"frames3d {frames3d.__version__}, scipy {__import__('scipy').__version__}, numpy {np.__version__}, "
+        f"numpy-quaternion {quaternion.__version__}, PyGLM {glm.version_info if hasattr(glm, 'version_info') else glm.__version__}. "
+        "The machines are shared: the ratios within a run are what to read.",
+        "",
+        "| operation (ns per element) | frames3d | best peer | peers | target |",
+        "|---|---:|---:|---|---:|",
+    ]
+    for name, peers, fr, target in rows:
+        best = min(v for _, v in peers)
+        mark = "" if fr <= target else " (over)"
+        lines.append(
+            f"| {name} | **{fr:.1f}** | {best:.1f} | " + ", ".join(f"{p} {v:.1f}" for p, v in peers) + f" | ≤ {target}{mark} |"
+        )
+    lines.append(
+        f"| one small op from Python, `(a * b).apply(p)` (ns per call) | **{small['frames3d']:.0f}** | {small['PyGLM']:.0f} | "
+        f"PyGLM {small['PyGLM']:.0f}, scipy {small['scipy']:,.0f} | ≤ 81{'' if small['frames3d'] <= 81 else ' (over)'} |"
+    )
+    lines.append(
+        f"| `import` (ms, beyond starting Python) | **{imports['frames3d']:.1f}** | — | "
+        f"scipy.spatial.transform {imports['scipy.spatial.transform']:.0f}, numpy {imports['numpy']:.0f} | ≤ 30 |"
+    )
+    lines += ["", "![frames3d against its peers](python-benchmarks.svg)", ""]
+    out = ROOT / "docs" / "python-benchmarks.md"
+    out.write_text("\n".join(lines))
+    print("\n".join(lines))
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    labels = [r[0] for r in rows]
+    y = np.arange(len(rows))
+    ax.barh(y - 0.2, [r[2] for r in rows], 0.4, label="frames3d", color="#2a7")
+    ax.barh(y + 0.2, [min(v for _, v in r[1]) for r in rows], 0.4, label="best peer", color="#999")
+    ax.set_yticks(y, labels)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.set_xlabel("ns per element (log scale; shorter is faster)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(ROOT / "docs" / "python-benchmarks.svg")
+
+
+if __name__ == "__main__":
+    main()
