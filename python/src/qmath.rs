@@ -214,7 +214,8 @@ impl Sequence {
         let half_sum = b.atan2(a);
         let half_diff = d.atan2(c);
         let mut angles = [0.0; 3];
-        angles[1] = 2.0 * c.hypot(d).atan2(a.hypot(b));
+        // a, b, c, d are at most 2 in size: the plain root neither overflows nor loses digits.
+        angles[1] = 2.0 * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
         let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
         const EPS: f64 = 1e-7;
         let near_zero = angles[1].abs() <= EPS;
@@ -359,7 +360,29 @@ pub fn from_rows(m: [[f64; 3]; 3]) -> Result<Q, frames3d::Error> {
     if mat.determinant().is_nan() || mat.determinant() <= 0.0 {
         return Err(frames3d::Error::NotRotation);
     }
-    if is_orthogonal(&m) { Ok(DQuat::try_from_mat3(mat)?.to_array()) } else { Ok(nearest_rotation(m).0) }
+    if is_orthogonal(&m) { Ok(from_rotation_rows(m)) } else { Ok(nearest_rotation(m).0) }
+}
+
+/// The unit quaternion of a rotation matrix (rows first), without branches: the four
+/// candidates (each accurate when its component is the largest) are all formed and the one
+/// whose component is largest is kept, as scipy does; a batch of random rotations then costs
+/// no mispredicted branch.
+#[inline]
+pub fn from_rotation_rows(m: [[f64; 3]; 3]) -> Q {
+    let t = m[0][0] + m[1][1] + m[2][2];
+    let c0 = [1.0 - t + 2.0 * m[0][0], m[1][0] + m[0][1], m[2][0] + m[0][2], m[2][1] - m[1][2]];
+    let c1 = [m[1][0] + m[0][1], 1.0 - t + 2.0 * m[1][1], m[2][1] + m[1][2], m[0][2] - m[2][0]];
+    let c2 = [m[2][0] + m[0][2], m[2][1] + m[1][2], 1.0 - t + 2.0 * m[2][2], m[1][0] - m[0][1]];
+    let c3 = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1], 1.0 + t];
+    // argmax of (m00, m11, m22, t), the first on ties, by selects.
+    let pick = |a: Q, b: Q, take_b: bool| [0, 1, 2, 3].map(|i| if take_b { b[i] } else { a[i] });
+    let b01 = m[1][1] > m[0][0];
+    let (q01, d01) = (pick(c0, c1, b01), if b01 { m[1][1] } else { m[0][0] });
+    let b2 = m[2][2] > d01;
+    let (q012, d012) = (pick(q01, c2, b2), if b2 { m[2][2] } else { d01 });
+    let q = pick(q012, c3, t > d012);
+    let inv = 1.0 / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    q.map(|x| x * inv)
 }
 
 /// SplitMix64 and Box–Muller: normal deviates for `Rotation.random`, reproducible by seed.

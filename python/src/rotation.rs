@@ -170,7 +170,16 @@ impl Rotation {
             batch::try_map(chunks, |c| {
                 let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
                 if assume_valid {
-                    frames3d::DQuat::try_from_mat3(frames3d::DMat3::from_rows(m)).map(|q| q.to_array())
+                    // Unchecked but never NaN: non-finite input, or entries whose squares
+                    // overflow, are still refused.
+                    let q = qmath::from_rotation_rows(m);
+                    if !m.iter().flatten().all(|x| x.is_finite()) {
+                        Err(frames3d::Error::NonFinite)
+                    } else if q.iter().all(|x| x.is_finite()) {
+                        Ok(q)
+                    } else {
+                        Err(frames3d::Error::Overflow)
+                    }
                 } else {
                     qmath::from_rows(m)
                 }
