@@ -49,3 +49,25 @@ def test_has_an_example_that_runs(name):
     out = []
     runner.run(test, out=out.append)
     assert runner.failures == 0, "".join(out)
+
+
+def stub_classes(path):
+    import ast
+
+    tree = ast.parse(path.read_text())
+    return {
+        node.name: {n.name for n in node.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
+        for node in tree.body
+        if isinstance(node, ast.ClassDef) and not node.name.startswith("_")
+    }
+
+
+def test_the_type_stubs_name_every_public_method():
+    import pathlib
+
+    package = pathlib.Path(frames3d.__file__).parent
+    stubs = stub_classes(package / "_frames3d.pyi") | stub_classes(package / "gl.pyi")
+    for cls in (frames3d.Rotation, frames3d.Transform, frames3d.Slerp, gl.Context):
+        methods = {a for a in vars(cls) if not a.startswith("_")}
+        assert stubs[cls.__name__] == methods, cls.__name__
+    assert (package / "py.typed").exists()
