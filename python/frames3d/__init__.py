@@ -15,6 +15,7 @@ from frames3d._frames3d import (
     DegenerateError,
     Error,
     FloatOverflowError,
+    Frame,
     GLError,
     NonFiniteError,
     NotAffineError,
@@ -23,6 +24,7 @@ from frames3d._frames3d import (
     SingularMatrixError,
     Slerp,
     Transform,
+    alignment_factors,
 )
 from frames3d import gl
 
@@ -32,6 +34,7 @@ __all__ = [
     "DegenerateError",
     "Error",
     "FloatOverflowError",
+    "Frame",
     "GLError",
     "NonFiniteError",
     "NotAffineError",
@@ -40,5 +43,6 @@ __all__ = [
     "SingularMatrixError",
     "Slerp",
     "Transform",
+    "alignment_factors",
     "gl",
 ]

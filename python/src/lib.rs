@@ -12,6 +12,7 @@ mod align;
 mod arrays;
 mod batch;
 mod errors;
+mod frame;
 mod gl;
 mod qmath;
 mod rotation;
@@ -24,6 +25,8 @@ fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<rotation::Rotation>()?;
     m.add_class::<transform::Transform>()?;
     m.add_class::<slerp::Slerp>()?;
+    m.add_class::<frame::Frame>()?;
+    m.add_function(wrap_pyfunction!(frame::alignment_factors, m)?)?;
     gl::register(m)?;
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
     Ok(())

@@ -31,6 +31,16 @@ pub struct Transform {
 }
 
 impl Transform {
+    /// The transform, if this is a single one.
+    pub fn one(&self) -> Option<DTransform> {
+        if self.shape.is_empty() { Some(self.t[0]) } else { None }
+    }
+
+    /// A single transform.
+    pub fn one_of(t: DTransform) -> Transform {
+        Transform { t: vec![t], shape: Vec::new() }
+    }
+
     fn with(&self, t: Vec<DTransform>) -> Transform {
         Transform { t, shape: self.shape.clone() }
     }
@@ -160,6 +170,24 @@ impl Transform {
             })
             .collect::<PyResult<Vec<_>>>()?;
         Ok(Transform { t, shape })
+    }
+
+    /// The rotation by ``angle`` about the line through ``point`` along ``axis``: the
+    /// lecture's ``T(p0) R T(−p0)``, formed in closed form with its exact inverse. A zero axis
+    /// raises ``DegenerateError``.
+    ///
+    /// >>> t = Transform.rotation_about([1, 2, 3], 45, [4, 5, 6], degrees=True)
+    /// >>> t.apply([5, 7, 9]).round(12)  # a point on the axis stays put
+    /// array([5., 7., 9.])
+    #[staticmethod]
+    #[pyo3(signature = (axis, angle, point, degrees = false))]
+    fn rotation_about(axis: [f64; 3], angle: f64, point: [f64; 3], degrees: bool) -> PyResult<Transform> {
+        let angle = if degrees { angle.to_radians() } else { angle };
+        let [x, y, z] = axis;
+        let [px, py, pz] = point;
+        DTransform::try_rotation_about(DVec3::new(x, y, z), angle, DPoint3::new(px, py, pz))
+            .map(Transform::one_of)
+            .map_err(|e| errors::library(e, ""))
     }
 
     /// The identity: one, ``num`` of them, or an array of ``shape``.
