@@ -1,6 +1,6 @@
 //! Decides which of the tests against real OpenGL this machine can run (see
 //! `oracle/probe.rs`), and whether the Python package's tests can run (`tests/python.rs`:
-//! python3 with maturin, pytest, hypothesis, scipy and nbclient); the others are reported as
+//! python3 with maturin, pytest, hypothesis, scipy, nbclient, ipykernel, matplotlib and dask); the others are reported as
 //! ignored, with the reason.
 
 include!("../../oracle/probe.rs");
@@ -10,7 +10,7 @@ fn main() {
     probe();
     println!("cargo::rustc-check-cfg=cfg(frames_python)");
     let python = std::process::Command::new("python3")
-        .args(["-c", "import maturin, pytest, hypothesis, scipy, numpy, nbclient, ipykernel"])
+        .args(["-c", "import maturin, pytest, hypothesis, scipy, numpy, nbclient, ipykernel, matplotlib, dask.array"])
         .output()
         .is_ok_and(|o| o.status.success());
     if python {
