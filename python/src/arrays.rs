@@ -137,7 +137,8 @@ pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResu
     } else {
         let want = tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ");
         Err(PyValueError::new_err(format!(
-            "Expected `{name}` to have shape ({want}) or (..., {want}), got {}",
+            "Expected `{name}` to have shape {} or (..., {want}), got {}",
+            shape_text(tail),
             shape_text(shape)
         )))
     }

@@ -1,6 +1,7 @@
 """frames3d.Rotation against scipy's Rotation on random inputs of every magnitude."""
 
 import itertools
+import os
 import pickle
 import warnings
 
@@ -206,7 +207,7 @@ def test_any_strides_are_read_correctly():
 
 
 def test_bad_input_raises_value_errors_with_the_expected_shape():
-    with pytest.raises(ValueError, match=r"\(4\)"):
+    with pytest.raises(ValueError, match=r"shape \(4,\) or \(\.\.\., 4\), got \(3,\)"):
         R.from_quat([1.0, 2.0, 3.0])
     with pytest.raises(ValueError, match="zero norm"):
         R.from_quat([0.0, 0.0, 0.0, 0.0])
@@ -247,17 +248,22 @@ def test_pickle_and_iteration():
 finite_quats = arrays(np.float64, (4,), elements=st.floats(-1e100, 1e100, allow_nan=False)).filter(
     lambda q: np.linalg.norm(q / max(np.abs(q).max(), 1e-300)) > 1e-3 and np.abs(q).max() > 1e-100
 )
-finite_vectors = arrays(np.float64, (3,), elements=st.floats(-1e6, 1e6, allow_nan=False))
+# Subnormal components carry too few digits for any relative comparison.
+finite_vectors = arrays(np.float64, (3,), elements=st.floats(-1e6, 1e6, allow_nan=False, allow_subnormal=False)).filter(
+    lambda v: np.all((v == 0) | (np.abs(v) > 1e-290))
+)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=int(os.environ.get("FRAMES3D_EXAMPLES", 300)), deadline=None, database=None)
 @given(finite_quats, finite_quats, finite_vectors)
 def test_properties(q1, q2, v):
     a, b = R.from_quat(q1), R.from_quat(q2)
     # Composition applies right to left; the inverse undoes; lengths are kept.
     np.testing.assert_allclose((a * b).apply(v), a.apply(b.apply(v)), atol=1e-9 * (1 + np.abs(v).max()))
     np.testing.assert_allclose(a.apply(a.apply(v), inverse=True), v, atol=1e-9 * (1 + np.abs(v).max()))
-    np.testing.assert_allclose(np.linalg.norm(a.apply(v)), np.linalg.norm(v), rtol=1e-13, atol=1e-300)
+    # (Lengths compared after scaling: the squares of a 1e-160 vector are subnormal.)
+    s = np.abs(v).max() or 1.0
+    np.testing.assert_allclose(np.linalg.norm(a.apply(v) / s), np.linalg.norm(v / s), rtol=1e-13)
     # Round trips through every form.
     assert same_rotation(R.from_matrix(a.as_matrix()).as_quat(), a.as_quat(), 1e-12)
     assert same_rotation(R.from_rotvec(a.as_rotvec()).as_quat(), a.as_quat(), 1e-12)
