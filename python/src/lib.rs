@@ -12,6 +12,7 @@ mod align;
 mod arrays;
 mod batch;
 mod errors;
+mod fastmath;
 mod frame;
 mod gl;
 mod qmath;

@@ -5,6 +5,8 @@
 
 use frames3d::{DMat3, DQuat};
 
+use crate::fastmath::atan2;
+
 pub type Q = [f64; 4];
 
 pub const IDENTITY: Q = [0.0, 0.0, 0.0, 1.0];
@@ -69,7 +71,7 @@ pub fn canonical(q: Q) -> Q {
 #[inline]
 pub fn magnitude(q: Q) -> f64 {
     let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
-    2.0 * s.atan2(q[3].abs())
+    2.0 * atan2(s, q[3].abs())
 }
 
 /// The rotation vector (axis × angle, angle in [0, π]).
@@ -211,11 +213,11 @@ impl Sequence {
         } else {
             (q[3] - q[j], q[i] + q[k] * sign, q[j] + q[3], q[k] * sign - q[i])
         };
-        let half_sum = b.atan2(a);
-        let half_diff = d.atan2(c);
+        let half_sum = atan2(b, a);
+        let half_diff = atan2(d, c);
         let mut angles = [0.0; 3];
         // a, b, c, d are at most 2 in size: the plain root neither overflows nor loses digits.
-        angles[1] = 2.0 * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
+        angles[1] = 2.0 * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
         let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
         const EPS: f64 = 1e-7;
         let near_zero = angles[1].abs() <= EPS;
