@@ -15,6 +15,7 @@ mod errors;
 mod fastmath;
 mod frame;
 mod gl;
+mod graph;
 mod qmath;
 mod rotation;
 mod slerp;
@@ -29,6 +30,7 @@ fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<frame::Frame>()?;
     m.add_function(wrap_pyfunction!(frame::alignment_factors, m)?)?;
     gl::register(m)?;
+    graph::register(m)?;
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
     Ok(())
 }

@@ -67,7 +67,7 @@ def test_the_type_stubs_name_every_public_method():
 
     package = pathlib.Path(frames3d.__file__).parent
     stubs = stub_classes(package / "_frames3d.pyi") | stub_classes(package / "gl.pyi")
-    for cls in (frames3d.Rotation, frames3d.Transform, frames3d.Slerp, frames3d.Frame, gl.Context):
+    for cls in (frames3d.Rotation, frames3d.Transform, frames3d.Slerp, frames3d.Frame, frames3d.FrameGraph, gl.Context):
         methods = {a for a in vars(cls) if not a.startswith("_")}
         assert stubs[cls.__name__] == methods, cls.__name__
     assert (package / "py.typed").exists()
