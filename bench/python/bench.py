@@ -4,7 +4,7 @@ products, numpy-quaternion and PyGLM. One thread, CPU time (``time.process_time`
 alternating, and the median is reported (the machines here are shared: compare within a run).
 Writes docs/python-benchmarks.md (the table) and docs/python-benchmarks.svg (the chart).
 
-    pip install ./python numpy-quaternion pyglm matplotlib
+    pip install ./python numpy-quaternion pyglm matplotlib pytransform3d
     python3 bench/python/bench.py [--n 1000000] [--repeat 7]
 """
 
@@ -113,6 +113,7 @@ def main():
         {"scipy `assume_valid`": lambda: S.from_matrix(mats, assume_valid=True).as_quat()})
     row("Euler 'xyz' from matrices", 20, lambda: R.from_matrix(mats).as_euler("xyz"),
         {"scipy": lambda: S.from_matrix(mats).as_euler("xyz")})
+    row("`as_euler('xyz')` alone", 20, lambda: r1.as_euler("xyz"), {"scipy": lambda: s1.as_euler("xyz")})
     row("slerp pairs", 20, lambda: r1.slerp(r2, t),
         {"numpy-quaternion": lambda: quaternion.slerp(n1, n2, 0.0, 1.0, t)})
     # scipy's pairwise compose is 500 ns an element: a tenth of the batch, scaled.
@@ -130,6 +131,27 @@ def main():
         small.setdefault("scipy", []).append(per_call(lambda: (sa * sb).apply(p), calls=5000, repeat=1))
     small = {k: statistics.median(v) for k, v in small.items()}
     print("small op:", small, flush=True)
+
+    # A frame graph of 1,000 frames (a random tree, depth about 10): get_transform between
+    # random pairs, frames3d.FrameGraph against pytransform3d's TransformManager.
+    from pytransform3d.transform_manager import TransformManager
+
+    frames = [f"f{i}" for i in range(1000)]
+    fg, tm = frames3d.FrameGraph(), TransformManager()
+    for i in range(1, len(frames)):
+        parent = frames[int(g.integers(max(0, i - 50), i))]
+        m = np.eye(4)
+        m[:3, :3] = S.from_quat(g.standard_normal(4)).as_matrix()
+        m[:3, 3] = g.standard_normal(3)
+        fg.add_transform(frames[i], parent, m)
+        tm.add_transform(frames[i], parent, m)
+    pairs = [(frames[int(a)], frames[int(b)]) for a, b in g.integers(0, len(frames), (200, 2))]
+    it = iter(range(10**9))
+    graph = {
+        "frames3d": per_call(lambda: fg.get_transform(*pairs[next(it) % 200]), calls=20_000, repeat=3),
+        "pytransform3d": per_call(lambda: tm.get_transform(*pairs[next(it) % 200]), calls=2_000, repeat=3),
+    }
+    print("graph:", graph, flush=True)
 
     imports = {m: import_time(m) for m in ("frames3d", "scipy.spatial.transform", "numpy")}
     print("import:", imports, flush=True)
@@ -158,10 +180,26 @@ def main():
         f"PyGLM {small['PyGLM']:.0f}, scipy {small['scipy']:,.0f} | ≤ 81{'' if small['frames3d'] <= 81 else ' (over)'} |"
     )
     lines.append(
+        f"| `FrameGraph.get_transform`, 1,000 frames (ns per call) | **{graph['frames3d']:,.0f}** | "
+        f"{graph['pytransform3d']:,.0f} | pytransform3d `TransformManager` {graph['pytransform3d']:,.0f} | — |"
+    )
+    lines.append(
         f"| `import` (ms, beyond starting Python) | **{imports['frames3d']:.1f}** | — | "
         f"scipy.spatial.transform {imports['scipy.spatial.transform']:.0f}, numpy {imports['numpy']:.0f} | ≤ 30 |"
     )
-    lines += ["", "![frames3d against its peers](python-benchmarks.svg)", ""]
+    lines += [
+        "",
+        "Reading it: the rows that move whole arrays (rotating points, 4×4 transforms, composing,",
+        "quaternion → matrix) run at the speed of memory here — a plain numpy copy of the same bytes",
+        "takes as long — so their targets, set on a machine where the peers were slower, are met in",
+        "ratio to the peers and not always in nanoseconds; the rows with square roots, divisions and",
+        "arctangents (matrix → quaternion, Euler angles, slerp) are compute-bound and 2–8× quicker than",
+        "the peers but not yet at the targets; one call from Python is bounded below by numpy's array",
+        "creation (`np.empty(3)` alone is 166 ns here). docs/python.md has the analysis.",
+        "",
+        "![frames3d against its peers](python-benchmarks.svg)",
+        "",
+    ]
     out = ROOT / "docs" / "python-benchmarks.md"
     out.write_text("\n".join(lines))
     print("\n".join(lines))

@@ -1,8 +1,9 @@
 //! The Python package's tests, run from `cargo test`: builds the wheel of `python/` with
 //! maturin, installs it into `target/python-site` (not into the interpreter's packages), and
 //! runs its pytest suite (scipy as the oracle, Mesa for `frames3d.gl`, hypothesis, the
-//! docstrings' examples, the notebook, dask). Without python3 and those packages the test is reported as ignored, with the
-//! command that installs them.
+//! docstrings' examples, the notebook, dask, pytransform3d for the frame graph). Without
+//! python3 and those packages the test is reported as ignored, with the command that installs
+//! them.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -24,7 +25,7 @@ fn run(cmd: &mut Command, what: &str) -> String {
 #[test]
 #[cfg_attr(
     not(all(frames_python, frames_mesa)),
-    ignore = "needs python3 with maturin, pytest, hypothesis, scipy, nbclient, ipykernel, matplotlib and dask (pip install maturin pytest hypothesis scipy nbclient ipykernel matplotlib 'dask[array]'), and Mesa for frames3d.gl's oracle (see oracle/probe.rs)"
+    ignore = "needs python3 with maturin, pytest, hypothesis, scipy, nbclient, ipykernel, matplotlib, dask and pytransform3d (pip install maturin pytest hypothesis scipy nbclient ipykernel matplotlib 'dask[array]' pytransform3d), and Mesa for frames3d.gl's oracle (see oracle/probe.rs)"
 )]
 fn the_python_package_passes_its_tests() {
     let repo = repo();
