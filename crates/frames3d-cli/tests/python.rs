@@ -62,7 +62,6 @@ fn the_python_package_passes_its_tests() {
             .args(["-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider", "."])
             .current_dir(python.join("tests"))
             .env("PYTHONPATH", &site)
-            .env("FRAMES3D_REPO", &repo)
             .env("FRAMES_GL_ORACLE", support::oracles_here().gl_replay),
         "pytest",
     );
