@@ -36,20 +36,20 @@ pub fn to_rows(q: Q) -> [[f64; 3]; 3] {
 /// `q` scaled to unit length; `None` if its length is zero or not finite.
 #[inline]
 pub fn normalize(q: Q) -> Option<Q> {
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    if n > 0.0 && n.is_finite() {
-        Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
-    } else if n == 0.0 {
-        None
-    } else {
-        // Overflowing squares: scale first.
-        let m = q.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
-        if !m.is_finite() || m == 0.0 {
-            return None;
-        }
-        let s = [q[0] / m, q[1] / m, q[2] / m, q[3] / m];
-        normalize(s)
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    // Squares in the normal range keep every digit that matters; outside it (lengths beyond
+    // 1e154, or below 1e-140 where squares lose digits to underflow) scale first.
+    if n2.is_finite() && n2 > 1e-280 {
+        let n = n2.sqrt();
+        return Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n]);
     }
+    let m = q.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+    if !m.is_finite() || m == 0.0 {
+        return None;
+    }
+    let s = q.map(|x| x / m);
+    let n = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + s[3] * s[3]).sqrt();
+    Some(s.map(|x| x / n))
 }
 
 /// scipy's canonical sign: `w > 0`, or the first non-zero of `w, x, y, z` positive.
@@ -91,7 +91,14 @@ pub fn to_rotvec(q: Q) -> [f64; 3] {
 
 /// The unit quaternion of a rotation vector.
 pub fn from_rotvec(v: [f64; 3]) -> Q {
-    let angle = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let m = v.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+    let angle = if m > 1e150 {
+        // The squares would overflow: the length of the scaled vector, scaled back.
+        let s = v.map(|x| x / m);
+        m * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
+    } else {
+        (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+    };
     let scale = if angle <= 1e-3 {
         let a2 = angle * angle;
         0.5 - a2 / 48.0 + a2 * a2 / 3840.0
@@ -383,8 +390,15 @@ pub fn from_rotation_rows(m: [[f64; 3]; 3]) -> Q {
     let b2 = m[2][2] > d01;
     let (q012, d012) = (pick(q01, c2, b2), if b2 { m[2][2] } else { d01 });
     let q = pick(q012, c3, t > d012);
-    let inv = 1.0 / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    q.map(|x| x * inv)
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    // The chosen component is at least 1 for finite input, so only squares that overflow
+    // (entries beyond 1e154, not a rotation's) leave the quick path.
+    if n2.is_finite() {
+        let inv = 1.0 / n2.sqrt();
+        q.map(|x| x * inv)
+    } else {
+        normalize(q).unwrap_or([f64::NAN; 4])
+    }
 }
 
 /// SplitMix64 and Box–Muller: normal deviates for `Rotation.random`, reproducible by seed.

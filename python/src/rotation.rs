@@ -170,8 +170,7 @@ impl Rotation {
             batch::try_map(chunks, |c| {
                 let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
                 if assume_valid {
-                    // Unchecked but never NaN: non-finite input, or entries whose squares
-                    // overflow, are still refused.
+                    // Unchecked, but never NaN: non-finite input is still refused.
                     let q = qmath::from_rotation_rows(m);
                     if !m.iter().flatten().all(|x| x.is_finite()) {
                         Err(frames3d::Error::NonFinite)

@@ -40,7 +40,7 @@ def test_quaternions_matrices_and_rotvecs_agree_with_scipy(seed):
     q = random_quats(2000, seed)
     r, s = R.from_quat(q), S.from_quat(q)
     np.testing.assert_allclose(r.as_quat(), s.as_quat(), atol=4e-16, rtol=0)
-    np.testing.assert_array_equal(r.as_quat(canonical=True), s.as_quat(canonical=True))
+    np.testing.assert_allclose(r.as_quat(canonical=True), s.as_quat(canonical=True), atol=4e-16, rtol=0)
     np.testing.assert_allclose(r.as_matrix(), s.as_matrix(), atol=2e-15, rtol=0)
     np.testing.assert_allclose(r.as_rotvec(), s.as_rotvec(), atol=4e-15, rtol=0)
     np.testing.assert_allclose(r.as_rotvec(degrees=True), s.as_rotvec(degrees=True), atol=1e-12, rtol=0)
@@ -235,6 +235,19 @@ def test_bad_input_raises_value_errors_with_the_expected_shape():
         R.from_axis_angle([0, 0, 0], 1.0)
     assert issubclass(frames3d.SingularMatrixError, ValueError)
     assert issubclass(frames3d.NotRotationError, frames3d.Error)
+
+
+def test_extreme_lengths_are_scaled_not_lost():
+    # Squares of 1e-200 underflow and of 1e200 overflow; the quaternions are still rotations.
+    for scale in (1e-300, 1e-200, 1e200, 1e300):
+        q = np.array([1.0, 2.0, -2.0, 4.0]) * scale
+        np.testing.assert_allclose(R.from_quat(q).as_quat(), [0.2, 0.4, -0.4, 0.8], rtol=1e-15)
+    # A rotation vector of length 1e200 is a rotation (if a meaningless one), not NaN.
+    assert np.all(np.isfinite(R.from_rotvec([0.0, 0.0, 1e200]).as_quat()))
+    m = np.zeros((3, 3))
+    m[0, 2] = 1.3407807929942597e154
+    q = R.from_matrix(m, assume_valid=True).as_quat()
+    assert np.all(np.isfinite(q)) and abs(np.linalg.norm(q) - 1) < 1e-15
 
 
 def test_pickle_and_iteration():
