@@ -10,7 +10,6 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import frames3d
 from frames3d import Frame, FrameGraph, Rotation, Slerp, Transform, alignment_factors, gl
 
 EXPECTED = (ValueError, TypeError, IndexError, KeyError)
