@@ -259,6 +259,40 @@ impl Rotation {
         Ok(Rotation { q, shape, f32: f.is_f32() })
     }
 
+    /// From modified Rodrigues parameters ``p = axis · tan(angle / 4)``, shape (3,) or
+    /// (..., 3).
+    ///
+    /// >>> Rotation.from_mrp([0, 0, 1]).as_rotvec().round(6)
+    /// array([0.      , 0.      , 3.141593])
+    #[staticmethod]
+    fn from_mrp(py: Python<'_>, mrp: &Bound<'_, PyAny>) -> PyResult<Rotation> {
+        let f = Floats::new(mrp, "mrp")?;
+        let shape = batch_shape(f.shape(), &[3], "mrp")?.to_vec();
+        let data = f.f64s();
+        if !data.iter().all(|x| x.is_finite()) {
+            return Err(errors::NonFiniteError::new_err("Found non-finite values in `mrp`."));
+        }
+        let (chunks, _) = data.as_chunks::<3>();
+        let q = maybe_detach(py, chunks.len(), || {
+            batch::map(chunks, |p| {
+                // q = (2p, 1 − |p|²) / (1 + |p|²).
+                let n2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+                let d = 1.0 + n2;
+                let q = [2.0 * p[0] / d, 2.0 * p[1] / d, 2.0 * p[2] / d, (1.0 - n2) / d];
+                if d.is_finite() {
+                    q
+                } else {
+                    // |p|² overflows: 2p/|p|² from the scaled vector, and w → −1.
+                    let m = p.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+                    let s = p.map(|x| x / m);
+                    let n2s = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+                    [2.0 * s[0] / (m * n2s), 2.0 * s[1] / (m * n2s), 2.0 * s[2] / (m * n2s), -1.0]
+                }
+            })
+        });
+        Ok(Rotation { q, shape, f32: f.is_f32() })
+    }
+
     /// From an axis (any non-zero length) and an angle: shapes (3,) and () or (..., 3) and
     /// (...), broadcast. A zero axis raises ``DegenerateError``.
     ///
@@ -408,6 +442,21 @@ impl Rotation {
             )?;
         }
         to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
+    }
+
+    /// Modified Rodrigues parameters ``axis · tan(angle / 4)``, shape (3,) or (..., 3), for
+    /// the rotation by at most 180° (scipy's choice of the two).
+    ///
+    /// >>> Rotation.from_rotvec([0, 0, np.pi]).as_mrp().round(12)
+    /// array([0., 0., 1.])
+    fn as_mrp<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let out = batch::map(&self.q, |q| {
+            // The sign that makes w ≥ 0, so that |p| ≤ 1.
+            let s = if q[3] < 0.0 { -1.0 } else { 1.0 };
+            let d = 1.0 + s * q[3];
+            [s * q[0] / d, s * q[1] / d, s * q[2] / d]
+        });
+        to_numpy_as(py, out.into_flattened(), &self.out_shape(&[3]), self.f32)
     }
 
     /// Axes (unit length) and angles in [0, π] (or degrees): a tuple of arrays of shapes

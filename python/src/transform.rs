@@ -190,6 +190,48 @@ impl Transform {
             .map_err(|e| errors::library(e, ""))
     }
 
+    /// Pure translations, shape (3,) or (..., 3) (scipy's ``RigidTransform.from_translation``).
+    ///
+    /// >>> Transform.from_translation([[1, 0, 0], [0, 1, 0]]).shape
+    /// (2,)
+    #[staticmethod]
+    fn from_translation(translation: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        Transform::from_components(Some(translation), None)
+    }
+
+    /// Pure rotations (scipy's ``RigidTransform.from_rotation``).
+    ///
+    /// >>> Transform.from_rotation(Rotation.from_euler("z", 90, degrees=True)).apply([1, 0, 0]).round(12) + 0.0
+    /// array([0., 1., 0.])
+    #[staticmethod]
+    fn from_rotation(rotation: &Rotation) -> PyResult<Transform> {
+        Transform::from_components(None, Some(rotation))
+    }
+
+    /// The translations and the rotations of rigid transforms, ``(translation, Rotation)``
+    /// (scipy's ``RigidTransform.as_components``): ``p ↦ R p + t``. A linear part that is not
+    /// a rotation (orthonormal to scipy's tolerance, determinant positive) raises
+    /// ``NotRotationError``.
+    ///
+    /// >>> t, r = Transform.from_components([1, 2, 3], Rotation.from_euler("x", 30, degrees=True)).as_components()
+    /// >>> t, r.as_euler("xyz", degrees=True).round(9)
+    /// (array([1., 2., 3.]), array([30.,  0.,  0.]))
+    fn as_components<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let mut q = Vec::with_capacity(self.t.len());
+        for (i, t) in self.t.iter().enumerate() {
+            let r = t.matrix().to_rows();
+            let m = [0, 1, 2].map(|row| [r[row][0], r[row][1], r[row][2]]);
+            if !crate::qmath::is_orthogonal(&m) || frames3d::DMat3::from_rows(m).determinant() <= 0.0 {
+                return Err(errors::NotRotationError::new_err(format!(
+                    "transform {i} is not rigid: its linear part is not a rotation"
+                )));
+            }
+            q.push(crate::qmath::from_rotation_rows(m));
+        }
+        let rotation = Rotation { q, shape: self.shape.clone(), f32: false };
+        PyTuple::new(py, [self.translation(py)?, rotation.into_pyobject(py)?.into_any()])
+    }
+
     /// The identity: one, ``num`` of them, or an array of ``shape``.
     ///
     /// >>> Transform.identity(2).shape

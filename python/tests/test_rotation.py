@@ -52,6 +52,14 @@ def test_quaternions_matrices_and_rotvecs_agree_with_scipy(seed):
     assert same_rotation(R.from_rotvec(rv).as_quat(), S.from_rotvec(rv).as_quat())
 
 
+def test_modified_rodrigues_parameters_agree_with_scipy():
+    q = random_quats(1000, 12)
+    np.testing.assert_allclose(R.from_quat(q).as_mrp(), S.from_quat(q).as_mrp(), atol=1e-15)
+    p = np.random.default_rng(13).standard_normal((1000, 3)) * 10.0 ** np.random.default_rng(14).uniform(-5, 5, (1000, 1))
+    assert same_rotation(R.from_mrp(p).as_quat(), S.from_mrp(p).as_quat())
+    assert np.all(np.isfinite(R.from_mrp([1e200, 0.0, 0.0]).as_quat()))
+
+
 def test_small_rotation_vectors_use_the_series_as_scipy():
     rv = np.random.default_rng(5).standard_normal((500, 3)) * 10.0 ** np.random.default_rng(6).uniform(-12, -2, (500, 1))
     np.testing.assert_allclose(R.from_rotvec(rv).as_quat(), S.from_rotvec(rv).as_quat(), atol=2e-16, rtol=0)

@@ -81,3 +81,18 @@ def test_slerp_agrees_with_scipy():
     assert np.all(np.abs(np.abs(np.sum(got * want, axis=1)) - 1) < 1e-12)
     with pytest.raises(ValueError, match="range"):
         Slerp(times, key)(7.5)
+
+
+def test_rigid_components_as_scipy():
+    g = np.random.default_rng(7)
+    q, d = g.standard_normal((50, 4)), g.standard_normal((50, 3))
+    t = Transform.from_components(d, Rotation.from_quat(q))
+    s = RigidTransform.from_components(d, S.from_quat(q))
+    td, tr = t.as_components()
+    sd, sr = s.as_components()
+    np.testing.assert_allclose(td, sd, atol=1e-15)
+    np.testing.assert_allclose(tr.as_matrix(), sr.as_matrix(), atol=1e-14)
+    np.testing.assert_allclose(Transform.from_translation(d).as_matrix(), RigidTransform.from_translation(d).as_matrix())
+    np.testing.assert_allclose(Transform.from_rotation(Rotation.from_quat(q)).as_matrix(), RigidTransform.from_rotation(S.from_quat(q)).as_matrix(), atol=1e-15)
+    with pytest.raises(frames3d.NotRotationError):
+        Transform.from_matrix(np.diag([2.0, 1.0, 1.0, 1.0])).as_components()
