@@ -44,16 +44,21 @@ def per_call(f, calls=200_000, repeat=5):
     return statistics.median(times) / calls * 1e9
 
 
-def import_time(module, repeat=7):
-    """Wall time of `python -c "import module"` minus that of `python -c pass`, in ms."""
+def import_time(module):
+    """What `import module` adds to Python's start, in ms: the imports `python -X importtime`
+    reports at the top level (each with everything it imported), minus those of an empty
+    program."""
 
-    def run(code):
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code], check=True)
-        return time.perf_counter() - t0
+    def total(code):
+        out = subprocess.run([sys.executable, "-X", "importtime", "-c", code], check=True, capture_output=True, text=True).stderr
+        us = 0
+        for line in out.splitlines():
+            parts = line.removeprefix("import time:").split("|")
+            if len(parts) == 3 and parts[1].strip().isdigit() and not parts[2].startswith("  "):
+                us += int(parts[1])
+        return us / 1e3
 
-    base = statistics.median(run("pass") for _ in range(repeat))
-    return (statistics.median(run(f"import {module}") for _ in range(repeat)) - base) * 1e3
+    return total(f"import {module}") - total("pass")
 
 
 def main():
@@ -89,23 +94,24 @@ def main():
 
     rows = []  # (operation, [(peer, ns)], frames3d ns, target)
 
-    def row(name, target, frames, peers, k=n, r=rep):
+    def row(name, target, frames, peers, k=n, r=rep, floor=None):
         measured = {"frames3d": []} | {p: [] for p in peers}
         for _ in range(r):  # alternate, so that a slow moment hits every contender
             measured["frames3d"].append(per_element(frames, k, 1))
             for p, f in peers.items():
                 measured[p].append(per_element(f, k, 1))
         med = {p: statistics.median(v) for p, v in measured.items()}
-        rows.append((name, [(p, med[p]) for p in peers], med["frames3d"], target))
+        copy = per_element(lambda: floor.copy(), k, r) if floor is not None else None
+        rows.append((name, [(p, med[p]) for p in peers], med["frames3d"], target, copy))
         print(f"{name}: " + ", ".join(f"{p} {v:.2f}" for p, v in med.items()), flush=True)
 
     row("rotate points (one rotation, N points)", 2.5, lambda: one_r.apply(points),
-        {"scipy `apply`": lambda: one_s.apply(points), "numpy `P @ R.T`": lambda: points @ rot.T})
+        {"scipy `apply`": lambda: one_s.apply(points), "numpy `P @ R.T`": lambda: points @ rot.T}, floor=points)
     row("4×4 transform of points", 3, lambda: tf.apply(points),
-        {"numpy `Ph @ T.T`": lambda: homogeneous @ tm.T})
+        {"numpy `Ph @ T.T`": lambda: homogeneous @ tm.T}, floor=points)
     row("compose rotations pairwise", 4, lambda: r1 * r2,
-        {"numpy-quaternion": lambda: n1 * n2, "scipy": lambda: s1[: n // 10] * s2[: n // 10]})
-    row("quaternion → matrix", 10, lambda: r1.as_matrix(), {"scipy": lambda: s1.as_matrix()})
+        {"numpy-quaternion": lambda: n1 * n2, "scipy": lambda: s1[: n // 10] * s2[: n // 10]}, floor=q1)
+    row("quaternion → matrix", 10, lambda: r1.as_matrix(), {"scipy": lambda: s1.as_matrix()}, floor=mats)
     row("matrix → quaternion", 15, lambda: R.from_matrix(mats).as_quat(),
         {"scipy": lambda: S.from_matrix(mats).as_quat(),
          "scipy `assume_valid`": lambda: S.from_matrix(mats, assume_valid=True).as_quat()})
@@ -117,8 +123,8 @@ def main():
     row("slerp pairs", 20, lambda: r1.slerp(r2, t),
         {"numpy-quaternion": lambda: quaternion.slerp(n1, n2, 0.0, 1.0, t)})
     # scipy's pairwise compose is 500 ns an element: a tenth of the batch, scaled.
-    name, peers, fr, target = rows[2]
-    rows[2] = (name, [(p, v * 10 if p == "scipy" else v) for p, v in peers], fr, target)
+    name, peers, fr, target, copy = rows[2]
+    rows[2] = (name, [(p, v * 10 if p == "scipy" else v) for p, v in peers], fr, target, copy)
 
     p = np.array([1.0, 2.0, 3.0])
     ra, rb = R.from_quat(q1[1]), R.from_quat(q2[1])
@@ -129,6 +135,7 @@ def main():
         for k, f in (("frames3d", lambda: (ra * rb).apply(p)), ("PyGLM", lambda: (ga * gb) * gv)):
             small.setdefault(k, []).append(per_call(f, repeat=1))
         small.setdefault("scipy", []).append(per_call(lambda: (sa * sb).apply(p), calls=5000, repeat=1))
+        small.setdefault("np.empty(3)", []).append(per_call(lambda: np.empty(3), repeat=1))
     small = {k: statistics.median(v) for k, v in small.items()}
     print("small op:", small, flush=True)
 
@@ -153,7 +160,7 @@ def main():
     }
     print("graph:", graph, flush=True)
 
-    imports = {m: import_time(m) for m in ("frames3d", "scipy.spatial.transform", "numpy")}
+    imports = {m: statistics.median(import_time(m) for _ in range(7)) for m in ("frames3d", "scipy.spatial.transform", "numpy")}
     print("import:", imports, flush=True)
 
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
@@ -166,26 +173,27 @@ def main():
         f"numpy-quaternion {quaternion.__version__}, PyGLM {glm.version_info if hasattr(glm, 'version_info') else glm.__version__}. "
         "The machines are shared: the ratios within a run are what to read.",
         "",
-        "| operation (ns per element) | frames3d | best peer | peers | target |",
-        "|---|---:|---:|---|---:|",
+        "| operation (ns per element) | frames3d | best peer | peers | numpy copy of the largest input | target |",
+        "|---|---:|---:|---|---:|---:|",
     ]
-    for name, peers, fr, target in rows:
+    for name, peers, fr, target, copy in rows:
         best = min(v for _, v in peers)
         mark = "" if fr <= target else " (over)"
+        floor = f"{copy:.1f}" if copy is not None else "—"
         lines.append(
-            f"| {name} | **{fr:.1f}** | {best:.1f} | " + ", ".join(f"{p} {v:.1f}" for p, v in peers) + f" | ≤ {target}{mark} |"
+            f"| {name} | **{fr:.1f}** | {best:.1f} | " + ", ".join(f"{p} {v:.1f}" for p, v in peers) + f" | {floor} | ≤ {target}{mark} |"
         )
     lines.append(
         f"| one small op from Python, `(a * b).apply(p)` (ns per call) | **{small['frames3d']:.0f}** | {small['PyGLM']:.0f} | "
-        f"PyGLM {small['PyGLM']:.0f}, scipy {small['scipy']:,.0f} | ≤ 81{'' if small['frames3d'] <= 81 else ' (over)'} |"
+        f"PyGLM {small['PyGLM']:.0f}, scipy {small['scipy']:,.0f} | `np.empty(3)` {small['np.empty(3)']:.0f} | ≤ 81{'' if small['frames3d'] <= 81 else ' (over)'} |"
     )
     lines.append(
         f"| `FrameGraph.get_transform`, 1,000 frames (ns per call) | **{graph['frames3d']:,.0f}** | "
-        f"{graph['pytransform3d']:,.0f} | pytransform3d `TransformManager` {graph['pytransform3d']:,.0f} | — |"
+        f"{graph['pytransform3d']:,.0f} | pytransform3d `TransformManager` {graph['pytransform3d']:,.0f} | — | — |"
     )
     lines.append(
-        f"| `import` (ms, beyond starting Python) | **{imports['frames3d']:.1f}** | — | "
-        f"scipy.spatial.transform {imports['scipy.spatial.transform']:.0f}, numpy {imports['numpy']:.0f} | ≤ 30 |"
+        f"| `import` (ms, `python -X importtime`) | **{imports['frames3d']:.1f}** | — | "
+        f"scipy.spatial.transform {imports['scipy.spatial.transform']:.0f}, numpy {imports['numpy']:.0f} | — | ≤ 30 |"
     )
     lines += [
         "",
