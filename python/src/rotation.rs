@@ -681,7 +681,13 @@ impl Rotation {
                 if w.iter().any(|&x| !x.is_finite() || x < 0.0) {
                     return Err(PyValueError::new_err("`weights` must be non-negative and finite."));
                 }
-                Some(w)
+                // The mean does not change with the weights' scale; scaled to at most 1, their
+                // sum cannot overflow.
+                let top = w.iter().fold(0.0f64, |a, &x| a.max(x));
+                if top == 0.0 {
+                    return Err(PyValueError::new_err("`weights` are all zero: the mean is undefined."));
+                }
+                Some(w.iter().map(|&x| x / top).collect())
             }
         };
         let mut k = [[0.0; 4]; 4];

@@ -158,6 +158,9 @@ def test_mean_and_align_vectors_agree_with_scipy():
     w = np.random.default_rng(4).uniform(0, 2, 100)
     assert same_rotation(R.from_quat(q).mean().as_quat(), S.from_quat(q).mean().as_quat(), 1e-12)
     assert same_rotation(R.from_quat(q).mean(w).as_quat(), S.from_quat(q).mean(w).as_quat(), 1e-12)
+    assert same_rotation(R.from_quat(q).mean(w * 1e306).as_quat(), S.from_quat(q).mean(w).as_quat(), 1e-12)
+    with pytest.raises(ValueError, match="zero"):
+        R.from_quat(q).mean(np.zeros(100))
     g = np.random.default_rng(9)
     for n in (1, 2, 3, 10):
         a, b = g.standard_normal((n, 3)), g.standard_normal((n, 3))
