@@ -315,7 +315,8 @@ pub fn jacobi(mut a: [[f64; 4]; 4]) -> ([f64; 4], [[f64; 4]; 4]) {
 /// The eigenvector of the largest eigenvalue of a symmetric 4×4 matrix, and that eigenvalue.
 pub fn top_eigenvector(a: [[f64; 4]; 4]) -> ([f64; 4], f64) {
     let (d, v) = jacobi(a);
-    let best = (0..4).fold(0, |b, i| if d[i] > d[b] { i } else { b });
+    // Ties go to the last (w) axis: with no information (a zero matrix) the identity.
+    let best = (0..4).fold(3, |b, i| if d[i] > d[b] { i } else { b });
     ([v[0][best], v[1][best], v[2][best], v[3][best]], d[best])
 }
 

@@ -297,3 +297,10 @@ def test_properties(q1, q2, v):
             assert same_rotation(R.from_euler(seq, a.as_euler(seq)).as_quat(), a.as_quat(), 1e-9)
     # Agrees with scipy.
     np.testing.assert_allclose(a.as_matrix(), S.from_quat(q1).as_matrix(), atol=2e-15)
+
+
+def test_align_vectors_without_information_is_the_identity():
+    # Zero vectors carry no direction: every rotation is optimal; the identity is given.
+    r, rssd = R.align_vectors(np.zeros((3, 3)), np.zeros((3, 3)))
+    np.testing.assert_allclose(r.as_quat(), [0, 0, 0, 1])
+    assert rssd == 0.0
