@@ -154,17 +154,7 @@ class FrameGraph:
     def __len__(self) -> int: ...
     def __contains__(self, frame: str) -> bool: ...
 
-class _GlModule:
-    Context: type
-    NO_ERROR: int
-    INVALID_ENUM: int
-    INVALID_VALUE: int
-    STACK_OVERFLOW: int
-    STACK_UNDERFLOW: int
-    MODELVIEW: int
-    PROJECTION: int
-    TEXTURE: int
-
-gl: _GlModule
+# The compiled submodule has the API of frames3d.gl.
+from . import gl as gl
 
 def _rotation_from_state(quat: ArrayLike, f32: bool) -> Rotation: ...
