@@ -33,23 +33,11 @@ pub fn to_rows(q: Q) -> [[f64; 3]; 3] {
     dq(q).to_mat3().to_rows()
 }
 
-/// `q` scaled to unit length; `None` if its length is zero or not finite.
+/// `q` scaled to unit length by the library's `try_normalize` (which scales first where
+/// `|q|²` under- or overflows); `None` if it is zero or not finite.
 #[inline]
 pub fn normalize(q: Q) -> Option<Q> {
-    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    // Squares in the normal range keep every digit that matters; outside it (lengths beyond
-    // 1e154, or below 1e-140 where squares lose digits to underflow) scale first.
-    if n2.is_finite() && n2 > 1e-280 {
-        let n = n2.sqrt();
-        return Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n]);
-    }
-    let m = q.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
-    if !m.is_finite() || m == 0.0 {
-        return None;
-    }
-    let s = q.map(|x| x / m);
-    let n = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + s[3] * s[3]).sqrt();
-    Some(s.map(|x| x / n))
+    dq(q).try_normalize().ok().map(DQuat::to_array)
 }
 
 /// scipy's canonical sign: `w > 0`, or the first non-zero of `w, x, y, z` positive.
