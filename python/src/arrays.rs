@@ -129,6 +129,11 @@ fn c_order<'a, T: Element + Copy>(a: &'a PyReadonlyArrayDyn<'_, T>) -> Cow<'a, [
     }
 }
 
+/// Row-major `N × N` matrices, one after another in `data`, as arrays of rows.
+pub fn matrices<const N: usize>(data: &[f64]) -> &[[[f64; N]; N]] {
+    data.as_chunks::<N>().0.as_chunks::<N>().0
+}
+
 /// Checks that `shape` ends in `tail` (for instance `[3]` for vectors, `[3, 3]` for
 /// matrices) and returns the batch shape before it.
 pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResult<&'a [usize]> {

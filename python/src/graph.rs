@@ -9,14 +9,14 @@
 //! agrees with the path the graph already has (pytransform3d's `check_consistency` would
 //! pass), and refused otherwise, with the graph unchanged.
 
-use frames3d::{DMat4, DTransform};
+use frames3d::DTransform;
 use frames3d_graph::{EdgeKind, FrameGraph as Graph, GraphError as RustGraphError};
 use pyo3::create_exception;
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
-use crate::arrays::{Floats, to_numpy};
+use crate::arrays::to_numpy;
 use crate::errors::{self, Error};
 
 create_exception!(
@@ -59,21 +59,14 @@ fn graph_error(e: RustGraphError) -> PyErr {
 
 /// A 4×4 matrix (rows as printed) as a transform with its exact inverse.
 fn transform_of(m: &Bound<'_, PyAny>, name: &str) -> PyResult<DTransform> {
-    let f = Floats::new(m, name)?;
-    if f.shape() != [4, 4] {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+    match crate::transform::Transform::read_matrices(m.py(), m, name)? {
+        Ok((t, shape)) if shape.is_empty() => Ok(t[0]),
+        Ok((_, shape)) => Err(pyo3::exceptions::PyValueError::new_err(format!(
             "Expected `{name}` to have shape (4, 4), got {}",
-            crate::arrays::shape_text(f.shape())
-        )));
+            crate::arrays::shape_text(&[&shape[..], &[4, 4]].concat())
+        ))),
+        Err((_, e)) => Err(errors::library(e, name)),
     }
-    let d = f.f64s();
-    let rows = [
-        [d[0], d[1], d[2], d[3]],
-        [d[4], d[5], d[6], d[7]],
-        [d[8], d[9], d[10], d[11]],
-        [d[12], d[13], d[14], d[15]],
-    ];
-    DTransform::try_from_matrix(DMat4::from_rows(rows)).map_err(|e| errors::library(e, name))
 }
 
 fn matrix<'py>(py: Python<'py>, t: &DTransform) -> PyResult<Bound<'py, PyAny>> {

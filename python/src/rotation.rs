@@ -165,10 +165,9 @@ impl Rotation {
         let f = Floats::new(matrix, "matrix")?;
         let shape = batch_shape(f.shape(), &[3, 3], "matrix")?.to_vec();
         let data = f.f64s();
-        let (chunks, _) = data.as_chunks::<9>();
-        let result = maybe_detach(py, chunks.len(), || {
-            batch::try_map(chunks, |c| {
-                let m = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+        let matrices = crate::arrays::matrices::<3>(&data);
+        let result = maybe_detach(py, matrices.len(), || {
+            batch::try_map(matrices, |m| {
                 if assume_valid {
                     // Unchecked, but never NaN: non-finite input is still refused.
                     let q = qmath::from_rotation_rows(m);

@@ -41,6 +41,24 @@ impl Transform {
         Transform { t: vec![t], shape: Vec::new() }
     }
 
+    /// The transforms of 4×4 matrices (rows as printed), shape (4, 4) or (..., 4, 4), and
+    /// the batch shape; the inner `Err` names the first matrix with no transform and why.
+    #[allow(clippy::type_complexity)]
+    pub fn read_matrices(
+        py: Python<'_>,
+        matrix: &Bound<'_, PyAny>,
+        name: &str,
+    ) -> PyResult<Result<(Vec<DTransform>, Vec<usize>), (usize, frames3d::Error)>> {
+        let f = Floats::new(matrix, name)?;
+        let shape = batch_shape(f.shape(), &[4, 4], name)?.to_vec();
+        let data = f.f64s();
+        let matrices = crate::arrays::matrices::<4>(&data);
+        let t = maybe_detach(py, matrices.len(), || {
+            batch::try_map(matrices, |rows| DTransform::try_from_matrix(DMat4::from_rows(rows)))
+        });
+        Ok(t.map(|t| (t, shape)))
+    }
+
     fn with(&self, t: Vec<DTransform>) -> Transform {
         Transform { t, shape: self.shape.clone() }
     }
@@ -116,22 +134,8 @@ impl Transform {
     /// frames3d.SingularMatrixError: matrix 0: matrix is singular
     #[staticmethod]
     fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
-        let f = Floats::new(matrix, "matrix")?;
-        let shape = batch_shape(f.shape(), &[4, 4], "matrix")?.to_vec();
-        let data = f.f64s();
-        let (chunks, _) = data.as_chunks::<16>();
-        let t = maybe_detach(py, chunks.len(), || {
-            batch::try_map(chunks, |c| {
-                let rows = [
-                    [c[0], c[1], c[2], c[3]],
-                    [c[4], c[5], c[6], c[7]],
-                    [c[8], c[9], c[10], c[11]],
-                    [c[12], c[13], c[14], c[15]],
-                ];
-                DTransform::try_from_matrix(DMat4::from_rows(rows))
-            })
-        })
-        .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
+        let (t, shape) = Transform::read_matrices(py, matrix, "matrix")?
+            .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
         Ok(Transform { t, shape })
     }
 
