@@ -7,7 +7,6 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
 
 use crate::arrays::{Floats, shape_text, to_numpy};
-use crate::errors;
 use crate::qmath::{self, Q};
 use crate::rotation::Rotation;
 
@@ -39,10 +38,7 @@ fn vectors(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<V>, Vec<usize>)>
             shape_text(&shape)
         )));
     }
-    let data = f.f64s();
-    if !data.iter().all(|x| x.is_finite()) {
-        return Err(errors::NonFiniteError::new_err(format!("Found non-finite values in `{name}`.")));
-    }
+    let data = f.finite_f64s(name)?;
     Ok((data.as_chunks::<3>().0.to_vec(), shape))
 }
 

@@ -112,6 +112,17 @@ impl<'py> Floats<'py> {
         }
     }
 
+    /// The elements as [`f64s`](Self::f64s), refused with `NonFiniteError` if any is
+    /// infinite or NaN.
+    pub fn finite_f64s(&self, name: &str) -> PyResult<Cow<'_, [f64]>> {
+        let data = self.f64s();
+        if data.iter().all(|x| x.is_finite()) {
+            Ok(data)
+        } else {
+            Err(crate::errors::NonFiniteError::new_err(format!("Found non-finite values in `{name}`.")))
+        }
+    }
+
     /// The elements in C order as `f32`, rounded when they are `f64`.
     pub fn f32s(&self) -> Cow<'_, [f32]> {
         match self {

@@ -202,10 +202,7 @@ impl Rotation {
     fn from_rotvec(py: Python<'_>, rotvec: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Rotation> {
         let f = Floats::new(rotvec, "rot_vec")?;
         let shape = batch_shape(f.shape(), &[3], "rot_vec")?.to_vec();
-        let data = f.f64s();
-        if !data.iter().all(|x| x.is_finite()) {
-            return Err(errors::NonFiniteError::new_err("Found non-finite values in `rot_vec`."));
-        }
+        let data = f.finite_f64s("rot_vec")?;
         let (chunks, _) = data.as_chunks::<3>();
         let q = maybe_detach(py, chunks.len(), || {
             batch::map(chunks, |c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees))))
@@ -226,7 +223,6 @@ impl Rotation {
     fn from_euler(py: Python<'_>, seq: &str, angles: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Rotation> {
         let s = Sequence::parse(seq, false).map_err(PyValueError::new_err)?;
         let f = Floats::new(angles, "angles")?;
-        let data = f.f64s();
         let full = f.shape();
         // One axis: a number or shape (N,) as well as (..., 1); more axes: (..., len).
         let shape: Vec<usize> = if s.len == 1 && full.last() != Some(&1) {
@@ -240,9 +236,7 @@ impl Rotation {
                 shape_text(full)
             )));
         };
-        if !data.iter().all(|x| x.is_finite()) {
-            return Err(errors::NonFiniteError::new_err("Found non-finite values in `angles`."));
-        }
+        let data = f.finite_f64s("angles")?;
         let n = s.len;
         let q = maybe_detach(py, data.len() / n.max(1), || {
             data.chunks_exact(n)
@@ -267,10 +261,7 @@ impl Rotation {
     fn from_mrp(py: Python<'_>, mrp: &Bound<'_, PyAny>) -> PyResult<Rotation> {
         let f = Floats::new(mrp, "mrp")?;
         let shape = batch_shape(f.shape(), &[3], "mrp")?.to_vec();
-        let data = f.f64s();
-        if !data.iter().all(|x| x.is_finite()) {
-            return Err(errors::NonFiniteError::new_err("Found non-finite values in `mrp`."));
-        }
+        let data = f.finite_f64s("mrp")?;
         let (chunks, _) = data.as_chunks::<3>();
         let q = maybe_detach(py, chunks.len(), || {
             batch::map(chunks, |p| {
@@ -711,10 +702,7 @@ impl Rotation {
     /// array([0.  , 0.  , 0.25])
     fn slerp(&self, py: Python<'_>, other: &Rotation, t: &Bound<'_, PyAny>) -> PyResult<Rotation> {
         let ft = Floats::new(t, "t")?;
-        let ts = ft.f64s();
-        if !ts.iter().all(|x| x.is_finite()) {
-            return Err(errors::NonFiniteError::new_err("Found non-finite values in `t`."));
-        }
+        let ts = ft.finite_f64s("t")?;
         let shape = broadcast_shapes(
             &broadcast_shapes(&self.shape, &other.shape, "rotations")?,
             ft.shape(),
