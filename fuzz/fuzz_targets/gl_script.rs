@@ -5,13 +5,17 @@
 
 use libfuzzer_sys::fuzz_target;
 
-#[path = "../../crates/frames3d-cli/src/gl_script.rs"]
-#[allow(dead_code)]
-mod gl_script;
+use frames3d_gl::script as gl_script;
 
 fuzz_target!(|data: &[u8]| {
     let mut first = Vec::new();
     let result = gl_script::replay(data, &mut first);
+    // The string form, which the browser playground runs, prints the same bytes.
+    if let Ok(text) = std::str::from_utf8(data) {
+        let (out, r) = gl_script::run_str(text);
+        assert_eq!(out.as_bytes(), &first[..], "run_str and replay differ");
+        assert_eq!(r.err().map(|e| e.line), result.as_ref().err().map(|e| e.line));
+    }
     let mut second = Vec::new();
     let again = gl_script::replay(data, &mut second);
     assert_eq!(first, second, "replay is not deterministic");

@@ -2,12 +2,11 @@
 //!
 //! - `frames lecture` (the default) works the lecture's example through the library: the
 //!   model-view matrix `C = T(4,5,6) R(45°, (1,2,3)) T(−4,−5,−6)`.
-//! - `frames gl` replays a script of OpenGL matrix calls from standard input (see
-//!   [`gl_script`]).
+//! - `frames gl` replays a script of OpenGL matrix calls from standard input (the language
+//!   of [`frames3d_gl::script`]).
 //! - `frames graph FILE lookup|draw|dot|json` works on a frame graph or a URDF robot (see
 //!   [`graph_cmd`]).
 
-mod gl_script;
 mod graph_cmd;
 
 use std::io::Write;
@@ -173,7 +172,7 @@ fn main() -> ExitCode {
         Cmd::Gl => {
             let stdin = std::io::stdin().lock();
             let stdout = std::io::stdout().lock();
-            match gl_script::replay(stdin, stdout) {
+            match frames3d_gl::script::replay(stdin, stdout) {
                 Ok(Ok(())) => ExitCode::SUCCESS,
                 Ok(Err(e)) => output_failed(&e, "frames gl"),
                 Err(e) => {

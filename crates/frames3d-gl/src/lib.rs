@@ -85,6 +85,7 @@
 
 mod glu;
 mod mesa;
+pub mod script;
 
 use core::fmt;
 

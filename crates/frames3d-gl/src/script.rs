@@ -1,4 +1,6 @@
-//! `frames gl`: replay a script of OpenGL matrix calls against a fresh [`gl::Context`].
+//! The language of `frames gl`: a script of OpenGL matrix calls, one per line, replayed
+//! against a [`Context`]. The command-line program and the browser playground run the same
+//! code, so they print the same bytes.
 //!
 //! One command per line, `#` starts a comment:
 //!
@@ -17,18 +19,39 @@
 //! reset   → start again with a fresh context
 //! ```
 //!
-//! Numbers print as Rust's `{}` prints an `f32`, which reads back to the same bits.
+//! Numbers print as Rust's `{}` prints an `f32`, which reads back to the same bits. GL errors
+//! are not script errors: the context records them, as OpenGL does, and `print` or `error`
+//! shows them; a line that does not parse stops the script.
+//!
+//! ```
+//! use frames3d_gl::script;
+//!
+//! let (out, result) = script::run_str("translate 4 5 6\nrotate 45 1 2 3\ntranslate -4 -5 -6\nprint\n");
+//! assert!(result.is_ok());
+//! assert!(out.starts_with("M modelview 0.72802"));
+//! assert!(out.ends_with("E 0x0000 GL_NO_ERROR\n"));
+//! ```
 
 use std::fmt::Write as _;
 use std::io::{BufRead, Write};
 
-use frames3d_gl::{self as gl, Context};
+use crate::{self as gl, Context, GlError};
 
 /// A line that does not parse: its number (from 1), the reason and the text.
-#[derive(Debug, PartialEq, Eq)]
+///
+/// ```
+/// let (_, result) = frames3d_gl::script::run_str("identity\nrotate 1 2\n");
+/// let e = result.unwrap_err();
+/// assert_eq!((e.line, e.reason), (2, "wrong number of arguments"));
+/// assert_eq!(e.to_string(), "line 2: wrong number of arguments: rotate 1 2");
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParseError {
+    /// The line's number, counting from 1.
     pub line: usize,
+    /// What is wrong with it.
     pub reason: &'static str,
+    /// The line as written (invalid UTF-8 replaced by U+FFFD).
     pub text: String,
 }
 
@@ -48,9 +71,27 @@ impl std::fmt::Display for ParseError {
     }
 }
 
-/// One parsed command.
+impl std::error::Error for ParseError {}
+
+/// One parsed line of the language: a GL call, or one of the commands that print.
+///
+/// ```
+/// use frames3d_gl::{Context, GlError, script::Command};
+///
+/// let mut ctx = Context::new();
+/// let mut out = String::new();
+/// let pop = Command::parse("pop  # one too many")?.expect("a command");
+/// assert_eq!(pop.run(&mut ctx, &mut out), Some(GlError::StackUnderflow));
+/// assert!(Command::parse("   # only a comment")?.is_none());
+/// assert_eq!(Command::parse("rotate 45").unwrap_err(), "wrong number of arguments");
+/// # Ok::<(), &'static str>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
-enum Command {
+pub struct Command(Kind);
+
+/// The commands, with their arguments.
+#[derive(Debug, Clone, PartialEq)]
+enum Kind {
     Mode(u32),
     Identity,
     Push,
@@ -112,39 +153,39 @@ fn numbers<T: std::str::FromStr, const N: usize>(args: &[&str]) -> Result<[T; N]
 }
 
 /// Parses one line; `Ok(None)` for a blank or comment line.
-fn parse_line(line: &str) -> Result<Option<Command>, &'static str> {
+fn parse_line(line: &str) -> Result<Option<Kind>, &'static str> {
     let code = line.split('#').next().unwrap_or("");
     let words: Vec<&str> = code.split_whitespace().collect();
     let Some((&cmd, args)) = words.split_first() else {
         return Ok(None);
     };
-    let none = |c: Command| if args.is_empty() { Ok(c) } else { Err("wrong number of arguments") };
+    let none = |c: Kind| if args.is_empty() { Ok(c) } else { Err("wrong number of arguments") };
     let c = match cmd {
         "mode" => match args {
-            [m] => Command::Mode(parse_mode(m).ok_or("not a matrix mode")?),
+            [m] => Kind::Mode(parse_mode(m).ok_or("not a matrix mode")?),
             _ => return Err("mode takes one argument"),
         },
-        "identity" => none(Command::Identity)?,
-        "push" => none(Command::Push)?,
-        "pop" => none(Command::Pop)?,
-        "print" => none(Command::Print)?,
-        "error" => none(Command::Error)?,
-        "depth" => none(Command::Depth)?,
-        "reset" => none(Command::Reset)?,
-        "translate" => Command::Translate(numbers(args)?),
-        "translated" => Command::TranslateD(numbers(args)?),
-        "rotate" => Command::Rotate(numbers(args)?),
-        "rotated" => Command::RotateD(numbers(args)?),
-        "scale" => Command::Scale(numbers(args)?),
-        "scaled" => Command::ScaleD(numbers(args)?),
-        "mult" => Command::Mult(numbers(args)?),
-        "multd" => Command::MultD(numbers(args)?),
-        "load" => Command::Load(numbers(args)?),
-        "loadd" => Command::LoadD(numbers(args)?),
-        "frustum" => Command::Frustum(numbers(args)?),
-        "ortho" => Command::Ortho(numbers(args)?),
-        "perspective" => Command::Perspective(numbers(args)?),
-        "lookat" => Command::LookAt(numbers(args)?),
+        "identity" => none(Kind::Identity)?,
+        "push" => none(Kind::Push)?,
+        "pop" => none(Kind::Pop)?,
+        "print" => none(Kind::Print)?,
+        "error" => none(Kind::Error)?,
+        "depth" => none(Kind::Depth)?,
+        "reset" => none(Kind::Reset)?,
+        "translate" => Kind::Translate(numbers(args)?),
+        "translated" => Kind::TranslateD(numbers(args)?),
+        "rotate" => Kind::Rotate(numbers(args)?),
+        "rotated" => Kind::RotateD(numbers(args)?),
+        "scale" => Kind::Scale(numbers(args)?),
+        "scaled" => Kind::ScaleD(numbers(args)?),
+        "mult" => Kind::Mult(numbers(args)?),
+        "multd" => Kind::MultD(numbers(args)?),
+        "load" => Kind::Load(numbers(args)?),
+        "loadd" => Kind::LoadD(numbers(args)?),
+        "frustum" => Kind::Frustum(numbers(args)?),
+        "ortho" => Kind::Ortho(numbers(args)?),
+        "perspective" => Kind::Perspective(numbers(args)?),
+        "lookat" => Kind::LookAt(numbers(args)?),
         _ => return Err("unknown command"),
     };
     Ok(Some(c))
@@ -154,16 +195,29 @@ fn error_line(out: &mut String, code: u32) {
     let _ = writeln!(out, "E 0x{code:04X} {}", gl::error_name(code));
 }
 
+impl Command {
+    /// Parses one line; `Ok(None)` for a blank or comment line, `Err` with the reason for a
+    /// line that is not a command of the language.
+    pub fn parse(line: &str) -> Result<Option<Self>, &'static str> {
+        parse_line(line).map(|k| k.map(Command))
+    }
+
+    /// Runs the command on `ctx`, appending what it prints to `out`, and returns the GL error
+    /// the call raised, if it raised one. The context also records that error, as OpenGL
+    /// does, for a later `print` or `error` (or [`Context::get_error`]) to report.
+    pub fn run(&self, ctx: &mut Context, out: &mut String) -> Option<GlError> {
+        run(ctx, &self.0, out).err()
+    }
+}
+
 /// Runs one command, appending what it prints to `out`.
-///
-/// GL errors are not script errors: the context records them, and `print`/`error` show them.
-fn run(ctx: &mut Context, c: &Command, out: &mut String) {
+fn run(ctx: &mut Context, c: &Kind, out: &mut String) -> Result<(), GlError> {
     match *c {
-        Command::Mode(m) => ctx.matrix_mode(m).unwrap_or(()),
-        Command::Identity => ctx.load_identity(),
-        Command::Push => ctx.push_matrix().unwrap_or(()),
-        Command::Pop => ctx.pop_matrix().unwrap_or(()),
-        Command::Print => {
+        Kind::Mode(m) => return ctx.matrix_mode(m),
+        Kind::Identity => ctx.load_identity(),
+        Kind::Push => return ctx.push_matrix(),
+        Kind::Pop => return ctx.pop_matrix(),
+        Kind::Print => {
             let _ = write!(out, "M {}", ctx.current_mode().name());
             for v in ctx.current_matrix() {
                 let _ = write!(out, " {v}");
@@ -171,34 +225,83 @@ fn run(ctx: &mut Context, c: &Command, out: &mut String) {
             out.push('\n');
             error_line(out, ctx.get_error());
         }
-        Command::Error => error_line(out, ctx.get_error()),
-        Command::Depth => {
+        Kind::Error => error_line(out, ctx.get_error()),
+        Kind::Depth => {
             let mode = ctx.current_mode();
             let (depth, max) = (ctx.stack_depth(mode), ctx.max_stack_depth(mode));
             let _ = writeln!(out, "D {} depth={depth} max={max}", mode.name());
         }
-        Command::Reset => *ctx = Context::new(),
-        Command::Translate([x, y, z]) => ctx.translate(x, y, z),
-        Command::TranslateD([x, y, z]) => ctx.translate_d(x, y, z),
-        Command::Rotate([a, x, y, z]) => ctx.rotate(a, x, y, z),
-        Command::RotateD([a, x, y, z]) => ctx.rotate_d(a, x, y, z),
-        Command::Scale([x, y, z]) => ctx.scale(x, y, z),
-        Command::ScaleD([x, y, z]) => ctx.scale_d(x, y, z),
-        Command::Mult(ref m) => ctx.mult_matrix(m),
-        Command::MultD(ref m) => ctx.mult_matrix_d(m),
-        Command::Load(ref m) => ctx.load_matrix(m),
-        Command::LoadD(ref m) => ctx.load_matrix_d(m),
-        Command::Frustum([l, r, b, t, n, f]) => ctx.frustum(l, r, b, t, n, f).unwrap_or(()),
-        Command::Ortho([l, r, b, t, n, f]) => ctx.ortho(l, r, b, t, n, f).unwrap_or(()),
-        Command::Perspective([fovy, aspect, near, far]) => ctx.perspective(fovy, aspect, near, far),
-        Command::LookAt([ex, ey, ez, cx, cy, cz, ux, uy, uz]) => {
+        Kind::Reset => *ctx = Context::new(),
+        Kind::Translate([x, y, z]) => ctx.translate(x, y, z),
+        Kind::TranslateD([x, y, z]) => ctx.translate_d(x, y, z),
+        Kind::Rotate([a, x, y, z]) => ctx.rotate(a, x, y, z),
+        Kind::RotateD([a, x, y, z]) => ctx.rotate_d(a, x, y, z),
+        Kind::Scale([x, y, z]) => ctx.scale(x, y, z),
+        Kind::ScaleD([x, y, z]) => ctx.scale_d(x, y, z),
+        Kind::Mult(ref m) => ctx.mult_matrix(m),
+        Kind::MultD(ref m) => ctx.mult_matrix_d(m),
+        Kind::Load(ref m) => ctx.load_matrix(m),
+        Kind::LoadD(ref m) => ctx.load_matrix_d(m),
+        Kind::Frustum([l, r, b, t, n, f]) => return ctx.frustum(l, r, b, t, n, f),
+        Kind::Ortho([l, r, b, t, n, f]) => return ctx.ortho(l, r, b, t, n, f),
+        Kind::Perspective([fovy, aspect, near, far]) => ctx.perspective(fovy, aspect, near, far),
+        Kind::LookAt([ex, ey, ez, cx, cy, cz, ux, uy, uz]) => {
             ctx.look_at([ex, ey, ez], [cx, cy, cz], [ux, uy, uz])
         }
     }
+    Ok(())
 }
 
-/// Replays a whole script, writing results as they come; stops at the first line that does
-/// not parse (after writing what came before it).
+/// The lines of a script, numbered from 1, without their `\n` or `\r\n`, and the first
+/// without a byte-order mark — the lines [`replay`] reads and numbers.
+///
+/// ```
+/// let lines: Vec<_> = frames3d_gl::script::lines("\u{FEFF}push\r\npop").collect();
+/// assert_eq!(lines, [(1, "push"), (2, "pop")]);
+/// ```
+pub fn lines(script: &str) -> impl Iterator<Item = (usize, &str)> {
+    script.split_inclusive('\n').enumerate().map(|(i, raw)| {
+        let text = line_text(raw.as_bytes(), i == 0);
+        // `line_text` strips ASCII and a whole BOM only, so the rest is still UTF-8.
+        (i + 1, std::str::from_utf8(text).unwrap_or_default())
+    })
+}
+
+/// Replays a whole script on a fresh context and returns what it printed; the result is the
+/// first line that does not parse, if one does not (the output then holds what the lines
+/// before it printed). The same bytes as [`replay`] writes.
+///
+/// ```
+/// let (out, result) = frames3d_gl::script::run_str("pop\nerror\n");
+/// assert_eq!(out, "E 0x0504 GL_STACK_UNDERFLOW\n");
+/// assert!(result.is_ok());
+/// ```
+pub fn run_str(script: &str) -> (String, Result<(), ParseError>) {
+    let mut ctx = Context::new();
+    let mut out = String::new();
+    for (line, text) in lines(script) {
+        match parse_line(text) {
+            Ok(Some(c)) => {
+                let _ = run(&mut ctx, &c, &mut out);
+            }
+            Ok(None) => {}
+            Err(reason) => return (out, Err(ParseError { line, reason, text: text.to_owned() })),
+        }
+    }
+    (out, Ok(()))
+}
+
+/// Replays a whole script read from `input` on a fresh context, writing what it prints to
+/// `output` as it comes, as `frames gl` does; stops at the first line that does not parse
+/// (after writing what came before it). The outer error is that line; the inner one an error
+/// reading or writing.
+///
+/// ```
+/// let mut out = Vec::new();
+/// let result = frames3d_gl::script::replay("push\ndepth\n".as_bytes(), &mut out);
+/// assert!(matches!(result, Ok(Ok(()))));
+/// assert_eq!(out, b"D modelview depth=2 max=32\n");
+/// ```
 pub fn replay(mut input: impl BufRead, mut output: impl Write) -> Result<std::io::Result<()>, ParseError> {
     let mut ctx = Context::new();
     let mut out = String::new();
@@ -216,7 +319,9 @@ pub fn replay(mut input: impl BufRead, mut output: impl Write) -> Result<std::io
             Err(_) => Err(("invalid UTF-8", String::from_utf8_lossy(text).into_owned())),
         };
         match parsed {
-            Ok(Some(c)) => run(&mut ctx, &c, &mut out),
+            Ok(Some(c)) => {
+                let _ = run(&mut ctx, &c, &mut out);
+            }
             Ok(None) => {}
             Err((reason, text)) => {
                 // Everything before the bad line is printed first.
@@ -247,10 +352,32 @@ fn line_text(raw: &[u8], first: bool) -> &[u8] {
 mod tests {
     use super::*;
 
+    /// `replay` on a string, checked against `run_str`: the two print the same bytes and
+    /// stop at the same line.
     fn replay_str(s: &str) -> (String, Option<ParseError>) {
         let mut out = Vec::new();
         let r = replay(s.as_bytes(), &mut out);
-        (String::from_utf8(out).unwrap(), r.err())
+        let out = String::from_utf8(out).unwrap();
+        let err = r.err();
+        let (same, result) = run_str(s);
+        assert_eq!((&same, result.err()), (&out, err.clone()), "run_str and replay differ on {s:?}");
+        (out, err)
+    }
+
+    #[test]
+    fn commands_report_the_error_they_raise() {
+        let mut ctx = Context::new();
+        let mut out = String::new();
+        let run = |ctx: &mut Context, out: &mut String, line: &str| {
+            Command::parse(line).unwrap().unwrap().run(ctx, out)
+        };
+        assert_eq!(run(&mut ctx, &mut out, "mode 7"), Some(GlError::InvalidEnum));
+        assert_eq!(run(&mut ctx, &mut out, "ortho 0 0 0 1 0 1"), Some(GlError::InvalidValue));
+        assert_eq!(run(&mut ctx, &mut out, "rotate 45 1 2 3"), None);
+        assert!(out.is_empty());
+        // The context kept the first error for `error` to report, as OpenGL does.
+        assert_eq!(run(&mut ctx, &mut out, "error"), None);
+        assert_eq!(out, "E 0x0500 GL_INVALID_ENUM\n");
     }
 
     /// Invalid UTF-8 is a bad line like any other: its number, after the output of the lines
