@@ -9,7 +9,7 @@ use glutin::config::{ConfigSurfaceTypes, ConfigTemplateBuilder, GlConfig};
 use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, Version};
 use glutin::display::GlDisplay;
 
-use crate::render::Renderer;
+use spincube::render::Renderer;
 
 /// A surfaceless EGL context rendering into a `w × h` framebuffer object.
 pub struct Offscreen {

@@ -14,13 +14,10 @@
 //! not used: its callbacks map directly onto winit's events (display → `RedrawRequested`,
 //! mouse → `MouseInput`, idle → the ticker in `about_to_wait`).
 
-mod cube;
 mod headless;
 mod images;
 mod options;
 mod out;
-mod render;
-mod spin;
 mod window;
 
 use std::num::NonZeroU32;
@@ -29,7 +26,7 @@ use std::process::ExitCode;
 pub use options::Options;
 
 use crate::options::Output;
-use crate::spin::Spin;
+use spincube::spin::Spin;
 
 fn headless(options: &Options) -> Result<(), String> {
     let (w, h) = options.size;

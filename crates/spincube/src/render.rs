@@ -99,9 +99,13 @@ impl Renderer {
                 .get_uniform_block_index(program, "Matrices")
                 .ok_or("the shader program has no uniform block `Matrices`")?;
             gl.uniform_block_binding(program, block, MATRICES_BINDING);
+            // std140 puts the block's last member at 112..124; implementations round the
+            // block's size up to 128 (Mesa) or not (ANGLE). The buffer holds the whole struct.
             let size =
                 gl.get_active_uniform_block_parameter_i32(program, block, glow::UNIFORM_BLOCK_DATA_SIZE);
-            if usize::try_from(size) != Ok(size_of::<MatricesBlock>()) {
+            if !usize::try_from(size)
+                .is_ok_and(|s| (MatricesBlock::DATA_END..=size_of::<MatricesBlock>()).contains(&s))
+            {
                 return Err(format!(
                     "the `Matrices` block is {size} bytes, its std140 layout {}",
                     size_of::<MatricesBlock>()
@@ -109,7 +113,7 @@ impl Renderer {
             }
             let ubo = gl.create_buffer()?;
             gl.bind_buffer(glow::UNIFORM_BUFFER, Some(ubo));
-            gl.buffer_data_size(glow::UNIFORM_BUFFER, size, glow::DYNAMIC_DRAW);
+            gl.buffer_data_size(glow::UNIFORM_BUFFER, size_of::<MatricesBlock>() as i32, glow::DYNAMIC_DRAW);
             gl.bind_buffer_base(glow::UNIFORM_BUFFER, MATRICES_BINDING, Some(ubo));
             gl.enable(glow::DEPTH_TEST);
             Ok(Self { gl, program, vao, vbo, ubo, matrices: Context::new(), background, size: (1, 1) })
@@ -132,7 +136,14 @@ impl Renderer {
     /// The lecture's `display`: clear, set the model-view matrix from the angles, draw.
     pub fn display(&mut self, theta: [f32; 3]) {
         cube::display(&mut self.matrices, theta);
-        let (projection, modelview) = cube::matrices(&self.matrices);
+        let (_, modelview) = cube::matrices(&self.matrices);
+        self.draw(modelview);
+    }
+
+    /// Clears and draws the cube with a model-view matrix of the caller's (column-major, as
+    /// `glLoadMatrixf` takes it) under the `reshape` projection: the playground's result.
+    pub fn draw(&mut self, modelview: [f32; 16]) {
+        let (projection, _) = cube::matrices(&self.matrices);
         let block = MatricesBlock::new(projection, modelview);
         let [r, g, b] = self.background;
         unsafe {
@@ -196,11 +207,23 @@ struct MatricesBlock {
 }
 
 impl MatricesBlock {
-    /// The block for column-major projection and model-view matrices. The model-view is
-    /// affine (the cube's `display` only rotates), so its last row is dropped.
+    /// Where the last member, the `vec3` translation, ends.
+    const DATA_END: usize = 112 + 12;
+
+    /// The block for column-major projection and model-view matrices. An affine model-view
+    /// (the cube's `display` only rotates) goes in as its parts, its last row dropped; any
+    /// other (a playground's `perspective` in model-view mode, say) is folded into the
+    /// projection, `P·M`, with the identity as the parts, which draws the same picture.
     fn new(projection: [f32; 16], modelview: [f32; 16]) -> Self {
         let modelview = Mat4::from_cols_array(&modelview);
-        debug_assert!(modelview.is_affine());
+        if !modelview.is_affine() {
+            let folded = Mat4::from_cols_array(&projection) * modelview;
+            return Self {
+                projection: folded.to_cols_array(),
+                linear: Mat4::IDENTITY.to_mat3().to_std140(),
+                translation: Mat4::IDENTITY.translation_part().to_std140(),
+            };
+        }
         Self {
             projection,
             linear: modelview.to_mat3().to_std140(),
@@ -238,5 +261,18 @@ mod tests {
             assert_eq!(floats[19 + 4 * c], 0.0);
         }
         assert_eq!(floats[28..31], modelview[12..15]);
+    }
+
+    #[test]
+    fn a_projective_modelview_is_folded_into_the_projection() {
+        let mut ctx = Context::new();
+        cube::reshape(&mut ctx, 100, 100);
+        ctx.perspective(60.0, 1.0, 1.0, 10.0); // on the model-view stack
+        let (projection, modelview) = cube::matrices(&ctx);
+        let block = MatricesBlock::new(projection, modelview);
+        let expected = Mat4::from_cols_array(&projection) * Mat4::from_cols_array(&modelview);
+        assert_eq!(block.projection, expected.to_cols_array());
+        assert_eq!(block.linear, [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
+        assert_eq!(block.translation, [0.0; 4]);
     }
 }

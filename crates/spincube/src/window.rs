@@ -19,8 +19,8 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::Options;
-use crate::render::Renderer;
-use crate::spin::{Button, KeyAction, Spin, Ticker};
+use spincube::render::Renderer;
+use spincube::spin::{Button, KeyAction, Spin, Ticker};
 
 struct Gl {
     // Drop order: GL objects, then the surface and context, then the window.
