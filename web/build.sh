@@ -14,7 +14,7 @@ if [ "$have" != "$want" ]; then
     exit 1
 fi
 target_dir=${CARGO_TARGET_DIR:-target}
-cargo build --quiet --profile web --target wasm32-unknown-unknown -p spincube --lib
+"${CARGO:-cargo}" build --quiet --profile web --target wasm32-unknown-unknown -p spincube --lib
 wasm-bindgen --target web --no-typescript --out-dir web/pkg "$target_dir/wasm32-unknown-unknown/web/spincube.wasm"
 size=$(wc -c < web/pkg/spincube_bg.wasm)
 gz=$(gzip -9 -c web/pkg/spincube_bg.wasm | wc -c)
