@@ -7,7 +7,7 @@ const $ = (id) => document.getElementById(id);
 const canvas = $("cube");
 const status = $("status");
 // For the tests and the benchmark: when the first frame was drawn, and any failure.
-const state = (window.spincube = { firstFrameMs: null, error: null });
+const state = (window.spincube = { firstFrameMs: null, error: null, frames: 0, ticks: () => 0 });
 
 function fail(text) {
   state.error = text;
@@ -33,6 +33,7 @@ async function main() {
     return;
   }
 
+  state.ticks = () => cube.ticks();
   let shown = "";
   function report() {
     const [a, b, c] = cube.angles();
@@ -48,11 +49,13 @@ async function main() {
 
   function frame(now) {
     cube.frame(now);
+    state.frames++;
     if (state.firstFrameMs === null) state.firstFrameMs = performance.now();
     report();
     requestAnimationFrame(frame);
   }
-  requestAnimationFrame(frame);
+  // The first frame now, the next ones with the display.
+  frame(performance.now());
 
   // The lecture's mouse callback: a button going down chooses the axis. The default actions
   // (the context menu, the middle button's scrolling) are kept off the canvas.

@@ -46,16 +46,7 @@ impl Cube {
         let (w, h) = params.size;
         canvas.set_width(w);
         canvas.set_height(h);
-        // As the native offscreen context: no multisampling, a depth buffer.
-        let attributes = WebGlContextAttributes::new();
-        attributes.set_antialias(false);
-        attributes.set_depth(true);
-        let context = canvas
-            .get_context_with_context_options("webgl2", &attributes)
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<WebGl2RenderingContext>().ok())
-            .ok_or_else(|| error(NO_WEBGL2))?;
+        let context = context(&canvas).ok_or_else(|| error(NO_WEBGL2))?;
         let gl = glow::Context::from_webgl2_context(context);
         // SAFETY: a WebGL context is current on the page's thread for as long as it lives.
         let mut renderer = unsafe { Renderer::new(gl, true, [1.0; 3]) }.map_err(error)?;
@@ -151,6 +142,19 @@ impl Cube {
     pub fn spin_again(&mut self) {
         self.modelview = None;
     }
+}
+
+/// The canvas's WebGL2 context, as the native offscreen context is: no multisampling, a
+/// depth buffer. `None` where the browser has no WebGL2.
+fn context(canvas: &HtmlCanvasElement) -> Option<WebGl2RenderingContext> {
+    let attributes = WebGlContextAttributes::new();
+    attributes.set_antialias(false);
+    attributes.set_depth(true);
+    canvas
+        .get_context_with_context_options("webgl2", &attributes)
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<WebGl2RenderingContext>().ok())
 }
 
 /// A run of the playground, for the page to show.
