@@ -38,8 +38,8 @@ async function main() {
   function report() {
     const [a, b, c] = cube.angles();
     let text = `axis ${cube.axis()} · θ = (${a}°, ${b}°, ${c}°)`;
-    if (cube.shows_playground()) text = "the playground's model-view matrix (click the cube or press a key to spin again)";
-    else if (cube.paused()) text += " · paused";
+    if (cube.paused()) text += " · paused";
+    if (cube.shows_playground()) text += "\nshowing the playground's model-view matrix (click the cube or press a key to spin again)";
     if (text !== shown) {
       status.textContent = text;
       status.dataset.axis = cube.axis();

@@ -60,7 +60,7 @@ try {
       const tps = (b.ticks - a.ticks) / seconds;
       const fps = (b.frames - a.frames) / seconds;
       console.log(
-        `## Spin ${loaded ? "with both cores busy (two busy-looping processes)" : "on an idle machine"}: ` +
+        `## Spin ${loaded ? "with both cores busy (two busy-looping processes added)" : "with no load added"}: ` +
           `${tps.toFixed(2)} ticks/s (60 asked, ${((tps / 60) * 100).toFixed(1)} %), ${(2 * tps).toFixed(1)}°/s, ${fps.toFixed(1)} frames/s, over ${seconds.toFixed(1)} s\n`,
       );
       await page.close();
