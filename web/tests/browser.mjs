@@ -82,6 +82,14 @@ export async function canvasPixels(page) {
   return { width: png.width, height: png.height, rgba: Buffer.from(png.data) };
 }
 
+/// The canvas's own pixels, read back through the canvas API (`toDataURL`), as a page's
+/// script would read them.
+export async function canvasData(page) {
+  const url = await page.evaluate(() => document.getElementById("cube").toDataURL("image/png"));
+  const png = PNG.sync.read(Buffer.from(url.slice(url.indexOf(",") + 1), "base64"));
+  return { width: png.width, height: png.height, rgba: Buffer.from(png.data) };
+}
+
 /// The comparison of tests/pixels.rs (the native renderer against Mesa): at most 0.2 % of the
 /// pixels may differ by more than 8 levels in a channel (edges, where two rasterisers may
 /// disagree), and the mean difference must stay under 0.5 levels. Returns the figures and

@@ -5,7 +5,7 @@
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import { after, before, describe, test } from "node:test";
-import { canvasPixels, compare, launch, open, serve } from "./browser.mjs";
+import { canvasData, canvasPixels, compare, launch, open, serve } from "./browser.mjs";
 
 const SPINCUBE = process.env.SPINCUBE_BIN;
 const FRAMES = process.env.FRAMES_BIN;
@@ -58,6 +58,9 @@ describe("loading", () => {
       const result = compare(shown.rgba, native(angles, size));
       assert.ok(result.ok, `${angles} at ${size}: ${JSON.stringify(result)}`);
       console.log(`${angles} at ${size.join("x")}: ${result.unequal} of ${result.pixels} pixels not identical, mean difference ${result.mean.toFixed(3)}`);
+      // The canvas reads back as the screen shows it, frames after it was drawn.
+      const data = await canvasData(page);
+      assert.equal(compare(data.rgba, shown.rgba).unequal, 0, "toDataURL differs from the screen");
       // The comparison can fail: other angles are far from this picture.
       const other = compare(shown.rgba, native([angles[0] + 10, angles[1], angles[2]], size));
       assert.ok(!other.ok, `a picture 10° off passed: ${JSON.stringify(other)}`);

@@ -145,11 +145,14 @@ impl Cube {
 }
 
 /// The canvas's WebGL2 context, as the native offscreen context is: no multisampling, a
-/// depth buffer. `None` where the browser has no WebGL2.
+/// depth buffer. The picture is kept after it is shown, so that the canvas reads back as what
+/// is on the screen at any time (`toDataURL`, drawing it elsewhere, "save image"), not only
+/// within the frame that drew it. `None` where the browser has no WebGL2.
 fn context(canvas: &HtmlCanvasElement) -> Option<WebGl2RenderingContext> {
     let attributes = WebGlContextAttributes::new();
     attributes.set_antialias(false);
     attributes.set_depth(true);
+    attributes.set_preserve_drawing_buffer(true);
     canvas
         .get_context_with_context_options("webgl2", &attributes)
         .ok()
