@@ -67,7 +67,9 @@ async function main() {
   canvas.addEventListener("contextmenu", (e) => e.preventDefault());
   canvas.addEventListener("auxclick", (e) => e.preventDefault());
   document.addEventListener("keydown", (e) => {
-    if (e.target.closest("textarea, input, button, select") || e.ctrlKey || e.metaKey || e.altKey) return;
+    // Keys typed into the playground, or shortcuts, are not the cube's.
+    const typing = e.target instanceof Element && e.target.closest("textarea, input, button, select");
+    if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
     if (cube.key(e.key)) {
       e.preventDefault();
       report();

@@ -128,6 +128,13 @@ describe("interaction", () => {
     await page.keyboard.press(" ");
     await page.keyboard.press("r");
     assert.match(await page.textContent("#status"), /θ = \(0°, 0°, 0°\) · paused/);
+    // Typing in the playground is not for the cube: its x, y, space and r stay in the text.
+    await page.keyboard.press("y");
+    await page.fill("#script", "");
+    await page.locator("#script").pressSequentially("rotate 9 x y z ");
+    assert.equal(await page.inputValue("#script"), "rotate 9 x y z ");
+    assert.equal(await page.getAttribute("#status", "data-axis"), "y");
+    assert.match(await page.textContent("#status"), /paused/);
     await page.close();
   });
 
