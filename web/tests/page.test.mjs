@@ -84,6 +84,19 @@ describe("loading", () => {
     await page.close();
   });
 
+  test("the largest size draws into whatever drawing buffer the browser gives", async () => {
+    const page = await open(browser, server.url, "?size=8192x8192&paused=1&angles=30,45,60");
+    const state = await page.evaluate(() => window.spincube);
+    assert.equal(state.error, null);
+    const buffer = await page.evaluate(() => {
+      const gl = document.getElementById("cube").getContext("webgl2");
+      return [gl.drawingBufferWidth, gl.drawingBufferHeight];
+    });
+    console.log(`8192x8192 asked: a drawing buffer of ${buffer.join("x")}`);
+    assert.deepEqual(errors(page), []);
+    await page.close();
+  });
+
   test("a bad address parameter is named on the page", async () => {
     const page = await open(browser, server.url, "?angles=1,2&paused=1");
     assert.match(await page.textContent("#message"), /angles: .*three numbers/);

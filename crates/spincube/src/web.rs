@@ -32,6 +32,11 @@ pub struct Cube {
     ticks: u32,
 }
 
+/// A drawing buffer's side as a size, at least 1.
+fn positive(side: i32) -> u32 {
+    u32::try_from(side).unwrap_or(0).max(1)
+}
+
 fn error(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
@@ -47,6 +52,9 @@ impl Cube {
         canvas.set_width(w);
         canvas.set_height(h);
         let context = context(&canvas).ok_or_else(|| error(NO_WEBGL2))?;
+        // The drawing buffer can be smaller than asked (a browser caps its size): the viewport
+        // and the projection follow what it got.
+        let (w, h) = (positive(context.drawing_buffer_width()), positive(context.drawing_buffer_height()));
         let gl = glow::Context::from_webgl2_context(context);
         // SAFETY: a WebGL context is current on the page's thread for as long as it lives.
         let mut renderer = unsafe { Renderer::new(gl, true, [1.0; 3]) }.map_err(error)?;
