@@ -41,6 +41,7 @@ mod history;
 pub mod json;
 mod name_table;
 mod names;
+mod prefetch;
 mod rigid;
 mod tree;
 mod urdf;

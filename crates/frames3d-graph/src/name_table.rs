@@ -3,10 +3,14 @@
 //! 16 bytes, the name itself — so that finding a frame in a large graph reads one cache line,
 //! where a map of `String`s reads its control bytes, its bucket and the key's heap block.
 
+use crate::prefetch::prefetch;
+
 /// The longest name kept in its slot; longer ones are compared with the frame's own name.
 const INLINE: usize = 16;
 
+/// 32 bytes on a 32-byte boundary: a slot never straddles two cache lines.
 #[derive(Clone, Copy)]
+#[repr(align(32))]
 struct Slot {
     /// 0 for an empty slot (a name's hash never is: its top bit is set).
     hash: u64,
@@ -96,7 +100,25 @@ impl NameTable {
         if self.slots.is_empty() {
             return None;
         }
-        let h = hash(name);
+        self.probe(name, hash(name), names)
+    }
+
+    /// The indices of two names, their first slots asked for together: in a large graph each
+    /// is a cache miss, and two at once take little more than the time of one.
+    #[inline]
+    pub(crate) fn get_pair(&self, a: &str, b: &str, names: &[String]) -> (Option<u32>, Option<u32>) {
+        if self.slots.is_empty() {
+            return (None, None);
+        }
+        let (ha, hb) = (hash(a), hash(b));
+        prefetch(&self.slots[ha as usize & self.mask()]);
+        prefetch(&self.slots[hb as usize & self.mask()]);
+        (self.probe(a, ha, names), self.probe(b, hb, names))
+    }
+
+    /// Finds `name`, whose hash is `h`, from its home slot; the table is not empty.
+    #[inline]
+    fn probe(&self, name: &str, h: u64, names: &[String]) -> Option<u32> {
         let mut i = h as usize & self.mask();
         loop {
             let s = &self.slots[i];
@@ -206,6 +228,14 @@ mod tests {
             }
             for (name, id) in &model {
                 prop_assert_eq!(table.get(name, &names), Some(*id));
+            }
+            // Pairs: every known name beside every name ever used, known or removed.
+            for (name, id) in &model {
+                for other in &names {
+                    let expected = (Some(*id), model.get(other).copied());
+                    prop_assert_eq!(table.get_pair(name, other, &names), expected);
+                    prop_assert_eq!(table.get_pair(other, name, &names), (expected.1, expected.0));
+                }
             }
         }
     }

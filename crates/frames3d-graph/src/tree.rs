@@ -1,6 +1,7 @@
 //! The forest behind a [`FrameGraph`](crate::FrameGraph): frames by index in flat arrays (the
-//! parents and depths a lookup walks are 8 bytes a frame, so a path through a large graph
-//! stays in cache), the edges beside them, and the lookup through the lowest common ancestor.
+//! parent and depth a lookup walks are 8 bytes a frame, side by side, so a path through a large
+//! graph stays in cache), the edges beside them, and the lookup through the lowest common
+//! ancestor.
 
 use std::sync::{PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
 
@@ -10,6 +11,7 @@ use crate::GraphError;
 use crate::history::{History, TimeError};
 use crate::name_table::NameTable;
 use crate::names::closest;
+use crate::prefetch::prefetch;
 use crate::rigid::{Pose, STATIC_TOLERANCE, is_rigid};
 
 /// No parent.
@@ -66,13 +68,26 @@ impl Packed {
     }
 }
 
+/// A frame's place in its tree.
+#[derive(Clone, Copy)]
+struct Link {
+    /// [`NONE`] for a root.
+    parent: u32,
+    /// Edges up to the root.
+    depth: u32,
+}
+
+impl Link {
+    const ROOT: Self = Self { parent: NONE, depth: 0 };
+}
+
 /// The frames by index; a removed frame leaves a free slot (an empty name) for the next.
 #[derive(Default)]
 pub(crate) struct Tree {
     ids: NameTable,
     names: Vec<String>,
-    parent: Vec<u32>,
-    depth: Vec<u32>,
+    /// Each frame's parent and depth, side by side: a step of a lookup's walk reads one.
+    links: Vec<Link>,
     edge: Vec<Edge>,
     children: Vec<Vec<u32>>,
     free: Vec<u32>,
@@ -94,24 +109,6 @@ pub(crate) fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
 /// edges of a path fetched ahead of a lookup's products: 15–25 % quicker at 100,000 and
 /// 1,000,000 frames here, and slower at 10,000, where the walk only costs.
 const PREFETCH_FROM: usize = 1 << 15;
-
-/// Asks the CPU to bring `x`'s cache lines (an edge spans two) into the cache.
-#[inline(always)]
-fn prefetch<T>(x: &T) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use core::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        let p = (x as *const T).cast::<i8>();
-        // SAFETY: SSE is part of x86-64; a prefetch is a hint that reads nothing and cannot
-        // fault, whatever the address.
-        unsafe {
-            _mm_prefetch::<_MM_HINT_T0>(p);
-            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(64));
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = x;
-}
 
 #[cfg(test)]
 #[test]
@@ -135,14 +132,32 @@ impl Tree {
 
     /// The frame of this name, or [`GraphError::UnknownFrame`] with the closest names.
     pub(crate) fn id(&self, name: &str) -> Result<u32, GraphError> {
-        self.get(name).ok_or_else(|| GraphError::UnknownFrame {
+        self.get(name).ok_or_else(|| self.unknown(name))
+    }
+
+    fn unknown(&self, name: &str) -> GraphError {
+        GraphError::UnknownFrame {
             name: name.to_owned(),
             closest: closest(name, self.names.iter().map(String::as_str).filter(|n| !n.is_empty())),
-        })
+        }
     }
 
     pub(crate) fn get(&self, name: &str) -> Option<u32> {
         self.ids.get(name, &self.names)
+    }
+
+    /// Two frames, found together ([`NameTable::get_pair`]).
+    fn get_pair(&self, a: &str, b: &str) -> (Option<u32>, Option<u32>) {
+        self.ids.get_pair(a, b, &self.names)
+    }
+
+    /// Two frames by name, or the first unknown one's [`GraphError::UnknownFrame`].
+    fn id_pair(&self, a: &str, b: &str) -> Result<(u32, u32), GraphError> {
+        match self.get_pair(a, b) {
+            (Some(a), Some(b)) => Ok((a, b)),
+            (None, _) => Err(self.unknown(a)),
+            (_, None) => Err(self.unknown(b)),
+        }
     }
 
     pub(crate) fn name(&self, id: u32) -> &str {
@@ -150,7 +165,7 @@ impl Tree {
     }
 
     pub(crate) fn parent(&self, id: u32) -> Option<u32> {
-        let p = self.parent[at(id)];
+        let p = self.links[at(id)].parent;
         (p != NONE).then_some(p)
     }
 
@@ -181,8 +196,7 @@ impl Tree {
             }
             None => {
                 self.names.push(name.to_owned());
-                self.parent.push(NONE);
-                self.depth.push(0);
+                self.links.push(Link::ROOT);
                 self.edge.push(Edge::None);
                 self.children.push(Vec::new());
                 // More frames than u32 indices would need 4 × 10⁹ frames of memory first.
@@ -231,10 +245,10 @@ impl Tree {
         let p = self.get_or_add(parent);
         let c = self.get_or_add(child);
         self.put_edge(c, edge);
-        if self.parent[at(c)] != p {
-            self.parent[at(c)] = p;
+        if self.links[at(c)].parent != p {
+            self.links[at(c)].parent = p;
             self.children[at(p)].push(c);
-            self.set_depths(c, self.depth[at(p)] + 1);
+            self.set_depths(c, self.links[at(p)].depth + 1);
         }
     }
 
@@ -249,7 +263,7 @@ impl Tree {
     fn set_depths(&mut self, id: u32, depth: u32) {
         let mut stack = vec![(id, depth)];
         while let Some((id, depth)) = stack.pop() {
-            self.depth[at(id)] = depth;
+            self.links[at(id)].depth = depth;
             stack.extend(self.children[at(id)].iter().map(|&c| (c, depth + 1)));
         }
     }
@@ -258,7 +272,7 @@ impl Tree {
     pub(crate) fn detach(&mut self, child: u32) {
         if let Some(p) = self.parent(child) {
             self.children[at(p)].retain(|&c| c != child);
-            self.parent[at(child)] = NONE;
+            self.links[at(child)].parent = NONE;
             self.put_edge(child, Edge::None);
             self.set_depths(child, 0);
         }
@@ -268,7 +282,7 @@ impl Tree {
     pub(crate) fn remove(&mut self, id: u32) {
         self.detach(id);
         for c in core::mem::take(&mut self.children[at(id)]) {
-            self.parent[at(c)] = NONE;
+            self.links[at(c)].parent = NONE;
             self.put_edge(c, Edge::None);
             self.set_depths(c, 0);
         }
@@ -282,7 +296,7 @@ impl Tree {
     pub(crate) fn order(&self) -> Vec<u32> {
         let mut out = Vec::with_capacity(self.len());
         for (id, name) in self.names.iter().enumerate() {
-            if !name.is_empty() && self.parent[id] == NONE {
+            if !name.is_empty() && self.links[id].parent == NONE {
                 let start = out.len();
                 out.push(id as u32);
                 let mut i = start;
@@ -304,7 +318,9 @@ impl Tree {
         transform: DTransform,
         time: f64,
     ) -> Option<Result<(), GraphError>> {
-        let (p, c) = (self.get(parent)?, self.get(child)?);
+        let (Some(p), Some(c)) = self.get_pair(parent, child) else {
+            return None;
+        };
         match self.edge(c) {
             Edge::Stamped(h) if self.parent(c) == Some(p) => {
                 Some(write(h).insert(time, transform).map_err(|e| self.time_error(p, c, time, e)))
@@ -327,22 +343,22 @@ impl Tree {
     /// including) their lowest common ancestor, or fails with [`GraphError::DifferentTrees`].
     fn walk(&self, target: u32, source: u32, mut visit: impl FnMut(u32)) -> Result<(), GraphError> {
         let (mut a, mut b) = (target, source);
-        while self.depth[at(a)] > self.depth[at(b)] {
+        while self.links[at(a)].depth > self.links[at(b)].depth {
             visit(a);
-            a = self.parent[at(a)];
+            a = self.links[at(a)].parent;
         }
-        while self.depth[at(b)] > self.depth[at(a)] {
+        while self.links[at(b)].depth > self.links[at(a)].depth {
             visit(b);
-            b = self.parent[at(b)];
+            b = self.links[at(b)].parent;
         }
         while a != b {
-            if self.parent[at(a)] == NONE {
+            if self.links[at(a)].parent == NONE {
                 return Err(self.different_trees(target, source));
             }
             visit(a);
             visit(b);
-            a = self.parent[at(a)];
-            b = self.parent[at(b)];
+            a = self.links[at(a)].parent;
+            b = self.links[at(b)].parent;
         }
         Ok(())
     }
@@ -391,7 +407,7 @@ impl Tree {
                 match read(h).at(time) {
                     Ok(Pose::Rigid(e)) => acc.rigid_up(&e),
                     Ok(Pose::General(e)) => acc.general_up(&e),
-                    Err(e) => return Err(Some(self.time_error(self.parent[at(id)], id, time, e))),
+                    Err(e) => return Err(Some(self.time_error(self.links[at(id)].parent, id, time, e))),
                 }
             }
             Edge::None => unreachable!("a frame below the common ancestor has a parent"),
@@ -407,7 +423,7 @@ impl Tree {
         source: &str,
         time: Option<f64>,
     ) -> Result<DTransform, GraphError> {
-        let (t, s) = (self.id(target)?, self.id(source)?);
+        let (t, s) = self.id_pair(target, source)?;
         let time = match time {
             Some(time) => Some(time),
             // A graph without stamped edges needs no walk for the time.
@@ -415,7 +431,7 @@ impl Tree {
             None => self.latest_common_time(t, s)?,
         };
         // The edges of a path through a large graph come from memory: ask for them all before
-        // the products need them (the walk reads only the small arrays of parents and depths).
+        // the products need them (the walk reads only the small array of parents and depths).
         if self.names.len() > PREFETCH_FROM {
             let _ = self.walk(t, s, |id| prefetch(&self.edge[at(id)]));
         }
@@ -439,22 +455,22 @@ impl Tree {
     fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<DTransform, Option<GraphError>> {
         let (mut a, mut b) = (t, s);
         let (mut from_target, mut from_source) = (Acc::Identity, Acc::Identity);
-        while self.depth[at(a)] > self.depth[at(b)] {
+        while self.links[at(a)].depth > self.links[at(b)].depth {
             self.up(a, &mut from_target, time)?;
-            a = self.parent[at(a)];
+            a = self.links[at(a)].parent;
         }
-        while self.depth[at(b)] > self.depth[at(a)] {
+        while self.links[at(b)].depth > self.links[at(a)].depth {
             self.up(b, &mut from_source, time)?;
-            b = self.parent[at(b)];
+            b = self.links[at(b)].parent;
         }
         while a != b {
-            if self.parent[at(a)] == NONE {
+            if self.links[at(a)].parent == NONE {
                 return Err(None);
             }
             self.up(a, &mut from_target, time)?;
             self.up(b, &mut from_source, time)?;
-            a = self.parent[at(a)];
-            b = self.parent[at(b)];
+            a = self.links[at(a)].parent;
+            b = self.links[at(b)].parent;
         }
         Ok(from_target.inverse_after(&from_source))
     }
