@@ -27,12 +27,19 @@ fn transform() -> impl Strategy<Value = DTransform> {
         })
 }
 
-/// A forest: frame `i`'s parent is one of the frames before it, or none; the edges in a random
-/// order, so that subtrees are often attached to their parents after they were built.
+/// A forest: frame `i`'s parent is one of the frames before it (often the one just before, so
+/// that some paths are longer than the 15 ancestors a frame's record lists), or none; the edges
+/// in a random order, so that subtrees are often attached to their parents after they were
+/// built.
 fn forest() -> impl Strategy<Value = (Vec<Option<usize>>, Vec<DTransform>, Vec<usize>)> {
-    (2usize..40).prop_flat_map(|n| {
+    (2usize..100).prop_flat_map(|n| {
         let parents = (0..n)
-            .map(|i| if i == 0 { Just(None).boxed() } else { prop::option::weighted(0.9, 0..i).boxed() })
+            .map(|i| match i {
+                0 => Just(None).boxed(),
+                _ => {
+                    prop_oneof![1 => Just(None), 14 => Just(Some(i - 1)), 5 => (0..i).prop_map(Some)].boxed()
+                }
+            })
             .collect::<Vec<_>>();
         let order = Just((0..n).collect::<Vec<_>>()).prop_shuffle();
         (parents, prop::collection::vec(transform(), n), order)
@@ -76,7 +83,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
 
     #[test]
-    fn lookups_match_the_composed_poses((parents, ts, order) in forest(), pairs in prop::collection::vec((0usize..40, 0usize..40), 20)) {
+    fn lookups_match_the_composed_poses((parents, ts, order) in forest(), pairs in prop::collection::vec((0usize..100, 0usize..100), 20)) {
         let g = build(&parents, &ts, &order);
         let w = poses(&parents, &ts);
         let n = parents.len();
@@ -101,7 +108,7 @@ proptest! {
     }
 
     #[test]
-    fn refused_edges_leave_the_graph_as_it_was((parents, ts, order) in forest(), a in 0usize..40, b in 0usize..40) {
+    fn refused_edges_leave_the_graph_as_it_was((parents, ts, order) in forest(), a in 0usize..100, b in 0usize..100) {
         let g = build(&parents, &ts, &order);
         let n = parents.len();
         let (a, b) = (a % n, b % n);
