@@ -5,6 +5,7 @@ use std::collections::VecDeque;
 
 use frames3d::DTransform;
 
+use crate::prefetch::prefetch;
 use crate::rigid::{Pose, Rigid, STAMP_TOLERANCE};
 
 /// One stamp's transform. A rigid one is kept as its rotation and translation (as tf2 keeps
@@ -71,8 +72,7 @@ impl History {
             return n;
         }
         // first < time ≤ last: the answer is in 1..n.
-        let guess = ((time - first) / (last - first) * (n - 1) as f64) as usize;
-        let guess = guess.clamp(1, n - 1);
+        let guess = Self::guess(time, first, last, n);
         let (mut lo, mut hi);
         if self.times[guess] < time {
             // The answer is after guess: gallop up.
@@ -105,6 +105,30 @@ impl History {
             if self.times[mid] < time { lo = mid } else { hi = mid }
         }
         hi
+    }
+
+    /// Where the stamps at `time` are likely to be, for `first < time ≤ last` of `n` stamps: as
+    /// if they came at a steady rate.
+    #[inline]
+    fn guess(time: f64, first: f64, last: f64, n: usize) -> usize {
+        let guess = ((time - first) / (last - first) * (n - 1) as f64) as usize;
+        guess.clamp(1, n - 1)
+    }
+
+    /// Asks for the memory [`at`](Self::at) will read first (the times and stamps around its
+    /// guess), so that the histories of a path's edges come from memory together rather
+    /// than one after another.
+    pub(crate) fn prefetch(&self, time: f64) {
+        let n = self.times.len();
+        if let (Some(&first), Some(&last)) = (self.times.front(), self.times.back())
+            && first < time
+            && time <= last
+        {
+            let i = Self::guess(time, first, last, n);
+            prefetch(&self.times[i]);
+            prefetch(&self.values[i - 1]);
+            prefetch(&self.values[i]);
+        }
     }
 
     /// Adds `transform` at `time` (finite), replacing a stamp at the same time, and drops what
@@ -183,6 +207,24 @@ mod tests {
 
     fn shift(x: f64) -> DTransform {
         DTransform::translation(DVec3::new(x, 0.0, 0.0))
+    }
+
+    #[test]
+    fn prefetching_reads_only_what_is_there() {
+        // Any history, any time (before, at, between, after the stamps, NaN): no index
+        // outside the buffers, and `at` answers as before.
+        for n in 0..5 {
+            let mut h = History::new(10.0);
+            for k in 0..n {
+                h.insert(f64::from(k), shift(f64::from(k))).unwrap();
+            }
+            for time in [-1.0, 0.0, 0.5, 1.0, 2.5, 3.0, 4.0, 9.0, f64::NAN, f64::INFINITY] {
+                let answer = || format!("{:?}", h.at(time).map(|p| p.transform()));
+                let before = answer();
+                h.prefetch(time);
+                assert_eq!(answer(), before);
+            }
+        }
     }
 
     #[test]

@@ -397,6 +397,9 @@ impl Tree {
 
     /// `acc ← edge · acc` for the edge above `id` (a path upwards), in place; a stamped edge
     /// at `time`.
+    // Once per edge of a path: left to itself, the compiler called it, and a lookup of 11
+    // edges took 20 % longer.
+    #[inline(always)]
     fn up(&self, id: u32, acc: &mut Acc, time: Option<f64>) -> Result<(), Option<GraphError>> {
         match self.edge(id) {
             Edge::Rigid(e) => acc.rigid_up(&e.unpack()),
@@ -434,6 +437,16 @@ impl Tree {
         // the products need them (the walk reads only the small array of parents and depths).
         if self.names.len() > PREFETCH_FROM {
             let _ = self.walk(t, s, |id| prefetch(&self.edge[at(id)]));
+        }
+        // So do the long histories of stamped edges, at any size of graph.
+        if let Some(time) = time
+            && self.stamped > 0
+        {
+            let _ = self.walk(t, s, |id| {
+                if let Edge::Stamped(h) = self.edge(id) {
+                    read(h).prefetch(time);
+                }
+            });
         }
         // One order for both directions, so that lookup(b, a) is exactly lookup(a, b)'s inverse.
         let (lo, hi) = (t.min(s), t.max(s));
@@ -486,7 +499,8 @@ enum Acc {
 
 impl Acc {
     /// `self ← e · self` for a rigid `e`.
-    #[inline]
+    // Once per edge, as `up`.
+    #[inline(always)]
     fn rigid_up(&mut self, e: &DAffine3) {
         match self {
             Self::Identity => *self = Self::Rigid(*e),
