@@ -18,8 +18,11 @@ pub(crate) fn prefetch<T>(x: &T) {
                 _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(offset));
                 offset += 64;
             }
-            // The last line, where `x` does not start on a line's boundary.
-            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(size.saturating_sub(1)));
+            // The last line, where `x` may straddle one more than its size needs (a `T` aligned
+            // to its own size, as the name table's slots are, cannot).
+            if core::mem::align_of::<T>() < size {
+                _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(size - 1));
+            }
         }
     }
     #[cfg(not(target_arch = "x86_64"))]
