@@ -41,23 +41,37 @@ fn folded_multiply(a: u64, b: u64) -> u64 {
 }
 
 /// The name's hash, its top bit set: the length, then one folded multiply (as wyhash and
-/// foldhash mix) per 8 bytes, the last zero-padded; several times quicker than SipHash on short
-/// names. It does not resist crafted collisions, which frame names need not.
+/// foldhash mix) per 8 bytes, the last 8 read where they end (overlapping the word before)
+/// and shorter names as two overlapping halves or three bytes — reads of a fixed size, with no
+/// copy of a variable length before them to stall on; together they still cover every byte,
+/// so names of one length differ in what is mixed. Several times quicker than SipHash on
+/// short names; it does not resist crafted collisions, which frame names need not.
 fn hash(name: &str) -> u64 {
     let add = |h: u64, word: u64| folded_multiply(h ^ word ^ SEED2, SEED);
-    let bytes = name.as_bytes();
-    let mut h = add(0, bytes.len() as u64);
-    let mut chunks = bytes.chunks_exact(8);
-    for c in &mut chunks {
+    let b = name.as_bytes();
+    let n = b.len();
+    let word = |i: usize| {
         let mut w = [0u8; 8];
-        w.copy_from_slice(c);
-        h = add(h, u64::from_le_bytes(w));
-    }
-    let rest = chunks.remainder();
-    if !rest.is_empty() {
-        let mut w = [0u8; 8];
-        w[..rest.len()].copy_from_slice(rest);
-        h = add(h, u64::from_le_bytes(w));
+        w.copy_from_slice(&b[i..i + 8]);
+        u64::from_le_bytes(w)
+    };
+    let half = |i: usize| {
+        let mut w = [0u8; 4];
+        w.copy_from_slice(&b[i..i + 4]);
+        u64::from(u32::from_le_bytes(w))
+    };
+    let mut h = add(0, n as u64);
+    if n >= 8 {
+        let mut i = 0;
+        while i + 8 < n {
+            h = add(h, word(i));
+            i += 8;
+        }
+        h = add(h, word(n - 8));
+    } else if n >= 4 {
+        h = add(h, half(0) << 32 | half(n - 4));
+    } else if n > 0 {
+        h = add(h, u64::from(b[0]) << 16 | u64::from(b[n / 2]) << 8 | u64::from(b[n - 1]));
     }
     h | (1 << 63)
 }
@@ -245,6 +259,19 @@ mod tests {
         let hashes: std::collections::HashSet<u64> =
             (0..100_000).map(|i| hash(&format!("frame_{i}"))).collect();
         assert_eq!(hashes.len(), 100_000);
+        // Every length up to 40, every name of it differing from one base in one byte.
+        for n in 0..40 {
+            let base = vec![b'a'; n];
+            let mut seen = std::collections::HashSet::new();
+            assert!(seen.insert(hash(std::str::from_utf8(&base).unwrap())));
+            for i in 0..n {
+                for c in [b'b', b'z', b'0'] {
+                    let mut v = base.clone();
+                    v[i] = c;
+                    assert!(seen.insert(hash(std::str::from_utf8(&v).unwrap())), "{n} {i}");
+                }
+            }
+        }
         // The zero padding of the last word cannot collide: the length is hashed first.
         assert_ne!(hash("a"), hash("a\0"));
         assert_ne!(hash(""), hash("\0"));
