@@ -272,7 +272,8 @@ mod tests {
                 }
             }
         }
-        // The zero padding of the last word cannot collide: the length is hashed first.
+        // Names alike but for their length cannot collide by their bytes: the length is hashed
+        // first.
         assert_ne!(hash("a"), hash("a\0"));
         assert_ne!(hash(""), hash("\0"));
     }
