@@ -28,9 +28,8 @@ fn transform() -> impl Strategy<Value = DTransform> {
 }
 
 /// A forest: frame `i`'s parent is one of the frames before it (often the one just before, so
-/// that some paths are longer than the 15 ancestors a frame's record lists), or none; the edges
-/// in a random order, so that subtrees are often attached to their parents after they were
-/// built.
+/// that some paths are dozens of edges long), or none; the edges in a random order, so that
+/// subtrees are often attached to their parents after they were built.
 fn forest() -> impl Strategy<Value = (Vec<Option<usize>>, Vec<DTransform>, Vec<usize>)> {
     (2usize..100).prop_flat_map(|n| {
         let parents = (0..n)
