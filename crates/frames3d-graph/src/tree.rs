@@ -433,17 +433,20 @@ impl Tree {
             None if self.stamped == 0 => None,
             None => self.latest_common_time(t, s)?,
         };
-        // The edges of a path through a large graph come from memory: ask for them all before
-        // the products need them (the walk reads only the small array of parents and depths).
-        if self.names.len() > PREFETCH_FROM {
-            let _ = self.walk(t, s, |id| prefetch(&self.edge[at(id)]));
-        }
-        // So do the long histories of stamped edges, at any size of graph.
-        if let Some(time) = time
-            && self.stamped > 0
-        {
+        // What the products will read comes from memory: ask for it all first, in one walk.
+        // The edges of a path through a large graph (the walk itself reads only the small
+        // array of parents and depths), and at a time the long histories of stamped edges, at
+        // any size of graph.
+        let edges = self.names.len() > PREFETCH_FROM;
+        let histories = time.filter(|_| self.stamped > 0);
+        if edges || histories.is_some() {
             let _ = self.walk(t, s, |id| {
-                if let Edge::Stamped(h) = self.edge(id) {
+                if edges {
+                    prefetch(&self.edge[at(id)]);
+                }
+                if let Some(time) = histories
+                    && let Edge::Stamped(h) = self.edge(id)
+                {
                     read(h).prefetch(time);
                 }
             });
