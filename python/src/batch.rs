@@ -3,6 +3,7 @@
 //! broadcasting cases (same shape, one operand single) each in their own tight loop.
 
 use crate::arrays::Index;
+use crate::lanes::Real;
 
 /// Allocations this large ask the kernel for huge pages, as numpy's do.
 const HUGE: usize = 4 << 20;
@@ -81,4 +82,63 @@ pub fn try_map<A: Copy, O, E>(a: &[A], f: impl Fn(A) -> Result<O, E>) -> Result<
         out.push(f(x).map_err(|e| (i, e))?);
     }
     Ok(out)
+}
+
+/// A formula written once for one lane and for four ([`Real`]): its outputs for one input
+/// and, per lane, whether that lane is special (what that means is the caller's).
+pub trait Lanes<const I: usize, const O: usize> {
+    fn lanes<F: Real>(&self, x: [F; I]) -> ([F; O], F::Mask);
+}
+
+/// `k` of each input, four at a time where the CPU has AVX (the same bits as one at a time).
+/// `special(i, x, y)` is called for each special lane, in order, with its index, input and
+/// output (which it may replace); an error from it stops the loop.
+pub fn lanes<K: Lanes<I, O>, E, const I: usize, const O: usize>(
+    a: &[[f64; I]],
+    k: &K,
+    mut special: impl FnMut(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
+) -> Result<Vec<[f64; O]>, E> {
+    let mut out = with_capacity(a.len());
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX.
+        unsafe { lanes_avx(a, k, &mut out, &mut special)? };
+    }
+    for (i, &x) in a.iter().enumerate().skip(out.len()) {
+        let (mut y, s) = k.lanes::<f64>(x);
+        if s {
+            special(i, x, &mut y)?;
+        }
+        out.push(y);
+    }
+    Ok(out)
+}
+
+/// [`lanes`] on the whole groups of four.
+///
+/// # Safety
+/// The CPU must have AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn lanes_avx<K: Lanes<I, O>, E, const I: usize, const O: usize>(
+    a: &[[f64; I]],
+    k: &K,
+    out: &mut Vec<[f64; O]>,
+    special: &mut impl FnMut(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
+) -> Result<(), E> {
+    use crate::lanes::F4;
+    let (groups, _) = a.as_chunks::<4>();
+    for (g, x) in groups.iter().enumerate() {
+        let (y, s) = k.lanes(F4::gather(x));
+        let mut y = F4::scatter(y);
+        if s.any() {
+            for l in 0..4 {
+                if s.lane(l) {
+                    special(4 * g + l, x[l], &mut y[l])?;
+                }
+            }
+        }
+        out.extend_from_slice(&y);
+    }
+    Ok(())
 }

@@ -3,6 +3,8 @@
 //! below against `f64::atan2` on a million pairs of every magnitude). The library's call was
 //! 17 ns a call here against this one's 11 (`as_euler` makes three: 85 → 73 ns an element).
 
+use crate::lanes::Real;
+
 /// The Chebyshev fit of `(atan(√u)/√u − 1)/u` on `[0, tan²(π/8)]`, highest degree first
 /// (python/tools/atan_coefficients.py; fit error 1.2e-18).
 const R: [f64; 12] = [
@@ -30,39 +32,46 @@ const PI: (f64, f64) = (std::f64::consts::PI, 1.2246467991473532e-16);
 /// independent pairs, so that the chain of dependent operations is 8 long rather than
 /// Horner's 22 (that latency, not the arithmetic, was the cost).
 #[inline(always)]
-fn atan_small(w: f64) -> f64 {
+fn atan_small<F: Real>(w: F) -> F {
     let u = w * w;
     let (u2, u4) = (u * u, u * u * (u * u));
     let u8 = u4 * u4;
-    // c(k) is the coefficient of u^k.
-    let c = |k: usize| R[11 - k];
-    let pair = |k: usize| c(k) + c(k + 1) * u;
-    let quad = |k: usize| pair(k) + pair(k + 2) * u2;
-    let r = quad(0) + quad(4) * u4 + quad(8) * u8;
+    let r = quad(0, u, u2) + quad(4, u, u2) * u4 + quad(8, u, u2) * u8;
     w + w * u * r
 }
 
-/// `y.atan2(x)` for finite `x`, `y` (the same signs and zeros: `atan2(±0, −0) = ±π`).
+/// The coefficient of `u^k`. (Functions, not closures: a closure would not inherit the
+/// caller's target features and would stay a call in the four-lane loops.)
 #[inline(always)]
-pub fn atan2(y: f64, x: f64) -> f64 {
+fn c<F: Real>(k: usize) -> F {
+    F::splat(R[11 - k])
+}
+
+/// Terms `k` to `k + 3` of the polynomial, by pairs.
+#[inline(always)]
+fn quad<F: Real>(k: usize, u: F, u2: F) -> F {
+    (c::<F>(k) + c::<F>(k + 1) * u) + (c::<F>(k + 2) + c::<F>(k + 3) * u) * u2
+}
+
+/// `y.atan2(x)` for finite `x`, `y` (the same signs and zeros: `atan2(±0, −0) = ±π`), in
+/// one lane or several ([`Real`]), with the same bits in each.
+#[inline(always)]
+pub fn atan2<F: Real>(y: F, x: F) -> F {
+    let k = F::splat;
     let (ax, ay) = (x.abs(), y.abs());
-    let swap = ay > ax;
-    let (small, big) = if swap { (ax, ay) } else { (ay, ax) };
+    let swap = ay.gt(ax);
+    let (small, big) = (F::select(swap, ax, ay), F::select(swap, ay, ax));
     // z = small / big in [0, 1] (0 when both are zero).
-    let z = if big > 0.0 { small / big } else { 0.0 };
+    let z = F::select(big.gt(k(0.0)), small / big, k(0.0));
     // Above tan(π/8), atan(z) = π/4 + atan((z − 1)/(z + 1)).
-    let high = z > TAN_PI_8;
-    let w = if high { (z - 1.0) / (z + 1.0) } else { z };
-    let (off, off_lo) = if high { PI_4 } else { (0.0, 0.0) };
+    let high = z.gt(k(TAN_PI_8));
+    let w = F::select(high, (z - k(1.0)) / (z + k(1.0)), z);
+    let (off, off_lo) = (F::select(high, k(PI_4.0), k(0.0)), F::select(high, k(PI_4.1), k(0.0)));
     let mut r = off + (atan_small(w) + off_lo);
     // atan(big/small) = π/2 − atan(small/big).
-    if swap {
-        r = PI_2.0 - r + PI_2.1;
-    }
+    r = F::select(swap, k(PI_2.0) - r + k(PI_2.1), r);
     // The left half-plane: π − r.
-    if x.is_sign_negative() {
-        r = PI.0 - r + PI.1;
-    }
+    r = F::select(x.is_sign_negative(), k(PI.0) - r + k(PI.1), r);
     r.copysign(y)
 }
 

@@ -16,6 +16,8 @@ mod fastmath;
 mod frame;
 mod gl;
 mod graph;
+mod kernels;
+mod lanes;
 mod qmath;
 mod rotation;
 mod slerp;

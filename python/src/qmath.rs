@@ -6,6 +6,7 @@
 use frames3d::{DMat3, DQuat};
 
 use crate::fastmath::atan2;
+use crate::lanes::Real;
 
 pub type Q = [f64; 4];
 
@@ -186,69 +187,64 @@ impl Sequence {
     }
 
     /// The Euler angles of `q` in scipy's ranges (first and third in [−π, π], the second in
-    /// [−π/2, π/2] or [0, π]); in gimbal lock the third is zero and `true` is returned.
+    /// [−π/2, π/2] or [0, π]); in gimbal lock the third is zero and the mask is true. In one
+    /// lane or several ([`Real`]), with the same bits in each.
     ///
     /// The quaternion method of Bernardes and Viollet (2022), which scipy uses: the second
     /// angle from the lengths of two pairs of permuted components, the other two from their
     /// half-sum and half-difference.
-    pub fn angles(self, q: Q) -> ([f64; 3], bool) {
+    #[inline(always)]
+    pub fn angles<F: Real>(self, q: [F; 4]) -> ([F; 3], F::Mask) {
+        let k = F::splat;
         let extrinsic = !self.intrinsic;
-        let [mut i, j, mut k] = self.axes;
+        let [mut i, j, mut l] = self.axes;
         if !extrinsic {
-            std::mem::swap(&mut i, &mut k);
+            std::mem::swap(&mut i, &mut l);
         }
-        let symmetric = i == k;
+        let symmetric = i == l;
         if symmetric {
-            k = 3 - i - j;
+            l = 3 - i - j;
         }
-        // The Levi-Civita symbol of (i, j, k): +1 for a cyclic order, −1 otherwise.
-        let sign = ((i as i64 - j as i64) * (j as i64 - k as i64) * (k as i64 - i as i64) / 2) as f64;
+        // The Levi-Civita symbol of (i, j, l): +1 for a cyclic order, −1 otherwise.
+        let sign = ((i as i64 - j as i64) * (j as i64 - l as i64) * (l as i64 - i as i64) / 2) as f64;
         let (a, b, c, d) = if symmetric {
-            (q[3], q[i], q[j], q[k] * sign)
+            (q[3], q[i], q[j], q[l] * k(sign))
         } else {
-            (q[3] - q[j], q[i] + q[k] * sign, q[j] + q[3], q[k] * sign - q[i])
+            (q[3] - q[j], q[i] + q[l] * k(sign), q[j] + q[3], q[l] * k(sign) - q[i])
         };
         let half_sum = atan2(b, a);
         let half_diff = atan2(d, c);
-        let mut angles = [0.0; 3];
         // a, b, c, d are at most 2 in size: the plain root neither overflows nor loses digits.
-        angles[1] = 2.0 * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
+        let middle = k(2.0) * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
         let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
         const EPS: f64 = 1e-7;
-        let near_zero = angles[1].abs() <= EPS;
-        let near_pi = (angles[1] - std::f64::consts::PI).abs() <= EPS;
-        let locked = near_zero || near_pi;
-        if near_zero {
-            angles[0] = 2.0 * half_sum;
-        } else if near_pi {
-            angles[0] = 2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 };
-        } else {
-            angles[first] = half_sum - half_diff;
-            angles[third] = half_sum + half_diff;
-        }
+        let near_zero = middle.abs().le(k(EPS));
+        let near_pi = (middle - k(std::f64::consts::PI)).abs().le(k(EPS));
+        let locked = near_zero | near_pi;
+        let mut angles = [k(0.0), middle, k(0.0)];
+        angles[first] = half_sum - half_diff;
+        angles[third] = half_sum + half_diff;
+        // Locked: the first angle takes it all, the third is zero.
+        let turn = if extrinsic { -1.0 } else { 1.0 };
+        let all = F::select(near_zero, k(2.0) * half_sum, k(2.0) * half_diff * k(turn));
+        angles[0] = F::select(locked, all, angles[0]);
+        angles[2] = F::select(locked, k(0.0), angles[2]);
         if !symmetric {
-            angles[third] *= sign;
-            angles[1] -= std::f64::consts::FRAC_PI_2;
+            angles[third] = angles[third] * k(sign);
+            angles[1] = angles[1] - k(std::f64::consts::FRAC_PI_2);
         }
-        for a in &mut angles {
-            *a = wrap(*a);
-        }
-        (angles, locked)
+        (angles.map(wrap), locked)
     }
 }
 
 /// `a` (in [−2π, 2π]) moved into [−π, π] as scipy's compiled backend does: shifted by a
 /// turn only when outside, so that ±π stay as they are.
-#[inline]
-fn wrap(a: f64) -> f64 {
+#[inline(always)]
+fn wrap<F: Real>(a: F) -> F {
     use std::f64::consts::PI;
-    if a < -PI {
-        a + 2.0 * PI
-    } else if a > PI {
-        a - 2.0 * PI
-    } else {
-        a
-    }
+    let k = F::splat;
+    let r = F::select(a.gt(k(PI)), a - k(2.0 * PI), a);
+    F::select(k(-PI).gt(a), a + k(2.0 * PI), r)
 }
 
 /// The eigenvalues and eigenvectors (the columns of the second) of a symmetric 4×4 matrix,
@@ -333,18 +329,20 @@ pub fn nearest_rotation(m: [[f64; 3]; 3]) -> (Q, f64) {
 
 /// Whether `M Mᵀ` is the identity to scipy's tolerance (numpy's `isclose` with `atol=1e-12`
 /// and its default `rtol=1e-5`): a matrix that passes is converted directly, one that does
-/// not is replaced by the nearest rotation first.
-pub fn is_orthogonal(m: &[[f64; 3]; 3]) -> bool {
+/// not is replaced by the nearest rotation first. False where an entry is not finite.
+#[inline(always)]
+pub fn is_orthogonal<F: Real>(m: &[[F; 3]; 3]) -> F::Mask {
+    let mut ok = F::splat(0.0).le(F::splat(0.0));
     for i in 0..3 {
-        for j in 0..3 {
+        // (M Mᵀ)ᵢⱼ = (M Mᵀ)ⱼᵢ bit for bit (the products commute), so j ≥ i suffice.
+        for j in i..3 {
             let g = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
             let e = if i == j { 1.0 } else { 0.0 };
-            if (g - e).abs().is_nan() || (g - e).abs() > 1e-12 + 1e-5 * e {
-                return false;
-            }
+            // `le` is false for NaN.
+            ok = ok & (g - F::splat(e)).abs().le(F::splat(1e-12 + 1e-5 * e));
         }
     }
-    true
+    ok
 }
 
 /// The quaternion of a 3×3 matrix (rows first) as scipy's `from_matrix`: a matrix with a
@@ -361,33 +359,57 @@ pub fn from_rows(m: [[f64; 3]; 3]) -> Result<Q, frames3d::Error> {
     if is_orthogonal(&m) { Ok(from_rotation_rows(m)) } else { Ok(nearest_rotation(m).0) }
 }
 
+/// [`from_rows`]' quick path in one lane or several: the quaternion, and a mask true where
+/// the matrix must go the slow way (not finite, not orthogonal, not positive).
+#[inline(always)]
+pub fn from_rows_lanes<F: Real>(m: [[F; 3]; 3]) -> ([F; 4], F::Mask) {
+    let sound = m.iter().flatten().fold(is_orthogonal(&m), |ok, x| ok & x.is_finite());
+    // For an orthogonal matrix the determinant is ±1 to 1e-5: its sign is that of any
+    // formula's, the library's included.
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    let (q, overflow) = rotation_quat(m);
+    (q, !(sound & det.gt(F::splat(0.0))) | overflow)
+}
+
+/// The unit quaternion of a rotation matrix (rows first). Entries beyond 1e154 (not a
+/// rotation's) take the library's scaled normalisation; NaN where even that fails.
+#[inline]
+pub fn from_rotation_rows(m: [[f64; 3]; 3]) -> Q {
+    match rotation_quat(m) {
+        (q, false) => q,
+        (q, true) => normalize(q).unwrap_or([f64::NAN; 4]),
+    }
+}
+
 /// The unit quaternion of a rotation matrix (rows first), without branches: the four
 /// candidates (each accurate when its component is the largest) are all formed and the one
 /// whose component is largest is kept, as scipy does; a batch of random rotations then costs
-/// no mispredicted branch.
-#[inline]
-pub fn from_rotation_rows(m: [[f64; 3]; 3]) -> Q {
+/// no mispredicted branch. The mask is true where the squared length overflowed (then the
+/// quaternion is not normalised).
+#[inline(always)]
+pub fn rotation_quat<F: Real>(m: [[F; 3]; 3]) -> ([F; 4], F::Mask) {
+    let (one, two) = (F::splat(1.0), F::splat(2.0));
     let t = m[0][0] + m[1][1] + m[2][2];
-    let c0 = [1.0 - t + 2.0 * m[0][0], m[1][0] + m[0][1], m[2][0] + m[0][2], m[2][1] - m[1][2]];
-    let c1 = [m[1][0] + m[0][1], 1.0 - t + 2.0 * m[1][1], m[2][1] + m[1][2], m[0][2] - m[2][0]];
-    let c2 = [m[2][0] + m[0][2], m[2][1] + m[1][2], 1.0 - t + 2.0 * m[2][2], m[1][0] - m[0][1]];
-    let c3 = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1], 1.0 + t];
+    let c0 = [one - t + two * m[0][0], m[1][0] + m[0][1], m[2][0] + m[0][2], m[2][1] - m[1][2]];
+    let c1 = [m[1][0] + m[0][1], one - t + two * m[1][1], m[2][1] + m[1][2], m[0][2] - m[2][0]];
+    let c2 = [m[2][0] + m[0][2], m[2][1] + m[1][2], one - t + two * m[2][2], m[1][0] - m[0][1]];
+    let c3 = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1], one + t];
     // argmax of (m00, m11, m22, t), the first on ties, by selects.
-    let pick = |a: Q, b: Q, take_b: bool| [0, 1, 2, 3].map(|i| if take_b { b[i] } else { a[i] });
-    let b01 = m[1][1] > m[0][0];
-    let (q01, d01) = (pick(c0, c1, b01), if b01 { m[1][1] } else { m[0][0] });
-    let b2 = m[2][2] > d01;
-    let (q012, d012) = (pick(q01, c2, b2), if b2 { m[2][2] } else { d01 });
-    let q = pick(q012, c3, t > d012);
+    let pick = |a: [F; 4], b: [F; 4], take_b: F::Mask| [0, 1, 2, 3].map(|i| F::select(take_b, b[i], a[i]));
+    let b01 = m[1][1].gt(m[0][0]);
+    let (q01, d01) = (pick(c0, c1, b01), F::select(b01, m[1][1], m[0][0]));
+    let b2 = m[2][2].gt(d01);
+    let (q012, d012) = (pick(q01, c2, b2), F::select(b2, m[2][2], d01));
+    let q = pick(q012, c3, t.gt(d012));
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     // The chosen component is at least 1 for finite input, so only squares that overflow
     // (entries beyond 1e154, not a rotation's) leave the quick path.
-    if n2.is_finite() {
-        let inv = 1.0 / n2.sqrt();
-        q.map(|x| x * inv)
-    } else {
-        normalize(q).unwrap_or([f64::NAN; 4])
-    }
+    let overflow = !n2.is_finite();
+    let inv = one / n2.sqrt();
+    let unit = q.map(|x| x * inv);
+    ([0, 1, 2, 3].map(|i| F::select(overflow, q[i], unit[i])), overflow)
 }
 
 /// SplitMix64 and Box–Muller: normal deviates for `Rotation.random`, reproducible by seed.

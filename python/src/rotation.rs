@@ -12,6 +12,7 @@ use crate::arrays::{
 };
 use crate::batch;
 use crate::errors;
+use crate::kernels;
 use crate::qmath::{self, Q, Sequence};
 
 /// Batches this long or longer are computed with the GIL released.
@@ -165,10 +166,12 @@ impl Rotation {
         let f = Floats::new(matrix, "matrix")?;
         let shape = batch_shape(f.shape(), &[3, 3], "matrix")?.to_vec();
         let data = f.f64s();
-        let matrices = crate::arrays::matrices::<3>(&data);
+        let (matrices, _) = data.as_chunks::<9>();
         let result = maybe_detach(py, matrices.len(), || {
-            batch::try_map(matrices, |m| {
-                if assume_valid {
+            // The quick path four at a time; matrices it cannot take go the scalar way.
+            batch::lanes(matrices, &kernels::FromMatrix { assume_valid }, |i, m, q| {
+                let m = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
+                *q = if assume_valid {
                     // Unchecked, but never NaN: non-finite input is still refused.
                     let q = qmath::from_rotation_rows(m);
                     if !m.iter().flatten().all(|x| x.is_finite()) {
@@ -181,6 +184,8 @@ impl Rotation {
                 } else {
                     qmath::from_rows(m)
                 }
+                .map_err(|e| (i, e))?;
+                Ok(())
             })
         });
         match result {
@@ -413,15 +418,13 @@ impl Rotation {
         let s = Sequence::parse(seq, true).map_err(PyValueError::new_err)?;
         let q = &self.q;
         let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
-            let locked = std::cell::Cell::new(false);
-            let out = batch::map(q, |q| {
-                let (a, l) = s.angles(q);
-                if l {
-                    locked.set(true);
-                }
-                a.map(|x| if degrees { x.to_degrees() } else { x })
+            let mut locked = false;
+            let euler = kernels::Euler { s, degrees };
+            let out = batch::lanes(q, &euler, |_, _, _| {
+                locked = true;
+                Ok::<(), std::convert::Infallible>(())
             });
-            (out.into_flattened(), locked.get())
+            (out.unwrap_or_default().into_flattened(), locked)
         });
         if locked && !suppress_warnings {
             PyErr::warn(

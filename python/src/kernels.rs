@@ -1,0 +1,251 @@
+//! The batch formulas that run four lanes at a time ([`batch::lanes`]), each written once
+//! over [`Real`].
+
+use crate::batch;
+use crate::lanes::Real;
+use crate::qmath::{self, Sequence};
+
+/// `from_matrix`'s quick path: the quaternion of a rotation matrix; special where the matrix
+/// must go the scalar way (to be refused, or, unless `assume_valid`, made orthogonal).
+pub struct FromMatrix {
+    pub assume_valid: bool,
+}
+
+impl batch::Lanes<9, 4> for FromMatrix {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, m: [F; 9]) -> ([F; 4], F::Mask) {
+        let rows = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
+        if self.assume_valid {
+            let (q, overflow) = qmath::rotation_quat(rows);
+            let finite = m.iter().fold(!overflow, |ok, x| ok & x.is_finite());
+            (q, !finite)
+        } else {
+            qmath::from_rows_lanes(rows)
+        }
+    }
+}
+
+/// `as_euler`'s angles of a quaternion (in degrees if asked); special where gimbal-locked.
+pub struct Euler {
+    pub s: Sequence,
+    pub degrees: bool,
+}
+
+impl batch::Lanes<4, 3> for Euler {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, q: [F; 4]) -> ([F; 3], F::Mask) {
+        let (a, locked) = self.s.angles(q);
+        // As `f64::to_degrees`: one product by the double nearest 180/π.
+        (if self.degrees { a.map(|x| x * F::splat(180.0 / std::f64::consts::PI)) } else { a }, locked)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Four lanes at a time must give one lane's bits, and the batch with its slow lanes must
+    //! give what the scalar functions give element by element.
+
+    use super::*;
+    use crate::batch::Lanes;
+    use crate::fastmath::atan2;
+
+    /// The four-lane path is what these tests are about: on x86-64 it must be there.
+    fn four_lanes_run() {
+        #[cfg(target_arch = "x86_64")]
+        assert!(std::arch::is_x86_feature_detected!("avx"), "no AVX: the four-lane path is not tested");
+    }
+
+    /// Xorshift: numbers of every magnitude (10^-20 … 10^20, both signs) and the special ones.
+    struct Numbers(u64);
+    impl Numbers {
+        fn bits(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn any(&mut self) -> f64 {
+            let b = self.bits();
+            match b % 64 {
+                0 => f64::NAN,
+                1 => f64::INFINITY,
+                2 => f64::NEG_INFINITY,
+                3 => 0.0,
+                4 => -0.0,
+                5 => 1e200,
+                6 => f64::MIN_POSITIVE / 8.0,
+                _ => ((b >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi((b % 41) as i32 - 20),
+            }
+        }
+        /// Mostly unit numbers (rotation-like), now and then anything.
+        fn near_unit(&mut self) -> f64 {
+            if self.bits().is_multiple_of(16) {
+                self.any()
+            } else {
+                (self.bits() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+            }
+        }
+    }
+
+    /// The same bits, or both NaN (whose sign and payload IEEE leaves open).
+    fn same<const N: usize>(a: &[f64; N], b: &[f64; N]) -> bool {
+        a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+    }
+
+    /// Rotations, some reflected, scaled, perturbed past scipy's tolerance (1e-12 off the
+    /// diagonal of M Mᵀ) or just inside it, or with entries replaced by anything; rows of nine.
+    fn matrices(n: usize) -> Vec<[f64; 9]> {
+        let (mut normals, mut x) = (qmath::Normals::new(7), Numbers(0x9e37_79b9_7f4a_7c15));
+        (0..n)
+            .map(|i| {
+                let mut m: [f64; 9] = qmath::to_rows(normals.rotation()).as_flattened().try_into().unwrap();
+                match i % 8 {
+                    0 => m[(i / 8) % 9] = x.any(),
+                    1 => m.iter_mut().for_each(|e| *e = -*e),
+                    2 => m[3..6].iter_mut().for_each(|e| *e *= 1.0 + 1e-6 * x.near_unit()),
+                    3 => m[0] += 1e-13 * x.near_unit(),
+                    4 => m.iter_mut().for_each(|e| *e = x.any()),
+                    5 => m.iter_mut().for_each(|e| *e *= 1e160),
+                    _ => {}
+                }
+                m
+            })
+            .collect()
+    }
+
+    fn rows(m: [f64; 9]) -> [[f64; 3]; 3] {
+        [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+    }
+
+    #[test]
+    fn four_lanes_give_one_lanes_bits_from_matrices() {
+        four_lanes_run();
+        let a = matrices(100_003);
+        for assume_valid in [false, true] {
+            let k = FromMatrix { assume_valid };
+            let mut specials = Vec::new();
+            let out = batch::lanes(&a, &k, |i, _, _| {
+                specials.push(i);
+                Ok::<(), ()>(())
+            })
+            .unwrap();
+            let mut want = Vec::new();
+            for (i, &m) in a.iter().enumerate() {
+                let (q, s) = k.lanes::<f64>(m);
+                assert!(same(&out[i], &q), "matrix {i} {m:?}: {:?} against {q:?}", out[i]);
+                if s {
+                    want.push(i);
+                }
+            }
+            assert_eq!(specials, want);
+            // Five cases of eight go the slow way; assumed valid, only the non-finite and huge.
+            let (lo, hi) =
+                if assume_valid { (a.len() / 10, a.len() / 3) } else { (a.len() / 2, a.len() * 3 / 4) };
+            assert!(want.len() > lo && want.len() < hi, "{} special", want.len());
+        }
+    }
+
+    #[test]
+    fn the_batch_gives_from_rows_element_by_element() {
+        let a = matrices(20_001);
+        let out = batch::lanes(&a, &FromMatrix { assume_valid: false }, |_, m, q| {
+            *q = qmath::from_rows(rows(m)).unwrap_or([-7.0; 4]);
+            Ok::<(), ()>(())
+        })
+        .unwrap();
+        let mut quick = 0;
+        for (i, &m) in a.iter().enumerate() {
+            let want = qmath::from_rows(rows(m)).unwrap_or([-7.0; 4]);
+            assert!(same(&out[i], &want), "matrix {i} {m:?}: {:?} against {want:?}", out[i]);
+            quick += usize::from(!FromMatrix { assume_valid: false }.lanes::<f64>(m).1);
+        }
+        assert!(quick > a.len() / 4, "only {quick} took the quick path");
+    }
+
+    #[test]
+    fn unit_quaternions_of_rotations_in_the_quick_path() {
+        let a = matrices(10_000);
+        for &m in &a {
+            let (q, special) = FromMatrix { assume_valid: false }.lanes::<f64>(m);
+            if !special {
+                let n = q.iter().map(|x| x * x).sum::<f64>();
+                assert!((n - 1.0).abs() < 1e-15, "{m:?}: {q:?}");
+                let back = qmath::to_rows(q).as_flattened().to_vec();
+                assert!(back.iter().zip(&m).all(|(x, y)| (x - y).abs() < 1e-5), "{m:?}: {back:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn four_lanes_give_one_lanes_bits_for_euler_angles() {
+        four_lanes_run();
+        let mut x = Numbers(0x2545_f491_4f6c_dd1d);
+        let mut normals = qmath::Normals::new(3);
+        // Unit quaternions, locked ones (a rotation about one axis), and any numbers.
+        let q: Vec<[f64; 4]> = (0..40_001)
+            .map(|i| match i % 5 {
+                0 => [0.0, 0.0, x.near_unit(), x.near_unit()],
+                1 => [x.near_unit(), 0.0, 0.0, 0.0],
+                2 => [x.any(), x.any(), x.any(), x.any()],
+                _ => normals.rotation(),
+            })
+            .collect();
+        let mut locked_seen = 0;
+        for seq in ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"] {
+            for seq in [seq.to_string(), seq.to_uppercase()] {
+                for degrees in [false, true] {
+                    let k = Euler { s: Sequence::parse(&seq, true).unwrap(), degrees };
+                    let mut specials = Vec::new();
+                    let out = batch::lanes(&q, &k, |i, _, _| {
+                        specials.push(i);
+                        Ok::<(), ()>(())
+                    })
+                    .unwrap();
+                    let mut want = Vec::new();
+                    for (i, &qi) in q.iter().enumerate() {
+                        let (mut a, locked) = k.s.angles(qi);
+                        if degrees {
+                            a = a.map(f64::to_degrees);
+                        }
+                        assert!(same(&out[i], &a), "{seq} {qi:?}: {:?} against {a:?}", out[i]);
+                        if locked {
+                            want.push(i);
+                        }
+                    }
+                    assert_eq!(specials, want, "{seq}");
+                    locked_seen += want.len();
+                }
+            }
+        }
+        assert!(locked_seen > 1000);
+    }
+
+    /// A lane-wise `atan2` for the test below.
+    struct Atan2;
+    impl batch::Lanes<2, 1> for Atan2 {
+        #[inline(always)]
+        fn lanes<F: Real>(&self, x: [F; 2]) -> ([F; 1], F::Mask) {
+            ([atan2(x[0], x[1])], x[0].is_sign_negative())
+        }
+    }
+
+    #[test]
+    fn four_lanes_give_one_lanes_bits_for_atan2() {
+        four_lanes_run();
+        let mut x = Numbers(0x1234_5678_9abc_def0);
+        let zeros = [0.0, -0.0, 1.0, -1.0, 1e-300, -1e300];
+        let mut a: Vec<[f64; 2]> = zeros.iter().flat_map(|&y| zeros.map(|x| [y, x])).collect();
+        a.extend((0..200_000).map(|_| [x.any(), x.any()]));
+        let mut specials = Vec::new();
+        let out = batch::lanes(&a, &Atan2, |i, _, _| {
+            specials.push(i);
+            Ok::<(), ()>(())
+        })
+        .unwrap();
+        for (i, &[y, x]) in a.iter().enumerate() {
+            assert_eq!(out[i][0].to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
+        }
+        let negative: Vec<usize> = (0..a.len()).filter(|&i| a[i][0].is_sign_negative()).collect();
+        assert_eq!(specials, negative);
+    }
+}
