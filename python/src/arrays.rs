@@ -20,6 +20,13 @@ pub enum Floats<'py> {
     Short(Vec<f64>, Vec<usize>),
 }
 
+/// A Python float or int (not a bool) as `f64`; `None` for anything else.
+fn number(x: &Bound<'_, PyAny>) -> Option<f64> {
+    let plain = x.is_instance_of::<PyFloat>()
+        || (x.is_instance_of::<PyInt>() && !x.is_instance_of::<pyo3::types::PyBool>());
+    if plain { x.extract::<f64>().ok() } else { None }
+}
+
 /// The numbers of a flat list or tuple of at most 16 Python floats or ints, or of a list of
 /// such lists of equal length (up to 16 of them); `None` for anything else.
 fn short_sequence(obj: &Bound<'_, PyAny>) -> Option<(Vec<f64>, Vec<usize>)> {
@@ -31,11 +38,6 @@ fn short_sequence(obj: &Bound<'_, PyAny>) -> Option<(Vec<f64>, Vec<usize>)> {
         } else {
             None
         }
-    }
-    fn number(x: &Bound<'_, PyAny>) -> Option<f64> {
-        let plain = x.is_instance_of::<PyFloat>()
-            || (x.is_instance_of::<PyInt>() && !x.is_instance_of::<pyo3::types::PyBool>());
-        if plain { x.extract::<f64>().ok() } else { None }
     }
     let outer = items(obj)?;
     if let Some(flat) = outer.iter().map(number).collect::<Option<Vec<f64>>>() {
@@ -54,6 +56,35 @@ fn short_sequence(obj: &Bound<'_, PyAny>) -> Option<(Vec<f64>, Vec<usize>)> {
         }
     }
     Some((data, vec![outer.len(), width.unwrap_or(0)]))
+}
+
+/// `obj` as one float64 vector when it is one plainly: a float64 array of shape (3,) or a
+/// list or tuple of three Python floats or ints; `None` for anything else (which
+/// [`Floats::new`] then reads, or refuses).
+pub fn one_vector(obj: &Bound<'_, PyAny>) -> Option<[f64; 3]> {
+    if let Ok(a) = obj.cast::<numpy::PyArray1<f64>>() {
+        // SAFETY: the GIL is held and the three are copied at once (as in `Floats::new`).
+        return match unsafe { a.as_slice() } {
+            Ok(&[x, y, z]) => Some([x, y, z]),
+            _ => None,
+        };
+    }
+    let item = |x: Bound<'_, PyAny>| number(&x);
+    if let Ok(t) = obj.cast::<pyo3::types::PyTuple>() {
+        return if t.len() == 3 {
+            Some([item(t.get_item(0).ok()?)?, item(t.get_item(1).ok()?)?, item(t.get_item(2).ok()?)?])
+        } else {
+            None
+        };
+    }
+    if let Ok(l) = obj.cast::<pyo3::types::PyList>() {
+        return if l.len() == 3 {
+            Some([item(l.get_item(0).ok()?)?, item(l.get_item(1).ok()?)?, item(l.get_item(2).ok()?)?])
+        } else {
+            None
+        };
+    }
+    None
 }
 
 impl<'py> Floats<'py> {

@@ -499,6 +499,14 @@ impl Rotation {
         vectors: &Bound<'py, PyAny>,
         inverse: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
+        if self.shape.is_empty()
+            && let Some(v) = crate::arrays::one_vector(vectors)
+        {
+            // One rotation, one float64 vector: no broadcasting and no vectors to allocate
+            // (they were most of a 240 ns call). The batch's formula, so the batch's bits.
+            let out = rotate(self.q[0], inverse)(v);
+            return Ok(numpy::PyArray1::from_slice(py, &out).into_any());
+        }
         let f = Floats::new(vectors, "vectors")?;
         let vb = batch_shape(f.shape(), &[3], "vectors")?;
         let shape = broadcast_shapes(&self.shape, vb, "rotations to vectors")?;
@@ -533,9 +541,7 @@ impl Rotation {
         let (src, _) = src.as_chunks::<3>();
         let dst = maybe_detach(py, total, || {
             if q.len() == 1 {
-                let m = frames3d::DQuat::from_array(pick(q[0])).to_mat3();
-                let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
-                batch::map(src, |[x, y, z]| a.transform_vector(DVec3::new(x, y, z)).to_array())
+                batch::map(src, rotate(q[0], inverse))
             } else {
                 batch::map2(q, &ir, src, &iv, total, |q, [x, y, z]| {
                     frames3d::DQuat::from_array(pick(q)).rotate_vector(DVec3::new(x, y, z)).to_array()
@@ -854,4 +860,12 @@ pub fn _rotation_from_state(quat: &Bound<'_, PyAny>, f32: bool) -> PyResult<Rota
     let f = Floats::new(quat, "quat")?;
     let shape = batch_shape(f.shape(), &[4], "quat")?.to_vec();
     Ok(Rotation { q: f.f64s().as_chunks::<4>().0.to_vec(), shape, f32 })
+}
+
+/// The map of float64 vectors by one rotation (or its inverse): its matrix once, then the
+/// library's affine map per vector.
+fn rotate(q: Q, inverse: bool) -> impl Fn([f64; 3]) -> [f64; 3] {
+    let m = frames3d::DQuat::from_array(if inverse { qmath::inverse(q) } else { q }).to_mat3();
+    let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
+    move |[x, y, z]| a.transform_vector(DVec3::new(x, y, z)).to_array()
 }

@@ -126,6 +126,33 @@ def test_apply_compose_inverse_agree_with_scipy(seed):
     np.testing.assert_array_equal(r1.approx_equal(r2, atol=1.0), s1.approx_equal(s2, atol=1.0))
 
 
+def test_one_vector_gives_the_batch_bits_whatever_its_form():
+    # One rotation and one vector take a path of their own (no broadcasting); it must give
+    # what the batch gives for that vector, bit for bit, from every form of input.
+    g = np.random.default_rng(5)
+    v = g.standard_normal((200, 3)) * 10.0 ** g.uniform(-100, 100, (200, 1))
+    for q in random_quats(20, 6):
+        r = R.from_quat(q)
+        for inverse in (False, True):
+            batch = r.apply(v, inverse=inverse)
+            for i in (0, 57, 199):
+                for form in (v[i], v[i].tolist(), tuple(v[i]), np.ascontiguousarray(v[i])):
+                    one = r.apply(form, inverse=inverse)
+                    assert one.shape == (3,) and one.dtype == np.float64
+                    np.testing.assert_array_equal(one, batch[i])
+    r = R.from_quat(random_quats(1, 9)[0])
+    # Forms that go the general way, with the same answers and dtypes.
+    spaced = np.zeros(6)
+    spaced[::2] = v[0]
+    assert not spaced[::2].flags.c_contiguous
+    np.testing.assert_array_equal(r.apply(spaced[::2]), r.apply(v[0]))
+    np.testing.assert_array_equal(r.apply([1, 2, 3]), r.apply([1.0, 2.0, 3.0]))
+    assert r.apply(np.ones(3, np.float32)).dtype == np.float32
+    assert r.apply([[1.0, 2.0, 3.0]]).shape == (1, 3)
+    with pytest.raises(ValueError, match=r"shape \(3,\) or \(\.\.\., 3\), got \(2,\)"):
+        r.apply([1.0, 2.0])
+
+
 def test_broadcasting_follows_numpy():
     r = R.random(shape_n := 4, seed=1)
     assert r.apply(np.ones((5, 1, 3))).shape == (5, 4, 3)
