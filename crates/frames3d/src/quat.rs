@@ -616,6 +616,27 @@ impl<T: Real> Quaternion<T> {
         Self::from_wxyz(w, x, y, z)
     }
 
+    /// Slerp of many pairs: `dst[i] = a[i].slerp(b[i], t[i])` as
+    /// [`slerp`](Self::slerp) gives it (the same bits), for quaternions as `[x, y, z, w]`
+    /// arrays, over the shortest of the four slices; returns how many were written. In `f64`
+    /// on x86-64, four pairs at a time with AVX when the CPU has it (detected at run time),
+    /// about four times the throughput of one call after another.
+    ///
+    /// ```
+    /// use frames3d::DQuat;
+    /// let a = [DQuat::from_rotation_z(0.0).to_array(); 3];
+    /// let b = [DQuat::from_rotation_z(1.2).to_array(); 3];
+    /// let mut dst = [[0.0; 4]; 3];
+    /// assert_eq!(DQuat::slerp_arrays(&a, &b, &[0.0, 0.5, 1.0], &mut dst), 3);
+    /// assert_eq!(dst[1], DQuat::from_array(a[1]).slerp(DQuat::from_array(b[1]), 0.5).to_array());
+    /// ```
+    #[inline]
+    pub fn slerp_arrays(a: &[[T; 4]], b: &[[T; 4]], t: &[T], dst: &mut [[T; 4]]) -> usize {
+        let n = a.len().min(b.len()).min(t.len()).min(dst.len());
+        T::quat_slerp_batch(a, b, t, &mut dst[..n]);
+        n
+    }
+
     /// Converted to another precision.
     ///
     /// ```

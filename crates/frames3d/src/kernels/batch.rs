@@ -2,21 +2,6 @@
 //! AVX2 versions chosen at run time, for `f32`; AVX2 for `f64`. Each gives the same bits as
 //! the single-point kernel, point by point.
 
-/// Whether the CPU has a feature: detected at run time with std, else whether the build
-/// enables it (`-C target-feature` or `target-cpu`).
-#[cfg(feature = "std")]
-macro_rules! has_feature {
-    ($f:tt) => {
-        std::is_x86_feature_detected!($f)
-    };
-}
-#[cfg(not(feature = "std"))]
-macro_rules! has_feature {
-    ($f:tt) => {
-        cfg!(target_feature = $f)
-    };
-}
-
 /// `dst[i] = M src[i]` for `n` points `[x, y, z]` of an affine `M`, each component computed as
 /// `((c₀ᵣx + c₁ᵣy) + c₂ᵣz) + c₃ᵣ` like `scalar::mat4_affine_point`, so the same bits. AVX2 or AVX
 /// when the CPU has them (checked at run time with std, else as the build targets), else SSE2; no FMA, which would round

@@ -8,6 +8,7 @@
 //! - `neon_f32`: NEON on aarch64 (always present there): the products and the quaternion
 //!   product for `f32`, the rest scalar.
 //! - `batch`: the loops over many points, with AVX and AVX2 versions chosen at run time.
+//! - `slerp_batch`: slerp of many pairs in `f64`, four at a time with AVX (run time).
 //!
 //! [`Kernels`] is how the types reach them: a supertrait of [`Real`](crate::Real) in a private
 //! module, so its items are not part of the public API (`<f32 as Real>::mat4_inverse` does
@@ -25,12 +26,31 @@ macro_rules! lanes {
 
 pub(crate) mod scalar;
 
+/// Whether the CPU has a feature: detected at run time with std, else whether the build
+/// enables it (`-C target-feature` or `target-cpu`).
+#[cfg(feature = "std")]
+#[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
+macro_rules! has_feature {
+    ($f:tt) => {
+        std::is_x86_feature_detected!($f)
+    };
+}
+#[cfg(not(feature = "std"))]
+#[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
+macro_rules! has_feature {
+    ($f:tt) => {
+        cfg!(target_feature = $f)
+    };
+}
+
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod batch;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod cold;
 #[cfg(all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math")))]
 mod neon_f32;
+#[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
+mod slerp_batch;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod sse2_f32;
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
@@ -97,6 +117,13 @@ pub trait Kernels: Float {
     #[inline]
     fn quat_slerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
         scalar::quat_slerp(a, b, t)
+    }
+    /// `dst[i] = slerp(a[i], b[i], t[i])` over the shortest of the four.
+    #[inline]
+    fn quat_slerp_batch(a: &[[Self; 4]], b: &[[Self; 4]], t: &[Self], dst: &mut [[Self; 4]]) {
+        for (((d, &a), &b), &t) in dst.iter_mut().zip(a).zip(b).zip(t) {
+            *d = Self::quat_slerp(a, b, t);
+        }
     }
     /// The matrices of a rotation about a point and of its inverse.
     #[inline]

@@ -52,6 +52,11 @@ macro_rules! kernels {
         }
 
         #[inline]
+        fn quat_slerp_batch(a: &[[f64; 4]], b: &[[f64; 4]], t: &[f64], dst: &mut [[f64; 4]]) {
+            crate::kernels::slerp_batch::slerp_f64(a, b, t, dst)
+        }
+
+        #[inline]
         fn mat4_determinant(m: &[[f64; 4]; 4]) -> f64 {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::kernels::sse2_f64::determinant_f64(m) }

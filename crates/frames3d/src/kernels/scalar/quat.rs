@@ -209,7 +209,7 @@ pub(crate) fn atan_octant(y: f64, x: f64) -> f64 {
 /// `(atan(√s)/√s − 1)/s ≈ Q(s)` on `[0, 1/4]`, lowest degree first: the degree-11
 /// interpolant at Chebyshev nodes, fitted in 60-digit arithmetic and rounded to `f64`
 /// (`scripts/atan_fit.py`); its error in `atan u = u + u·s·Q(s)` is below 1.5e-17 relative.
-const Q: [f64; 12] = [
+pub(crate) const ATAN_Q: [f64; 12] = [
     -0.333_333_333_333_333_26,
     0.199_999_999_999_916,
     -0.142_857_142_841_062_85,
@@ -224,6 +224,9 @@ const Q: [f64; 12] = [
     0.011_152_908_092_096_216,
 ];
 
+/// π/4 − FRAC_PI_4, the part of π/4 that FRAC_PI_4 rounds off.
+pub(crate) const PI_4_LO: f64 = 3.061_616_997_868_383e-17;
+
 /// `atan(y/x)` for finite `y ≥ 0`, `x > 0`, `y ≲ x`, in `f64`: within 1.5 ulps of the exact
 /// value (worst 1.48 over 200,000 arguments, `scripts/atan_fit.py`), by one division and a
 /// polynomial, in place of the platform's `atan2` (25 ns a call here). Above `z = y/x = 1/2`,
@@ -232,13 +235,11 @@ const Q: [f64; 12] = [
 /// two parts so that the constant adds no rounding of its own.
 #[inline]
 pub(crate) fn atan_octant_f64(y: f64, x: f64) -> f64 {
-    // π/4 − FRAC_PI_4, the part of π/4 that FRAC_PI_4 rounds off.
-    const PI_4_LO: f64 = 3.061_616_997_868_383e-17;
     // As in `atan_octant`, the reduction by arithmetic with k ∈ {0, 1}, not a branch.
     let k = f64::from(u8::from(y > 0.5 * x));
     let u = (y - k * x) / (x + k * y);
     let s = u * u;
-    k * core::f64::consts::FRAC_PI_4 + (u + (u * s * estrin(&Q, s) + k * PI_4_LO))
+    k * core::f64::consts::FRAC_PI_4 + (u + (u * s * estrin(&ATAN_Q, s) + k * PI_4_LO))
 }
 
 /// (−1)ⁿ/(2n+1)!: Taylor coefficients of sin(x)/x in x² (the first eight for `f32`).
