@@ -728,13 +728,13 @@ impl Rotation {
             if let (Index::Same, Index::Same, Index::Same) = (&ia, &ib, &it) {
                 // Pairs side by side: the library's batch slerp (four at a time, the same
                 // bits), through a buffer that stays in the cache.
-                let mut out = batch::with_capacity(total);
+                let mut out = batch::Sink::new(total);
                 let mut buf = [[0.0; 4]; 256];
                 for ((a, b), t) in qa.chunks(256).zip(qb.chunks(256)).zip(ts.chunks(256)) {
                     let n = frames3d::DQuat::slerp_arrays(a, b, t, &mut buf);
-                    out.extend_from_slice(&buf[..n]);
+                    buf[..n].iter().for_each(|&q| out.push(q));
                 }
-                return out;
+                return out.finish();
             }
             batch::map3((qa, &ia), (qb, &ib), (&ts[..], &it), total, |a, b, t| {
                 qmath::dq(a).slerp(qmath::dq(b), t).to_array()
