@@ -79,6 +79,13 @@ def test_slerp_agrees_with_scipy():
     got = Slerp(times, key)(t).as_quat()
     want = SSlerp(times, S.from_quat(key.as_quat()))(t).as_quat()
     assert np.all(np.abs(np.abs(np.sum(got * want, axis=1)) - 1) < 1e-12)
+    # Times in no order, over several of the blocks the interpolation works in (and a part
+    # block): each the slerp of its own neighbours.
+    t = np.random.default_rng(4).uniform(0, 7, 1000)
+    t[::97] = times[np.arange(len(t[::97])) % len(times)]
+    got = Slerp(times, key)(t).as_quat()
+    want = SSlerp(times, S.from_quat(key.as_quat()))(t).as_quat()
+    assert np.all(np.abs(np.abs(np.sum(got * want, axis=1)) - 1) < 1e-12)
     with pytest.raises(ValueError, match="range"):
         Slerp(times, key)(7.5)
 
