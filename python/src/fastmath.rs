@@ -61,11 +61,13 @@ pub fn atan2<F: Real>(y: F, x: F) -> F {
     let (ax, ay) = (x.abs(), y.abs());
     let swap = ay.gt(ax);
     let (small, big) = (F::select(swap, ax, ay), F::select(swap, ay, ax));
-    // z = small / big in [0, 1] (0 when both are zero).
-    let z = F::select(big.gt(k(0.0)), small / big, k(0.0));
-    // Above tan(π/8), atan(z) = π/4 + atan((z − 1)/(z + 1)).
-    let high = z.gt(k(TAN_PI_8));
-    let w = F::select(high, (z - k(1.0)) / (z + k(1.0)), z);
+    // z = small / big in [0, 1]; above tan(π/8), atan(z) = π/4 + atan((z − 1)/(z + 1)),
+    // whose argument is (small − big)/(small + big): one division either way (0 when both
+    // are zero).
+    let high = small.gt(k(TAN_PI_8) * big);
+    let num = F::select(high, small - big, small);
+    let den = F::select(big.gt(k(0.0)), F::select(high, small + big, big), k(1.0));
+    let w = num / den;
     let (off, off_lo) = (F::select(high, k(PI_4.0), k(0.0)), F::select(high, k(PI_4.1), k(0.0)));
     let mut r = off + (atan_small(w) + off_lo);
     // atan(big/small) = π/2 − atan(small/big).
