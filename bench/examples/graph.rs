@@ -168,7 +168,8 @@ fn measure(n: usize, rng: &mut Rng) -> Row {
     let pairs: Vec<(usize, usize)> = (0..PER * 21).map(|_| (rng.below(n), rng.below(n))).collect();
     // The names as a caller holds them: in its own memory, in the order it asks (not looked up
     // in a table of 100,000 on the caller's side too).
-    let queries: Vec<(String, String)> = pairs.iter().map(|&(t, s)| (names[t].clone(), names[s].clone())).collect();
+    let queries: Vec<(String, String)> =
+        pairs.iter().map(|&(t, s)| (names[t].clone(), names[s].clone())).collect();
     let depth = |mut i: usize| {
         let mut d = 0;
         while let Some(p) = parents[i] {
@@ -179,9 +180,19 @@ fn measure(n: usize, rng: &mut Rng) -> Row {
     };
     let path = |a: usize, b: usize| {
         let (mut a, mut b, mut n) = (a, b, 0);
-        while depth(a) > depth(b) { a = parents[a].unwrap_or(a); n += 1; }
-        while depth(b) > depth(a) { b = parents[b].unwrap_or(b); n += 1; }
-        while a != b { a = parents[a].unwrap_or(a); b = parents[b].unwrap_or(b); n += 2; }
+        while depth(a) > depth(b) {
+            a = parents[a].unwrap_or(a);
+            n += 1;
+        }
+        while depth(b) > depth(a) {
+            b = parents[b].unwrap_or(b);
+            n += 1;
+        }
+        while a != b {
+            a = parents[a].unwrap_or(a);
+            b = parents[b].unwrap_or(b);
+            n += 2;
+        }
         n
     };
     let mean_path = pairs.iter().take(2000).map(|&(a, b)| path(a, b) as f64).sum::<f64>() / 2000.0;
@@ -226,8 +237,10 @@ fn stamped(rng: &mut Rng) -> (f64, f64, f64, f64) {
         }
     });
     // A sensor's way: the same few edges again and again (names held by the caller).
-    let sensors: Vec<(String, String, DTransform)> =
-        edges[..8].iter().map(|&c| (names[parents[c].unwrap_or(0)].clone(), names[c].clone(), ts[c])).collect();
+    let sensors: Vec<(String, String, DTransform)> = edges[..8]
+        .iter()
+        .map(|&c| (names[parents[c].unwrap_or(0)].clone(), names[c].clone(), ts[c]))
+        .collect();
     let set_hot_ns = median_per_call(21, PER, |_| {
         for k in 0..PER {
             time += 1e-3;
@@ -247,7 +260,8 @@ fn stamped(rng: &mut Rng) -> (f64, f64, f64, f64) {
         }
     }
     let bytes_per_stamp = (IN_USE.load(Ordering::Relaxed) - before) as f64 / (99.0 * 1000.0);
-    let queries: Vec<(usize, usize, f64)> = (0..PER * 21).map(|_| (rng.below(100), rng.below(100), rng.unit() * 999.0)).collect();
+    let queries: Vec<(usize, usize, f64)> =
+        (0..PER * 21).map(|_| (rng.below(100), rng.below(100), rng.unit() * 999.0)).collect();
     let interpolated_ns = median_per_call(21, PER, |b| {
         for &(t, s, time) in &queries[b * PER..(b + 1) * PER] {
             black_box(g.lookup_at(&names[t], &names[s], time).unwrap());
@@ -258,10 +272,16 @@ fn stamped(rng: &mut Rng) -> (f64, f64, f64, f64) {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let max: usize = args.iter().position(|a| a == "--max").and_then(|i| args.get(i + 1)).and_then(|v| v.parse().ok()).unwrap_or(1_000_000);
+    let max: usize = args
+        .iter()
+        .position(|a| a == "--max")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1_000_000);
     let json = args.iter().any(|a| a == "--json");
     let mut rng = Rng(0x5EED_F4A3_E5D0_0001);
-    let sizes: Vec<usize> = [10, 100, 1_000, 10_000, 100_000, 1_000_000].into_iter().filter(|&n| n <= max).collect();
+    let sizes: Vec<usize> =
+        [10, 100, 1_000, 10_000, 100_000, 1_000_000].into_iter().filter(|&n| n <= max).collect();
     let rows: Vec<Row> = sizes.iter().map(|&n| measure(n, &mut rng)).collect();
     let (set_ns, set_hot_ns, interpolated_ns, bytes_per_stamp) = stamped(&mut rng);
     if json {
@@ -288,8 +308,15 @@ fn main() {
     println!("|---:|---:|---:|---:|---:|");
     for r in &rows {
         let naive = r.naive_ns.map_or("—".to_owned(), |v| format!("{:.0} ns", v));
-        println!("| {} | {:.1} | {:.0} ns | {naive} | {:.0} B |", r.frames, r.mean_path, r.lookup_ns, r.bytes_per_frame);
+        println!(
+            "| {} | {:.1} | {:.0} ns | {naive} | {:.0} B |",
+            r.frames, r.mean_path, r.lookup_ns, r.bytes_per_frame
+        );
     }
-    println!("\nset_transform_at (existing stamped edge, 100,000 frames): {set_ns:.0} ns random edges, {set_hot_ns:.0} ns the same 8 edges");
-    println!("lookup_at with 1,000 stamps per edge (100 frames): {interpolated_ns:.0} ns; {bytes_per_stamp:.0} B per stamp");
+    println!(
+        "\nset_transform_at (existing stamped edge, 100,000 frames): {set_ns:.0} ns random edges, {set_hot_ns:.0} ns the same 8 edges"
+    );
+    println!(
+        "lookup_at with 1,000 stamps per edge (100 frames): {interpolated_ns:.0} ns; {bytes_per_stamp:.0} B per stamp"
+    );
 }

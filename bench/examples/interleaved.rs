@@ -593,6 +593,38 @@ fn main() {
             },
         );
     }
+    if on("f64-slerp-batch") {
+        // Sixteen pairs per call, results stored: `DQuat::slerp_arrays` against glam's slerp
+        // in a loop (glam has no batch form); the times are per sixteen.
+        type Block = ([[f64; 4]; 16], [[f64; 4]; 16], [f64; 16]);
+        let q = |i: usize| &quats[i % INPUTS];
+        let blocks: Vec<Block> = (0..INPUTS)
+            .map(|k| {
+                let pick = |f: &dyn Fn(&(frames3d::Quat, frames3d::Quat, f32)) -> [f64; 4]| {
+                    std::array::from_fn(|j| f(q(16 * k + j)))
+                };
+                let a = pick(&|p| p.0.cast::<f64>().to_array());
+                let b = pick(&|p| p.1.cast::<f64>().to_array());
+                (a, b, std::array::from_fn(|j| f64::from(q(16 * k + j).2)))
+            })
+            .collect();
+        ab(
+            "f64 slerp ×16 (batch)",
+            &blocks,
+            |(a, b, t)| {
+                let mut dst = [[0.0; 4]; 16];
+                frames3d::DQuat::slerp_arrays(a, b, t, &mut dst);
+                sink(dst);
+            },
+            |(a, b, t)| {
+                let mut dst = [glam::DQuat::IDENTITY; 16];
+                for j in 0..16 {
+                    dst[j] = glam::DQuat::from_array(a[j]).slerp(glam::DQuat::from_array(b[j]), t[j]);
+                }
+                sink(dst);
+            },
+        );
+    }
     if on("f64-normalize") {
         let v: Vec<[f64; 3]> = affine.iter().map(|m| wide(&m[12..15]).try_into().unwrap()).collect();
         ab(
