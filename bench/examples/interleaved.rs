@@ -600,12 +600,12 @@ fn main() {
         let q = |i: usize| &quats[i % INPUTS];
         let blocks: Vec<Block> = (0..INPUTS)
             .map(|k| {
-                let pick = |f: &dyn Fn(&(frames3d::Quat, frames3d::Quat, f32)) -> [f64; 4]| {
-                    std::array::from_fn(|j| f(q(16 * k + j)))
-                };
-                let a = pick(&|p| p.0.cast::<f64>().to_array());
-                let b = pick(&|p| p.1.cast::<f64>().to_array());
-                (a, b, std::array::from_fn(|j| f64::from(q(16 * k + j).2)))
+                let p = |j: usize| q(16 * k + j);
+                (
+                    std::array::from_fn(|j| p(j).0.cast::<f64>().to_array()),
+                    std::array::from_fn(|j| p(j).1.cast::<f64>().to_array()),
+                    std::array::from_fn(|j| f64::from(p(j).2)),
+                )
             })
             .collect();
         ab(
