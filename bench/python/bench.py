@@ -16,8 +16,8 @@ import subprocess
 import sys
 import time
 
-# One thread for numpy's BLAS too, before numpy is imported.
-for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+# One thread for numpy's BLAS and for frames3d's long batches too, before they are imported.
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "FRAMES3D_NUM_THREADS"):
     os.environ.setdefault(var, "1")
 
 import numpy as np  # noqa: E402

@@ -29,6 +29,8 @@ from frames3d._frames3d import (
     Transform,
     UnknownFrameError,
     alignment_factors,
+    get_num_threads,
+    set_num_threads,
 )
 from frames3d import gl
 
@@ -52,5 +54,7 @@ __all__ = [
     "Transform",
     "UnknownFrameError",
     "alignment_factors",
+    "get_num_threads",
     "gl",
+    "set_num_threads",
 ]

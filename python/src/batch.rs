@@ -1,100 +1,30 @@
-//! Batch loops: outputs allocated as numpy allocates large arrays (transparent huge pages, so
-//! that writing 24 MB does not take 6,000 page faults), written once (no zero fill), and the
-//! broadcasting cases (same shape, one operand single) each in their own tight loop.
+//! Batch loops: outputs written once through a [`Sink`] (no zero fill), the broadcasting
+//! cases (same shape, one operand single) each in their own tight loop, and the formulas
+//! written over [`Real`] four lanes at a time, on several threads when the batch is long.
 
 use crate::arrays::Index;
 use crate::lanes::Real;
-
-/// Allocations this large ask the kernel for huge pages, as numpy's do.
-const HUGE: usize = 4 << 20;
-
-/// An empty vector with room for `n` elements, its memory backed by huge pages when large.
-pub fn with_capacity<T>(n: usize) -> Vec<T> {
-    let v = Vec::with_capacity(n);
-    let bytes = n * std::mem::size_of::<T>();
-    #[cfg(target_os = "linux")]
-    if bytes >= HUGE {
-        // The 2 MiB-aligned part of the block; advice only, so a refusal changes nothing.
-        let start = v.as_ptr() as usize;
-        let aligned = (start + (2 << 20) - 1) & !((2 << 20) - 1);
-        let end = (start + bytes) & !((2 << 20) - 1);
-        if end > aligned {
-            // SAFETY: the range lies inside the allocation just made; madvise only advises.
-            unsafe {
-                libc::madvise(aligned as *mut libc::c_void, end - aligned, libc::MADV_HUGEPAGE);
-            }
-        }
-    }
-    #[cfg(not(target_os = "linux"))]
-    let _ = (bytes, HUGE);
-    v
-}
-
-/// Results at least this large (half the last-level cache here) are written past the caches:
-/// they would be evicted before anything read them back.
-const STREAM: usize = 16 << 20;
-
-/// Where a batch loop puts its results: a vector with room for all of them, written with
-/// non-temporal stores when the whole is large (and its element a multiple of 16 bytes).
-/// Those skip reading each line of the destination before overwriting it, a quarter of the
-/// memory traffic of composing quaternions (3.6 → 3.1 ns an element, measured).
-pub struct Sink<O> {
-    out: Vec<O>,
-    stream: bool,
-}
-
-impl<O: Copy> Sink<O> {
-    /// Room for `n` results.
-    pub fn new(n: usize) -> Self {
-        let out = with_capacity::<O>(n);
-        let size = std::mem::size_of::<O>();
-        let stream = cfg!(target_arch = "x86_64")
-            && n * size >= STREAM
-            && size.is_multiple_of(16)
-            && (out.as_ptr() as usize).is_multiple_of(16);
-        Sink { out, stream }
-    }
-
-    /// Appends `o`.
-    #[inline(always)]
-    pub fn push(&mut self, o: O) {
-        let len = self.out.len();
-        #[cfg(target_arch = "x86_64")]
-        if self.stream && len < self.out.capacity() {
-            use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
-            let (src, dst) =
-                (&o as *const O as *const __m128i, self.out.as_mut_ptr().wrapping_add(len) as *mut __m128i);
-            for k in 0..std::mem::size_of::<O>() / 16 {
-                // SAFETY: SSE2 is part of x86-64; `o` is `size / 16` blocks of 16 bytes, the
-                // slot `len` lies in the capacity and is 16-byte aligned (the vector is, and
-                // so is the size); `O: Copy`, so the bytes are a whole value.
-                unsafe { _mm_stream_si128(dst.add(k), _mm_loadu_si128(src.add(k))) };
-            }
-            // SAFETY: slot `len` was just written.
-            unsafe { self.out.set_len(len + 1) };
-            return;
-        }
-        self.out.push(o);
-    }
-
-    /// The results (the streamed stores made visible first).
-    pub fn finish(self) -> Vec<O> {
-        #[cfg(target_arch = "x86_64")]
-        if self.stream {
-            // SAFETY: SSE2 is part of x86-64.
-            unsafe { std::arch::x86_64::_mm_sfence() };
-        }
-        self.out
-    }
-}
+pub use crate::sink::{Sink, with_capacity};
+use crate::sink::{collect, collect_parallel};
 
 /// `f` of each element.
 pub fn map<A: Copy, O: Copy>(a: &[A], f: impl Fn(A) -> O) -> Vec<O> {
-    let mut out = Sink::new(a.len());
-    for &x in a {
-        out.push(f(x));
-    }
-    out.finish()
+    collect(a.len(), |out| a.iter().for_each(|&x| out.push(f(x))))
+}
+
+/// [`map`] for a formula that costs more than moving its operands: long batches are split
+/// across threads ([`crate::threads`]).
+pub fn par_map<A: Copy + Sync, O: Copy + Send>(a: &[A], f: impl Fn(A) -> O + Sync) -> Vec<O> {
+    par_each(a.len(), |i| f(a[i]))
+}
+
+/// `f(i)` for `i` in `0..n`, as [`par_map`].
+pub fn par_each<O: Copy + Send>(n: usize, f: impl Fn(usize) -> O + Sync) -> Vec<O> {
+    let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
+        (start..start + out.room()).for_each(|i| out.push(f(i)));
+        Ok::<(), std::convert::Infallible>(())
+    });
+    out.unwrap_or_default()
 }
 
 /// `f(a[i], b[j])` over the broadcast of the two operands (`total` elements; `ia`, `ib` say
@@ -110,11 +40,7 @@ pub fn map2<A: Copy, B: Copy, O: Copy>(
     let mut out = with_capacity(total);
     match (ia, ib) {
         (Index::Same, Index::Same) => {
-            let mut out = Sink::new(total);
-            for (&x, &y) in a.iter().zip(b) {
-                out.push(f(x, y));
-            }
-            return out.finish();
+            return collect(total, |out| a.iter().zip(b).for_each(|(&x, &y)| out.push(f(x, y))));
         }
         (Index::One, Index::Same) => out.extend(b.iter().map(|&y| f(a[0], y))),
         (Index::Same, Index::One) => out.extend(a.iter().map(|&x| f(x, b[0]))),
@@ -123,22 +49,26 @@ pub fn map2<A: Copy, B: Copy, O: Copy>(
     out
 }
 
-/// `f(a[i], b[j], c[k])` over the broadcast of three operands.
-pub fn map3<A: Copy, B: Copy, C: Copy, O>(
-    (a, ia): (&[A], &Index),
-    (b, ib): (&[B], &Index),
-    (c, ic): (&[C], &Index),
-    total: usize,
-    f: impl Fn(A, B, C) -> O,
-) -> Vec<O> {
-    let mut out = with_capacity(total);
-    match (ia, ib, ic) {
-        (Index::Same, Index::Same, Index::Same) => {
-            out.extend(a.iter().zip(b).zip(c).map(|((&x, &y), &z)| f(x, y, z)));
+/// Slerp of `n` pairs, `pair(i)` the quaternions and fraction of pair `i`: gathered a block
+/// at a time and slerped by the library's batch slerp (four pairs at a time, the same bits
+/// as `DQuat::slerp`), on several threads when the batch is long.
+pub fn slerp(n: usize, pair: impl Fn(usize) -> ([f64; 4], [f64; 4], f64) + Sync) -> Vec<[f64; 4]> {
+    const BLOCK: usize = 256;
+    let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
+        let (mut a, mut b, mut t, mut r) =
+            ([[0.0; 4]; BLOCK], [[0.0; 4]; BLOCK], [0.0; BLOCK], [[0.0; 4]; BLOCK]);
+        let end = start + out.room();
+        for from in (start..end).step_by(BLOCK) {
+            let m = BLOCK.min(end - from);
+            for j in 0..m {
+                (a[j], b[j], t[j]) = pair(from + j);
+            }
+            let done = frames3d::DQuat::slerp_arrays(&a[..m], &b, &t, &mut r);
+            r[..done].iter().for_each(|&q| out.push(q));
         }
-        _ => out.extend((0..total).map(|k| f(a[ia.at(k)], b[ib.at(k)], c[ic.at(k)]))),
-    }
-    out
+        Ok::<(), std::convert::Infallible>(())
+    });
+    out.unwrap_or_default()
 }
 
 /// `f` of each element, stopping at the first error (returned with its index).
@@ -156,41 +86,45 @@ pub trait Lanes<const I: usize, const O: usize> {
     fn lanes<F: Real>(&self, x: [F; I]) -> ([F; O], F::Mask);
 }
 
-/// `k` of each input, four at a time where the CPU has AVX (the same bits as one at a time).
-/// `special(i, x, y)` is called for each special lane, in order, with its index, input and
-/// output (which it may replace); an error from it stops the loop.
-pub fn lanes<K: Lanes<I, O>, E, const I: usize, const O: usize>(
+/// `k` of each input, four at a time where the CPU has AVX (the same bits as one at a time),
+/// on several threads when the batch is long ([`crate::threads`]). `special(i, x, y)` is
+/// called for each special lane with its index, input and output (which it may replace); an
+/// error from it stops the loop (the first by index is returned).
+pub fn lanes<K: Lanes<I, O> + Sync, E: Send, const I: usize, const O: usize>(
     a: &[[f64; I]],
     k: &K,
-    mut special: impl FnMut(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
+    special: impl Fn(usize, [f64; I], &mut [f64; O]) -> Result<(), E> + Sync,
 ) -> Result<Vec<[f64; O]>, E> {
-    let mut out = Sink::new(a.len());
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX.
-        unsafe { lanes_avx(a, k, &mut out, &mut special)? };
-    }
-    for (i, &x) in a.iter().enumerate().skip(out.out.len()) {
-        let (mut y, s) = k.lanes::<f64>(x);
-        if s {
-            special(i, x, &mut y)?;
+    collect_parallel(a.len(), crate::threads::for_batch(a.len()), |start, out| {
+        let a = &a[start..start + out.room()];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX.
+            unsafe { lanes_avx(start, a, k, &special, out)? };
         }
-        out.push(y);
-    }
-    Ok(out.finish())
+        for (i, &x) in a.iter().enumerate().skip(out.len()) {
+            let (mut y, s) = k.lanes::<f64>(x);
+            if s {
+                special(start + i, x, &mut y)?;
+            }
+            out.push(y);
+        }
+        Ok(())
+    })
 }
 
-/// [`lanes`] on the whole groups of four.
+/// [`lanes`] on the whole groups of four of `a` (the elements from `start` on).
 ///
 /// # Safety
 /// The CPU must have AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn lanes_avx<K: Lanes<I, O>, E, const I: usize, const O: usize>(
+    start: usize,
     a: &[[f64; I]],
     k: &K,
-    out: &mut Sink<[f64; O]>,
-    special: &mut impl FnMut(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
+    special: &impl Fn(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
+    out: &mut Sink<'_, [f64; O]>,
 ) -> Result<(), E> {
     use crate::lanes::F4;
     let (groups, _) = a.as_chunks::<4>();
@@ -200,7 +134,7 @@ unsafe fn lanes_avx<K: Lanes<I, O>, E, const I: usize, const O: usize>(
         if s.any() {
             for l in 0..4 {
                 if s.lane(l) {
-                    special(4 * g + l, x[l], &mut y[l])?;
+                    special(start + 4 * g + l, x[l], &mut y[l])?;
                 }
             }
         }
@@ -216,16 +150,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sinks_hold_every_result_streamed_or_not() {
-        // 600,000 × 32 bytes is past the streaming size; 24-byte elements are never streamed.
-        #[cfg(target_arch = "x86_64")]
-        assert!(Sink::<[f64; 4]>::new(600_000).stream && !Sink::<[f64; 3]>::new(1_000_000).stream);
-        assert!(!Sink::<[f64; 4]>::new(1000).stream);
+    fn maps_give_every_result_streamed_or_not_threaded_or_not() {
+        // 600,000 × 32 bytes is past the streaming size and the threads' threshold.
         for n in [0, 1, 7, 1000, 600_000, 600_001] {
             let a: Vec<u64> = (0..n as u64).collect();
             let f = |i: u64| [i as f64, -(i as f64), 0.5 * i as f64, 1.0 / (1 + i) as f64];
             let want: Vec<[f64; 4]> = a.iter().map(|&i| f(i)).collect();
             assert_eq!(map(&a, f), want);
+            assert_eq!(par_map(&a, f), want);
             assert_eq!(
                 map2(&a, &Index::Same, &a, &Index::Same, n, |x, y| f(x + y)),
                 a.iter().map(|&i| f(2 * i)).collect::<Vec<_>>()

@@ -88,6 +88,22 @@ mod tests {
     }
 
     /// The same bits, or both NaN (whose sign and payload IEEE leaves open).
+    /// `batch::lanes` of `a` (threaded when long), and the special lanes' indices in order.
+    fn specials<K: Lanes<I, O> + Sync, const I: usize, const O: usize>(
+        a: &[[f64; I]],
+        k: &K,
+    ) -> (Vec<[f64; O]>, Vec<usize>) {
+        let specials = std::sync::Mutex::new(Vec::new());
+        let out = batch::lanes(a, k, |i, _, _| {
+            specials.lock().unwrap().push(i);
+            Ok::<(), ()>(())
+        })
+        .unwrap();
+        let mut specials = specials.into_inner().unwrap();
+        specials.sort_unstable();
+        (out, specials)
+    }
+
     fn same<const N: usize>(a: &[f64; N], b: &[f64; N]) -> bool {
         a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
     }
@@ -123,12 +139,7 @@ mod tests {
         let a = matrices(100_003);
         for assume_valid in [false, true] {
             let k = FromMatrix { assume_valid };
-            let mut specials = Vec::new();
-            let out = batch::lanes(&a, &k, |i, _, _| {
-                specials.push(i);
-                Ok::<(), ()>(())
-            })
-            .unwrap();
+            let (out, specials) = specials(&a, &k);
             let mut want = Vec::new();
             for (i, &m) in a.iter().enumerate() {
                 let (q, s) = k.lanes::<f64>(m);
@@ -195,12 +206,7 @@ mod tests {
             for seq in [seq.to_string(), seq.to_uppercase()] {
                 for degrees in [false, true] {
                     let k = Euler { s: Sequence::parse(&seq, true).unwrap(), degrees };
-                    let mut specials = Vec::new();
-                    let out = batch::lanes(&q, &k, |i, _, _| {
-                        specials.push(i);
-                        Ok::<(), ()>(())
-                    })
-                    .unwrap();
+                    let (out, specials) = specials(&q, &k);
                     let mut want = Vec::new();
                     for (i, &qi) in q.iter().enumerate() {
                         let (mut a, locked) = k.s.angles(qi);
@@ -236,12 +242,7 @@ mod tests {
         let zeros = [0.0, -0.0, 1.0, -1.0, 1e-300, -1e300];
         let mut a: Vec<[f64; 2]> = zeros.iter().flat_map(|&y| zeros.map(|x| [y, x])).collect();
         a.extend((0..200_000).map(|_| [x.any(), x.any()]));
-        let mut specials = Vec::new();
-        let out = batch::lanes(&a, &Atan2, |i, _, _| {
-            specials.push(i);
-            Ok::<(), ()>(())
-        })
-        .unwrap();
+        let (out, specials) = specials(&a, &Atan2);
         for (i, &[y, x]) in a.iter().enumerate() {
             assert_eq!(out[i][0].to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
         }

@@ -20,7 +20,9 @@ mod kernels;
 mod lanes;
 mod qmath;
 mod rotation;
+mod sink;
 mod slerp;
+mod threads;
 mod transform;
 
 #[pymodule]
@@ -34,5 +36,7 @@ fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     gl::register(m)?;
     graph::register(m)?;
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(threads::set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(threads::get_num_threads, m)?)?;
     Ok(())
 }

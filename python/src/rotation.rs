@@ -210,7 +210,7 @@ impl Rotation {
         let data = f.finite_f64s("rot_vec")?;
         let (chunks, _) = data.as_chunks::<3>();
         let q = maybe_detach(py, chunks.len(), || {
-            batch::map(chunks, |c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees))))
+            batch::par_map(chunks, |c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees))))
         });
         Ok(Rotation { q, shape, f32: f.is_f32() })
     }
@@ -244,15 +244,13 @@ impl Rotation {
         let data = f.finite_f64s("angles")?;
         let n = s.len;
         let q = maybe_detach(py, data.len() / n.max(1), || {
-            data.chunks_exact(n)
-                .map(|c| {
-                    let mut a = [0.0; 3];
-                    for (dst, &src) in a.iter_mut().zip(c) {
-                        *dst = degrees_to_radians(src, degrees);
-                    }
-                    s.rotation(&a[..n])
-                })
-                .collect()
+            batch::par_each(data.len() / n.max(1), |i| {
+                let mut a = [0.0; 3];
+                for (dst, &src) in a.iter_mut().zip(&data[n * i..n * i + n]) {
+                    *dst = degrees_to_radians(src, degrees);
+                }
+                s.rotation(&a[..n])
+            })
         });
         Ok(Rotation { q, shape, f32: f.is_f32() })
     }
@@ -395,7 +393,7 @@ impl Rotation {
     fn as_rotvec<'py>(&self, py: Python<'py>, degrees: bool) -> PyResult<Bound<'py, PyAny>> {
         let q = &self.q;
         let out = maybe_detach(py, q.len(), || {
-            batch::map(q, |q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
+            batch::par_map(q, |q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
         });
         to_numpy_as(py, out.into_flattened(), &self.out_shape(&[3]), self.f32)
     }
@@ -418,13 +416,13 @@ impl Rotation {
         let s = Sequence::parse(seq, true).map_err(PyValueError::new_err)?;
         let q = &self.q;
         let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
-            let mut locked = false;
+            let locked = std::sync::atomic::AtomicBool::new(false);
             let euler = kernels::Euler { s, degrees };
             let out = batch::lanes(q, &euler, |_, _, _| {
-                locked = true;
+                locked.store(true, std::sync::atomic::Ordering::Relaxed);
                 Ok::<(), std::convert::Infallible>(())
             });
-            (out.unwrap_or_default().into_flattened(), locked)
+            (out.unwrap_or_default().into_flattened(), locked.into_inner())
         });
         if locked && !suppress_warnings {
             PyErr::warn(
@@ -725,20 +723,8 @@ impl Rotation {
         let total: usize = shape.iter().product();
         let (qa, qb) = (&self.q, &other.q);
         let q = maybe_detach(py, total, || {
-            if let (Index::Same, Index::Same, Index::Same) = (&ia, &ib, &it) {
-                // Pairs side by side: the library's batch slerp (four at a time, the same
-                // bits), through a buffer that stays in the cache.
-                let mut out = batch::Sink::new(total);
-                let mut buf = [[0.0; 4]; 256];
-                for ((a, b), t) in qa.chunks(256).zip(qb.chunks(256)).zip(ts.chunks(256)) {
-                    let n = frames3d::DQuat::slerp_arrays(a, b, t, &mut buf);
-                    buf[..n].iter().for_each(|&q| out.push(q));
-                }
-                return out.finish();
-            }
-            batch::map3((qa, &ia), (qb, &ib), (&ts[..], &it), total, |a, b, t| {
-                qmath::dq(a).slerp(qmath::dq(b), t).to_array()
-            })
+            // Pairs side by side for the library's batch slerp (the same bits as one by one).
+            batch::slerp(total, |k| (qa[ia.at(k)], qb[ib.at(k)], ts[it.at(k)]))
         });
         Ok(Rotation { q, shape, f32: self.f32 && other.f32 })
     }

@@ -74,22 +74,13 @@ impl Slerp {
         }
         let (known, q) = (&self.times, &self.q);
         let out = maybe_detach(py, ts.len(), || {
-            // Each time's two neighbours and its place between them, a block at a time, then
-            // the library's batch slerp on the block (four pairs at a time, the same bits).
-            const BLOCK: usize = 256;
-            let mut out = batch::Sink::new(ts.len());
-            let (mut a, mut b, mut u, mut r) =
-                ([[0.0; 4]; BLOCK], [[0.0; 4]; BLOCK], [0.0; BLOCK], [[0.0; 4]; BLOCK]);
-            for block in ts.chunks(BLOCK) {
-                for (j, &t) in block.iter().enumerate() {
-                    // The interval [known[i], known[i + 1]] holding t.
-                    let i = known.partition_point(|&k| k <= t).clamp(1, known.len() - 1) - 1;
-                    (a[j], b[j], u[j]) = (q[i], q[i + 1], (t - known[i]) / (known[i + 1] - known[i]));
-                }
-                let n = frames3d::DQuat::slerp_arrays(&a[..block.len()], &b, &u, &mut r);
-                r[..n].iter().for_each(|&q| out.push(q));
-            }
-            out.finish()
+            // Each time's two neighbours and its place between them.
+            batch::slerp(ts.len(), |k| {
+                let t = ts[k];
+                // The interval [known[i], known[i + 1]] holding t.
+                let i = known.partition_point(|&k| k <= t).clamp(1, known.len() - 1) - 1;
+                (q[i], q[i + 1], (t - known[i]) / (known[i + 1] - known[i]))
+            })
         });
         Ok(Rotation { q: out, shape, f32: false })
     }

@@ -14,6 +14,7 @@ from scipy.spatial.transform import Rotation as S
 
 import frames3d
 from frames3d import Rotation as R
+from frames3d import Slerp
 
 SEQUENCES = ["".join(p) for p in itertools.product("xyz", repeat=3) if p[0] != p[1] and p[1] != p[2]]
 assert len(SEQUENCES) == 12
@@ -331,3 +332,43 @@ def test_align_vectors_without_information_is_the_identity():
     r, rssd = R.align_vectors(np.zeros((3, 3)), np.zeros((3, 3)))
     np.testing.assert_allclose(r.as_quat(), [0, 0, 0, 1])
     assert rssd == 0.0
+
+
+def test_threads_change_nothing_but_the_time():
+    # Long compute-bound batches are split across threads: the same results, bit for bit,
+    # and the same first error, whatever the count.
+    g = np.random.default_rng(11)
+    n = 250_003
+    q = random_quats(n, 12)
+    mats = R.from_quat(q).as_matrix()
+    bad = mats.copy()
+    bad[200_001] = np.diag([1.0, 1.0, -1.0])
+    bad[230_000] = np.diag([1.0, -1.0, -1.0]) * 0.0
+    angles = g.uniform(-4, 4, (n, 3))
+    t = g.uniform(0, 1, n)
+    key = Slerp(np.arange(10.0), R.from_quat(random_quats(10, 13)))
+    before = frames3d.get_num_threads()
+    results = []
+    try:
+        for threads in (1, 2, 3):
+            frames3d.set_num_threads(threads)
+            r = R.from_quat(q)
+            with pytest.raises(frames3d.NotRotationError, match="rotation matrix 200001"):
+                R.from_matrix(bad)
+            results.append(
+                [
+                    R.from_matrix(mats).as_quat(),
+                    R.from_matrix(mats, assume_valid=True).as_quat(),
+                    r.as_euler("zyx"),
+                    R.from_euler("XYZ", angles).as_quat(),
+                    r.as_rotvec(),
+                    R.from_rotvec(angles).as_quat(),
+                    r.slerp(r[::-1], t).as_quat(),
+                    key(t * 9).as_quat(),
+                ]
+            )
+    finally:
+        frames3d.set_num_threads(before)
+    for other in results[1:]:
+        for a, b in zip(results[0], other):
+            np.testing.assert_array_equal(a, b)
