@@ -12,13 +12,8 @@ pub fn map<A: Copy, O: Copy>(a: &[A], f: impl Fn(A) -> O) -> Vec<O> {
     collect(a.len(), |out| a.iter().for_each(|&x| out.push(f(x))))
 }
 
-/// [`map`] for a formula that costs more than moving its operands: long batches are split
-/// across threads ([`crate::threads`]).
-pub fn par_map<A: Copy + Sync, O: Copy + Send>(a: &[A], f: impl Fn(A) -> O + Sync) -> Vec<O> {
-    par_each(a.len(), |i| f(a[i]))
-}
-
-/// `f(i)` for `i` in `0..n`, as [`par_map`].
+/// `f(i)` for `i` in `0..n`, for a formula that costs more than moving its operands: long
+/// batches are split across threads ([`crate::threads`]).
 pub fn par_each<O: Copy + Send>(n: usize, f: impl Fn(usize) -> O + Sync) -> Vec<O> {
     let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
         (start..start + out.room()).for_each(|i| out.push(f(i)));
@@ -157,7 +152,7 @@ mod tests {
             let f = |i: u64| [i as f64, -(i as f64), 0.5 * i as f64, 1.0 / (1 + i) as f64];
             let want: Vec<[f64; 4]> = a.iter().map(|&i| f(i)).collect();
             assert_eq!(map(&a, f), want);
-            assert_eq!(par_map(&a, f), want);
+            assert_eq!(par_each(n, |i| f(a[i])), want);
             assert_eq!(
                 map2(&a, &Index::Same, &a, &Index::Same, n, |x, y| f(x + y)),
                 a.iter().map(|&i| f(2 * i)).collect::<Vec<_>>()

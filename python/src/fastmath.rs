@@ -1,7 +1,8 @@
-//! `atan2` without the C library: a polynomial on a reduced range and selects instead of
-//! branches, within 2 ulps of the correctly rounded result for finite arguments (tested
-//! below against `f64::atan2` on a million pairs of every magnitude). The library's call was
-//! 17 ns a call here against this one's 11 (`as_euler` makes three: 85 → 73 ns an element).
+//! `atan2` and `sin_cos` without the C library: polynomials on a reduced range and selects
+//! instead of branches, in one lane or four ([`Real`]), within 2 ulps of the correctly rounded
+//! result (tested below against the C library on a million arguments of every magnitude). The
+//! C library's `atan2` was 17 ns a call here against this one's 11, and it cannot run four
+//! lanes at a time.
 
 use crate::lanes::Real;
 
@@ -27,6 +28,68 @@ const TAN_PI_8: f64 = 0.41421356237309503;
 const PI_4: (f64, f64) = (std::f64::consts::FRAC_PI_4, 3.061616997868383e-17);
 const PI_2: (f64, f64) = (std::f64::consts::FRAC_PI_2, 6.123233995736766e-17);
 const PI: (f64, f64) = (std::f64::consts::PI, 1.2246467991473532e-16);
+
+/// The Chebyshev fits of `(sin r − r)/r³` and `(cos r − 1 + r²/2)/r⁴` in `z = r²` on
+/// `[0, (π/4)²]`, highest degree first (python/tools/sincos_coefficients.py; fit errors 1.2e-20
+/// and 6.4e-22).
+const SIN: [f64; 7] = [
+    -7.58669711755353e-13,
+    1.6058531618983544e-10,
+    -2.505210623244756e-08,
+    2.7557319219339167e-06,
+    -0.00019841269841265065,
+    0.008333333333333331,
+    -0.16666666666666666,
+];
+const COS: [f64; 7] = [
+    4.7458719019580106e-14,
+    -1.1470460887608513e-11,
+    2.0876755791080414e-09,
+    -2.7557319221402824e-07,
+    2.4801587301584645e-05,
+    -0.0013888888888888887,
+    0.041666666666666664,
+];
+/// π/2 in three parts, the first two of 33 bits: `k·P₁` and `k·P₂` are exact for `|k| < 2²⁰`.
+const PIO2: [f64; 3] = [1.5707963267341256, 6.077100506303966e-11, 2.0222662487959506e-21];
+/// Adding and subtracting 1.5·2⁵² rounds a double below 2⁵¹ to the nearest integer.
+const ROUND: f64 = 6755399441055744.0;
+/// `sin_cos` is for arguments up to this size; beyond, the reduction would lose digits.
+pub const SIN_COS_MAX: f64 = 1e5;
+
+/// `c₀zⁿ + … + cₙ` by Horner's rule.
+#[inline(always)]
+fn horner<F: Real>(c: &[f64; 7], z: F) -> F {
+    let mut p = F::splat(c[0]);
+    for &k in &c[1..] {
+        p = p * z + F::splat(k);
+    }
+    p
+}
+
+/// `(x.sin(), x.cos())` for `|x| ≤ SIN_COS_MAX`, in one lane or several, with the same bits
+/// in each; the mask is true where `x` is beyond that or not finite (the values there are
+/// meaningless: use the C library's). `x − k·π/2` in three parts, then a polynomial on
+/// `[−π/4, π/4]` and the quadrant by selects.
+#[inline(always)]
+pub fn sin_cos<F: Real>(x: F) -> (F, F, F::Mask) {
+    let k = F::splat;
+    let n = (x * k(std::f64::consts::FRAC_2_PI) + k(ROUND)) - k(ROUND);
+    let r = ((x - n * k(PIO2[0])) - n * k(PIO2[1])) - n * k(PIO2[2]);
+    let z = r * r;
+    let s = r + r * z * horner(&SIN, z);
+    let c = (k(1.0) - k(0.5) * z) + z * z * horner(&COS, z);
+    // The quadrant: m = n − 4·round(n/4) in {−2, …, 2}, ±2 being the same one.
+    let m = n - k(4.0) * ((n * k(0.25) + k(ROUND)) - k(ROUND));
+    let swap = m.abs().gt(k(0.5)) & m.abs().le(k(1.5));
+    let (sin, cos) = (F::select(swap, c, s), F::select(swap, s, c));
+    let sin_negative = m.gt(k(1.5)) | k(-0.5).gt(m);
+    let cos_negative = m.gt(k(0.5)) | k(-1.5).gt(m);
+    let sin = F::select(sin_negative, -sin, sin);
+    // sin(±0) = ±0 (the sum above gives +0 for both).
+    let sin = F::select(x.abs().le(k(0.0)), x, sin);
+    (sin, F::select(cos_negative, -cos, cos), !x.abs().le(k(SIN_COS_MAX)))
+}
 
 /// `atan(w)` for `|w| ≤ tan(π/8)`. The polynomial by Estrin's scheme: its terms in
 /// independent pairs, so that the chain of dependent operations is 8 long rather than
@@ -79,7 +142,7 @@ pub fn atan2<F: Real>(y: F, x: F) -> F {
 
 #[cfg(test)]
 mod tests {
-    use super::atan2;
+    use super::{SIN_COS_MAX, atan2, sin_cos};
 
     fn ulps(a: f64, b: f64) -> u64 {
         if a == b {
@@ -111,6 +174,46 @@ mod tests {
             worst = worst.max(d);
         }
         assert!(worst >= 1, "the comparison compared nothing");
+    }
+
+    #[test]
+    fn sin_cos_within_two_ulps_of_the_library_up_to_its_bound() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut worst = 0;
+        let mut check = |x: f64| {
+            let (s, c, beyond) = sin_cos(x);
+            assert!(!beyond, "{x:e}");
+            let (ws, wc) = x.sin_cos();
+            let d = ulps(s, ws).max(ulps(c, wc));
+            assert!(d <= 2, "sin_cos({x:e}) = ({s:e}, {c:e}) against ({ws:e}, {wc:e})");
+            worst = worst.max(d);
+        };
+        for _ in 0..1_000_000 {
+            let b = next();
+            let unit = (b >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            check(unit * 2.0 * 10f64.powi((b % 26) as i32 - 20));
+        }
+        // Near multiples of π/4 and π/2, where the reduction and the quadrant change.
+        for k in -2000..=2000 {
+            let x = f64::from(k) * std::f64::consts::FRAC_PI_4;
+            for x in [x, x.next_up(), x.next_down(), x + 1e-9, x - 1e-9] {
+                check(x);
+            }
+        }
+        for x in [0.0, -0.0, 1e-310, -1e-310, f64::MIN_POSITIVE, SIN_COS_MAX, -SIN_COS_MAX] {
+            check(x);
+        }
+        assert_eq!(sin_cos(-0.0f64).0.to_bits(), (-0.0f64).to_bits());
+        assert!(worst >= 1, "the comparison compared nothing");
+        for x in [SIN_COS_MAX.next_up(), 1e300, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            assert!(sin_cos(x).2, "{x:e} is beyond the bound");
+        }
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! over [`Real`].
 
 use crate::batch;
+use crate::fastmath;
 use crate::lanes::Real;
 use crate::qmath::{self, Sequence};
 
@@ -37,6 +38,76 @@ impl batch::Lanes<4, 3> for Euler {
         let (a, locked) = self.s.angles(q);
         // As `f64::to_degrees`: one product by the double nearest 180/π.
         (if self.degrees { a.map(|x| x * F::splat(180.0 / std::f64::consts::PI)) } else { a }, locked)
+    }
+}
+
+/// `from_euler`'s rotation of three angles (in degrees if asked): the product of the three
+/// elementary rotations in the sequence's order; special where an angle is beyond
+/// `sin_cos`'s bound (the scalar code then uses the C library's sine).
+pub struct FromEuler {
+    pub s: Sequence,
+    pub degrees: bool,
+}
+
+impl batch::Lanes<3, 4> for FromEuler {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, a: [F; 3]) -> ([F; 4], F::Mask) {
+        let zero = F::splat(0.0);
+        let mut e = [[zero; 4]; 3];
+        let mut beyond = zero.gt(zero);
+        for i in 0..3 {
+            let angle = if self.degrees { a[i] * F::splat(std::f64::consts::PI / 180.0) } else { a[i] };
+            let (sin, cos, b) = fastmath::sin_cos(angle / F::splat(2.0));
+            e[i][self.s.axes[i]] = sin;
+            e[i][3] = cos;
+            beyond = beyond | b;
+        }
+        // Intrinsic a-b-c is the product R_a R_b R_c; extrinsic a-b-c is R_c R_b R_a.
+        let q = if self.s.intrinsic {
+            qmath::product(qmath::product(e[0], e[1]), e[2])
+        } else {
+            qmath::product(qmath::product(e[2], e[1]), e[0])
+        };
+        (q, beyond)
+    }
+}
+
+/// `from_rotvec`'s quaternion of a rotation vector (in degrees if asked); special where the
+/// scalar code must take it.
+pub struct FromRotvec {
+    pub degrees: bool,
+}
+
+impl batch::Lanes<3, 4> for FromRotvec {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, v: [F; 3]) -> ([F; 4], F::Mask) {
+        let k = F::splat(std::f64::consts::PI / 180.0);
+        qmath::from_rotvec_lanes(if self.degrees { [v[0] * k, v[1] * k, v[2] * k] } else { v })
+    }
+}
+
+/// `as_rotvec`'s rotation vector (in degrees if asked); special where not finite.
+pub struct ToRotvec {
+    pub degrees: bool,
+}
+
+impl batch::Lanes<4, 3> for ToRotvec {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, q: [F; 4]) -> ([F; 3], F::Mask) {
+        let (v, special) = qmath::to_rotvec_lanes(q);
+        let k = F::splat(180.0 / std::f64::consts::PI);
+        (if self.degrees { [v[0] * k, v[1] * k, v[2] * k] } else { v }, special)
+    }
+}
+
+/// `magnitude`'s rotation angle; never special.
+pub struct Magnitude;
+
+impl batch::Lanes<4, 1> for Magnitude {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, q: [F; 4]) -> ([F; 1], F::Mask) {
+        let zero = F::splat(0.0);
+        ([qmath::magnitude(q)], zero.gt(zero))
     }
 }
 
@@ -224,6 +295,75 @@ mod tests {
             }
         }
         assert!(locked_seen > 1000);
+    }
+
+    /// Four lanes at a time (and on threads) against one lane, bit for bit, specials too.
+    fn lanes_match<K: Lanes<I, O> + Sync, const I: usize, const O: usize>(
+        a: &[[f64; I]],
+        k: &K,
+        what: &str,
+    ) -> usize {
+        let (out, specials) = specials(a, k);
+        let mut want = Vec::new();
+        for (i, &x) in a.iter().enumerate() {
+            let (y, s) = k.lanes::<f64>(x);
+            assert!(same(&out[i], &y), "{what} {x:?}: {:?} against {y:?}", out[i]);
+            if s {
+                want.push(i);
+            }
+        }
+        assert_eq!(specials, want, "{what}");
+        want.len()
+    }
+
+    #[test]
+    fn four_lanes_give_one_lanes_bits_for_rotation_vectors_and_euler_angles_in() {
+        four_lanes_run();
+        let mut x = Numbers(0x5851_f42d_4c95_7f2d);
+        let v: Vec<[f64; 3]> = (0..120_001)
+            .map(|i| match i % 4 {
+                0 => [x.any(), x.any(), x.any()],
+                1 => [1e-4 * x.near_unit(), 1e-4 * x.near_unit(), 0.0],
+                _ => [4.0 * x.near_unit(), 4.0 * x.near_unit(), 4.0 * x.near_unit()],
+            })
+            .collect();
+        for degrees in [false, true] {
+            let special = lanes_match(&v, &FromRotvec { degrees }, "from_rotvec");
+            assert!(special > 0 && special < v.len() / 4, "{special} special");
+            for seq in ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"] {
+                for seq in [seq.to_string(), seq.to_uppercase()] {
+                    let s = Sequence::parse(&seq, true).unwrap();
+                    lanes_match(&v[..20_003], &FromEuler { s, degrees }, &seq);
+                }
+            }
+        }
+        // The scalar function is the one-lane formula where that is not special.
+        for &v in &v {
+            let (q, special) = qmath::from_rotvec_lanes(v);
+            if !special {
+                assert!(same(&qmath::from_rotvec(v), &q));
+            }
+        }
+    }
+
+    #[test]
+    fn four_lanes_give_one_lanes_bits_for_rotation_vectors_and_angles_out() {
+        four_lanes_run();
+        let mut x = Numbers(0x2545_f491_4f6c_dd1d);
+        let mut normals = qmath::Normals::new(5);
+        let q: Vec<[f64; 4]> = (0..100_003)
+            .map(|i| match i % 6 {
+                0 => [0.0, 0.0, 1e-5 * x.near_unit(), -1.0],
+                1 => [0.0, -0.0, 0.0, 0.0],
+                2 => [-1.0, 0.0, 0.0, 0.0],
+                3 => [x.any(), x.any(), x.any(), x.any()],
+                _ => normals.rotation(),
+            })
+            .collect();
+        for degrees in [false, true] {
+            lanes_match(&q, &ToRotvec { degrees }, "as_rotvec");
+        }
+        lanes_match(&q, &Magnitude, "magnitude");
     }
 
     /// A lane-wise `atan2` for the test below.

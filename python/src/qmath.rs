@@ -5,7 +5,7 @@
 
 use frames3d::{DMat3, DQuat};
 
-use crate::fastmath::atan2;
+use crate::fastmath::{atan2, sin_cos};
 use crate::lanes::Real;
 
 pub type Q = [f64; 4];
@@ -15,6 +15,19 @@ pub const IDENTITY: Q = [0.0, 0.0, 0.0, 1.0];
 #[inline]
 pub fn dq(q: Q) -> DQuat {
     DQuat::from_array(q)
+}
+
+/// The Hamilton product `p q` of `[x, y, z, w]` quaternions, in one lane or several.
+#[inline(always)]
+pub fn product<F: Real>(p: [F; 4], q: [F; 4]) -> [F; 4] {
+    let [px, py, pz, pw] = p;
+    let [qx, qy, qz, qw] = q;
+    [
+        pw * qx + px * qw + py * qz - pz * qy,
+        pw * qy - px * qz + py * qw + pz * qx,
+        pw * qz + px * qy - py * qx + pz * qw,
+        pw * qw - px * qx - py * qy - pz * qz,
+    ]
 }
 
 /// `p * q`: `q` first, then `p`.
@@ -56,45 +69,96 @@ pub fn canonical(q: Q) -> Q {
     if flip { [-q[0], -q[1], -q[2], -q[3]] } else { q }
 }
 
-/// The rotation angle in [0, π].
-#[inline]
-pub fn magnitude(q: Q) -> f64 {
+/// The rotation angle in [0, π], in one lane or several.
+#[inline(always)]
+pub fn magnitude<F: Real>(q: [F; 4]) -> F {
     let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
-    2.0 * atan2(s, q[3].abs())
+    F::splat(2.0) * atan2(s, q[3].abs())
+}
+
+/// `a` where `a > b`, else `b`.
+#[inline(always)]
+fn max<F: Real>(a: F, b: F) -> F {
+    F::select(a.gt(b), a, b)
+}
+
+/// `-1` where `x < 0`, else `1`.
+#[inline(always)]
+fn sign_of_negative<F: Real>(x: F) -> F {
+    F::select(F::splat(0.0).gt(x), F::splat(-1.0), F::splat(1.0))
+}
+
+/// Whether `x` is ±0.
+#[inline(always)]
+fn zero<F: Real>(x: F) -> F::Mask {
+    x.abs().le(F::splat(0.0))
+}
+
+/// [`canonical`] in one lane or several: ±1 by selects for the first non-zero of w, x, y, z.
+#[inline(always)]
+fn canonical_lanes<F: Real>(q: [F; 4]) -> [F; 4] {
+    let yz = F::select(zero(q[1]), sign_of_negative(q[2]), sign_of_negative(q[1]));
+    let xyz = F::select(zero(q[0]), yz, sign_of_negative(q[0]));
+    let sign = F::select(zero(q[3]), xyz, sign_of_negative(q[3]));
+    q.map(|x| x * sign)
+}
+
+/// The rotation vector (axis × angle, angle in [0, π]), in one lane or several; the mask is
+/// true where the quaternion must go the scalar way (not finite).
+#[inline(always)]
+pub fn to_rotvec_lanes<F: Real>(q: [F; 4]) -> ([F; 3], F::Mask) {
+    let k = F::splat;
+    let q = canonical_lanes(q);
+    let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    let angle = k(2.0) * atan2(s, q[3]);
+    // angle / sin(angle / 2), by its Taylor series where the quotient would lose digits.
+    let a2 = angle * angle;
+    let series = k(2.0) + a2 / k(12.0) + k(7.0) * a2 * a2 / k(2880.0);
+    let (sin, _, beyond) = sin_cos(angle / k(2.0));
+    let scale = F::select(angle.le(k(1e-3)), series, angle / sin);
+    let finite = q.iter().fold(!beyond, |ok, x| ok & x.is_finite());
+    ([scale * q[0], scale * q[1], scale * q[2]], !finite)
 }
 
 /// The rotation vector (axis × angle, angle in [0, π]).
 pub fn to_rotvec(q: Q) -> [f64; 3] {
-    let q = canonical(q);
-    let s = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
-    let angle = 2.0 * s.atan2(q[3]);
-    let scale = if angle <= 1e-3 {
-        // angle / sin(angle / 2), by its Taylor series where the quotient would lose digits.
-        let a2 = angle * angle;
-        2.0 + a2 / 12.0 + 7.0 * a2 * a2 / 2880.0
-    } else {
-        angle / (angle / 2.0).sin()
-    };
-    [scale * q[0], scale * q[1], scale * q[2]]
+    match to_rotvec_lanes(q) {
+        (v, false) => v,
+        (_, true) => [f64::NAN; 3],
+    }
+}
+
+/// The unit quaternion of a rotation vector, in one lane or several; the mask is true where
+/// the vector must go the scalar way ([`from_rotvec`]: squares that would overflow, or an angle
+/// beyond `sin_cos`'s bound).
+#[inline(always)]
+pub fn from_rotvec_lanes<F: Real>(v: [F; 3]) -> ([F; 4], F::Mask) {
+    let k = F::splat;
+    let m = max(max(v[0].abs(), v[1].abs()), v[2].abs());
+    let angle = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let a2 = angle * angle;
+    let series = k(0.5) - a2 / k(48.0) + a2 * a2 / k(3840.0);
+    let (sin, cos, beyond) = sin_cos(angle / k(2.0));
+    let scale = F::select(angle.le(k(1e-3)), series, sin / angle);
+    ([v[0] * scale, v[1] * scale, v[2] * scale, cos], beyond | !m.le(k(1e150)))
 }
 
 /// The unit quaternion of a rotation vector.
 pub fn from_rotvec(v: [f64; 3]) -> Q {
+    if let (q, false) = from_rotvec_lanes(v) {
+        return q;
+    }
+    // Squares that would overflow: the length of the scaled vector, scaled back; and angles
+    // beyond the polynomial's range, by the C library.
     let m = v.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
     let angle = if m > 1e150 {
-        // The squares would overflow: the length of the scaled vector, scaled back.
         let s = v.map(|x| x / m);
         m * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
     } else {
         (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
     };
-    let scale = if angle <= 1e-3 {
-        let a2 = angle * angle;
-        0.5 - a2 / 48.0 + a2 * a2 / 3840.0
-    } else {
-        (angle / 2.0).sin() / angle
-    };
-    [v[0] * scale, v[1] * scale, v[2] * scale, (angle / 2.0).cos()]
+    let (sin, cos) = (angle / 2.0).sin_cos();
+    [v[0] * sin / angle, v[1] * sin / angle, v[2] * sin / angle, cos]
 }
 
 /// The rotation by `angle` about axis number `axis` (0, 1, 2 for x, y, z).

@@ -210,7 +210,11 @@ impl Rotation {
         let data = f.finite_f64s("rot_vec")?;
         let (chunks, _) = data.as_chunks::<3>();
         let q = maybe_detach(py, chunks.len(), || {
-            batch::par_map(chunks, |c| qmath::from_rotvec(c.map(|x| degrees_to_radians(x, degrees))))
+            let slow = |_, v: [f64; 3], q: &mut Q| {
+                *q = qmath::from_rotvec(v.map(|x| degrees_to_radians(x, degrees)));
+                Ok::<(), std::convert::Infallible>(())
+            };
+            batch::lanes(chunks, &kernels::FromRotvec { degrees }, slow).unwrap_or_default()
         });
         Ok(Rotation { q, shape, f32: f.is_f32() })
     }
@@ -243,6 +247,18 @@ impl Rotation {
         };
         let data = f.finite_f64s("angles")?;
         let n = s.len;
+        if n == 3 {
+            let (chunks, _) = data.as_chunks::<3>();
+            let q = maybe_detach(py, chunks.len(), || {
+                // Angles beyond sin_cos's range: the library's rotation, with the C library's sine.
+                let slow = |_, a: [f64; 3], q: &mut Q| {
+                    *q = s.rotation(&a.map(|x| degrees_to_radians(x, degrees)));
+                    Ok::<(), std::convert::Infallible>(())
+                };
+                batch::lanes(chunks, &kernels::FromEuler { s, degrees }, slow).unwrap_or_default()
+            });
+            return Ok(Rotation { q, shape, f32: f.is_f32() });
+        }
         let q = maybe_detach(py, data.len() / n.max(1), || {
             batch::par_each(data.len() / n.max(1), |i| {
                 let mut a = [0.0; 3];
@@ -393,7 +409,8 @@ impl Rotation {
     fn as_rotvec<'py>(&self, py: Python<'py>, degrees: bool) -> PyResult<Bound<'py, PyAny>> {
         let q = &self.q;
         let out = maybe_detach(py, q.len(), || {
-            batch::par_map(q, |q| qmath::to_rotvec(q).map(|x| if degrees { x.to_degrees() } else { x }))
+            let nothing = |_, _, _: &mut [f64; 3]| Ok::<(), std::convert::Infallible>(());
+            batch::lanes(q, &kernels::ToRotvec { degrees }, nothing).unwrap_or_default()
         });
         to_numpy_as(py, out.into_flattened(), &self.out_shape(&[3]), self.f32)
     }
@@ -611,7 +628,9 @@ impl Rotation {
         if self.shape.is_empty() {
             return Ok(pyo3::types::PyFloat::new(py, qmath::magnitude(self.q[0])).into_any());
         }
-        to_numpy_as(py, batch::map(&self.q, qmath::magnitude), &self.shape, self.f32)
+        let nothing = |_, _, _: &mut [f64; 1]| Ok::<(), std::convert::Infallible>(());
+        let angles = batch::lanes(&self.q, &kernels::Magnitude, nothing).unwrap_or_default();
+        to_numpy_as(py, angles.into_flattened(), &self.shape, self.f32)
     }
 
     /// Whether each rotation is within ``atol`` (radians, default 1e-8; degrees with

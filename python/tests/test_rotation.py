@@ -372,3 +372,15 @@ def test_threads_change_nothing_but_the_time():
     for other in results[1:]:
         for a, b in zip(results[0], other):
             np.testing.assert_array_equal(a, b)
+
+
+def test_large_angles_take_the_c_library_and_agree_with_scipy():
+    # Beyond 1e5 radians the polynomial sine gives way to the C library's, in the batch too.
+    g = np.random.default_rng(14)
+    angles = g.uniform(-1, 1, (1000, 3)) * 10.0 ** g.uniform(0, 9, (1000, 1))
+    for seq in ("xyz", "ZXZ"):
+        assert same_rotation(R.from_euler(seq, angles).as_quat(), S.from_euler(seq, angles).as_quat(), tol=1e-8)
+    assert same_rotation(R.from_rotvec(angles).as_quat(), S.from_rotvec(angles).as_quat(), tol=1e-8)
+    # One at a time as in a batch.
+    one = np.array([R.from_euler("xyz", a).as_quat() for a in angles[:50]])
+    np.testing.assert_array_equal(one, R.from_euler("xyz", angles[:50]).as_quat())
