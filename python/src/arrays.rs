@@ -165,10 +165,21 @@ impl<'py> Floats<'py> {
 }
 
 fn c_order<'a, T: Element + Copy>(a: &'a PyReadonlyArrayDyn<'_, T>) -> Cow<'a, [T]> {
-    match a.as_slice() {
-        Ok(s) => Cow::Borrowed(s),
-        Err(_) => Cow::Owned(a.as_array().iter().copied().collect()),
+    if let Ok(s) = a.as_slice() {
+        return Cow::Borrowed(s);
     }
+    let view = a.as_array();
+    let Some(last) = view.ndim().checked_sub(1) else { return Cow::Owned(view.iter().copied().collect()) };
+    // Rows that are contiguous (a reversed or sliced batch of vectors) are copied whole: the
+    // element-by-element walk costs 20 ns a vector.
+    let mut out = Vec::with_capacity(view.len());
+    for row in view.lanes(numpy::ndarray::Axis(last)) {
+        match row.as_slice() {
+            Some(s) => out.extend_from_slice(s),
+            None => out.extend(row.iter().copied()),
+        }
+    }
+    Cow::Owned(out)
 }
 
 /// Row-major `N × N` matrices, one after another in `data`, as arrays of rows.
@@ -332,6 +343,24 @@ pub fn numpy_index(
     shape: &[usize],
     index: &Bound<'_, PyAny>,
 ) -> PyResult<(Vec<usize>, Vec<usize>)> {
+    // A slice or an int on one axis, without numpy.
+    if let [len] = *shape {
+        if let Ok(slice) = index.cast::<pyo3::types::PySlice>() {
+            let ind = slice.indices(len as isize)?;
+            let picked = (0..ind.slicelength).map(|k| (ind.start + k as isize * ind.step) as usize).collect();
+            return Ok((picked, vec![ind.slicelength]));
+        }
+        if index.is_instance_of::<PyInt>() && !index.is_instance_of::<pyo3::types::PyBool>() {
+            let i: i64 = index.extract()?;
+            let at = if i < 0 { i + len as i64 } else { i };
+            if !(0..len as i64).contains(&at) {
+                return Err(pyo3::exceptions::PyIndexError::new_err(format!(
+                    "index {i} is out of bounds for axis 0 with size {len}"
+                )));
+            }
+            return Ok((vec![at as usize], Vec::new()));
+        }
+    }
     let np = py.import("numpy")?;
     let count: usize = shape.iter().product();
     let positions = np
@@ -347,6 +376,10 @@ pub fn numpy_index(
     })?;
     let picked = np.getattr("asarray")?.call1((picked, np.getattr("int64")?))?;
     let out_shape: Vec<usize> = picked.getattr("shape")?.extract()?;
-    let flat: Vec<i64> = picked.call_method0("ravel")?.call_method0("tolist")?.extract()?;
-    Ok((flat.into_iter().map(|i| i as usize).collect(), out_shape))
+    let flat = picked.call_method0("ravel")?;
+    let flat = flat
+        .cast::<numpy::PyArray1<i64>>()
+        .map_err(|_| PyValueError::new_err("internal error: the index did not give integers"))?
+        .readonly();
+    Ok((flat.as_slice()?.iter().map(|&i| i as usize).collect(), out_shape))
 }

@@ -111,18 +111,18 @@ fn degrees_to_radians(x: f64, degrees: bool) -> f64 {
     if degrees { x.to_radians() } else { x }
 }
 
-/// The batch (and its shape) of a `Rotation` or a list of them, for `concatenate`.
-fn rotation_list(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Rotation>> {
+/// The `Rotation` or the list of them given to `concatenate` (borrowed, not copied).
+fn rotation_list<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, Rotation>>> {
     if let Ok(r) = obj.cast::<Rotation>() {
-        return Ok(vec![r.get().clone()]);
+        return Ok(vec![r.clone()]);
     }
     let mut out = Vec::new();
     for item in obj.try_iter()? {
         let item = item?;
         let r = item
-            .cast::<Rotation>()
+            .cast_into::<Rotation>()
             .map_err(|_| PyTypeError::new_err("input must contain Rotation objects only"))?;
-        out.push(r.get().clone());
+        out.push(r);
     }
     Ok(out)
 }
@@ -811,8 +811,9 @@ impl Rotation {
     #[staticmethod]
     fn concatenate(rotations: &Bound<'_, PyAny>) -> PyResult<Rotation> {
         let list = rotation_list(rotations)?;
+        let list: Vec<&Rotation> = list.iter().map(|r| r.get()).collect();
         let tail: Option<Vec<usize>> = list.iter().find(|r| r.shape.len() > 1).map(|r| r.shape[1..].to_vec());
-        let mut q = Vec::new();
+        let mut q = batch::with_capacity(list.iter().map(|r| r.q.len()).sum());
         let mut first = 0;
         for r in &list {
             let this_tail = if r.shape.len() > 1 { r.shape[1..].to_vec() } else { Vec::new() };

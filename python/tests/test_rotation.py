@@ -384,3 +384,24 @@ def test_large_angles_take_the_c_library_and_agree_with_scipy():
     # One at a time as in a batch.
     one = np.array([R.from_euler("xyz", a).as_quat() for a in angles[:50]])
     np.testing.assert_array_equal(one, R.from_euler("xyz", angles[:50]).as_quat())
+
+
+def test_indexing_and_concatenation_as_scipy():
+    q = random_quats(20, 15)
+    r, s = R.from_quat(q), S.from_quat(q)
+    for index in (slice(None), slice(2, 9), slice(None, None, -1), slice(-3, None), slice(15, 2, -4),
+                  slice(30, 40), slice(5, 5), 0, -1, 19, -20, [3, 1, 3], np.array([True, False] * 10), np.int64(4)):
+        got, want = r[index], s[index]
+        assert got.single == want.single
+        np.testing.assert_allclose(got.as_quat(), want.as_quat(), rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(got.as_quat(), r.as_quat()[index])
+    for index in (20, -21):
+        with pytest.raises(IndexError, match="out of bounds"):
+            r[index]
+    with pytest.raises(IndexError):
+        r[1.5]
+    parts = [r[:3], r[3], r[4:]]
+    np.testing.assert_array_equal(R.concatenate(parts).as_quat(), r.as_quat())
+    np.testing.assert_array_equal(R.concatenate(r).as_quat(), r.as_quat())
+    with pytest.raises(TypeError):
+        R.concatenate([r, q])
