@@ -66,6 +66,15 @@ pub fn slerp(n: usize, pair: impl Fn(usize) -> ([f64; 4], [f64; 4], f64) + Sync)
     out.unwrap_or_default()
 }
 
+/// `f(i)` for `i` in `0..n`, stopping at the first error (returned with its index).
+pub fn try_each<O, E>(n: usize, f: impl Fn(usize) -> Result<O, E>) -> Result<Vec<O>, (usize, E)> {
+    let mut out = with_capacity(n);
+    for i in 0..n {
+        out.push(f(i).map_err(|e| (i, e))?);
+    }
+    Ok(out)
+}
+
 /// `f` of each element, stopping at the first error (returned with its index).
 pub fn try_map<A: Copy, O, E>(a: &[A], f: impl Fn(A) -> Result<O, E>) -> Result<Vec<O>, (usize, E)> {
     let mut out = with_capacity(a.len());

@@ -760,8 +760,7 @@ impl Rotation {
             return Err(PyTypeError::new_err("Single rotation is not subscriptable."));
         }
         let (picked, shape) = crate::arrays::numpy_index(py, &self.shape, index)?;
-        let q = picked.into_iter().map(|i| self.q[i]).collect();
-        Ok(Rotation { q, shape, f32: self.f32 })
+        Ok(Rotation { q: batch::map(&picked, |i| self.q[i]), shape, f32: self.f32 })
     }
 
     /// The number of rotations along the first axis; a single rotation has no length.

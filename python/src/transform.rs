@@ -163,16 +163,11 @@ impl Transform {
         let shape = broadcast_shapes(&ds, &r.shape, "translations and rotations")?;
         let (id, ir) = (Index::new(&ds, &shape), Index::new(&r.shape, &shape));
         let total: usize = shape.iter().product();
-        let t = (0..total)
-            .map(|k| {
-                let [x, y, z] = d[id.at(k)];
-                DTransform::try_from_rotation_translation(
-                    crate::qmath::dq(r.q[ir.at(k)]),
-                    DVec3::new(x, y, z),
-                )
-                .map_err(|e| errors::library(e, &format!("transform {k}")))
-            })
-            .collect::<PyResult<Vec<_>>>()?;
+        let t = batch::try_each(total, |k| {
+            let [x, y, z] = d[id.at(k)];
+            DTransform::try_from_rotation_translation(crate::qmath::dq(r.q[ir.at(k)]), DVec3::new(x, y, z))
+        })
+        .map_err(|(k, e)| errors::library(e, &format!("transform {k}")))?;
         Ok(Transform { t, shape })
     }
 
@@ -279,9 +274,9 @@ impl Transform {
     /// array([1., 2., 3.])
     #[pyo3(signature = (inverse = false))]
     fn as_matrix<'py>(&self, py: Python<'py>, inverse: bool) -> PyResult<Bound<'py, PyAny>> {
-        let flat: Vec<f64> =
-            self.t.iter().flat_map(|t| matrix_rows(t, inverse).into_iter().flatten()).collect();
-        to_numpy(py, flat, &self.out_shape(&[4, 4]))
+        let t = &self.t;
+        let rows = maybe_detach(py, t.len(), || batch::map(t, |t| matrix_rows(&t, inverse)));
+        to_numpy(py, rows.into_flattened().into_flattened(), &self.out_shape(&[4, 4]))
     }
 
     /// The translations (the last column), shape (3,) or (..., 3).
@@ -290,15 +285,11 @@ impl Transform {
     /// array([1., 2., 3.])
     #[getter]
     fn translation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let flat: Vec<f64> = self
-            .t
-            .iter()
-            .flat_map(|t| {
-                let r = t.matrix().to_rows();
-                [r[0][3], r[1][3], r[2][3]]
-            })
-            .collect();
-        to_numpy(py, flat, &self.out_shape(&[3]))
+        let d = batch::map(&self.t, |t| {
+            let r = t.matrix().to_rows();
+            [r[0][3], r[1][3], r[2][3]]
+        });
+        to_numpy(py, d.into_flattened(), &self.out_shape(&[3]))
     }
 
     /// The exact inverses (swapping the matrix and the inverse each transform holds).
@@ -307,7 +298,7 @@ impl Transform {
     /// >>> (t * t.inv()).as_matrix().round(12).tolist() == Transform.identity().as_matrix().tolist()
     /// True
     fn inv(&self) -> Transform {
-        self.with(self.t.iter().map(|t| t.inverse()).collect())
+        self.with(batch::map(&self.t, |t| t.inverse()))
     }
 
     /// ``a * b`` applies ``b`` first, then ``a`` (shapes broadcast).
@@ -323,8 +314,7 @@ impl Transform {
         let shape = broadcast_shapes(&self.shape, &other.shape, "transforms")?;
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
         let total: usize = shape.iter().product();
-        let t =
-            maybe_detach(py, total, || (0..total).map(|k| self.t[ia.at(k)] * other.t[ib.at(k)]).collect());
+        let t = maybe_detach(py, total, || batch::map2(&self.t, &ia, &other.t, &ib, total, |a, b| a * b));
         Ok(Transform { t, shape }.into_pyobject(py)?.into_any().unbind())
     }
 
@@ -337,7 +327,7 @@ impl Transform {
             return Err(PyTypeError::new_err("Single transform is not subscriptable."));
         }
         let (picked, shape) = numpy_index(py, &self.shape, index)?;
-        Ok(Transform { t: picked.into_iter().map(|i| self.t[i]).collect(), shape })
+        Ok(Transform { t: batch::map(&picked, |i| self.t[i]), shape })
     }
 
     /// The number of transforms along the first axis; a single one has no length.
