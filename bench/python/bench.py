@@ -49,7 +49,7 @@ def import_time(module):
     reports at the top level (each with everything it imported), minus those of an empty
     program."""
 
-    def total(code):
+    def once(code):
         out = subprocess.run([sys.executable, "-X", "importtime", "-c", code], check=True, capture_output=True, text=True).stderr
         us = 0
         for line in out.splitlines():
@@ -58,7 +58,11 @@ def import_time(module):
                 us += int(parts[1])
         return us / 1e3
 
-    return total(f"import {module}") - total("pass")
+    # The least of five runs of each: a shared machine only ever adds time.
+    def total(code):
+        return min(once(code) for _ in range(5))
+
+    return max(total(f"import {module}") - total("pass"), 0.0)
 
 
 def main():
