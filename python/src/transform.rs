@@ -1,5 +1,8 @@
 //! `frames3d.Transform`: a batch of affine transforms, each carrying its exact inverse (the
-//! library's `DTransform`), so that `inv()` is free and exact.
+//! library's `DTransform`), so that `inv()` is exact, and free: the inverse shares the batch
+//! and reads each transform the other way round.
+
+use std::sync::Arc;
 
 use frames3d::{DMat4, DPoint3, DTransform, DVec3};
 use pyo3::exceptions::PyTypeError;
@@ -26,19 +29,30 @@ use crate::rotation::{Rotation, maybe_detach};
 #[pyclass(module = "frames3d", frozen)]
 #[derive(Clone)]
 pub struct Transform {
-    t: Vec<DTransform>,
+    t: Arc<Vec<DTransform>>,
+    /// Each element is the inverse of the one stored.
+    inverted: bool,
     shape: Vec<usize>,
 }
 
 impl Transform {
     /// The transform, if this is a single one.
     pub fn one(&self) -> Option<DTransform> {
-        if self.shape.is_empty() { Some(self.t[0]) } else { None }
+        if self.shape.is_empty() { Some(self.at(0)) } else { None }
     }
 
     /// A single transform.
     pub fn one_of(t: DTransform) -> Transform {
-        Transform { t: vec![t], shape: Vec::new() }
+        Transform::new(vec![t], Vec::new())
+    }
+
+    fn new(t: Vec<DTransform>, shape: Vec<usize>) -> Transform {
+        Transform { t: Arc::new(t), inverted: false, shape }
+    }
+
+    /// Element `i`.
+    fn at(&self, i: usize) -> DTransform {
+        oriented(self.t[i], self.inverted)
     }
 
     /// The transforms of 4×4 matrices (rows as printed), shape (4, 4) or (..., 4, 4), and
@@ -57,10 +71,6 @@ impl Transform {
             batch::try_map(matrices, |rows| DTransform::try_from_matrix(DMat4::from_rows(rows)))
         });
         Ok(t.map(|t| (t, shape)))
-    }
-
-    fn with(&self, t: Vec<DTransform>) -> Transform {
-        Transform { t, shape: self.shape.clone() }
     }
 
     fn out_shape(&self, tail: &[usize]) -> Vec<usize> {
@@ -86,8 +96,9 @@ impl Transform {
         let src = f.f64s();
         let (src, _) = src.as_chunks::<3>();
         let (it, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
+        let inverse = inverse != self.inverted;
         let apply = move |t: DTransform, [x, y, z]: [f64; 3]| {
-            let t = if inverse { t.inverse() } else { t };
+            let t = oriented(t, inverse);
             if vectors {
                 t.transform_vector(DVec3::new(x, y, z)).to_array()
             } else {
@@ -104,6 +115,12 @@ impl Transform {
         }
         .unbind())
     }
+}
+
+/// `t`, or its inverse.
+#[inline(always)]
+fn oriented(t: DTransform, inverse: bool) -> DTransform {
+    if inverse { t.inverse() } else { t }
 }
 
 fn matrix_rows(t: &DTransform, inverse: bool) -> [[f64; 4]; 4] {
@@ -136,7 +153,7 @@ impl Transform {
     fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
         let (t, shape) = Transform::read_matrices(py, matrix, "matrix")?
             .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
-        Ok(Transform { t, shape })
+        Ok(Transform::new(t, shape))
     }
 
     /// The rigid transforms ``p ↦ R p + t``: rotate first, then translate, as scipy's
@@ -168,7 +185,7 @@ impl Transform {
             DTransform::try_from_rotation_translation(crate::qmath::dq(r.q[ir.at(k)]), DVec3::new(x, y, z))
         })
         .map_err(|(k, e)| errors::library(e, &format!("transform {k}")))?;
-        Ok(Transform { t, shape })
+        Ok(Transform::new(t, shape))
     }
 
     /// The rotation by ``angle`` about the line through ``point`` along ``axis``: the
@@ -217,8 +234,8 @@ impl Transform {
     /// (array([1., 2., 3.]), array([30.,  0.,  0.]))
     fn as_components<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let mut q = Vec::with_capacity(self.t.len());
-        for (i, t) in self.t.iter().enumerate() {
-            let r = t.matrix().to_rows();
+        for i in 0..self.t.len() {
+            let r = self.at(i).matrix().to_rows();
             let m = [0, 1, 2].map(|row| [r[row][0], r[row][1], r[row][2]]);
             if !crate::qmath::is_orthogonal(&m) || frames3d::DMat3::from_rows(m).determinant() <= 0.0 {
                 return Err(errors::NotRotationError::new_err(format!(
@@ -239,7 +256,7 @@ impl Transform {
     #[pyo3(signature = (num = None, *, shape = None))]
     fn identity(num: Option<usize>, shape: Option<Vec<usize>>) -> Transform {
         let shape = shape.or(num.map(|n| vec![n])).unwrap_or_default();
-        Transform { t: vec![DTransform::IDENTITY; shape.iter().product()], shape }
+        Transform::new(vec![DTransform::IDENTITY; shape.iter().product()], shape)
     }
 
     /// Transforms points (shape (3,) or (..., 3)); ``inverse=True`` applies the exact
@@ -274,7 +291,7 @@ impl Transform {
     /// array([1., 2., 3.])
     #[pyo3(signature = (inverse = false))]
     fn as_matrix<'py>(&self, py: Python<'py>, inverse: bool) -> PyResult<Bound<'py, PyAny>> {
-        let t = &self.t;
+        let (t, inverse) = (&self.t, inverse != self.inverted);
         let rows = maybe_detach(py, t.len(), || batch::map(t, |t| matrix_rows(&t, inverse)));
         to_numpy(py, rows.into_flattened().into_flattened(), &self.out_shape(&[4, 4]))
     }
@@ -286,19 +303,20 @@ impl Transform {
     #[getter]
     fn translation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let d = batch::map(&self.t, |t| {
-            let r = t.matrix().to_rows();
+            let r = matrix_rows(&t, self.inverted);
             [r[0][3], r[1][3], r[2][3]]
         });
         to_numpy(py, d.into_flattened(), &self.out_shape(&[3]))
     }
 
-    /// The exact inverses (swapping the matrix and the inverse each transform holds).
+    /// The exact inverses: the same batch, each transform's matrix and inverse swapped (no
+    /// copy, whatever the size).
     ///
     /// >>> t = Transform.from_components([1, 2, 3])
     /// >>> (t * t.inv()).as_matrix().round(12).tolist() == Transform.identity().as_matrix().tolist()
     /// True
     fn inv(&self) -> Transform {
-        self.with(batch::map(&self.t, |t| t.inverse()))
+        Transform { t: Arc::clone(&self.t), inverted: !self.inverted, shape: self.shape.clone() }
     }
 
     /// ``a * b`` applies ``b`` first, then ``a`` (shapes broadcast).
@@ -314,8 +332,11 @@ impl Transform {
         let shape = broadcast_shapes(&self.shape, &other.shape, "transforms")?;
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
         let total: usize = shape.iter().product();
-        let t = maybe_detach(py, total, || batch::map2(&self.t, &ia, &other.t, &ib, total, |a, b| a * b));
-        Ok(Transform { t, shape }.into_pyobject(py)?.into_any().unbind())
+        let (sa, sb) = (self.inverted, other.inverted);
+        let t = maybe_detach(py, total, || {
+            batch::map2(&self.t, &ia, &other.t, &ib, total, |a, b| oriented(a, sa) * oriented(b, sb))
+        });
+        Ok(Transform::new(t, shape).into_pyobject(py)?.into_any().unbind())
     }
 
     /// The transforms selected by a numpy index.
@@ -327,7 +348,8 @@ impl Transform {
             return Err(PyTypeError::new_err("Single transform is not subscriptable."));
         }
         let (picked, shape) = numpy_index(py, &self.shape, index)?;
-        Ok(Transform { t: batch::map(&picked, |i| self.t[i]), shape })
+        let t = batch::map(&picked, |i| self.t[i]);
+        Ok(Transform { t: Arc::new(t), inverted: self.inverted, shape })
     }
 
     /// The number of transforms along the first axis; a single one has no length.
@@ -358,7 +380,7 @@ impl Transform {
 
     fn __repr__(&self) -> String {
         if self.shape.is_empty() {
-            format!("Transform.from_matrix({:?})", self.t[0].matrix().to_rows())
+            format!("Transform.from_matrix({:?})", self.at(0).matrix().to_rows())
         } else {
             format!("<Transform of shape {}>", shape_text(&self.shape))
         }

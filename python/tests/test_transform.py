@@ -1,5 +1,7 @@
 """frames3d.Transform against scipy's RigidTransform and numpy's matrix products."""
 
+import pickle
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import RigidTransform, Rotation as S
@@ -103,3 +105,26 @@ def test_rigid_components_as_scipy():
     np.testing.assert_allclose(Transform.from_rotation(Rotation.from_quat(q)).as_matrix(), RigidTransform.from_rotation(S.from_quat(q)).as_matrix(), atol=1e-15)
     with pytest.raises(frames3d.NotRotationError):
         Transform.from_matrix(np.diag([2.0, 1.0, 1.0, 1.0])).as_components()
+
+
+def test_an_inverse_shares_the_batch_and_reads_it_the_other_way():
+    g = np.random.default_rng(21)
+    q, d = g.standard_normal((30, 4)), g.standard_normal((30, 3))
+    t = Transform.from_components(d, Rotation.from_quat(q))
+    inv = t.inv()
+    want = Transform.from_matrix(t.as_matrix(inverse=True))
+    np.testing.assert_array_equal(inv.as_matrix(), t.as_matrix(inverse=True))
+    np.testing.assert_array_equal(inv.as_matrix(inverse=True), t.as_matrix())
+    np.testing.assert_array_equal(inv.inv().as_matrix(), t.as_matrix())
+    np.testing.assert_array_equal(inv[3:7].as_matrix(), t.as_matrix(inverse=True)[3:7])
+    np.testing.assert_array_equal(inv[5].as_matrix(), t.as_matrix(inverse=True)[5])
+    np.testing.assert_array_equal(inv.translation, t.as_matrix(inverse=True)[:, :3, 3])
+    p = g.standard_normal((30, 3))
+    np.testing.assert_array_equal(inv.apply(p), t.apply(p, inverse=True))
+    np.testing.assert_array_equal(inv.apply_vectors(p, inverse=True), t.apply_vectors(p))
+    np.testing.assert_array_equal((inv * t).as_matrix(), (want * t).as_matrix())
+    np.testing.assert_array_equal((t * inv).as_matrix(), (t * want).as_matrix())
+    shift, rot = inv.as_components()
+    np.testing.assert_allclose(shift, want.translation, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(inv)).as_matrix(), inv.as_matrix())
+    assert repr(inv[0]) == f"Transform.from_matrix({inv[0].as_matrix().tolist()})"
