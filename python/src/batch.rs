@@ -90,26 +90,75 @@ pub trait Lanes<const I: usize, const O: usize> {
     fn lanes<F: Real>(&self, x: [F; I]) -> ([F; O], F::Mask);
 }
 
+/// The inputs of a [`Lanes`] formula: element `i` as one array, or elements `i .. i + 4` as
+/// four lanes.
+pub trait Inputs<const I: usize>: Sync {
+    fn len(&self) -> usize;
+    fn one(&self, i: usize) -> [f64; I];
+    /// Elements `i .. i + 4` (all within `len`), lane `l` holding element `i + l`.
+    #[cfg(target_arch = "x86_64")]
+    fn four(&self, i: usize) -> [crate::lanes::F4; I];
+}
+
+impl<const I: usize> Inputs<I> for [[f64; I]] {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        <[[f64; I]]>::len(self)
+    }
+    #[inline(always)]
+    fn one(&self, i: usize) -> [f64; I] {
+        self[i]
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn four(&self, i: usize) -> [crate::lanes::F4; I] {
+        let (x, _) = self[i..i + 4].as_chunks::<4>();
+        crate::lanes::F4::gather(&x[0])
+    }
+}
+
+/// Two batches of quaternions side by side, element `i` the eight numbers of both.
+pub struct Pair<'a>(pub &'a [[f64; 4]], pub &'a [[f64; 4]]);
+
+impl Inputs<8> for Pair<'_> {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.0.len().min(self.1.len())
+    }
+    #[inline(always)]
+    fn one(&self, i: usize) -> [f64; 8] {
+        let (a, b) = (self.0[i], self.1[i]);
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn four(&self, i: usize) -> [crate::lanes::F4; 8] {
+        let (a, b) = (self.0.four(i), self.1.four(i));
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+    }
+}
+
 /// `k` of each input, four at a time where the CPU has AVX (the same bits as one at a time),
 /// on several threads when the batch is long ([`crate::threads`]). `special(i, x, y)` is
 /// called for each special lane with its index, input and output (which it may replace); an
 /// error from it stops the loop (the first by index is returned).
-pub fn lanes<K: Lanes<I, O> + Sync, E: Send, const I: usize, const O: usize>(
-    a: &[[f64; I]],
+pub fn lanes<A: Inputs<I> + ?Sized, K: Lanes<I, O> + Sync, E: Send, const I: usize, const O: usize>(
+    a: &A,
     k: &K,
     special: impl Fn(usize, [f64; I], &mut [f64; O]) -> Result<(), E> + Sync,
 ) -> Result<Vec<[f64; O]>, E> {
     collect_parallel(a.len(), crate::threads::for_batch(a.len()), |start, out| {
-        let a = &a[start..start + out.room()];
+        let end = start + out.room();
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU has AVX.
-            unsafe { lanes_avx(start, a, k, &special, out)? };
+            unsafe { lanes_avx(a, start..end, k, &special, out)? };
         }
-        for (i, &x) in a.iter().enumerate().skip(out.len()) {
+        for i in start + out.len()..end {
+            let x = a.one(i);
             let (mut y, s) = k.lanes::<f64>(x);
             if s {
-                special(start + i, x, &mut y)?;
+                special(i, x, &mut y)?;
             }
             out.push(y);
         }
@@ -117,34 +166,35 @@ pub fn lanes<K: Lanes<I, O> + Sync, E: Send, const I: usize, const O: usize>(
     })
 }
 
-/// [`lanes`] on the whole groups of four of `a` (the elements from `start` on).
+/// [`lanes`] on the whole groups of four of the elements `range` of `a`.
 ///
 /// # Safety
 /// The CPU must have AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-unsafe fn lanes_avx<K: Lanes<I, O>, E, const I: usize, const O: usize>(
-    start: usize,
-    a: &[[f64; I]],
+unsafe fn lanes_avx<A: Inputs<I> + ?Sized, K: Lanes<I, O>, E, const I: usize, const O: usize>(
+    a: &A,
+    range: std::ops::Range<usize>,
     k: &K,
     special: &impl Fn(usize, [f64; I], &mut [f64; O]) -> Result<(), E>,
     out: &mut Sink<'_, [f64; O]>,
 ) -> Result<(), E> {
     use crate::lanes::F4;
-    let (groups, _) = a.as_chunks::<4>();
-    for (g, x) in groups.iter().enumerate() {
-        let (y, s) = k.lanes(F4::gather(x));
+    let mut i = range.start;
+    while i + 4 <= range.end {
+        let (y, s) = k.lanes(a.four(i));
         let mut y = F4::scatter(y);
         if s.any() {
             for l in 0..4 {
                 if s.lane(l) {
-                    special(start + 4 * g + l, x[l], &mut y[l])?;
+                    special(i + l, a.one(i + l), &mut y[l])?;
                 }
             }
         }
         for y in y {
             out.push(y);
         }
+        i += 4;
     }
     Ok(())
 }

@@ -111,6 +111,18 @@ impl batch::Lanes<4, 1> for Magnitude {
     }
 }
 
+/// The Hamilton product of two quaternions (the library's, operation for operation); never
+/// special.
+pub struct Compose;
+
+impl batch::Lanes<8, 4> for Compose {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, x: [F; 8]) -> ([F; 4], F::Mask) {
+        let zero = F::splat(0.0);
+        (qmath::product([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]), zero.gt(zero))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     //! Four lanes at a time must give one lane's bits, and the batch with its slow lanes must
@@ -160,8 +172,8 @@ mod tests {
 
     /// The same bits, or both NaN (whose sign and payload IEEE leaves open).
     /// `batch::lanes` of `a` (threaded when long), and the special lanes' indices in order.
-    fn specials<K: Lanes<I, O> + Sync, const I: usize, const O: usize>(
-        a: &[[f64; I]],
+    fn specials<A: batch::Inputs<I> + ?Sized, K: Lanes<I, O> + Sync, const I: usize, const O: usize>(
+        a: &A,
         k: &K,
     ) -> (Vec<[f64; O]>, Vec<usize>) {
         let specials = std::sync::Mutex::new(Vec::new());
@@ -210,7 +222,7 @@ mod tests {
         let a = matrices(100_003);
         for assume_valid in [false, true] {
             let k = FromMatrix { assume_valid };
-            let (out, specials) = specials(&a, &k);
+            let (out, specials) = specials(a.as_slice(), &k);
             let mut want = Vec::new();
             for (i, &m) in a.iter().enumerate() {
                 let (q, s) = k.lanes::<f64>(m);
@@ -230,7 +242,7 @@ mod tests {
     #[test]
     fn the_batch_gives_from_rows_element_by_element() {
         let a = matrices(20_001);
-        let out = batch::lanes(&a, &FromMatrix { assume_valid: false }, |_, m, q| {
+        let out = batch::lanes(a.as_slice(), &FromMatrix { assume_valid: false }, |_, m, q| {
             *q = qmath::from_rows(rows(m)).unwrap_or([-7.0; 4]);
             Ok::<(), ()>(())
         })
@@ -277,7 +289,7 @@ mod tests {
             for seq in [seq.to_string(), seq.to_uppercase()] {
                 for degrees in [false, true] {
                     let k = Euler { s: Sequence::parse(&seq, true).unwrap(), degrees };
-                    let (out, specials) = specials(&q, &k);
+                    let (out, specials) = specials(q.as_slice(), &k);
                     let mut want = Vec::new();
                     for (i, &qi) in q.iter().enumerate() {
                         let (mut a, locked) = k.s.angles(qi);
@@ -366,6 +378,28 @@ mod tests {
         lanes_match(&q, &Magnitude, "magnitude");
     }
 
+    #[test]
+    fn four_lanes_compose_as_the_library_does() {
+        four_lanes_run();
+        let mut x = Numbers(0x1234_5678_9abc_def0);
+        let mut normals = qmath::Normals::new(9);
+        let (a, b): (Vec<[f64; 4]>, Vec<[f64; 4]>) = (0..100_003)
+            .map(|i| {
+                if i % 5 == 0 {
+                    ([x.any(), x.any(), x.any(), x.any()], normals.rotation())
+                } else {
+                    (normals.rotation(), normals.rotation())
+                }
+            })
+            .unzip();
+        let pairs = batch::Pair(&a, &b);
+        let (out, specials) = specials(&pairs, &Compose);
+        assert!(specials.is_empty());
+        for i in 0..a.len() {
+            assert!(same(&out[i], &qmath::compose(a[i], b[i])), "{:?} {:?}", a[i], b[i]);
+        }
+    }
+
     /// A lane-wise `atan2` for the test below.
     struct Atan2;
     impl batch::Lanes<2, 1> for Atan2 {
@@ -382,7 +416,7 @@ mod tests {
         let zeros = [0.0, -0.0, 1.0, -1.0, 1e-300, -1e300];
         let mut a: Vec<[f64; 2]> = zeros.iter().flat_map(|&y| zeros.map(|x| [y, x])).collect();
         a.extend((0..200_000).map(|_| [x.any(), x.any()]));
-        let (out, specials) = specials(&a, &Atan2);
+        let (out, specials) = specials(a.as_slice(), &Atan2);
         for (i, &[y, x]) in a.iter().enumerate() {
             assert_eq!(out[i][0].to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
         }

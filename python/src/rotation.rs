@@ -410,7 +410,7 @@ impl Rotation {
         let q = &self.q;
         let out = maybe_detach(py, q.len(), || {
             let nothing = |_, _, _: &mut [f64; 3]| Ok::<(), std::convert::Infallible>(());
-            batch::lanes(q, &kernels::ToRotvec { degrees }, nothing).unwrap_or_default()
+            batch::lanes(q.as_slice(), &kernels::ToRotvec { degrees }, nothing).unwrap_or_default()
         });
         to_numpy_as(py, out.into_flattened(), &self.out_shape(&[3]), self.f32)
     }
@@ -435,7 +435,7 @@ impl Rotation {
         let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
             let locked = std::sync::atomic::AtomicBool::new(false);
             let euler = kernels::Euler { s, degrees };
-            let out = batch::lanes(q, &euler, |_, _, _| {
+            let out = batch::lanes(q.as_slice(), &euler, |_, _, _| {
                 locked.store(true, std::sync::atomic::Ordering::Relaxed);
                 Ok::<(), std::convert::Infallible>(())
             });
@@ -579,6 +579,12 @@ impl Rotation {
         // Two single rotations skip the broadcasting (20 ns of a 95 ns call, measured).
         let (q, shape) = if self.shape.is_empty() && other.shape.is_empty() {
             (vec![qmath::compose(self.q[0], other.q[0])], Vec::new())
+        } else if self.shape == other.shape {
+            // Pairs side by side: the product four at a time (the library's, the same bits).
+            let nothing = |_, _, _: &mut Q| Ok::<(), std::convert::Infallible>(());
+            let pairs = batch::Pair(&self.q, &other.q);
+            let q = maybe_detach(py, self.q.len(), || batch::lanes(&pairs, &kernels::Compose, nothing));
+            (q.unwrap_or_default(), self.shape.clone())
         } else {
             let total = self.q.len().max(other.q.len());
             maybe_detach(py, total, || self.pairwise(other, "rotations", qmath::compose))?
@@ -629,7 +635,7 @@ impl Rotation {
             return Ok(pyo3::types::PyFloat::new(py, qmath::magnitude(self.q[0])).into_any());
         }
         let nothing = |_, _, _: &mut [f64; 1]| Ok::<(), std::convert::Infallible>(());
-        let angles = batch::lanes(&self.q, &kernels::Magnitude, nothing).unwrap_or_default();
+        let angles = batch::lanes(self.q.as_slice(), &kernels::Magnitude, nothing).unwrap_or_default();
         to_numpy_as(py, angles.into_flattened(), &self.shape, self.f32)
     }
 
