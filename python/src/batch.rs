@@ -87,6 +87,10 @@ pub fn try_map<A: Copy, O, E>(a: &[A], f: impl Fn(A) -> Result<O, E>) -> Result<
 /// A formula written once for one lane and for four ([`Real`]): its outputs for one input
 /// and, per lane, whether that lane is special (what that means is the caller's).
 pub trait Lanes<const I: usize, const O: usize> {
+    /// Whether the arithmetic, not moving the numbers, sets the pace: only then does a long
+    /// batch pay for more threads (a product of two quaternions does not: measured no faster
+    /// on two).
+    const COMPUTE_BOUND: bool = true;
     fn lanes<F: Real>(&self, x: [F; I]) -> ([F; O], F::Mask);
 }
 
@@ -147,7 +151,8 @@ pub fn lanes<A: Inputs<I> + ?Sized, K: Lanes<I, O> + Sync, E: Send, const I: usi
     k: &K,
     special: impl Fn(usize, [f64; I], &mut [f64; O]) -> Result<(), E> + Sync,
 ) -> Result<Vec<[f64; O]>, E> {
-    collect_parallel(a.len(), crate::threads::for_batch(a.len()), |start, out| {
+    let threads = if K::COMPUTE_BOUND { crate::threads::for_batch(a.len()) } else { 1 };
+    collect_parallel(a.len(), threads, |start, out| {
         let end = start + out.room();
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {

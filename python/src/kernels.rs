@@ -116,6 +116,7 @@ impl batch::Lanes<4, 1> for Magnitude {
 pub struct Compose;
 
 impl batch::Lanes<8, 4> for Compose {
+    const COMPUTE_BOUND: bool = false;
     #[inline(always)]
     fn lanes<F: Real>(&self, x: [F; 8]) -> ([F; 4], F::Mask) {
         let zero = F::splat(0.0);
