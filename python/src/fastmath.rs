@@ -155,15 +155,19 @@ mod tests {
         ia.abs_diff(ib)
     }
 
-    #[test]
-    fn within_two_ulps_of_the_library_at_every_magnitude() {
-        let mut state = 0x1234_5678_9abc_def0u64;
-        let mut next = || {
+    /// Xorshift: 64 random bits a call.
+    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
             state
-        };
+        }
+    }
+
+    #[test]
+    fn within_two_ulps_of_the_library_at_every_magnitude() {
+        let mut next = xorshift(0x1234_5678_9abc_def0);
         let mut worst = 0;
         for _ in 0..1_000_000 {
             let (a, b) = (next(), next());
@@ -178,13 +182,7 @@ mod tests {
 
     #[test]
     fn sin_cos_within_two_ulps_of_the_library_up_to_its_bound() {
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = xorshift(0x9e37_79b9_7f4a_7c15);
         let mut worst = 0;
         let mut check = |x: f64| {
             let (s, c, beyond) = sin_cos(x);
