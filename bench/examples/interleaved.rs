@@ -333,6 +333,9 @@ fn main() {
             },
         );
     }
+    if on("mathbench") {
+        mathbench_rows(&quats, &affine, &general);
+    }
     if on("model") {
         // One model matrix from translation, axis-angle rotation and scale (the criterion
         // batch row composes 100,000), and the matrix alone from a ready quaternion.
@@ -916,4 +919,89 @@ fn main() {
         );
         versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));
     }
+}
+
+/// mathbench-rs's way of measuring, in this harness: each crate's own values held in memory
+/// (not built from arrays in the timed call), results stored; ×100 rows apply one value to a
+/// hundred operands per call, the "return self" rows time moving a value in and out of
+/// memory. One block of a hundred per input; times per hundred (or per move).
+fn mathbench_rows(
+    quats: &[(frames3d::Quat, frames3d::Quat, f32)],
+    affine: &[[f32; 16]],
+    general: &[[f32; 16]],
+) {
+    const K: usize = 100;
+    let v3 = |i: usize| {
+        let m = &general[i % INPUTS];
+        [m[1] * 3.0, m[6] * 3.0, m[13]]
+    };
+    struct Block {
+        fr: (frames3d::Mat3, frames3d::Mat4, frames3d::Quat, frames3d::Affine3A, frames3d::Transform),
+        gl: (glam::Mat3, glam::Mat4, glam::Quat, glam::Affine3A),
+        fv3: [frames3d::Vec3; K],
+        gv3: [glam::Vec3; K],
+        fp3: [frames3d::Point3; K],
+        fv4: [frames3d::Vec4; K],
+        gv4: [glam::Vec4; K],
+    }
+    let blocks: Vec<Block> = (0..INPUTS)
+        .map(|i| {
+            let (g, a) = (&general[i], &affine[i]);
+            let m3 = [g[0], g[1], g[2], g[4], g[5], g[6], g[8], g[9], g[10]];
+            let q = quats[i].0;
+            let fa = frames3d::Affine3A::try_from_matrix(frames3d::Mat4::from_cols_array(a)).unwrap();
+            let ft = frames3d::Transform::try_from_matrix(frames3d::Mat4::from_cols_array(a)).unwrap();
+            let vs: [[f32; 3]; K] = std::array::from_fn(|j| v3(i * K + j));
+            Block {
+                fr: (frames3d::Mat3::from_cols_array(&m3), frames3d::Mat4::from_cols_array(g), q, fa, ft),
+                gl: (
+                    glam::Mat3::from_cols_array(&m3),
+                    glam::Mat4::from_cols_array(g),
+                    glam::Quat::from_xyzw(q.x, q.y, q.z, q.w),
+                    glam::Affine3A::from_mat4(glam::Mat4::from_cols_array(a)),
+                ),
+                fv3: vs.map(frames3d::Vec3::from_array),
+                gv3: vs.map(glam::Vec3::from_array),
+                fp3: vs.map(frames3d::Point3::from_array),
+                fv4: vs.map(|[x, y, z]| frames3d::Vec4::new(x, y, z, 1.0)),
+                gv4: vs.map(|[x, y, z]| glam::Vec4::new(x, y, z, 1.0)),
+            }
+        })
+        .collect();
+    macro_rules! x100 {
+        ($name:literal, $fr:expr, $gl:expr) => {
+            ab(
+                $name,
+                &blocks,
+                |b| sink(std::array::from_fn::<_, K, _>(|j| $fr(b, j))),
+                |b| sink(std::array::from_fn::<_, K, _>(|j| $gl(b, j))),
+            )
+        };
+    }
+    x100!("mat3 x vec3 ×100", |b: &Block, j| b.fr.0 * b.fv3[j], |b: &Block, j| b.gl.0 * b.gv3[j]);
+    x100!("mat4 x vec4 ×100", |b: &Block, j| b.fr.1 * b.fv4[j], |b: &Block, j| b.gl.1 * b.gv4[j]);
+    x100!("quat x vec3 ×100", |b: &Block, j| b.fr.2 * b.fv3[j], |b: &Block, j| b.gl.2 * b.gv3[j]);
+    x100!("affine point ×100", |b: &Block, j| b.fr.3 * b.fp3[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_point3(b.gv3[j]));
+    x100!("affine vector ×100", |b: &Block, j| b.fr.3 * b.fv3[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_vector3(b.gv3[j]));
+    x100!("Transform point ×100", |b: &Block, j| b.fr.4 * b.fp3[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_point3(b.gv3[j]));
+    x100!("Transform vector ×100", |b: &Block, j| b.fr.4 * b.fv3[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_vector3(b.gv3[j]));
+    // Return self: the value read from memory and handed back through black_box.
+    ab("vec3 return self", &blocks, |b| sink(black_box(b.fv3[0])), |b| sink(black_box(b.gv3[0])));
+    ab("mat3 return self", &blocks, |b| sink(black_box(b.fr.0)), |b| sink(black_box(b.gl.0)));
+    ab("mat4 return self", &blocks, |b| sink(black_box(b.fr.1)), |b| sink(black_box(b.gl.1)));
+    ab("quat return self", &blocks, |b| sink(black_box(b.fr.2)), |b| sink(black_box(b.gl.2)));
+    ab("affine return self", &blocks, |b| sink(black_box(b.fr.3)), |b| sink(black_box(b.gl.3)));
+    ab("Transform return self", &blocks, |b| sink(black_box(b.fr.4)), |b| sink(black_box(b.gl.3)));
 }
