@@ -57,16 +57,7 @@ pub fn normalize(q: Q) -> Option<Q> {
 /// scipy's canonical sign: `w > 0`, or the first non-zero of `w, x, y, z` positive.
 #[inline]
 pub fn canonical(q: Q) -> Q {
-    let flip = if q[3] != 0.0 {
-        q[3] < 0.0
-    } else if q[0] != 0.0 {
-        q[0] < 0.0
-    } else if q[1] != 0.0 {
-        q[1] < 0.0
-    } else {
-        q[2] < 0.0
-    };
-    if flip { [-q[0], -q[1], -q[2], -q[3]] } else { q }
+    canonical_lanes(q)
 }
 
 /// The rotation angle in [0, π], in one lane or several.
@@ -96,7 +87,7 @@ fn zero<F: Real>(x: F) -> F::Mask {
 
 /// [`canonical`] in one lane or several: ±1 by selects for the first non-zero of w, x, y, z.
 #[inline(always)]
-fn canonical_lanes<F: Real>(q: [F; 4]) -> [F; 4] {
+pub fn canonical_lanes<F: Real>(q: [F; 4]) -> [F; 4] {
     let yz = F::select(zero(q[1]), sign_of_negative(q[2]), sign_of_negative(q[1]));
     let xyz = F::select(zero(q[0]), yz, sign_of_negative(q[0]));
     let sign = F::select(zero(q[3]), xyz, sign_of_negative(q[3]));
