@@ -44,6 +44,24 @@ pub fn map2<A: Copy, B: Copy, O: Copy>(
     out
 }
 
+/// Slerp of the pairs `(a[i], b[i], t[i])` (slices of one length): the library's batch slerp
+/// on blocks of the slices themselves, on several threads when the batch is long.
+pub fn slerp_slices(a: &[[f64; 4]], b: &[[f64; 4]], t: &[f64]) -> Vec<[f64; 4]> {
+    const BLOCK: usize = 256;
+    let n = a.len().min(b.len()).min(t.len());
+    let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
+        let mut r = [[0.0; 4]; BLOCK];
+        let end = start + out.room();
+        for from in (start..end).step_by(BLOCK) {
+            let to = end.min(from + BLOCK);
+            let done = frames3d::DQuat::slerp_arrays(&a[from..to], &b[from..to], &t[from..to], &mut r);
+            r[..done].iter().for_each(|&q| out.push(q));
+        }
+        Ok::<(), std::convert::Infallible>(())
+    });
+    out.unwrap_or_default()
+}
+
 /// Slerp of `n` pairs, `pair(i)` the quaternions and fraction of pair `i`: gathered a block
 /// at a time and slerped by the library's batch slerp (four pairs at a time, the same bits
 /// as `DQuat::slerp`), on several threads when the batch is long.

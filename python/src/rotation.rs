@@ -749,6 +749,9 @@ impl Rotation {
         let (qa, qb) = (&self.q, &other.q);
         let q = maybe_detach(py, total, || {
             // Pairs side by side for the library's batch slerp (the same bits as one by one).
+            if let (Index::Same, Index::Same, Index::Same) = (&ia, &ib, &it) {
+                return batch::slerp_slices(qa, qb, &ts);
+            }
             batch::slerp(total, |k| (qa[ia.at(k)], qb[ib.at(k)], ts[it.at(k)]))
         });
         Ok(Rotation { q, shape, f32: self.f32 && other.f32 })
