@@ -45,24 +45,22 @@ def per_call(f, calls=200_000, repeat=5):
 
 
 def import_time(module):
-    """What `import module` adds to Python's start, in ms: the imports `python -X importtime`
-    reports at the top level (each with everything it imported), minus those of an empty
-    program."""
+    """What `import module` adds to Python's start, in ms: the cumulative times `python -X
+    importtime` reports for the top-level imports that an empty program does not make (the
+    least of five runs: a shared machine only ever adds time)."""
 
-    def once(code):
+    def top_level(code):
         out = subprocess.run([sys.executable, "-X", "importtime", "-c", code], check=True, capture_output=True, text=True).stderr
-        us = 0
+        times = {}
         for line in out.splitlines():
             parts = line.removeprefix("import time:").split("|")
             if len(parts) == 3 and parts[1].strip().isdigit() and not parts[2].startswith("  "):
-                us += int(parts[1])
-        return us / 1e3
+                times[parts[2].strip()] = int(parts[1])
+        return times
 
-    # The least of five runs of each: a shared machine only ever adds time.
-    def total(code):
-        return min(once(code) for _ in range(5))
-
-    return max(total(f"import {module}") - total("pass"), 0.0)
+    baseline = set(top_level("pass"))
+    runs = [top_level(f"import {module}") for _ in range(5)]
+    return min(sum(us for name, us in run.items() if name not in baseline) for run in runs) / 1e3
 
 
 def main():
