@@ -45,38 +45,39 @@ pub fn map2<A: Copy, B: Copy, O: Copy>(
 }
 
 /// Slerp of the pairs `(a[i], b[i], t[i])` (slices of one length): the library's batch slerp
-/// on blocks of the slices themselves, on several threads when the batch is long.
+/// on blocks of the slices themselves.
 pub fn slerp_slices(a: &[[f64; 4]], b: &[[f64; 4]], t: &[f64]) -> Vec<[f64; 4]> {
-    const BLOCK: usize = 256;
     let n = a.len().min(b.len()).min(t.len());
-    let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
-        let mut r = [[0.0; 4]; BLOCK];
-        let end = start + out.room();
-        for from in (start..end).step_by(BLOCK) {
-            let to = end.min(from + BLOCK);
-            let done = frames3d::DQuat::slerp_arrays(&a[from..to], &b[from..to], &t[from..to], &mut r);
-            r[..done].iter().for_each(|&q| out.push(q));
-        }
-        Ok::<(), std::convert::Infallible>(())
-    });
-    out.unwrap_or_default()
+    slerp_blocks(n, |from, to, r| frames3d::DQuat::slerp_arrays(&a[from..to], &b[from..to], &t[from..to], r))
 }
 
 /// Slerp of `n` pairs, `pair(i)` the quaternions and fraction of pair `i`: gathered a block
-/// at a time and slerped by the library's batch slerp (four pairs at a time, the same bits
-/// as `DQuat::slerp`), on several threads when the batch is long.
+/// at a time for the library's batch slerp.
 pub fn slerp(n: usize, pair: impl Fn(usize) -> ([f64; 4], [f64; 4], f64) + Sync) -> Vec<[f64; 4]> {
-    const BLOCK: usize = 256;
+    slerp_blocks(n, |from, to, r| {
+        let (mut a, mut b, mut t) = ([[0.0; 4]; SLERP_BLOCK], [[0.0; 4]; SLERP_BLOCK], [0.0; SLERP_BLOCK]);
+        for j in 0..to - from {
+            (a[j], b[j], t[j]) = pair(from + j);
+        }
+        frames3d::DQuat::slerp_arrays(&a[..to - from], &b, &t, r)
+    })
+}
+
+/// The pairs a slerp block holds (a buffer of results that stays in the cache).
+const SLERP_BLOCK: usize = 256;
+
+/// The `n` slerps that `block(from, to, r)` writes to `r` (pairs `from .. to`, at most
+/// [`SLERP_BLOCK`] of them, returning how many): the library's batch slerp, four pairs at a
+/// time, the same bits as `DQuat::slerp`; on several threads when the batch is long.
+fn slerp_blocks(
+    n: usize,
+    block: impl Fn(usize, usize, &mut [[f64; 4]; SLERP_BLOCK]) -> usize + Sync,
+) -> Vec<[f64; 4]> {
     let out = collect_parallel(n, crate::threads::for_batch(n), |start, out| {
-        let (mut a, mut b, mut t, mut r) =
-            ([[0.0; 4]; BLOCK], [[0.0; 4]; BLOCK], [0.0; BLOCK], [[0.0; 4]; BLOCK]);
+        let mut r = [[0.0; 4]; SLERP_BLOCK];
         let end = start + out.room();
-        for from in (start..end).step_by(BLOCK) {
-            let m = BLOCK.min(end - from);
-            for j in 0..m {
-                (a[j], b[j], t[j]) = pair(from + j);
-            }
-            let done = frames3d::DQuat::slerp_arrays(&a[..m], &b, &t, &mut r);
+        for from in (start..end).step_by(SLERP_BLOCK) {
+            let done = block(from, end.min(from + SLERP_BLOCK), &mut r);
             r[..done].iter().for_each(|&q| out.push(q));
         }
         Ok::<(), std::convert::Infallible>(())
@@ -95,11 +96,7 @@ pub fn try_each<O, E>(n: usize, f: impl Fn(usize) -> Result<O, E>) -> Result<Vec
 
 /// `f` of each element, stopping at the first error (returned with its index).
 pub fn try_map<A: Copy, O, E>(a: &[A], f: impl Fn(A) -> Result<O, E>) -> Result<Vec<O>, (usize, E)> {
-    let mut out = with_capacity(a.len());
-    for (i, &x) in a.iter().enumerate() {
-        out.push(f(x).map_err(|e| (i, e))?);
-    }
-    Ok(out)
+    try_each(a.len(), |i| f(a[i]))
 }
 
 /// A formula written once for one lane and for four ([`Real`]): its outputs for one input
