@@ -268,6 +268,12 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
         self.m
     }
 
+    /// The matrix's columns, borrowed (for the kernels, which read them in place).
+    #[inline]
+    pub(crate) const fn columns(&self) -> &[[T; 4]; 4] {
+        &self.m.m
+    }
+
     /// The linear part, the upper-left 3×3.
     ///
     /// ```

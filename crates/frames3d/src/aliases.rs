@@ -21,6 +21,14 @@ pub type Vec3 = crate::typed::Vec3<Untyped, f32>;
 /// ```
 pub type DVec3 = crate::typed::Vec3<Untyped, f64>;
 
+/// An `f32` vector in one 16-byte SIMD register; see [`typed::Vec3A`](crate::typed::Vec3A).
+///
+/// ```
+/// let v = frames3d::Vec3A::new(3.0, 4.0, 0.0);
+/// assert_eq!(v.length(), 5.0);
+/// ```
+pub type Vec3A = crate::typed::Vec3A<Untyped>;
+
 /// An `f32` point; see [`typed::Point3`](crate::typed::Point3).
 ///
 /// ```

@@ -2,7 +2,7 @@
 //! `impl Into<mint::…>`.
 #![cfg(feature = "mint")]
 
-use frames3d::{DMat4, DQuat, Mat3, Mat4, Normal3, Point3, Quat, Vec3, Vec4};
+use frames3d::{DMat4, DQuat, Mat3, Mat4, Normal3, Point3, Quat, Vec3, Vec3A, Vec4};
 use proptest::prelude::*;
 
 fn bits(v: &[f32]) -> Vec<u32> {
@@ -21,6 +21,9 @@ proptest! {
         let m: mint::Vector3<f32> = v.into();
         prop_assert_eq!(bits(&[m.x, m.y, m.z]), bits(&v.to_array()));
         prop_assert_eq!(bits(&Vec3::from(m).to_array()), bits(&v.to_array()));
+        let va = Vec3A::from(v);
+        prop_assert_eq!(bits(&Vec3A::from(mint::Vector3::from(va)).to_array()), bits(&v.to_array()));
+        prop_assert_eq!(takes_vector(va).map(f32::to_bits), v.to_array().map(f32::to_bits));
         let p = Point3::new(a[3], a[4], a[5]);
         prop_assert_eq!(bits(&Point3::from(mint::Point3::from(p)).to_array()), bits(&p.to_array()));
         let n = Normal3::new(a[6], a[7], a[8]);

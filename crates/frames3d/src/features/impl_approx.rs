@@ -11,7 +11,7 @@
 
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 
-use crate::typed::Affine3A;
+use crate::typed::{Affine3A, Vec3A};
 use crate::{Affine, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
 
 macro_rules! impl_approx {
@@ -56,3 +56,34 @@ impl_approx!(Matrix3<T>, [], |v| v.to_cols_array());
 impl_approx!(Matrix4<T>, [], |v| v.to_cols_array());
 impl_approx!(Affine<T, A, B>, [A, B], |v| v.matrix().to_cols_array());
 impl_approx!(Affine3A<A, B, T>, [A, B], |v| v.matrix().to_cols_array());
+
+/// `Vec3A` compares as the `Vec3` of its coordinates.
+///
+/// ```
+/// approx::assert_relative_eq!(frames3d::Vec3A::new(1.0, 2.0, 3.0), frames3d::Vec3A::new(1.0, 2.0, 3.0000002));
+/// ```
+impl<S> AbsDiffEq for Vec3A<S> {
+    type Epsilon = f32;
+    fn default_epsilon() -> f32 {
+        f32::default_epsilon()
+    }
+    fn abs_diff_eq(&self, other: &Self, eps: f32) -> bool {
+        self.to_vec3().abs_diff_eq(&other.to_vec3(), eps)
+    }
+}
+impl<S> RelativeEq for Vec3A<S> {
+    fn default_max_relative() -> f32 {
+        f32::default_max_relative()
+    }
+    fn relative_eq(&self, other: &Self, eps: f32, max_rel: f32) -> bool {
+        self.to_vec3().relative_eq(&other.to_vec3(), eps, max_rel)
+    }
+}
+impl<S> UlpsEq for Vec3A<S> {
+    fn default_max_ulps() -> u32 {
+        f32::default_max_ulps()
+    }
+    fn ulps_eq(&self, other: &Self, eps: f32, max_ulps: u32) -> bool {
+        self.to_vec3().ulps_eq(&other.to_vec3(), eps, max_ulps)
+    }
+}

@@ -5,6 +5,7 @@
 //! | frames3d | glam |
 //! |---|---|
 //! | `Vec3`, `Point3`, `Normal3` (and `D…`) | `Vec3` (`DVec3`); `Vec3A` from and to `Vec3` |
+//! | `Vec3A` | `Vec3A` |
 //! | `Vec4` | `Vec4` (`DVec4`) |
 //! | `Quat` | `Quat` (`DQuat`) |
 //! | `Mat3`, `Mat4` | `Mat3`, `Mat4` (`DMat3`, `DMat4`) |
@@ -141,5 +142,17 @@ impl<S> From<Vector<f32, S>> for glam::Vec3A {
 impl<S> From<glam::Vec3A> for Vector<f32, S> {
     fn from(v: glam::Vec3A) -> Self {
         Vector::from_array(v.to_array())
+    }
+}
+
+impl<S> From<crate::typed::Vec3A<S>> for glam::Vec3A {
+    fn from(v: crate::typed::Vec3A<S>) -> Self {
+        glam::Vec3A::from_array(v.to_array())
+    }
+}
+
+impl<S> From<glam::Vec3A> for crate::typed::Vec3A<S> {
+    fn from(v: glam::Vec3A) -> Self {
+        Self::from_array(v.to_array())
     }
 }

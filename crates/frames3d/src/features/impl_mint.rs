@@ -3,7 +3,7 @@
 //!
 //! | frames3d | mint |
 //! |---|---|
-//! | `Vec3`, `Normal3` | `Vector3` |
+//! | `Vec3`, `Vec3A`, `Normal3` | `Vector3` |
 //! | `Point3` | `Point3` |
 //! | `Vec4` | `Vector4` |
 //! | `Quat` | `Quaternion` (`v` the vector part, `s` the scalar) |
@@ -43,6 +43,20 @@ macro_rules! xyz {
 xyz!(Vector, Vector3);
 xyz!(Normal, Vector3);
 xyz!(Point, Point3);
+
+impl<S> From<crate::typed::Vec3A<S>> for mint::Vector3<f32> {
+    fn from(v: crate::typed::Vec3A<S>) -> Self {
+        v.to_vec3().into()
+    }
+}
+impl<S> From<mint::Vector3<f32>> for crate::typed::Vec3A<S> {
+    fn from(v: mint::Vector3<f32>) -> Self {
+        Self::new(v.x, v.y, v.z)
+    }
+}
+impl<S> mint::IntoMint for crate::typed::Vec3A<S> {
+    type MintType = mint::Vector3<f32>;
+}
 
 impl<T: Real> From<Vector4<T>> for mint::Vector4<T> {
     fn from(v: Vector4<T>) -> Self {

@@ -7,6 +7,8 @@
 //!   detection). Each overrides the kernels where it measured faster.
 //! - `neon_f32`: NEON on aarch64 (always present there): the products and the quaternion
 //!   product for `f32`, the rest scalar.
+//! - `f32x4`: four `f32` lanes in one register (SSE2, NEON, or an aligned array), the storage
+//!   and arithmetic of `Vec3A`.
 //! - `batch`: the loops over many points, with AVX and AVX2 versions chosen at run time.
 //! - `slerp_batch`: slerp of many pairs in `f64`, four at a time with AVX (run time).
 //!
@@ -24,6 +26,7 @@ macro_rules! lanes {
     };
 }
 
+pub(crate) mod f32x4;
 pub(crate) mod scalar;
 
 /// Whether the CPU has a feature: detected at run time with std, else whether the build
