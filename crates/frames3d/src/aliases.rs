@@ -37,6 +37,14 @@ pub type Vec3A = crate::typed::Vec3A<Untyped>;
 /// ```
 pub type Point3 = crate::typed::Point3<Untyped, f32>;
 
+/// An `f32` point in one 16-byte SIMD register; see [`typed::Point3A`](crate::typed::Point3A).
+///
+/// ```
+/// let p = frames3d::Point3A::new(1.0, 2.0, 3.0);
+/// assert_eq!(p.y, 2.0);
+/// ```
+pub type Point3A = crate::typed::Point3A<Untyped>;
+
 /// An `f64` point; see [`typed::Point3`](crate::typed::Point3).
 ///
 /// ```

@@ -43,9 +43,9 @@
 //! one and not the other. Weighted sums of points are only meaningful as affine combinations:
 //! [`Point::lerp`], [`Point::try_barycentric`], [`Point::try_affine_combination`].
 //!
-//! [`Vec3A`] is the `f32` vector in one 16-byte SIMD register, as glam's type of that name,
-//! for loops that do much vector arithmetic: the same operations and the same bits as
-//! [`Vec3`], passed and returned in one register.
+//! [`Vec3A`] and [`Point3A`] are the `f32` vector and point in one 16-byte SIMD register, as
+//! glam's `Vec3A`, for loops that do much arithmetic: the same operations and the same bits
+//! as [`Vec3`] and [`Point3`], passed and returned in one register.
 //!
 //! ## Two affine types
 //!
@@ -94,10 +94,10 @@
 //! | `std` (default) | the standard library's float functions; run-time detection of AVX for the batch kernels. Without it the crate is `#![no_std]` and needs `libm` |
 //! | `libm` | the float functions from libm (preferred over std's when both are on, as in glam) |
 //! | `approx` (default) | `AbsDiffEq`, `RelativeEq`, `UlpsEq` for every value type |
-//! | `serde` | `Serialize`, `Deserialize`: vectors (`Vec3A` too), points and normals as `[x, y, z]`, `Vec4` and `Quat` as `[x, y, z, w]`, matrices as their elements column-major, a `Transform` as its matrix (the inverse is recomputed on reading; a matrix with none is an error), an `Affine3A` the same way (any last row but `(0, 0, 0, 1)` an error), a `Basis3` as its three vectors, a `Frame` as its three vectors and origin, an `EulerOrder` as its name; a typed space does not change the format |
+//! | `serde` | `Serialize`, `Deserialize`: vectors, points (`Vec3A`, `Point3A` too) and normals as `[x, y, z]`, `Vec4` and `Quat` as `[x, y, z, w]`, matrices as their elements column-major, a `Transform` as its matrix (the inverse is recomputed on reading; a matrix with none is an error), an `Affine3A` the same way (any last row but `(0, 0, 0, 1)` an error), a `Basis3` as its three vectors, a `Frame` as its three vectors and origin, an `EulerOrder` as its name; a typed space does not change the format |
 //! | `bytemuck` | `Pod`, `Zeroable` for `Vec3`, `Point3`, `Normal3`, `Vec4`, `Quat`, `Mat3`, `Mat4` (in `f32`: 12, 12, 12, 16, 16, 36, 64 bytes, aligned to 4 bytes, `Vec4`, `Quat` and `Mat4` to 16, fields in declaration order; twice the sizes in `f64`). Not for `Transform`, `Basis3`, `Frame`, whose inverse must match. For std140 uniform blocks, `Vec4`, `Quat` and `Mat4` go in as they are; a `vec3` or `mat3` member needs [`Vector::to_std140`] or [`Matrix3::to_std140`] |
-//! | `mint` | `From` both ways with mint's `Vector3` (`Vec3A` too), `Point3`, `Vector4`, `Quaternion`, `ColumnMatrix3`, `ColumnMatrix4`, and `mint::IntoMint` |
-//! | `glam` | `From` both ways with glam's vectors (`Vec3A` with `Vec3A`), quaternions and matrices (`f32` and `f64`), bit for bit; a `Transform` into `Affine3A`/`Mat4`, and `TryFrom<Affine3A>` back; frames3d's `Affine3A`/`DAffine3` and glam's both ways by `From` |
+//! | `mint` | `From` both ways with mint's `Vector3` (`Vec3A` too), `Point3` (`Point3A` too), `Vector4`, `Quaternion`, `ColumnMatrix3`, `ColumnMatrix4`, and `mint::IntoMint` |
+//! | `glam` | `From` both ways with glam's vectors (`Vec3A` and `Point3A` with `Vec3A`), quaternions and matrices (`f32` and `f64`), bit for bit; a `Transform` into `Affine3A`/`Mat4`, and `TryFrom<Affine3A>` back; frames3d's `Affine3A`/`DAffine3` and glam's both ways by `From` |
 //! | `nalgebra` | `From` both ways with nalgebra's `Vector3`, `Point3`, `Vector4`, `Quaternion`, `Matrix3`, `Matrix4`; a `Transform` into `Matrix4`/`Affine3`, `From<Isometry3>` and `TryFrom<Affine3>` back; an `Affine3A` into `Affine3`, `TryFrom<Affine3>` back |
 //! | `rand` | [`random::UnitSphere`] and [`random::UniformRotation`]: unit vectors uniform on the sphere, rotations uniform on SO(3) (as quaternions, matrices or transforms); `rng.random::<Quat>()` is the latter, as in glam |
 //! | `rayon` | `Transform::par_transform_points`, the batch transform across threads (needs `std`; so do `glam` and `nalgebra`) |
@@ -123,6 +123,7 @@ mod matrix3;
 mod matrix4;
 mod normal;
 mod point;
+mod point3a;
 mod projection;
 mod quat;
 #[cfg(feature = "rand")]
@@ -137,10 +138,11 @@ mod vector;
 mod vector3a;
 mod vector4;
 mod xyz;
+mod xyz_a;
 
 pub use aliases::{
     Affine3A, Basis3, DAffine3, DBasis3, DFrame, DNormal3, DPoint3, DTransform, DVec3, Frame, Normal3,
-    Point3, Transform, Vec3, Vec3A,
+    Point3, Point3A, Transform, Vec3, Vec3A,
 };
 pub use error::Error;
 pub use euler::EulerOrder;

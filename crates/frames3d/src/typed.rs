@@ -1,4 +1,4 @@
-//! The types with their coordinate spaces as parameters: `Vec3<S>`, `Vec3A<S>`, `Point3<S>`,
+//! The types with their coordinate spaces as parameters: `Vec3<S>`, `Vec3A<S>`, `Point3<S>`, `Point3A<S>`,
 //! `Normal3<S>`, `Transform<Src, Dst>`, `Affine3A<Src, Dst>`, `Basis3<Local, Parent>`, `Frame<Local, Parent>` (the
 //! precision is a last parameter, `f32` unless given; the `D` aliases are `f64`).
 //!
@@ -27,6 +27,7 @@ pub use crate::affine3a::Affine3A;
 pub use crate::frame::{Basis3, Frame};
 pub use crate::normal::Normal3;
 pub use crate::point::Point3;
+pub use crate::point3a::Point3A;
 pub use crate::transform::Transform;
 pub use crate::vector::Vec3;
 pub use crate::vector3a::Vec3A;

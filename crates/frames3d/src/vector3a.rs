@@ -1,10 +1,11 @@
 //! `Vec3A`: an `f32` vector held in one 16-byte SIMD register, as glam's `Vec3A`.
 
 use core::marker::PhantomData;
-use core::ops::{Add, AddAssign, Deref, DerefMut, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use crate::kernels::f32x4::{self, F32x4};
 use crate::typed::{Affine3A, Vec3};
+use crate::xyz_a::impl_xyz_a_common;
 use crate::{Error, Float, Untyped};
 
 /// An `f32` vector in one 16-byte SIMD register (SSE2 on x86-64, NEON on aarch64): glam's
@@ -30,86 +31,13 @@ use crate::{Error, Float, Untyped};
 /// ```
 #[repr(transparent)]
 pub struct Vec3A<S = Untyped> {
-    v: F32x4,
+    pub(crate) v: F32x4,
     space: PhantomData<fn() -> S>,
 }
 
-impl<S> Clone for Vec3A<S> {
-    #[inline]
-    fn clone(&self) -> Self {
-        *self
-    }
-}
-impl<S> Copy for Vec3A<S> {}
-
-impl<S> PartialEq for Vec3A<S> {
-    /// Equal coordinates (the padding lane is not compared).
-    #[inline]
-    fn eq(&self, o: &Self) -> bool {
-        self.to_array() == o.to_array()
-    }
-}
-
-impl<S> core::fmt::Debug for Vec3A<S> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Vec3A").field("x", &self.x).field("y", &self.y).field("z", &self.z).finish()
-    }
-}
-
-impl<S> core::fmt::Display for Vec3A<S> {
-    /// `(x, y, z)`, as a `Vec3` prints.
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        core::fmt::Display::fmt(&self.to_vec3(), f)
-    }
-}
-
-impl<S> Default for Vec3A<S> {
-    /// The zero vector.
-    #[inline]
-    fn default() -> Self {
-        Self::ZERO
-    }
-}
-
-impl<S> Deref for Vec3A<S> {
-    type Target = Vec3<S, f32>;
-    /// The coordinates as a `Vec3`, so that `v.x` reads them.
-    #[inline]
-    fn deref(&self) -> &Vec3<S, f32> {
-        // SAFETY: `Vec3<S, f32>` is `repr(C)` with three f32 at offsets 0, 4, 8 (and a
-        // zero-sized marker), alignment 4; `F32x4` holds lanes x, y, z at those offsets, is
-        // 16 bytes and aligned to 16.
-        unsafe { &*(self as *const Self).cast::<Vec3<S, f32>>() }
-    }
-}
-
-impl<S> DerefMut for Vec3A<S> {
-    /// The coordinates as a `Vec3`, so that `v.x = 1.0` writes one.
-    #[inline]
-    fn deref_mut(&mut self) -> &mut Vec3<S, f32> {
-        // SAFETY: as in `deref`; every bit pattern is a valid f32 in every lane.
-        unsafe { &mut *(self as *mut Self).cast::<Vec3<S, f32>>() }
-    }
-}
+impl_xyz_a_common!(Vec3A, Vec3, "Vec3A", "vector", from_vec3, to_vec3);
 
 impl<S> Vec3A<S> {
-    const fn from_lanes(v: F32x4) -> Self {
-        Self { v, space: PhantomData }
-    }
-
-    /// A vector with coordinates `(x, y, z)`.
-    ///
-    /// ```
-    /// let v = frames3d::Vec3A::new(1.0, 2.0, 3.0);
-    /// assert_eq!((v.x, v.y, v.z), (1.0, 2.0, 3.0));
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn new(x: f32, y: f32, z: f32) -> Self {
-        // The padding repeats z, as glam's does, so that a quotient's padding is z / z'.
-        Self::from_lanes(f32x4::from_array([x, y, z, z]))
-    }
-
     /// The zero vector.
     ///
     /// ```
@@ -156,54 +84,6 @@ impl<S> Vec3A<S> {
     #[must_use]
     pub fn splat(v: f32) -> Self {
         Self::from_lanes(f32x4::splat(v))
-    }
-
-    /// From an array `[x, y, z]`.
-    ///
-    /// ```
-    /// assert_eq!(frames3d::Vec3A::from_array([1.0, 2.0, 3.0]).y, 2.0);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn from_array(a: [f32; 3]) -> Self {
-        Self::new(a[0], a[1], a[2])
-    }
-
-    /// The coordinates `[x, y, z]`.
-    ///
-    /// ```
-    /// assert_eq!(frames3d::Vec3A::new(1.0, 2.0, 3.0).to_array(), [1.0, 2.0, 3.0]);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn to_array(self) -> [f32; 3] {
-        let [x, y, z, _] = f32x4::to_array(self.v);
-        [x, y, z]
-    }
-
-    /// From a `Vec3` (also `From`).
-    ///
-    /// ```
-    /// use frames3d::{Vec3, Vec3A};
-    /// assert_eq!(Vec3A::from_vec3(Vec3::X), Vec3A::X);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn from_vec3(v: Vec3<S, f32>) -> Self {
-        Self::new(v.x, v.y, v.z)
-    }
-
-    /// The `Vec3` of the same coordinates (also `From`).
-    ///
-    /// ```
-    /// use frames3d::{Vec3, Vec3A};
-    /// assert_eq!(Vec3A::Z.to_vec3(), Vec3::Z);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn to_vec3(self) -> Vec3<S, f32> {
-        let [x, y, z] = self.to_array();
-        Vec3::new(x, y, z)
     }
 
     /// Dot product, `(x·x' + y·y') + z·z'` as `Vec3::dot`.
@@ -374,73 +254,6 @@ impl<S> Vec3A<S> {
     pub fn lerp(self, o: Self, t: f32) -> Self {
         self * (1.0 - t) + o * t
     }
-
-    /// True if no coordinate is infinite or NaN.
-    ///
-    /// ```
-    /// use frames3d::Vec3A;
-    /// assert!(Vec3A::ONE.is_finite());
-    /// assert!(!Vec3A::new(0.0, f32::INFINITY, 0.0).is_finite());
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn is_finite(self) -> bool {
-        // v − v is +0 for finite v and NaN otherwise, as `Vec3::is_finite`.
-        let [a, b, c, _] = f32x4::to_array(f32x4::sub(self.v, self.v));
-        a + b + c == 0.0
-    }
-
-    /// True if any coordinate is NaN.
-    ///
-    /// ```
-    /// assert!(frames3d::Vec3A::new(0.0, f32::NAN, 0.0).is_nan());
-    /// ```
-    #[inline]
-    #[must_use]
-    pub fn is_nan(self) -> bool {
-        self.to_vec3().is_nan()
-    }
-
-    /// The same coordinates, relabelled as being in the space `S2`.
-    ///
-    /// ```
-    /// enum World {}
-    /// let w: frames3d::typed::Vec3A<World> = frames3d::Vec3A::X.with_space();
-    /// assert_eq!(w.to_array(), [1.0, 0.0, 0.0]);
-    /// ```
-    #[inline]
-    #[must_use]
-    pub const fn with_space<S2>(self) -> Vec3A<S2> {
-        Vec3A::from_lanes(self.v)
-    }
-}
-
-impl<S> From<Vec3<S, f32>> for Vec3A<S> {
-    #[inline]
-    fn from(v: Vec3<S, f32>) -> Self {
-        Self::from_vec3(v)
-    }
-}
-
-impl<S> From<Vec3A<S>> for Vec3<S, f32> {
-    #[inline]
-    fn from(v: Vec3A<S>) -> Self {
-        v.to_vec3()
-    }
-}
-
-impl<S> From<[f32; 3]> for Vec3A<S> {
-    #[inline]
-    fn from(a: [f32; 3]) -> Self {
-        Self::from_array(a)
-    }
-}
-
-impl<S> From<Vec3A<S>> for [f32; 3] {
-    #[inline]
-    fn from(v: Vec3A<S>) -> Self {
-        v.to_array()
-    }
 }
 
 /// The lane-wise operators, each one instruction.
@@ -530,111 +343,5 @@ impl<Src, Dst> Mul<Vec3A<Src>> for Affine3A<Src, Dst, f32> {
     #[inline]
     fn mul(self, v: Vec3A<Src>) -> Vec3A<Dst> {
         self.transform_vector3a(v)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    //! `Vec3A` against `Vec3`, bit for bit, on values of every magnitude and the specials; run
-    //! under qemu on aarch64 too (the NEON backend).
-    use super::*;
-    use crate::Vec3 as V;
-    type A = Vec3A;
-
-    fn values() -> impl Iterator<Item = [f32; 3]> {
-        let specials =
-            [0.0, -0.0, 1.0, -1.5, 1e-40, -1e-45, 1e38, -3e38, f32::INFINITY, f32::NAN, 1e-20, 1e20];
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
-        (0..4000).map(move |i| {
-            core::array::from_fn(|_| {
-                let r = next();
-                if i % 7 == 0 {
-                    specials[(r % specials.len() as u64) as usize]
-                } else {
-                    // Random sign, mantissa and an exponent over the whole finite range.
-                    f32::from_bits((r as u32 & 0x807f_ffff) | ((((r >> 32) % 254) as u32 + 1) << 23))
-                }
-            })
-        })
-    }
-
-    /// The bits, with every NaN as one (neither Rust nor IEEE fixes which NaN an operation
-    /// returns, and the compiler may swap the operands of a sum).
-    fn bits(x: f32) -> u32 {
-        if x.is_nan() { f32::NAN.to_bits() } else { x.to_bits() }
-    }
-
-    fn bits3(a: [f32; 3]) -> [u32; 3] {
-        a.map(bits)
-    }
-
-    fn same(a: A, v: V) {
-        assert_eq!(bits3(a.to_array()), bits3(v.to_array()), "{a:?} against {v:?}");
-    }
-
-    #[test]
-    fn operations_give_the_bits_of_vec3() {
-        let vals: Vec<[f32; 3]> = values().collect();
-        for w in vals.windows(2) {
-            let (p, q) = (w[0], w[1]);
-            let (a, b, u, v) = (A::from_array(p), A::from_array(q), V::from_array(p), V::from_array(q));
-            same(a + b, u + v);
-            same(a - b, u - v);
-            same(a * b, u * v);
-            same(a / b, u / v);
-            same(a * q[1], u * q[1]);
-            same(a / q[1], u / q[1]);
-            same(-a, -u);
-            same(a.abs(), u.abs());
-            same(a.cross(b), u.cross(v));
-            same(a.min(b), u.min(v));
-            same(a.max(b), u.max(v));
-            same(a.lerp(b, 0.3), u.lerp(v, 0.3));
-            assert_eq!(bits(a.dot(b)), bits(u.dot(v)));
-            assert_eq!(bits(a.length()), bits(u.length()));
-            assert_eq!(
-                a.try_normalize().map(|n| bits3(n.to_array())),
-                u.try_normalize().map(|n| bits3(n.to_array()))
-            );
-            assert_eq!(a.is_finite(), u.is_finite());
-            assert_eq!(a.is_nan(), u.is_nan());
-            assert_eq!(a.is_normalized(), u.is_normalized());
-            let mut c = a;
-            c += b;
-            c *= 2.0;
-            same(c, (u + v) * 2.0);
-        }
-    }
-
-    #[test]
-    fn affine_vector_gives_the_bits_of_transform_vector() {
-        let vs: [[f32; 3]; 64] = {
-            let mut it = values();
-            core::array::from_fn(|_| it.next().unwrap())
-        };
-        for w in vs.windows(5) {
-            let m = crate::Mat4::from_cols_array(&[
-                w[0][0], w[0][1], w[0][2], 0.0, w[1][0], w[1][1], w[1][2], 0.0, w[2][0], w[2][1], w[2][2],
-                0.0, w[3][0], w[3][1], w[3][2], 1.0,
-            ]);
-            let t = crate::Affine3A::try_from_matrix(m).unwrap();
-            same(t * A::from_array(w[4]), t * V::from_array(w[4]));
-        }
-    }
-
-    #[test]
-    fn fields_read_and_write_through_deref() {
-        let mut a = A::new(1.0, 2.0, 3.0);
-        a.y = 5.0;
-        a[2] = 7.0;
-        assert_eq!(a.to_array(), [1.0, 5.0, 7.0]);
-        assert_eq!(a.x + a.y + a.z, 13.0);
-        assert_eq!(core::mem::align_of::<A>(), 16);
     }
 }

@@ -25,6 +25,8 @@ proptest! {
         let va = frames3d::Vec3A::from(v);
         prop_assert_eq!(bits32(&frames3d::Vec3A::from(glam::Vec3A::from(va)).to_array()), bits32(&v.to_array()));
         prop_assert_eq!(bits32(&glam::Vec3A::from(va).to_array()), bits32(&v.to_array()));
+        let pa = frames3d::Point3A::new(a[3], a[4], a[5]);
+        prop_assert_eq!(bits32(&frames3d::Point3A::from(glam::Vec3A::from(pa)).to_array()), bits32(&pa.to_array()));
         let p = Point3::new(a[3], a[4], a[5]);
         prop_assert_eq!(bits32(&Point3::from(glam::Vec3::from(p)).to_array()), bits32(&p.to_array()));
         let n = Normal3::new(a[6], a[7], a[8]);

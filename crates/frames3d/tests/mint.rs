@@ -26,6 +26,8 @@ proptest! {
         prop_assert_eq!(takes_vector(va).map(f32::to_bits), v.to_array().map(f32::to_bits));
         let p = Point3::new(a[3], a[4], a[5]);
         prop_assert_eq!(bits(&Point3::from(mint::Point3::from(p)).to_array()), bits(&p.to_array()));
+        let pa = frames3d::Point3A::from(p);
+        prop_assert_eq!(bits(&frames3d::Point3A::from(mint::Point3::from(pa)).to_array()), bits(&p.to_array()));
         let n = Normal3::new(a[6], a[7], a[8]);
         prop_assert_eq!(bits(&Normal3::from(mint::Vector3::from(n)).to_array()), bits(&n.to_array()));
         let v4 = Vec4::new(a[0], a[1], a[2], a[3]);

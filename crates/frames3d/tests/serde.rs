@@ -28,6 +28,7 @@ proptest! {
         let v = Vec3::new(a[0], a[1], a[2]);
         both(&v)?;
         both(&frames3d::Vec3A::from(v))?;
+        both(&frames3d::Point3A::new(a[3], a[4], a[5]))?;
         both(&Point3::new(a[3], a[4], a[5]))?;
         both(&Normal3::new(a[6], a[7], a[8]))?;
         both(&Vec4::new(a[0], a[1], a[2], a[3]))?;
@@ -58,6 +59,7 @@ fn the_documented_format() {
     let s = |v: &dyn erased::Ser| v.json();
     assert_eq!(s(&Vec3::new(1.0, 2.0, 3.0)), "[1.0,2.0,3.0]");
     assert_eq!(s(&frames3d::Vec3A::new(1.0, 2.0, 3.0)), "[1.0,2.0,3.0]");
+    assert_eq!(s(&frames3d::Point3A::new(1.0, 2.0, 3.0)), "[1.0,2.0,3.0]");
     assert_eq!(s(&Point3::new(1.0, 2.0, 3.0)), "[1.0,2.0,3.0]");
     assert_eq!(s(&Quat::from_xyzw(0.0, 0.0, 0.5, 1.0)), "[0.0,0.0,0.5,1.0]");
     let m = Mat3::from_rows([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);

@@ -6,12 +6,13 @@
 //! use approx::{assert_relative_eq, assert_ulps_eq};
 //! use frames3d::{Mat4, Quat, Vec3};
 //! assert_relative_eq!(Vec3::new(1.0, 2.0, 3.0), Vec3::new(1.0, 2.0, 3.0000002));
+//! assert_relative_eq!(frames3d::Vec3A::new(1.0, 2.0, 3.0), frames3d::Vec3A::new(1.0, 2.0, 3.0000002));
 //! assert_ulps_eq!(Mat4::from_rotation_x(0.1) * Mat4::from_rotation_x(-0.1), Mat4::IDENTITY, epsilon = 1e-7);
 //! ```
 
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 
-use crate::typed::{Affine3A, Vec3A};
+use crate::typed::{Affine3A, Point3A, Vec3A};
 use crate::{Affine, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4};
 
 macro_rules! impl_approx {
@@ -57,33 +58,35 @@ impl_approx!(Matrix4<T>, [], |v| v.to_cols_array());
 impl_approx!(Affine<T, A, B>, [A, B], |v| v.matrix().to_cols_array());
 impl_approx!(Affine3A<A, B, T>, [A, B], |v| v.matrix().to_cols_array());
 
-/// `Vec3A` compares as the `Vec3` of its coordinates.
-///
-/// ```
-/// approx::assert_relative_eq!(frames3d::Vec3A::new(1.0, 2.0, 3.0), frames3d::Vec3A::new(1.0, 2.0, 3.0000002));
-/// ```
-impl<S> AbsDiffEq for Vec3A<S> {
-    type Epsilon = f32;
-    fn default_epsilon() -> f32 {
-        f32::default_epsilon()
-    }
-    fn abs_diff_eq(&self, other: &Self, eps: f32) -> bool {
-        self.to_vec3().abs_diff_eq(&other.to_vec3(), eps)
-    }
+/// The register types compare as the plain type of their coordinates.
+macro_rules! impl_approx_a {
+    ($name:ident, $to:ident) => {
+        impl<S> AbsDiffEq for $name<S> {
+            type Epsilon = f32;
+            fn default_epsilon() -> f32 {
+                f32::default_epsilon()
+            }
+            fn abs_diff_eq(&self, other: &Self, eps: f32) -> bool {
+                self.$to().abs_diff_eq(&other.$to(), eps)
+            }
+        }
+        impl<S> RelativeEq for $name<S> {
+            fn default_max_relative() -> f32 {
+                f32::default_max_relative()
+            }
+            fn relative_eq(&self, other: &Self, eps: f32, max_rel: f32) -> bool {
+                self.$to().relative_eq(&other.$to(), eps, max_rel)
+            }
+        }
+        impl<S> UlpsEq for $name<S> {
+            fn default_max_ulps() -> u32 {
+                f32::default_max_ulps()
+            }
+            fn ulps_eq(&self, other: &Self, eps: f32, max_ulps: u32) -> bool {
+                self.$to().ulps_eq(&other.$to(), eps, max_ulps)
+            }
+        }
+    };
 }
-impl<S> RelativeEq for Vec3A<S> {
-    fn default_max_relative() -> f32 {
-        f32::default_max_relative()
-    }
-    fn relative_eq(&self, other: &Self, eps: f32, max_rel: f32) -> bool {
-        self.to_vec3().relative_eq(&other.to_vec3(), eps, max_rel)
-    }
-}
-impl<S> UlpsEq for Vec3A<S> {
-    fn default_max_ulps() -> u32 {
-        f32::default_max_ulps()
-    }
-    fn ulps_eq(&self, other: &Self, eps: f32, max_ulps: u32) -> bool {
-        self.to_vec3().ulps_eq(&other.to_vec3(), eps, max_ulps)
-    }
-}
+impl_approx_a!(Vec3A, to_vec3);
+impl_approx_a!(Point3A, to_point3);

@@ -5,7 +5,7 @@
 //! | frames3d | glam |
 //! |---|---|
 //! | `Vec3`, `Point3`, `Normal3` (and `D…`) | `Vec3` (`DVec3`); `Vec3A` from and to `Vec3` |
-//! | `Vec3A` | `Vec3A` |
+//! | `Vec3A`, `Point3A` | `Vec3A` |
 //! | `Vec4` | `Vec4` (`DVec4`) |
 //! | `Quat` | `Quat` (`DQuat`) |
 //! | `Mat3`, `Mat4` | `Mat3`, `Mat4` (`DMat3`, `DMat4`) |
@@ -145,14 +145,21 @@ impl<S> From<glam::Vec3A> for Vector<f32, S> {
     }
 }
 
-impl<S> From<crate::typed::Vec3A<S>> for glam::Vec3A {
-    fn from(v: crate::typed::Vec3A<S>) -> Self {
-        glam::Vec3A::from_array(v.to_array())
-    }
+/// `From` both ways between a register type and glam's `Vec3A` (glam moves points as
+/// `Vec3A` too).
+macro_rules! register_type {
+    ($ours:ident) => {
+        impl<S> From<crate::typed::$ours<S>> for glam::Vec3A {
+            fn from(v: crate::typed::$ours<S>) -> Self {
+                glam::Vec3A::from_array(v.to_array())
+            }
+        }
+        impl<S> From<glam::Vec3A> for crate::typed::$ours<S> {
+            fn from(v: glam::Vec3A) -> Self {
+                Self::from_array(v.to_array())
+            }
+        }
+    };
 }
-
-impl<S> From<glam::Vec3A> for crate::typed::Vec3A<S> {
-    fn from(v: glam::Vec3A) -> Self {
-        Self::from_array(v.to_array())
-    }
-}
+register_type!(Vec3A);
+register_type!(Point3A);

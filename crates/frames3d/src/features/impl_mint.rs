@@ -4,7 +4,7 @@
 //! | frames3d | mint |
 //! |---|---|
 //! | `Vec3`, `Vec3A`, `Normal3` | `Vector3` |
-//! | `Point3` | `Point3` |
+//! | `Point3`, `Point3A` | `Point3` |
 //! | `Vec4` | `Vector4` |
 //! | `Quat` | `Quaternion` (`v` the vector part, `s` the scalar) |
 //! | `Mat3`, `Mat4` | `ColumnMatrix3`, `ColumnMatrix4` |
@@ -44,19 +44,26 @@ xyz!(Vector, Vector3);
 xyz!(Normal, Vector3);
 xyz!(Point, Point3);
 
-impl<S> From<crate::typed::Vec3A<S>> for mint::Vector3<f32> {
-    fn from(v: crate::typed::Vec3A<S>) -> Self {
-        v.to_vec3().into()
-    }
+/// `From` both ways between a register type and a mint type with fields x, y, z.
+macro_rules! xyz_a {
+    ($ours:ident, $to:ident, $mint:ident) => {
+        impl<S> From<crate::typed::$ours<S>> for mint::$mint<f32> {
+            fn from(v: crate::typed::$ours<S>) -> Self {
+                v.$to().into()
+            }
+        }
+        impl<S> From<mint::$mint<f32>> for crate::typed::$ours<S> {
+            fn from(v: mint::$mint<f32>) -> Self {
+                Self::new(v.x, v.y, v.z)
+            }
+        }
+        impl<S> mint::IntoMint for crate::typed::$ours<S> {
+            type MintType = mint::$mint<f32>;
+        }
+    };
 }
-impl<S> From<mint::Vector3<f32>> for crate::typed::Vec3A<S> {
-    fn from(v: mint::Vector3<f32>) -> Self {
-        Self::new(v.x, v.y, v.z)
-    }
-}
-impl<S> mint::IntoMint for crate::typed::Vec3A<S> {
-    type MintType = mint::Vector3<f32>;
-}
+xyz_a!(Vec3A, to_vec3, Vector3);
+xyz_a!(Point3A, to_point3, Point3);
 
 impl<T: Real> From<Vector4<T>> for mint::Vector4<T> {
     fn from(v: Vector4<T>) -> Self {

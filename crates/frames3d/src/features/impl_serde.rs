@@ -2,7 +2,7 @@
 //!
 //! | type | format |
 //! |---|---|
-//! | `Vec3`, `Vec3A`, `Point3`, `Normal3` | `[x, y, z]` |
+//! | `Vec3`, `Vec3A`, `Point3`, `Point3A`, `Normal3` | `[x, y, z]` |
 //! | `Vec4` | `[x, y, z, w]` |
 //! | `Quat` | `[x, y, z, w]` (glam's order) |
 //! | `Mat3`, `Mat4` | the 9 or 16 elements, column-major |
@@ -24,7 +24,7 @@
 use serde::de::{Deserialize, Deserializer, Error as _};
 use serde::ser::{Serialize, Serializer};
 
-use crate::typed::{Affine3A, Vec3A};
+use crate::typed::{Affine3A, Point3A, Vec3A};
 use crate::{
     Affine, Basis, CoordFrame, EulerOrder, Matrix3, Matrix4, Normal, Point, Quaternion, Real, Vector, Vector4,
 };
@@ -49,16 +49,23 @@ macro_rules! as_array {
 
 as_array!(Vector[S], 3, |v| v.to_array(), Vector::from_array);
 
-impl<S> Serialize for Vec3A<S> {
-    fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
-        self.to_array().serialize(s)
-    }
+/// The register types as the array of their coordinates.
+macro_rules! as_array_a {
+    ($name:ident) => {
+        impl<S> Serialize for $name<S> {
+            fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+                self.to_array().serialize(s)
+            }
+        }
+        impl<'de, S> Deserialize<'de> for $name<S> {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                <[f32; 3]>::deserialize(d).map($name::from_array)
+            }
+        }
+    };
 }
-impl<'de, S> Deserialize<'de> for Vec3A<S> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        <[f32; 3]>::deserialize(d).map(Vec3A::from_array)
-    }
-}
+as_array_a!(Vec3A);
+as_array_a!(Point3A);
 as_array!(Point[S], 3, |v| v.to_array(), Point::from_array);
 as_array!(Normal[S], 3, |v| v.to_array(), Normal::from_array);
 as_array!(Vector4, 4, |v| v.to_array(), Vector4::from_array);

@@ -1,4 +1,4 @@
-//! Four `f32` lanes in one register, the storage of `Vec3A`: an SSE2 register on x86-64, a
+//! Four `f32` lanes in one register, the storage of `Vec3A` and `Point3A`: an SSE2 register on x86-64, a
 //! NEON register on aarch64, a 16-byte-aligned array elsewhere and with `scalar-math`.
 //!
 //! Lanes 0–2 are x, y, z; lane 3 is unspecified (whatever the operations leave there) and
@@ -80,6 +80,12 @@ mod imp {
             _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(m[2].as_ptr()), z))
         }
     }
+    /// `((c₀·x + c₁·y) + c₂·z) + c₃`: a point under an affine column-major matrix.
+    #[inline]
+    pub(crate) fn affine_point(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
+        // SAFETY: the column is four f32 in bounds of `m`.
+        unsafe { _mm_add_ps(linear(m, v), _mm_loadu_ps(m[3].as_ptr())) }
+    }
 }
 
 #[cfg(all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math")))]
@@ -145,6 +151,11 @@ mod imp {
             vaddq_f32(s, vmulq_laneq_f32::<2>(vld1q_f32(m[2].as_ptr()), v))
         }
     }
+    /// `((c₀·x + c₁·y) + c₂·z) + c₃`: a point under an affine column-major matrix.
+    #[inline]
+    pub(crate) fn affine_point(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
+        unsafe { vaddq_f32(linear(m, v), vld1q_f32(m[3].as_ptr())) }
+    }
 }
 
 #[cfg(not(any(
@@ -202,6 +213,10 @@ mod imp {
     pub(crate) fn linear(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
         let [x, y, z, _] = v.0;
         F32x4(core::array::from_fn(|i| m[0][i] * x + m[1][i] * y + m[2][i] * z))
+    }
+    #[inline]
+    pub(crate) fn affine_point(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
+        add(linear(m, v), F32x4(m[3]))
     }
 }
 
