@@ -941,6 +941,9 @@ fn mathbench_rows(
         fv3: [frames3d::Vec3; K],
         gv3: [glam::Vec3; K],
         fp3: [frames3d::Point3; K],
+        fv3a: [frames3d::Vec3A; K],
+        fp3a: [frames3d::Point3A; K],
+        gv3a: [glam::Vec3A; K],
         fv4: [frames3d::Vec4; K],
         gv4: [glam::Vec4; K],
     }
@@ -963,6 +966,9 @@ fn mathbench_rows(
                 fv3: vs.map(frames3d::Vec3::from_array),
                 gv3: vs.map(glam::Vec3::from_array),
                 fp3: vs.map(frames3d::Point3::from_array),
+                fv3a: vs.map(frames3d::Vec3A::from_array),
+                fp3a: vs.map(frames3d::Point3A::from_array),
+                gv3a: vs.map(glam::Vec3A::from_array),
                 fv4: vs.map(|[x, y, z]| frames3d::Vec4::new(x, y, z, 1.0)),
                 gv4: vs.map(|[x, y, z]| glam::Vec4::new(x, y, z, 1.0)),
             }
@@ -997,6 +1003,26 @@ fn mathbench_rows(
         .gl
         .3
         .transform_vector3(b.gv3[j]));
+    // The register types against glam's Vec3A, as mathbench-rs's vector and transform rows.
+    x100!("Vec3A affine point ×100", |b: &Block, j| b.fr.3 * b.fp3a[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_point3a(b.gv3a[j]));
+    x100!("Vec3A affine vector ×100", |b: &Block, j| b.fr.3 * b.fv3a[j], |b: &Block, j| b
+        .gl
+        .3
+        .transform_vector3a(b.gv3a[j]));
+    x100!("Vec3A cross ×100", |b: &Block, j: usize| b.fv3a[j].cross(b.fv3a[(j + 1) % K]), |b: &Block, j: usize| b
+        .gv3a[j]
+        .cross(b.gv3a[(j + 1) % K]));
+    x100!("Vec3A dot ×100", |b: &Block, j: usize| b.fv3a[j].dot(b.fv3a[(j + 1) % K]), |b: &Block, j: usize| b
+        .gv3a[j]
+        .dot(b.gv3a[(j + 1) % K]));
+    x100!("Vec3A normalize ×100", |b: &Block, j: usize| b.fv3a[j].normalize_or_zero(), |b: &Block, j: usize| b.gv3a[j]
+        .normalize_or_zero());
+    ab("Vec3A return self", &blocks, |b| sink(black_box(b.fv3a[0])), |b| sink(black_box(b.gv3a[0])));
+    ab("affine multiply", &blocks, |b| sink(b.fr.3 * b.fr.3), |b| sink(b.gl.3 * b.gl.3));
+    ab("mat4 multiply (held)", &blocks, |b| sink(b.fr.1 * b.fr.1), |b| sink(b.gl.1 * b.gl.1));
     // Return self: the value read from memory and handed back through black_box.
     ab("vec3 return self", &blocks, |b| sink(black_box(b.fv3[0])), |b| sink(black_box(b.gv3[0])));
     ab("mat3 return self", &blocks, |b| sink(black_box(b.fr.0)), |b| sink(black_box(b.gl.0)));

@@ -17,8 +17,8 @@ use crate::{Affine, Error, Matrix3, Matrix4, Point, Quaternion, Real, Untyped, V
 /// and [`Transform::try_from`](crate::typed::Transform) (computing it). The same kernels do
 /// the arithmetic, so an `Affine3A` and a `Transform` built alike apply with the same bits.
 ///
-/// The matrix is a 4×4 whose last row is exactly `(0, 0, 0, 1)`; every constructor keeps it
-/// so. Composition reads like the lecture: in `a * b`, `b` acts first.
+/// The matrix is a 4×4 whose last row is exactly `(0, 0, 0, 1)` (a −0 given there is stored
+/// as +0); every constructor and product keeps it so. Composition reads like the lecture: in `a * b`, `b` acts first.
 ///
 /// Use the aliases [`Affine3A`](crate::Affine3A) (`f32`) and [`DAffine3`](crate::DAffine3)
 /// (`f64`) for the untyped space, or name the spaces: `typed::Affine3A<Src, Dst>`.
@@ -98,7 +98,11 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
     /// ```
     #[inline]
     pub fn try_from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
-        if m.is_affine() { Ok(Self::from_affine_matrix(m)) } else { Err(Error::NotAffine) }
+        if m.is_affine() {
+            Ok(Self::from_affine_matrix(m.with_exact_last_row()))
+        } else {
+            Err(Error::NotAffine)
+        }
     }
 
     /// Translation by `d` (given in the destination's coordinates).

@@ -364,6 +364,19 @@ impl<T: Real> Matrix4<T> {
         m[0][3] == T::ZERO && m[1][3] == T::ZERO && m[2][3] == T::ZERO && m[3][3] == T::ONE
     }
 
+    /// The same matrix with its last row written as `(+0, +0, +0, 1)`: for an affine matrix
+    /// (whose last row may hold a −0, which [`is_affine`](Self::is_affine) accepts) the
+    /// same map, with the bits the affine kernels rely on (they carry the last row through
+    /// a product, so a −0 there could come out as −0 where the scalar code writes +0).
+    #[inline]
+    pub(crate) fn with_exact_last_row(mut self) -> Self {
+        for c in &mut self.m[..3] {
+            c[3] = T::ZERO;
+        }
+        self.m[3][3] = T::ONE;
+        self
+    }
+
     /// The transpose.
     ///
     /// ```

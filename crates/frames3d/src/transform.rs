@@ -279,7 +279,8 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn try_from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
-        Ok(Self::from_parts(m, m.try_inverse_affine()?))
+        let inv = m.try_inverse_affine()?;
+        Ok(Self::from_parts(m.with_exact_last_row(), inv.with_exact_last_row()))
     }
 
     /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.
@@ -401,7 +402,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         let back = rt * d;
         let mut inv = Matrix4::from_mat3(rt);
         inv.m[3] = [T::ZERO - back.x, T::ZERO - back.y, T::ZERO - back.z, T::ONE];
-        Ok(Self::from_parts(m, inv))
+        Ok(Self::from_parts(m.with_exact_last_row(), inv))
     }
 
     /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,

@@ -173,3 +173,18 @@ fn spaces_follow_the_map() {
     assert_eq!(Affine3A::default(), Affine3A::IDENTITY);
     assert!(!Affine3A::translation(Vec3::splat(f32::INFINITY)).is_finite());
 }
+
+/// A −0 in the last row is accepted (it equals 0) and stored as +0, so that products, which
+/// carry the last row through, give the exact row the scalar code writes.
+#[test]
+fn a_negative_zero_in_the_last_row_is_stored_as_zero() {
+    let mut m = frames3d::Mat4::from_translation(frames3d::Vec3::new(1.0, 2.0, 3.0));
+    m.m[0][3] = -0.0;
+    m.m[2][3] = -0.0;
+    let a = frames3d::Affine3A::try_from_matrix(m).unwrap();
+    let t = frames3d::Transform::try_from_matrix(m).unwrap();
+    for stored in [a.matrix(), (a * a).matrix(), t.matrix(), t.inverse_matrix(), (t * t).matrix()] {
+        let row: Vec<u32> = stored.m.iter().map(|c| c[3].to_bits()).collect();
+        assert_eq!(row, [0, 0, 0, 1f32.to_bits()]);
+    }
+}

@@ -58,20 +58,22 @@ macro_rules! kernels {
             use core::arch::x86_64::*;
             // SAFETY: as above.
             unsafe {
-                let c = crate::kernels::sse2_f32::load(a);
-                let lin = |v: &[f32; 4]| {
-                    let s =
-                        _mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(v[0])), _mm_mul_ps(c[1], _mm_set1_ps(v[1])));
-                    _mm_add_ps(s, _mm_mul_ps(c[2], _mm_set1_ps(v[2])))
+                let (c, d) = (crate::kernels::sse2_f32::load(a), crate::kernels::sse2_f32::load(b));
+                // Each broadcast keeps the column's own lane 3 (its last-row entry, exactly 0 or
+                // 1), so lane 3 of a product column is 0·w + 0·w + 0·w (+ 1 for the
+                // translation): exactly the last row the scalar code sets, whatever the other
+                // lanes hold (∞ and NaN included), with no masking.
+                let lin = |v: __m128| {
+                    let x = _mm_shuffle_ps::<{ lanes!(0, 0, 0, 3) }>(v, v);
+                    let y = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 3) }>(v, v);
+                    let z = _mm_shuffle_ps::<{ lanes!(2, 2, 2, 3) }>(v, v);
+                    _mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], x), _mm_mul_ps(c[1], y)), _mm_mul_ps(c[2], z))
                 };
-                // The last row is set, as in the scalar code: lane 3 masked to +0, and 1 or-ed in.
-                let xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-                let w = _mm_setr_ps(0.0, 0.0, 0.0, 1.0);
                 crate::kernels::sse2_f32::store(&[
-                    _mm_and_ps(lin(&b[0]), xyz),
-                    _mm_and_ps(lin(&b[1]), xyz),
-                    _mm_and_ps(lin(&b[2]), xyz),
-                    _mm_or_ps(_mm_and_ps(_mm_add_ps(lin(&b[3]), c[3]), xyz), w),
+                    lin(d[0]),
+                    lin(d[1]),
+                    lin(d[2]),
+                    _mm_add_ps(lin(d[3]), c[3]),
                 ])
             }
         }

@@ -645,3 +645,32 @@ fn long_batches_match_single_points() {
         assert_eq!((td * crate::DPoint3::from_array(*p)).to_array(), *o);
     }
 }
+
+/// The affine product carries the last rows through its lanes: with exact last rows in, the
+/// exact row out, whatever the other entries hold (∞ and NaN included).
+#[test]
+fn affine_product_keeps_the_last_row_exact() {
+    let specials = [0.0, -0.0, 1.0, -2.5, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 1e30, -1e-40];
+    let affine = |k: usize| -> [[f32; 4]; 4] {
+        core::array::from_fn(|c| {
+            core::array::from_fn(|r| {
+                if r == 3 {
+                    if c == 3 { 1.0 } else { 0.0 }
+                } else {
+                    specials[(k * 7 + c * 3 + r) % specials.len()]
+                }
+            })
+        })
+    };
+    for k in 0..200 {
+        let (a, b) = (affine(k), affine(k / 3 + 11));
+        let got = <f32 as super::Kernels>::mat4_affine_mul(&a, &b);
+        let want = scalar::mat4_affine_mul(&a, &b);
+        for c in 0..4 {
+            assert_eq!(got[c][3].to_bits(), want[c][3].to_bits(), "last row, column {c}");
+            for r in 0..3 {
+                assert!(same(got[c][r], want[c][r]), "{a:?} · {b:?}: {got:?} against {want:?}");
+            }
+        }
+    }
+}
