@@ -21,3 +21,11 @@ use frames3d as f;
 #[no_mangle] pub extern "C" fn g_affine3a_mul(a: &glam::Affine3A, b: &glam::Affine3A, o: &mut glam::Affine3A) { *o = *a * *b }
 #[no_mangle] pub extern "C" fn f_affine3a_point(t: &f::Affine3A, p: &f::Point3, o: &mut f::Point3) { *o = t.transform_point(*p) }
 #[no_mangle] pub extern "C" fn g_affine3a_point(t: &glam::Affine3A, p: &glam::Vec3, o: &mut glam::Vec3) { *o = t.transform_point3(*p) }
+#[no_mangle] pub extern "C" fn f_vec3a_cross(a: &f::Vec3A, b: &f::Vec3A, o: &mut f::Vec3A) { *o = a.cross(*b) }
+#[no_mangle] pub extern "C" fn g_vec3a_cross(a: &glam::Vec3A, b: &glam::Vec3A, o: &mut glam::Vec3A) { *o = a.cross(*b) }
+#[no_mangle] pub extern "C" fn f_vec3a_dot(a: &f::Vec3A, b: &f::Vec3A, o: &mut f32) { *o = a.dot(*b) }
+#[no_mangle] pub extern "C" fn g_vec3a_dot(a: &glam::Vec3A, b: &glam::Vec3A, o: &mut f32) { *o = a.dot(*b) }
+#[no_mangle] pub extern "C" fn f_affine3a_point3a(t: &f::Affine3A, p: &f::Point3A, o: &mut f::Point3A) { *o = t.transform_point3a(*p) }
+#[no_mangle] pub extern "C" fn g_affine3a_point3a(t: &glam::Affine3A, p: &glam::Vec3A, o: &mut glam::Vec3A) { *o = t.transform_point3a(*p) }
+#[no_mangle] pub extern "C" fn f_affine3a_vector3a(t: &f::Affine3A, p: &f::Vec3A, o: &mut f::Vec3A) { *o = t.transform_vector3a(*p) }
+#[no_mangle] pub extern "C" fn g_affine3a_vector3a(t: &glam::Affine3A, p: &glam::Vec3A, o: &mut glam::Vec3A) { *o = t.transform_vector3a(*p) }

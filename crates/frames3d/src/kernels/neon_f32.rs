@@ -38,19 +38,23 @@ macro_rules! kernels {
 
         #[inline]
         fn mat4_affine_mul(a: &[[f32; 4]; 4], b: &[[f32; 4]; 4]) -> [[f32; 4]; 4] {
-            use crate::kernels::neon_f32::{linear, load, to_array};
+            use crate::kernels::neon_f32::{load, to_array};
             use core::arch::aarch64::*;
             // SAFETY: as above.
             unsafe {
-                let c = load(a);
-                // The last row is set, as in the scalar code: lane 3 replaced by 0 or 1.
+                let (c, d) = (load(a), load(b));
+                // `b`'s columns loaded whole and multiplied by lane (as `column`); the last row
+                // is set, as in the scalar code: lane 3 replaced by 0 or 1.
+                let lin = |v: float32x4_t| {
+                    let s = vaddq_f32(vmulq_laneq_f32::<0>(c[0], v), vmulq_laneq_f32::<1>(c[1], v));
+                    vaddq_f32(s, vmulq_laneq_f32::<2>(c[2], v))
+                };
                 let set_w = |v: float32x4_t, w: f32| vsetq_lane_f32::<3>(w, v);
-                let xyz = |col: &[f32; 4]| [col[0], col[1], col[2]];
                 [
-                    to_array(set_w(linear(&c, xyz(&b[0])), 0.0)),
-                    to_array(set_w(linear(&c, xyz(&b[1])), 0.0)),
-                    to_array(set_w(linear(&c, xyz(&b[2])), 0.0)),
-                    to_array(set_w(vaddq_f32(linear(&c, xyz(&b[3])), c[3]), 1.0)),
+                    to_array(set_w(lin(d[0]), 0.0)),
+                    to_array(set_w(lin(d[1]), 0.0)),
+                    to_array(set_w(lin(d[2]), 0.0)),
+                    to_array(set_w(vaddq_f32(lin(d[3]), c[3]), 1.0)),
                 ]
             }
         }
