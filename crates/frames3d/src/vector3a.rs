@@ -17,7 +17,7 @@ use crate::{Error, Float, Untyped};
 /// arithmetic is one instruction per operation. It computes the same operations in the same
 /// order as `Vec3`, so the results are the same bits; convert with `From` both ways.
 ///
-/// The coordinates read and write through [`Deref`] to a `Vec3` (`v.x`, `v.y = 2.0`). The
+/// The coordinates read and write through [`Deref`](core::ops::Deref) to a `Vec3` (`v.x`, `v.y = 2.0`). The
 /// fourth lane is padding and never a coordinate: equality, `is_finite` and the conversions
 /// ignore it.
 ///
