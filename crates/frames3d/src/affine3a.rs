@@ -18,7 +18,8 @@ use crate::{Affine, Error, Matrix3, Matrix4, Point, Quaternion, Real, Untyped, V
 /// the arithmetic, so an `Affine3A` and a `Transform` built alike apply with the same bits.
 ///
 /// The matrix is a 4×4 whose last row is exactly `(0, 0, 0, 1)` (a −0 given there is stored
-/// as +0); every constructor and product keeps it so. Composition reads like the lecture: in `a * b`, `b` acts first.
+/// as +0); every constructor and product keeps it so. Composition reads like the lecture: in
+/// `a * b`, `b` acts first.
 ///
 /// Use the aliases [`Affine3A`](crate::Affine3A) (`f32`) and [`DAffine3`](crate::DAffine3)
 /// (`f64`) for the untyped space, or name the spaces: `typed::Affine3A<Src, Dst>`.

@@ -17,9 +17,10 @@ use crate::{Error, Float, Untyped};
 /// arithmetic is one instruction per operation. It computes the same operations in the same
 /// order as `Vec3`, so the results are the same bits; convert with `From` both ways.
 ///
-/// The coordinates read and write through [`Deref`](core::ops::Deref) to a `Vec3` (`v.x`, `v.y = 2.0`). The
-/// fourth lane is padding and never a coordinate: equality, `is_finite` and the conversions
-/// ignore it.
+/// The coordinates read and write through [`Deref`](core::ops::Deref) to a `Vec3` (`v.x`,
+/// `v.y = 2.0`). The fourth lane is padding and never a coordinate: equality, `is_finite` and
+/// the conversions ignore it. As glam's, it adds, subtracts, multiplies and divides by a
+/// scalar lane by lane too (`v + 1.0`).
 ///
 /// ```
 /// use frames3d::{Vec3, Vec3A};
