@@ -99,11 +99,7 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
     /// ```
     #[inline]
     pub fn try_from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
-        if m.is_affine() {
-            Ok(Self::from_affine_matrix(m.with_exact_last_row()))
-        } else {
-            Err(Error::NotAffine)
-        }
+        m.try_exact_affine().map(Self::from_affine_matrix)
     }
 
     /// Translation by `d` (given in the destination's coordinates).

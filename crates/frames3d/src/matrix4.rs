@@ -377,6 +377,14 @@ impl<T: Real> Matrix4<T> {
         self
     }
 
+    /// The matrix as an affine map's storage: [`with_exact_last_row`](Self::with_exact_last_row)
+    /// if [`is_affine`](Self::is_affine), else [`Error::NotAffine`]. Every constructor that
+    /// stores a caller's affine matrix goes through here (or has proven the row otherwise).
+    #[inline]
+    pub(crate) fn try_exact_affine(self) -> Result<Self, Error> {
+        if self.is_affine() { Ok(self.with_exact_last_row()) } else { Err(Error::NotAffine) }
+    }
+
     /// The transpose.
     ///
     /// ```

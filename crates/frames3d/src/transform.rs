@@ -385,10 +385,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         if !m.is_finite() {
             return Err(Error::NonFinite);
         }
-        let z = T::ZERO;
-        if m.m[0][3] != z || m.m[1][3] != z || m.m[2][3] != z || m.m[3][3] != T::ONE {
-            return Err(Error::NotAffine);
-        }
+        let m = m.try_exact_affine()?;
         let r = m.to_mat3();
         let rt = r.transpose();
         let tolerance = T::EPSILON * T::from_f64(1024.0);
@@ -402,7 +399,7 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
         let back = rt * d;
         let mut inv = Matrix4::from_mat3(rt);
         inv.m[3] = [T::ZERO - back.x, T::ZERO - back.y, T::ZERO - back.z, T::ONE];
-        Ok(Self::from_parts(m.with_exact_last_row(), inv))
+        Ok(Self::from_parts(m, inv))
     }
 
     /// The viewing transform of `gluLookAt`, from the world space `Src` (where `eye`,

@@ -140,9 +140,7 @@ macro_rules! impl_xyz_a_common {
             #[inline]
             #[must_use]
             pub fn is_finite(self) -> bool {
-                // v − v is +0 for finite v and NaN otherwise, as the plain type's test.
-                let [a, b, c, _] = f32x4::to_array(f32x4::sub(self.v, self.v));
-                a + b + c == 0.0
+                self.$to().is_finite()
             }
 
             /// True if any coordinate is NaN.

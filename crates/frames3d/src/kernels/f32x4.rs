@@ -72,12 +72,7 @@ mod imp {
             let x = _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(v, v);
             let y = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(v, v);
             let z = _mm_shuffle_ps::<{ lanes!(2, 2, 2, 2) }>(v, v);
-            // SAFETY: each column is four f32 in bounds of `m`.
-            let s = _mm_add_ps(
-                _mm_mul_ps(_mm_loadu_ps(m[0].as_ptr()), x),
-                _mm_mul_ps(_mm_loadu_ps(m[1].as_ptr()), y),
-            );
-            _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(m[2].as_ptr()), z))
+            crate::kernels::sse2_f32::linear(m, x, y, z)
         }
     }
     /// `((c₀·x + c₁·y) + c₂·z) + c₃`: a point under an affine column-major matrix.
@@ -212,7 +207,8 @@ mod imp {
     #[inline]
     pub(crate) fn linear(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
         let [x, y, z, _] = v.0;
-        F32x4(core::array::from_fn(|i| m[0][i] * x + m[1][i] * y + m[2][i] * z))
+        let [x, y, z] = crate::kernels::scalar::mat4_linear(m, [x, y, z]);
+        F32x4([x, y, z, z])
     }
     #[inline]
     pub(crate) fn affine_point(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {

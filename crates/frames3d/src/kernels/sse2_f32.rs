@@ -83,15 +83,13 @@ macro_rules! kernels {
             use core::arch::x86_64::*;
             // SAFETY: as above. The fourth lane holds row 3 and is dropped.
             unsafe {
-                let s = _mm_add_ps(
-                    _mm_mul_ps(_mm_loadu_ps(m[0].as_ptr()), _mm_set1_ps(p[0])),
-                    _mm_mul_ps(_mm_loadu_ps(m[1].as_ptr()), _mm_set1_ps(p[1])),
+                let s = crate::kernels::sse2_f32::linear(
+                    m,
+                    _mm_set1_ps(p[0]),
+                    _mm_set1_ps(p[1]),
+                    _mm_set1_ps(p[2]),
                 );
-                let s = _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(m[2].as_ptr()), _mm_set1_ps(p[2])));
-                let s = _mm_add_ps(s, _mm_loadu_ps(m[3].as_ptr()));
-                let mut out = [0.0f32; 4];
-                _mm_storeu_ps(out.as_mut_ptr(), s);
-                [out[0], out[1], out[2]]
+                crate::kernels::sse2_f32::first3(_mm_add_ps(s, _mm_loadu_ps(m[3].as_ptr())))
             }
         }
 
@@ -100,14 +98,12 @@ macro_rules! kernels {
             use core::arch::x86_64::*;
             // SAFETY: as above.
             unsafe {
-                let s = _mm_add_ps(
-                    _mm_mul_ps(_mm_loadu_ps(m[0].as_ptr()), _mm_set1_ps(v[0])),
-                    _mm_mul_ps(_mm_loadu_ps(m[1].as_ptr()), _mm_set1_ps(v[1])),
-                );
-                let s = _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(m[2].as_ptr()), _mm_set1_ps(v[2])));
-                let mut out = [0.0f32; 4];
-                _mm_storeu_ps(out.as_mut_ptr(), s);
-                [out[0], out[1], out[2]]
+                crate::kernels::sse2_f32::first3(crate::kernels::sse2_f32::linear(
+                    m,
+                    _mm_set1_ps(v[0]),
+                    _mm_set1_ps(v[1]),
+                    _mm_set1_ps(v[2]),
+                ))
             }
         }
 
@@ -118,10 +114,10 @@ macro_rules! kernels {
             // is dropped): the same correctly rounded quotients as three scalar divisions, with
             // a third of their cost on the divider.
             unsafe {
-                let q = _mm_div_ps(_mm_setr_ps(v[0], v[1], v[2], v[2]), _mm_set1_ps(s));
-                let mut out = [0.0f32; 4];
-                _mm_storeu_ps(out.as_mut_ptr(), q);
-                [out[0], out[1], out[2]]
+                crate::kernels::sse2_f32::first3(_mm_div_ps(
+                    _mm_setr_ps(v[0], v[1], v[2], v[2]),
+                    _mm_set1_ps(s),
+                ))
             }
         }
 
@@ -225,6 +221,38 @@ pub(crate) unsafe fn column(c: &[core::arch::x86_64::__m128; 4], v: [f32; 4]) ->
         let s = _mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(v[0])), _mm_mul_ps(c[1], _mm_set1_ps(v[1])));
         let s = _mm_add_ps(s, _mm_mul_ps(c[2], _mm_set1_ps(v[2])));
         _mm_add_ps(s, _mm_mul_ps(c[3], _mm_set1_ps(v[3])))
+    }
+}
+
+/// `(c₀·x + c₁·y) + c₂·z` on four lanes, the coordinates already broadcast: a vector under
+/// the first three columns of a column-major matrix.
+#[inline(always)]
+pub(crate) unsafe fn linear(
+    m: &[[f32; 4]; 4],
+    x: core::arch::x86_64::__m128,
+    y: core::arch::x86_64::__m128,
+    z: core::arch::x86_64::__m128,
+) -> core::arch::x86_64::__m128 {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; each column is four f32 in bounds of `m`.
+    unsafe {
+        let s = _mm_add_ps(
+            _mm_mul_ps(_mm_loadu_ps(m[0].as_ptr()), x),
+            _mm_mul_ps(_mm_loadu_ps(m[1].as_ptr()), y),
+        );
+        _mm_add_ps(s, _mm_mul_ps(_mm_loadu_ps(m[2].as_ptr()), z))
+    }
+}
+
+/// Lanes 0–2 of a register.
+#[inline(always)]
+pub(crate) unsafe fn first3(v: core::arch::x86_64::__m128) -> [f32; 3] {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86-64; the store is to a local array of four f32.
+    unsafe {
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), v);
+        [out[0], out[1], out[2]]
     }
 }
 
