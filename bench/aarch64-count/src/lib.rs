@@ -13,6 +13,8 @@ use frames3d as f;
 #[no_mangle] pub extern "C" fn g_mat4_vector(m: &glam::Mat4, p: &glam::Vec3, o: &mut glam::Vec3) { *o = m.transform_vector3(*p) }
 #[no_mangle] pub extern "C" fn f_quat_mul(a: &f::Quat, b: &f::Quat, o: &mut f::Quat) { *o = *a * *b }
 #[no_mangle] pub extern "C" fn g_quat_mul(a: &glam::Quat, b: &glam::Quat, o: &mut glam::Quat) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_quat_conjugate(a: &f::Quat, o: &mut f::Quat) { *o = a.conjugate() }
+#[no_mangle] pub extern "C" fn g_quat_conjugate(a: &glam::Quat, o: &mut glam::Quat) { *o = a.conjugate() }
 #[no_mangle] pub extern "C" fn f_mat4_transpose(m: &f::Mat4, o: &mut f::Mat4) { *o = m.transpose() }
 #[no_mangle] pub extern "C" fn g_mat4_transpose(m: &glam::Mat4, o: &mut glam::Mat4) { *o = m.transpose() }
 #[no_mangle] pub extern "C" fn f_affine_mul(a: &f::Transform, b: &f::Transform, o: &mut f::Transform) { *o = *a * *b }

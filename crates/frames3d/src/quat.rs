@@ -197,7 +197,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     #[must_use]
     pub fn conjugate(self) -> Self {
-        Self::from_wxyz(self.w, -self.x, -self.y, -self.z)
+        Self::from_array(T::quat_conjugate(self.to_array()))
     }
 
     /// `|a|² = q₀² + q·q`.

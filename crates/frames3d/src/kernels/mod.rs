@@ -138,6 +138,11 @@ pub trait Kernels: Float {
     fn quat_from_mat3(m: [[Self; 3]; 3]) -> Result<[Self; 4], Error> {
         scalar::quat_from_mat3(m)
     }
+    /// `[−x, −y, −z, w]`: the vector part's signs flipped.
+    #[inline]
+    fn quat_conjugate(q: [Self; 4]) -> [Self; 4] {
+        [-q[0], -q[1], -q[2], q[3]]
+    }
     /// The Hamilton product.
     #[inline]
     fn quat_mul(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {

@@ -82,6 +82,19 @@ macro_rules! kernels {
         }
 
         #[inline]
+        fn quat_conjugate(q: [f32; 4]) -> [f32; 4] {
+            use core::arch::aarch64::*;
+            // SAFETY: NEON is part of aarch64; a load of [f32; 4]. One xor of the three sign
+            // bits, as `-x` flips them.
+            unsafe {
+                let n = 0x8000_0000u32;
+                let sign = vld1q_u32([n, n, n, 0].as_ptr());
+                let v = vreinterpretq_u32_f32(vld1q_f32(q.as_ptr()));
+                crate::kernels::neon_f32::to_array(vreinterpretq_f32_u32(veorq_u32(v, sign)))
+            }
+        }
+
+        #[inline]
         fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
             // SAFETY: NEON is part of aarch64.
             unsafe { crate::kernels::neon_f32::quat_mul(a, b) }

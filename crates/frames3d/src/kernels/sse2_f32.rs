@@ -158,6 +158,17 @@ macro_rules! kernels {
         }
 
         #[inline]
+        fn quat_conjugate(q: [f32; 4]) -> [f32; 4] {
+            use core::arch::x86_64::*;
+            // SAFETY: SSE2 is part of x86-64; an unaligned load of [f32; 4]. One xor of the
+            // three sign bits, as `-x` flips them: LLVM split the plain code into scalars.
+            unsafe {
+                let sign = _mm_castsi128_ps(_mm_setr_epi32(i32::MIN, i32::MIN, i32::MIN, 0));
+                core::mem::transmute::<__m128, [f32; 4]>(_mm_xor_ps(_mm_loadu_ps(q.as_ptr()), sign))
+            }
+        }
+
+        #[inline]
         fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
             // SAFETY: SSE2 is part of x86-64.
             unsafe { crate::kernels::sse2_f32::quat_mul(a, b) }

@@ -582,6 +582,14 @@ proptest! {
     }
 
     #[test]
+    fn conjugate_flips_exactly_the_vector_signs(a in prop::array::uniform4(any::<f32>()), b in prop::array::uniform4(any::<f64>())) {
+        let q = crate::Quat::from_array(a).conjugate().to_array();
+        prop_assert_eq!(q.map(f32::to_bits), [-a[0], -a[1], -a[2], a[3]].map(f32::to_bits));
+        let d = crate::DQuat::from_array(b).conjugate().to_array();
+        prop_assert_eq!(d.map(f64::to_bits), [-b[0], -b[1], -b[2], b[3]].map(f64::to_bits));
+    }
+
+    #[test]
     fn quaternion_product_matches_the_scalar_order(a in prop::array::uniform4(any_f32()), b in prop::array::uniform4(any_f32())) {
         let (p, q) = (crate::Quat::from_wxyz(a[3], a[0], a[1], a[2]), crate::Quat::from_wxyz(b[3], b[0], b[1], b[2]));
         let r = p * q;
