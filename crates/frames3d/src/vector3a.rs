@@ -165,7 +165,7 @@ impl<S> Vec3A<S> {
         if ls.is_positive_normal() {
             return Ok(self / ls.sqrt());
         }
-        self.to_vec3().try_normalize().map(Self::from_vec3)
+        normalize_rare(self.to_vec3())
     }
 
     /// The unit vector in the same direction, or `fallback` where
@@ -345,4 +345,13 @@ impl<Src, Dst> Mul<Vec3A<Src>> for Affine3A<Src, Dst, f32> {
     fn mul(self, v: Vec3A<Src>) -> Vec3A<Dst> {
         self.transform_vector3a(v)
     }
+}
+
+/// `try_normalize` for the vectors whose squared length is not a positive normal number (zero,
+/// tiny, huge or not finite): `Vec3`'s rescaling code, out of line so that the common path
+/// inlines small.
+#[cold]
+#[inline(never)]
+fn normalize_rare<S>(v: Vec3<S>) -> Result<Vec3A<S>, Error> {
+    v.try_normalize().map(Vec3A::from_vec3)
 }

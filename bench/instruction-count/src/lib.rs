@@ -1,5 +1,5 @@
 //! One exported function per operation, values in memory and results stored, for counting
-//! each crate's aarch64 instructions (`f_*` frames3d, `g_*` glam; `Transform` has no glam
+//! each crate's instructions on aarch64 and x86-64 (`f_*` frames3d, `g_*` glam; `Transform` has no glam
 //! counterpart: compare its rows with the `affine3a` ones).
 use frames3d as f;
 
@@ -31,3 +31,17 @@ use frames3d as f;
 #[no_mangle] pub extern "C" fn g_affine3a_point3a(t: &glam::Affine3A, p: &glam::Vec3A, o: &mut glam::Vec3A) { *o = t.transform_point3a(*p) }
 #[no_mangle] pub extern "C" fn f_affine3a_vector3a(t: &f::Affine3A, p: &f::Vec3A, o: &mut f::Vec3A) { *o = t.transform_vector3a(*p) }
 #[no_mangle] pub extern "C" fn g_affine3a_vector3a(t: &glam::Affine3A, p: &glam::Vec3A, o: &mut glam::Vec3A) { *o = t.transform_vector3a(*p) }
+#[no_mangle] pub extern "C" fn f_mat3_mul(a: &f::Mat3, b: &f::Mat3, o: &mut f::Mat3) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn g_mat3_mul(a: &glam::Mat3, b: &glam::Mat3, o: &mut glam::Mat3) { *o = *a * *b }
+#[no_mangle] pub extern "C" fn f_mat3_mul_vec3(m: &f::Mat3, v: &f::Vec3, o: &mut f::Vec3) { *o = *m * *v }
+#[no_mangle] pub extern "C" fn g_mat3_mul_vec3(m: &glam::Mat3, v: &glam::Vec3, o: &mut glam::Vec3) { *o = *m * *v }
+#[no_mangle] pub extern "C" fn f_mat3_transpose(m: &f::Mat3, o: &mut f::Mat3) { *o = m.transpose() }
+#[no_mangle] pub extern "C" fn g_mat3_transpose(m: &glam::Mat3, o: &mut glam::Mat3) { *o = m.transpose() }
+#[no_mangle] pub extern "C" fn f_mat3_determinant(m: &f::Mat3, o: &mut f32) { *o = m.determinant() }
+#[no_mangle] pub extern "C" fn g_mat3_determinant(m: &glam::Mat3, o: &mut f32) { *o = m.determinant() }
+#[no_mangle] pub extern "C" fn f_mat4_determinant(m: &f::Mat4, o: &mut f32) { *o = m.determinant() }
+#[no_mangle] pub extern "C" fn g_mat4_determinant(m: &glam::Mat4, o: &mut f32) { *o = m.determinant() }
+#[no_mangle] pub extern "C" fn f_quat_mul_vec3(q: &f::Quat, v: &f::Vec3, o: &mut f::Vec3) { *o = *q * *v }
+#[no_mangle] pub extern "C" fn g_quat_mul_vec3(q: &glam::Quat, v: &glam::Vec3, o: &mut glam::Vec3) { *o = *q * *v }
+#[no_mangle] pub extern "C" fn f_vec3a_normalize_or_zero(v: &f::Vec3A, o: &mut f::Vec3A) { *o = v.normalize_or_zero() }
+#[no_mangle] pub extern "C" fn g_vec3a_normalize_or_zero(v: &glam::Vec3A, o: &mut glam::Vec3A) { *o = v.normalize_or_zero() }
