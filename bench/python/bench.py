@@ -5,7 +5,7 @@ alternating, and the median is reported (the machines here are shared: compare w
 Writes docs/python-benchmarks.md (the table) and docs/python-benchmarks.svg (the chart).
 
     pip install ./python numpy-quaternion pyglm matplotlib pytransform3d
-    python3 bench/python/bench.py [--n 1000000] [--repeat 7]
+    python3 bench/python/bench.py [--n 1000000] [--repeat 7] [--buffer-cache BYTES]
 """
 
 import argparse
@@ -67,6 +67,12 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--n", type=int, default=1_000_000)
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument(
+        "--buffer-cache",
+        type=int,
+        default=None,
+        help="frames3d.set_buffer_cache(BYTES) before timing (0: every result in fresh memory)",
+    )
     args = parser.parse_args()
     n, rep = args.n, args.repeat
 
@@ -76,6 +82,9 @@ def main():
     from scipy.spatial.transform import Slerp as SSlerp  # noqa: F401 (imported for the import row)
 
     import frames3d
+
+    if args.buffer_cache is not None:
+        frames3d.set_buffer_cache(args.buffer_cache)
     from frames3d import Rotation as R
     from frames3d import Transform as T
 
@@ -173,6 +182,7 @@ def main():
         f"{n:,} elements, the median of {rep} runs in which frames3d and the peers alternate; "
         f"frames3d {frames3d.__version__}, scipy {__import__('scipy').__version__}, numpy {np.__version__}, "
         f"numpy-quaternion {quaternion.__version__}, PyGLM {glm.version_info if hasattr(glm, 'version_info') else glm.__version__}. "
+        f"frames3d's buffer cache (`set_buffer_cache`) {frames3d.get_buffer_cache() / 2**20:g} MiB. "
         "The machines are shared: the ratios within a run are what to read.",
         "",
         "| operation (ns per element) | frames3d | best peer | peers | numpy copy of the largest input | target |",
@@ -200,8 +210,10 @@ def main():
     lines += [
         "",
         "Reading it: the rows that move whole arrays (rotating points, 4×4 transforms, composing,",
-        "quaternion → matrix) run at the speed of memory here — a plain numpy copy of the same bytes",
-        "takes about as long, and writing fresh pages is most of it; the compute-bound rows (matrix →",
+        "quaternion → matrix) run at the speed of memory here; a plain numpy copy of the same bytes",
+        "writes fresh pages, whose zeroing by the kernel is most of its time, where frames3d writes",
+        "into the buffers of its freed results (`--buffer-cache 0` times it with fresh pages too).",
+        "The compute-bound rows (matrix →",
         "quaternion, Euler angles, slerp) run four rotations at a time with AVX; one call from Python",
         f"makes a numpy array, which alone takes about as long as PyGLM's whole call (`np.empty(3)`",
         f"{small['np.empty(3)']:.0f} ns in this run). The machine is shared: compare within a run.",

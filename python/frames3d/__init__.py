@@ -29,7 +29,9 @@ from frames3d._frames3d import (
     Transform,
     UnknownFrameError,
     alignment_factors,
+    get_buffer_cache,
     get_num_threads,
+    set_buffer_cache,
     set_num_threads,
 )
 from frames3d import gl
@@ -54,7 +56,9 @@ __all__ = [
     "Transform",
     "UnknownFrameError",
     "alignment_factors",
+    "get_buffer_cache",
     "get_num_threads",
     "gl",
+    "set_buffer_cache",
     "set_num_threads",
 ]

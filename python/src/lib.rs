@@ -8,7 +8,12 @@
 
 use pyo3::prelude::*;
 
+// Large result buffers are kept for reuse (alloc.rs).
+#[global_allocator]
+static ALLOCATOR: alloc::Allocator = alloc::Allocator;
+
 mod align;
+mod alloc;
 mod arrays;
 mod batch;
 mod errors;
@@ -27,6 +32,7 @@ mod transform;
 
 #[pymodule]
 fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    alloc::init();
     errors::register(m)?;
     m.add_class::<rotation::Rotation>()?;
     m.add_class::<transform::Transform>()?;
@@ -38,5 +44,8 @@ fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(threads::set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(threads::get_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(alloc::set_buffer_cache, m)?)?;
+    m.add_function(wrap_pyfunction!(alloc::get_buffer_cache, m)?)?;
+    m.add_function(wrap_pyfunction!(alloc::_buffer_cache_held, m)?)?;
     Ok(())
 }
