@@ -69,6 +69,28 @@ mod cache {
         Some(b.ptr as *mut u8)
     }
 
+    /// Removes the oldest held blocks until `fits` says the rest fit (or none is left), into
+    /// `out`, for the caller to free once the lock is released.
+    fn evict(c: &mut Cache, out: &mut [usize; SLOTS], fits: impl Fn(&Cache) -> bool) -> usize {
+        let mut n = 0;
+        while !fits(c) {
+            let oldest = (0..SLOTS).filter(|&i| c.blocks[i].is_some()).min_by_key(|&i| c.blocks[i].map(|b| b.freed));
+            let Some(b) = oldest.and_then(|i| c.blocks[i].take()) else { break };
+            c.held -= b.size;
+            out[n] = b.ptr;
+            n += 1;
+        }
+        n
+    }
+
+    /// Frees evicted blocks (outside the lock: `free` may unmap, a system call).
+    fn free_all(ptrs: &[usize]) {
+        for &p in ptrs {
+            // SAFETY: an evicted block is malloc's and no one else's.
+            unsafe { libc::free(p as *mut libc::c_void) };
+        }
+    }
+
     /// Holds the block at `ptr` if the limit allows, giving back the oldest to make room;
     /// false if it is not held (the caller frees it).
     pub fn keep(ptr: *mut u8, limit: usize) -> bool {
@@ -77,44 +99,31 @@ mod cache {
         if size > limit {
             return false;
         }
-        let mut c = lock();
-        while c.held + size > limit || c.blocks.iter().all(Option::is_some) {
-            let oldest =
-                (0..SLOTS).filter(|&i| c.blocks[i].is_some()).min_by_key(|&i| c.blocks[i].map(|b| b.freed));
-            let Some(i) = oldest else { return false };
-            let b = c.blocks[i].take().map_or(0, |b| {
-                // SAFETY: a held block is malloc's and no one else's.
-                unsafe { libc::free(b.ptr as *mut libc::c_void) };
-                b.size
-            });
-            c.held -= b;
-        }
-        c.clock += 1;
-        let freed = c.clock;
-        let slot = c.blocks.iter().position(Option::is_none);
-        match slot {
-            Some(i) => {
-                c.blocks[i] = Some(Block { ptr: ptr as usize, size, freed });
-                c.held += size;
-                true
+        let mut evicted = [0; SLOTS];
+        let (n, kept) = {
+            let mut c = lock();
+            let fits = |c: &Cache| c.held + size <= limit && c.blocks.iter().any(Option::is_none);
+            let n = evict(&mut c, &mut evicted, fits);
+            let kept = fits(&c);
+            if kept {
+                c.clock += 1;
+                let (freed, slot) = (c.clock, c.blocks.iter().position(Option::is_none));
+                if let Some(i) = slot {
+                    c.blocks[i] = Some(Block { ptr: ptr as usize, size, freed });
+                    c.held += size;
+                }
             }
-            None => false,
-        }
+            (n, kept)
+        };
+        free_all(&evicted[..n]);
+        kept
     }
 
     /// Gives back every held block beyond `limit` bytes, the oldest first.
     pub fn trim(limit: usize) {
-        let mut c = lock();
-        while c.held > limit {
-            let oldest =
-                (0..SLOTS).filter(|&i| c.blocks[i].is_some()).min_by_key(|&i| c.blocks[i].map(|b| b.freed));
-            let Some(i) = oldest else { break };
-            if let Some(b) = c.blocks[i].take() {
-                // SAFETY: as in `keep`.
-                unsafe { libc::free(b.ptr as *mut libc::c_void) };
-                c.held -= b.size;
-            }
-        }
+        let mut evicted = [0; SLOTS];
+        let n = evict(&mut lock(), &mut evicted, |c| c.held <= limit);
+        free_all(&evicted[..n]);
     }
 
     /// The bytes held.
