@@ -74,7 +74,8 @@ mod cache {
     fn evict(c: &mut Cache, out: &mut [usize; SLOTS], fits: impl Fn(&Cache) -> bool) -> usize {
         let mut n = 0;
         while !fits(c) {
-            let oldest = (0..SLOTS).filter(|&i| c.blocks[i].is_some()).min_by_key(|&i| c.blocks[i].map(|b| b.freed));
+            let oldest =
+                (0..SLOTS).filter(|&i| c.blocks[i].is_some()).min_by_key(|&i| c.blocks[i].map(|b| b.freed));
             let Some(b) = oldest.and_then(|i| c.blocks[i].take()) else { break };
             c.held -= b.size;
             out[n] = b.ptr;
