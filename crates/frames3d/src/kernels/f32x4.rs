@@ -90,7 +90,8 @@ mod imp {
     pub(crate) type F32x4 = float32x4_t;
 
     // SAFETY (every block below): NEON is enabled (the module's cfg); none reads or writes
-    // memory through a pointer except `linear`'s loads, which stay inside `m`.
+    // memory through a pointer except `linear`'s loads, which stay inside `m`, and `cross`'s
+    // load of its sixteen-byte table.
 
     #[inline]
     pub(crate) fn splat(s: f32) -> F32x4 {
@@ -131,9 +132,15 @@ mod imp {
         }
     }
     /// `a × b`, as the scalar formula (lane by lane from the arrays).
+    /// `a × b` as `(a · b.yzx − a.yzx · b).yzx`, as on SSE2 (the same products and
+    /// differences as the scalar formula), each `yzx` one table lookup.
     #[inline]
     pub(crate) fn cross(a: F32x4, b: F32x4) -> F32x4 {
-        super::portable_cross(a, b)
+        unsafe {
+            let idx = vld1q_u8([4, 5, 6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 12, 13, 14, 15].as_ptr());
+            let yzx = |v: F32x4| vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(v), idx));
+            yzx(vsubq_f32(vmulq_f32(a, yzx(b)), vmulq_f32(yzx(a), b)))
+        }
     }
     /// `(c₀·x + c₁·y) + c₂·z` for the first three columns of a column-major matrix.
     #[inline]
@@ -235,7 +242,10 @@ pub(crate) const fn to_array(v: F32x4) -> [f32; 4] {
 }
 
 /// The scalar cross product, for the backends without a shuffle of their own here.
-#[cfg(not(all(target_arch = "x86_64", not(feature = "scalar-math"))))]
+#[cfg(not(any(
+    all(target_arch = "x86_64", not(feature = "scalar-math")),
+    all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math"))
+)))]
 #[inline]
 fn portable_cross(a: F32x4, b: F32x4) -> F32x4 {
     let ([x, y, z, _], [u, v, w, _]) = (to_array(a), to_array(b));
