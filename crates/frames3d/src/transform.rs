@@ -279,8 +279,10 @@ impl<T: Real, Src, Dst> Affine<T, Src, Dst> {
     /// ```
     #[inline]
     pub fn try_from_matrix(m: Matrix4<T>) -> Result<Self, Error> {
+        // The inverse's last row is written exactly by every kernel (bit-identical to the
+        // scalar code's literals); the caller's may hold a −0.
         let inv = m.try_inverse_affine()?;
-        Ok(Self::from_parts(m.with_exact_last_row(), inv.with_exact_last_row()))
+        Ok(Self::from_parts(m.with_exact_last_row(), inv))
     }
 
     /// The transform `p ↦ a p + d` of a 3×3 matrix and a shift; `a` must be invertible.

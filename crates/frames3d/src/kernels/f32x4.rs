@@ -145,13 +145,7 @@ mod imp {
     /// `(c₀·x + c₁·y) + c₂·z` for the first three columns of a column-major matrix.
     #[inline]
     pub(crate) fn linear(m: &[[f32; 4]; 4], v: F32x4) -> F32x4 {
-        unsafe {
-            let s = vaddq_f32(
-                vmulq_laneq_f32::<0>(vld1q_f32(m[0].as_ptr()), v),
-                vmulq_laneq_f32::<1>(vld1q_f32(m[1].as_ptr()), v),
-            );
-            vaddq_f32(s, vmulq_laneq_f32::<2>(vld1q_f32(m[2].as_ptr()), v))
-        }
+        unsafe { crate::kernels::neon_f32::by_lanes3(&crate::kernels::neon_f32::load(m), v) }
     }
     /// `((c₀·x + c₁·y) + c₂·z) + c₃`: a point under an affine column-major matrix.
     #[inline]

@@ -45,10 +45,7 @@ macro_rules! kernels {
                 let (c, d) = (load(a), load(b));
                 // `b`'s columns loaded whole and multiplied by lane (as `column`); the last row
                 // is set, as in the scalar code: lane 3 replaced by 0 or 1.
-                let lin = |v: float32x4_t| {
-                    let s = vaddq_f32(vmulq_laneq_f32::<0>(c[0], v), vmulq_laneq_f32::<1>(c[1], v));
-                    vaddq_f32(s, vmulq_laneq_f32::<2>(c[2], v))
-                };
+                let lin = |v: float32x4_t| crate::kernels::neon_f32::by_lanes3(&c, v);
                 let set_w = |v: float32x4_t, w: f32| vsetq_lane_f32::<3>(w, v);
                 [
                     to_array(set_w(lin(d[0]), 0.0)),
@@ -154,9 +151,18 @@ pub(crate) unsafe fn column(c: &[float32x4_t; 4], v: [f32; 4]) -> float32x4_t {
     // SAFETY: NEON is part of aarch64; a load of [f32; 4].
     unsafe {
         let v = vld1q_f32(v.as_ptr());
+        vaddq_f32(by_lanes3(c, v), vmulq_laneq_f32::<3>(c[3], v))
+    }
+}
+
+/// `(c₀·v₀ + c₁·v₁) + c₂·v₂` on four lanes, `v` in a register: a vector under the first
+/// three columns, multiplied by lane.
+#[inline(always)]
+pub(crate) unsafe fn by_lanes3(c: &[float32x4_t; 4], v: float32x4_t) -> float32x4_t {
+    // SAFETY: NEON is part of aarch64.
+    unsafe {
         let s = vaddq_f32(vmulq_laneq_f32::<0>(c[0], v), vmulq_laneq_f32::<1>(c[1], v));
-        let s = vaddq_f32(s, vmulq_laneq_f32::<2>(c[2], v));
-        vaddq_f32(s, vmulq_laneq_f32::<3>(c[3], v))
+        vaddq_f32(s, vmulq_laneq_f32::<2>(c[2], v))
     }
 }
 
