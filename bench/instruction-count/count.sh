@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Instructions per operation (the `ret` and alignment padding not counted; `*` where the code
-# calls another function, not counted), frames3d against
-# glam: on aarch64 with frames3d's NEON kernels and with its scalar reference
+# Instructions per operation (the `ret` and alignment padding not counted; `own + called` where
+# the code calls another function, one level; `†` where it calls a rare path, not counted: see
+# count.py), frames3d against glam: on aarch64 with frames3d's NEON kernels and with its scalar reference
 # (`scalar-math`), and on x86-64 (the baseline, SSE2) with its SSE2 kernels:
 #
 #   bench/instruction-count/count.sh
@@ -18,25 +18,21 @@ counts() {
     shift 2
     cargo build -q --release --target "$target" "$@"
     local lib="target/$target/release/libinstruction_count.so"
-    # Per address (identical functions are merged into one, under one of their names), then
-    # per exported name through the symbol table; `*` marks code that calls out.
-    "$objdump" -d --no-show-raw-insn "$lib" |
-        awk '/^[0-9a-f]+ <[fg]_/ {a=$1; sub(/^0+/, "", a); n[a]=0; c[a]=""; next}
-             /^$/ {a=""}
-             a != "" && /\t/ && !/\t(ret|int3|nop|xchg +%ax,%ax|cs nopw|data16)/ {n[a]++}
-             a != "" && (/\t(call|bl|b|jmp) +[0-9a-f]+ <[^>+]*>$/ || /\tcall +\*/) {c[a]="*"}
-             END {for (k in n) print "A", k, n[k] c[k]}' >"$lib.counts"
-    nm -D --defined-only "$lib" | awk '$3 ~ /^[fg]_/ {a=$1; sub(/^0+/, "", a); print "S", a, $3}' |
-        cat "$lib.counts" - | awk '$1 == "A" {n[$2]=$3} $1 == "S" {print $3, n[$2]}' | sort
+    "$objdump" -d --no-show-raw-insn "$lib" >"$lib.dis"
+    "$objdump" -R "$lib" >"$lib.rel"
+    nm -D --defined-only "$lib" >"$lib.sym"
+    python3 count.py "$lib.dis" "$lib.rel" "$lib.sym" | sort
 }
 scalar=$(counts aarch64-unknown-linux-gnu aarch64-linux-gnu-objdump --features scalar-math)
 neon=$(counts aarch64-unknown-linux-gnu aarch64-linux-gnu-objdump)
 x86=$(counts x86_64-unknown-linux-gnu objdump)
-get() { echo "$1" | awk -v k="$2" '$1 == k {print $2}'; }
-echo "| operation | aarch64: frames3d, NEON | frames3d, scalar | glam | x86-64: frames3d | glam |"
-echo "|---|---|---|---|---|---|"
-for op in $(echo "$neon" | sed -n 's/^f_\([^ ]*\) .*/\1/p'); do
+get() { echo "$1" | awk -F '\t' -v k="$2" '$1 == k {print $2}'; }
+echo "| operation | aarch64: frames3d, NEON | frames3d, scalar | glam | glam + checks | x86-64: frames3d | glam | glam + checks |"
+echo "|---|---|---|---|---|---|---|---|"
+for op in $(echo "$neon" | sed -n 's/^f_\([^\t]*\)\t.*/\1/p'); do
     g=$(get "$neon" "g_$op")
     gx=$(get "$x86" "g_$op")
-    echo "| $op | $(get "$neon" "f_$op") | $(get "$scalar" "f_$op") | ${g:-—} | $(get "$x86" "f_$op") | ${gx:-—} |"
+    gc=$(get "$neon" "g_${op}_checked")
+    gxc=$(get "$x86" "g_${op}_checked")
+    echo "| $op | $(get "$neon" "f_$op") | $(get "$scalar" "f_$op") | ${g:-—} | ${gc:-—} | $(get "$x86" "f_$op") | ${gx:-—} | ${gxc:-—} |"
 done

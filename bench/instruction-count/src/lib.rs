@@ -1,6 +1,6 @@
 //! One exported function per operation, values in memory and results stored, for counting
 //! each crate's instructions on aarch64 and x86-64 (`f_*` frames3d, `g_*` glam; `Transform` has no glam
-//! counterpart: compare its rows with the `affine3a` ones).
+//! counterpart: compare its rows with the `affine3a` ones). Kept one line each: not rustfmt'd.
 use frames3d as f;
 
 #[no_mangle] pub extern "C" fn f_mat4_mul_vec4(m: &f::Mat4, v: &f::Vec4, o: &mut f::Vec4) { *o = *m * *v }
@@ -45,3 +45,33 @@ use frames3d as f;
 #[no_mangle] pub extern "C" fn g_quat_mul_vec3(q: &glam::Quat, v: &glam::Vec3, o: &mut glam::Vec3) { *o = *q * *v }
 #[no_mangle] pub extern "C" fn f_vec3a_normalize_or_zero(v: &f::Vec3A, o: &mut f::Vec3A) { *o = v.normalize_or_zero() }
 #[no_mangle] pub extern "C" fn g_vec3a_normalize_or_zero(v: &glam::Vec3A, o: &mut glam::Vec3A) { *o = v.normalize_or_zero() }
+// The inverses: frames3d's checked ones (a fallback where they refuse) against glam's, which
+// check nothing; their rare paths are calls out (`†` in count.sh's table).
+#[no_mangle] pub extern "C" fn f_mat4_inverse(m: &f::Mat4, o: &mut f::Mat4) { *o = m.inverse_or(f::Mat4::ZERO) }
+#[no_mangle] pub extern "C" fn g_mat4_inverse(m: &glam::Mat4, o: &mut glam::Mat4) { *o = m.inverse() }
+#[no_mangle] pub extern "C" fn f_mat3_inverse(m: &f::Mat3, o: &mut f::Mat3) { *o = m.inverse_or(f::Mat3::ZERO) }
+#[no_mangle] pub extern "C" fn g_mat3_inverse(m: &glam::Mat3, o: &mut glam::Mat3) { *o = m.inverse() }
+#[no_mangle] pub extern "C" fn f_affine3a_inverse(a: &f::Affine3A, o: &mut f::Affine3A) { *o = a.try_inverse().unwrap_or(f::Affine3A::IDENTITY) }
+#[no_mangle] pub extern "C" fn g_affine3a_inverse(a: &glam::Affine3A, o: &mut glam::Affine3A) { *o = a.inverse() }
+// glam given frames3d's first test (as the `checked` rows of bench/examples/interleaved.rs): det²
+// against the cube of the squares' sum, an `Option` result.
+fn glam_inverse3(x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A) -> Option<glam::Mat3A> {
+    let (t0, t1, t2) = (y.cross(z), z.cross(x), x.cross(y));
+    let det = z.dot(t2);
+    let f = x.length_squared() + y.length_squared() + z.length_squared();
+    let bound = 2.0 * (8.0 * f32::EPSILON).powi(2) / 27.0 * (f * f * f) + f32::MIN_POSITIVE * 67_108_864.0;
+    (det * det > bound).then(|| {
+        let r = glam::Vec3A::splat(det.recip());
+        glam::Mat3A::from_cols(t0 * r, t1 * r, t2 * r).transpose()
+    })
+}
+#[no_mangle] pub extern "C" fn g_mat3_inverse_checked(m: &glam::Mat3, o: &mut glam::Mat3) {
+    *o = glam_inverse3(m.x_axis.into(), m.y_axis.into(), m.z_axis.into()).map_or(glam::Mat3::ZERO, glam::Mat3::from)
+}
+#[no_mangle] pub extern "C" fn g_affine3a_inverse_checked(a: &glam::Affine3A, o: &mut glam::Affine3A) {
+    let inv = glam_inverse3(a.matrix3.x_axis, a.matrix3.y_axis, a.matrix3.z_axis).and_then(|matrix3| {
+        let translation = -(matrix3 * a.translation);
+        translation.is_finite().then_some(glam::Affine3A { matrix3, translation })
+    });
+    *o = inv.unwrap_or(glam::Affine3A::IDENTITY)
+}

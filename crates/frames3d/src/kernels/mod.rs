@@ -5,8 +5,8 @@
 //!   same bits (tested in `tests.rs`, beside this file).
 //! - `sse2_f32`, `sse2_f64`: SSE2 on x86-64, where it is always present (no run-time
 //!   detection). Each overrides the kernels where it measured faster.
-//! - `neon_f32`: NEON on aarch64 (always present there): the products and the quaternion
-//!   product for `f32`, the rest scalar.
+//! - `neon_f32`: NEON on aarch64 (always present there): the products, the quaternion product
+//!   and conjugate, the determinant and the inverses for `f32`, the rest scalar.
 //! - `f32x4`: four `f32` lanes in one register (SSE2, NEON, or an aligned array), the storage
 //!   and arithmetic of `Vec3A`.
 //! - `batch`: the loops over many points, with AVX and AVX2 versions chosen at run time.
@@ -48,7 +48,10 @@ macro_rules! has_feature {
 
 #[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
 mod batch;
-#[cfg(all(target_arch = "x86_64", not(feature = "scalar-math")))]
+#[cfg(any(
+    all(target_arch = "x86_64", not(feature = "scalar-math")),
+    all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math"))
+))]
 mod cold;
 #[cfg(all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math")))]
 mod neon_f32;

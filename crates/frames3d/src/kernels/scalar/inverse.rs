@@ -33,8 +33,14 @@ use crate::{Error, Float};
 /// another order) the reference accepts too, and the two agree bit for bit: where a kernel
 /// refuses, it calls the reference.
 #[inline(always)]
-// Only the SIMD kernels (x86-64 without `scalar-math`) and the tests call it.
-#[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(dead_code))]
+// Only the SIMD kernels (SSE2, NEON; not with `scalar-math`) and the tests call it.
+#[cfg_attr(
+    not(any(
+        all(target_arch = "x86_64", not(feature = "scalar-math")),
+        all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math"))
+    )),
+    allow(dead_code)
+)]
 pub(crate) fn adjugate_accurate<T: Float, const N: usize>(
     det: T,
     f: T,

@@ -4,10 +4,13 @@
 //! a sum are two instructions here (`fmul`, `fadd`), never a fused `fmla`, whose single
 //! rounding would differ.
 //!
-//! The kernels are the products and the quaternion product, the ones glam's NEON code has too;
-//! the inverses and the batch loops stay scalar on aarch64 for now.
+//! The kernels are the products, the quaternion product and conjugate, and (in [`inverse`]) the
+//! determinant and the inverses; slerp, the rotation about a point, the quaternion of a matrix
+//! and the batch loops stay scalar on aarch64 for now.
 
 use core::arch::aarch64::*;
+
+pub(crate) mod inverse;
 
 /// The kernel overrides for `f32`, spliced into its `impl Kernels`.
 macro_rules! kernels {
@@ -76,6 +79,30 @@ macro_rules! kernels {
                 let [x, y, z, _] = to_array(linear(&load(m), v));
                 [x, y, z]
             }
+        }
+
+        #[inline]
+        fn mat4_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::inverse::inverse(m) }
+        }
+
+        #[inline(always)]
+        fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::inverse::mat3_inverse(m) }
+        }
+
+        #[inline]
+        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::inverse::affine_inverse(m) }
+        }
+
+        #[inline]
+        fn mat4_determinant(m: &[[f32; 4]; 4]) -> f32 {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::inverse::determinant(m) }
         }
 
         #[inline]
