@@ -75,3 +75,7 @@ fn glam_inverse3(x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A) -> Option<glam:
     });
     *o = inv.unwrap_or(glam::Affine3A::IDENTITY)
 }
+// A batch of n points: the loop's body is what counts (read it in the disassembly; the table's
+// figure is the whole function, loop, alias check and tail).
+#[no_mangle] pub unsafe extern "C" fn f_mat4_points(m: &f::Mat4, src: *const [f32; 3], dst: *mut [f32; 3], n: usize) { unsafe { m.transform_points(core::slice::from_raw_parts(src, n), core::slice::from_raw_parts_mut(dst, n)); } }
+#[no_mangle] pub unsafe extern "C" fn g_mat4_points(m: &glam::Mat4, src: *const glam::Vec3, dst: *mut glam::Vec3, n: usize) { for (o, p) in unsafe { core::slice::from_raw_parts_mut(dst, n).iter_mut().zip(core::slice::from_raw_parts(src, n)) } { *o = m.transform_point3(*p) } }
