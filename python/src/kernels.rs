@@ -1,10 +1,11 @@
 //! The batch formulas that run four lanes at a time ([`batch::lanes`]), each written once
 //! over [`Real`].
 
+use crate::axes::Axes;
 use crate::batch;
 use crate::fastmath;
 use crate::lanes::Real;
-use crate::qmath::{self, Sequence};
+use crate::qmath;
 
 /// `from_matrix`'s quick path: the quaternion of a rotation matrix; special where the matrix
 /// must go the scalar way (to be refused, or, unless `assume_valid`, made orthogonal).
@@ -27,43 +28,47 @@ impl batch::Lanes<9, 4> for FromMatrix {
 }
 
 /// `as_euler`'s angles of a quaternion (in degrees if asked); special where gimbal-locked.
-pub struct Euler {
-    pub s: Sequence,
+/// Fastest with the sequence as constants (`with_fixed_axes!`).
+pub struct Euler<S: Axes> {
+    pub s: S,
     pub degrees: bool,
 }
 
-impl batch::Lanes<4, 3> for Euler {
+impl<S: Axes> batch::Lanes<4, 3> for Euler<S> {
     #[inline(always)]
     fn lanes<F: Real>(&self, q: [F; 4]) -> ([F; 3], F::Mask) {
-        let (a, locked) = self.s.angles(q);
+        let (a, locked) = self.s.sequence().angles(q);
         // As `f64::to_degrees`: one product by the double nearest 180/π.
-        (if self.degrees { a.map(|x| x * F::splat(180.0 / std::f64::consts::PI)) } else { a }, locked)
+        let k = F::splat(180.0 / std::f64::consts::PI);
+        (if self.degrees { [a[0] * k, a[1] * k, a[2] * k] } else { a }, locked)
     }
 }
 
 /// `from_euler`'s rotation of three angles (in degrees if asked): the product of the three
 /// elementary rotations in the sequence's order; special where an angle is beyond
-/// `sin_cos`'s bound (the scalar code then uses the C library's sine).
-pub struct FromEuler {
-    pub s: Sequence,
+/// `sin_cos`'s bound (the scalar code then uses the C library's sine). Fastest with the
+/// sequence as constants (`with_fixed_axes!`).
+pub struct FromEuler<S: Axes> {
+    pub s: S,
     pub degrees: bool,
 }
 
-impl batch::Lanes<3, 4> for FromEuler {
+impl<S: Axes> batch::Lanes<3, 4> for FromEuler<S> {
     #[inline(always)]
     fn lanes<F: Real>(&self, a: [F; 3]) -> ([F; 4], F::Mask) {
+        let seq = self.s.sequence();
         let zero = F::splat(0.0);
         let mut e = [[zero; 4]; 3];
         let mut beyond = zero.gt(zero);
         for i in 0..3 {
             let angle = if self.degrees { a[i] * F::splat(std::f64::consts::PI / 180.0) } else { a[i] };
             let (sin, cos, b) = fastmath::sin_cos(angle / F::splat(2.0));
-            e[i][self.s.axes[i]] = sin;
+            e[i][seq.axes[i]] = sin;
             e[i][3] = cos;
             beyond = beyond | b;
         }
         // Intrinsic a-b-c is the product R_a R_b R_c; extrinsic a-b-c is R_c R_b R_a.
-        let q = if self.s.intrinsic {
+        let q = if seq.intrinsic {
             qmath::product(qmath::product(e[0], e[1]), e[2])
         } else {
             qmath::product(qmath::product(e[2], e[1]), e[0])
@@ -130,8 +135,10 @@ mod tests {
     //! give what the scalar functions give element by element.
 
     use super::*;
+    use crate::axes::with_fixed_axes;
     use crate::batch::Lanes;
     use crate::fastmath::atan2;
+    use crate::qmath::Sequence;
 
     /// The four-lane path is what these tests are about: on x86-64 it must be there.
     fn four_lanes_run() {
@@ -290,7 +297,12 @@ mod tests {
             for seq in [seq.to_string(), seq.to_uppercase()] {
                 for degrees in [false, true] {
                     let k = Euler { s: Sequence::parse(&seq, true).unwrap(), degrees };
+                    let fixed = with_fixed_axes!(k.s, f => specials(q.as_slice(), &Euler { s: f, degrees }));
                     let (out, specials) = specials(q.as_slice(), &k);
+                    assert!(
+                        same_batches(&fixed, &(out.clone(), specials.clone())),
+                        "{seq}: the constant sequence"
+                    );
                     let mut want = Vec::new();
                     for (i, &qi) in q.iter().enumerate() {
                         let (mut a, locked) = k.s.angles(qi);
@@ -308,6 +320,14 @@ mod tests {
             }
         }
         assert!(locked_seen > 1000);
+    }
+
+    /// Two batches' outputs (bit for bit) and special lanes.
+    fn same_batches<const O: usize>(
+        a: &(Vec<[f64; O]>, Vec<usize>),
+        b: &(Vec<[f64; O]>, Vec<usize>),
+    ) -> bool {
+        a.0.len() == b.0.len() && a.0.iter().zip(&b.0).all(|(x, y)| same(x, y)) && a.1 == b.1
     }
 
     /// Four lanes at a time (and on threads) against one lane, bit for bit, specials too.
@@ -346,7 +366,13 @@ mod tests {
             for seq in ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"] {
                 for seq in [seq.to_string(), seq.to_uppercase()] {
                     let s = Sequence::parse(&seq, true).unwrap();
-                    lanes_match(&v[..20_003], &FromEuler { s, degrees }, &seq);
+                    let v = &v[..20_003];
+                    lanes_match(v, &FromEuler { s, degrees }, &seq);
+                    let fixed = with_fixed_axes!(s, f => specials(v, &FromEuler { s: f, degrees }));
+                    assert!(
+                        same_batches(&fixed, &specials(v, &FromEuler { s, degrees })),
+                        "{seq}: the constant sequence"
+                    );
                 }
             }
         }

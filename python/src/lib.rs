@@ -15,6 +15,7 @@ static ALLOCATOR: alloc::Allocator = alloc::Allocator;
 mod align;
 mod alloc;
 mod arrays;
+mod axes;
 mod batch;
 mod errors;
 mod fastmath;

@@ -288,7 +288,9 @@ impl Sequence {
             angles[third] = angles[third] * k(sign);
             angles[1] = angles[1] - k(std::f64::consts::FRAC_PI_2);
         }
-        (angles.map(wrap), locked)
+        // Not `angles.map(wrap)`: the one `map` of `wrap` that every sequence's loop shares
+        // was left out of line, and its AVX operations with it (twice the time).
+        ([wrap(angles[0]), wrap(angles[1]), wrap(angles[2])], locked)
     }
 }
 

@@ -10,6 +10,7 @@ use pyo3::types::{PyList, PyTuple};
 use crate::arrays::{
     Floats, Index, batch_shape, broadcast_shapes, scalar, shape_text, to_numpy, to_numpy_as,
 };
+use crate::axes::with_fixed_axes;
 use crate::batch;
 use crate::errors;
 use crate::kernels;
@@ -255,7 +256,8 @@ impl Rotation {
                     *q = s.rotation(&a.map(|x| degrees_to_radians(x, degrees)));
                     Ok::<(), std::convert::Infallible>(())
                 };
-                batch::lanes(chunks, &kernels::FromEuler { s, degrees }, slow).unwrap_or_default()
+                with_fixed_axes!(s, k => batch::lanes(chunks, &kernels::FromEuler { s: k, degrees }, slow))
+                    .unwrap_or_default()
             });
             return Ok(Rotation { q, shape, f32: f.is_f32() });
         }
@@ -434,11 +436,12 @@ impl Rotation {
         let q = &self.q;
         let (out, locked): (Vec<f64>, bool) = maybe_detach(py, q.len(), || {
             let locked = std::sync::atomic::AtomicBool::new(false);
-            let euler = kernels::Euler { s, degrees };
-            let out = batch::lanes(q.as_slice(), &euler, |_, _, _| {
+            let lock = |_, _, _: &mut [f64; 3]| {
                 locked.store(true, std::sync::atomic::Ordering::Relaxed);
                 Ok::<(), std::convert::Infallible>(())
-            });
+            };
+            let out =
+                with_fixed_axes!(s, k => batch::lanes(q.as_slice(), &kernels::Euler { s: k, degrees }, lock));
             (out.unwrap_or_default().into_flattened(), locked.into_inner())
         });
         if locked && !suppress_warnings {
