@@ -33,7 +33,7 @@ for line in disasm.splitlines():
     elif via_got and via_got[1] in got:
         calls[addr].add(got[via_got[1]])
 
-rare = re.compile(r"4cold|regular_inverse|inverse_checked|normalize_rare")
+rare = re.compile(r"4cold|regular_inverse|inverse_checked|normalize_rare|_rescaled")
 for m in re.finditer(r"^0*([0-9a-f]+) \w ([fg]_\w+)$", symbols, re.M):
     a, export = m[1], m[2]
     own, called, mark = size.get(a, 0), 0, ""

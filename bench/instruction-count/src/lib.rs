@@ -79,3 +79,8 @@ fn glam_inverse3(x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A) -> Option<glam:
 // figure is the whole function, loop, alias check and tail).
 #[no_mangle] pub unsafe extern "C" fn f_mat4_points(m: &f::Mat4, src: *const [f32; 3], dst: *mut [f32; 3], n: usize) { unsafe { m.transform_points(core::slice::from_raw_parts(src, n), core::slice::from_raw_parts_mut(dst, n)); } }
 #[no_mangle] pub unsafe extern "C" fn g_mat4_points(m: &glam::Mat4, src: *const glam::Vec3, dst: *mut glam::Vec3, n: usize) { for (o, p) in unsafe { core::slice::from_raw_parts_mut(dst, n).iter_mut().zip(core::slice::from_raw_parts(src, n)) } { *o = m.transform_point3(*p) } }
+// Quaternions: of a rotation matrix (frames3d's checked, normalised; glam's trusts the input) and slerp.
+#[no_mangle] pub extern "C" fn f_quat_from_mat3(m: &f::Mat3, o: &mut f::Quat) { *o = f::Quat::try_from_mat3(*m).unwrap_or(f::Quat::IDENTITY) }
+#[no_mangle] pub extern "C" fn g_quat_from_mat3(m: &glam::Mat3, o: &mut glam::Quat) { *o = glam::Quat::from_mat3(m) }
+#[no_mangle] pub extern "C" fn f_quat_slerp(a: &f::Quat, b: &f::Quat, t: f32, o: &mut f::Quat) { *o = a.slerp(*b, t) }
+#[no_mangle] pub extern "C" fn g_quat_slerp(a: &glam::Quat, b: &glam::Quat, t: f32, o: &mut glam::Quat) { *o = a.slerp(*b, t) }

@@ -22,16 +22,12 @@ pub(super) fn mat4_affine_inverse<F: Float>(m: [[F; 4]; 4]) -> Result<[[F; 4]; 4
     scalar::mat4_affine_inverse(m)
 }
 
-// SSE2 only: NEON has no kernel of its own for it.
-#[cfg(target_arch = "x86_64")]
 #[cold]
 #[inline(never)]
 pub(super) fn quat_from_mat3<F: Float>(m: [[F; 3]; 3]) -> Result<[F; 4], Error> {
     scalar::quat_from_mat3(m)
 }
 
-// SSE2 only: NEON has no kernel of its own for it.
-#[cfg(target_arch = "x86_64")]
 #[cold]
 #[inline(never)]
 pub(super) fn quat_slerp<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {

@@ -8,7 +8,7 @@ use super::{load, to_array};
 use crate::kernels::{cold, scalar};
 
 /// Bytes of a table lookup (`vqtbl1q_u8`) that moves lanes `[a, b, c, d]` into place.
-const fn lanes(l: [u8; 4]) -> [u8; 16] {
+pub(super) const fn lanes(l: [u8; 4]) -> [u8; 16] {
     let mut t = [0; 16];
     let mut i = 0;
     while i < 16 {
@@ -20,7 +20,7 @@ const fn lanes(l: [u8; 4]) -> [u8; 16] {
 
 /// The lanes of `v` rearranged by a table of [`lanes`].
 #[inline(always)]
-unsafe fn permute(v: float32x4_t, table: &[u8; 16]) -> float32x4_t {
+pub(super) unsafe fn permute(v: float32x4_t, table: &[u8; 16]) -> float32x4_t {
     // SAFETY: NEON is part of aarch64; a load of sixteen bytes.
     unsafe { vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(v), vld1q_u8(table.as_ptr()))) }
 }

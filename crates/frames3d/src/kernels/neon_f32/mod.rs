@@ -4,13 +4,15 @@
 //! a sum are two instructions here (`fmul`, `fadd`), never a fused `fmla`, whose single
 //! rounding would differ.
 //!
-//! The kernels are the products, the quaternion product and conjugate, and (in [`inverse`]) the
-//! determinant and the inverses; slerp, the rotation about a point, the quaternion of a matrix
-//! and the batch loops stay scalar on aarch64 for now.
+//! The kernels are the products, the quaternion product and conjugate, (in [`inverse`]) the
+//! determinant and the inverses, and (in [`quat`]) the quaternion of a matrix and slerp; the
+//! rotation about a point stays scalar on aarch64, and the batch loop is the scalar one, which
+//! LLVM vectorises there.
 
 use core::arch::aarch64::*;
 
 pub(crate) mod inverse;
+pub(crate) mod quat;
 
 /// The kernel overrides for `f32`, spliced into its `impl Kernels`.
 macro_rules! kernels {
@@ -103,6 +105,18 @@ macro_rules! kernels {
         fn mat4_determinant(m: &[[f32; 4]; 4]) -> f32 {
             // SAFETY: NEON is part of aarch64.
             unsafe { crate::kernels::neon_f32::inverse::determinant(m) }
+        }
+
+        #[inline(always)]
+        fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::quat::quat_from_mat3(m) }
+        }
+
+        #[inline]
+        fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::quat::quat_slerp(a, b, t) }
         }
 
         #[inline]
