@@ -84,3 +84,4 @@ fn glam_inverse3(x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A) -> Option<glam:
 #[no_mangle] pub extern "C" fn g_quat_from_mat3(m: &glam::Mat3, o: &mut glam::Quat) { *o = glam::Quat::from_mat3(m) }
 #[no_mangle] pub extern "C" fn f_quat_slerp(a: &f::Quat, b: &f::Quat, t: f32, o: &mut f::Quat) { *o = a.slerp(*b, t) }
 #[no_mangle] pub extern "C" fn g_quat_slerp(a: &glam::Quat, b: &glam::Quat, t: f32, o: &mut glam::Quat) { *o = a.slerp(*b, t) }
+#[no_mangle] pub extern "C" fn f_rotation_about(axis: &f::Vec3, angle: f32, p: &f::Point3, o: &mut f::Transform) { *o = f::Transform::try_rotation_about(*axis, angle, *p).unwrap_or(f::Transform::IDENTITY) }

@@ -5,8 +5,8 @@
 //!   same bits (tested in `tests.rs`, beside this file).
 //! - `sse2_f32`, `sse2_f64`: SSE2 on x86-64, where it is always present (no run-time
 //!   detection). Each overrides the kernels where it measured faster.
-//! - `neon_f32`: NEON on aarch64 (always present there): the products, the quaternion product
-//!   and conjugate, the determinant and the inverses for `f32`, the rest scalar.
+//! - `neon_f32`: NEON on aarch64 (always present there): every kernel `sse2_f32` has but the
+//!   batch loop (LLVM vectorises the scalar one there).
 //! - `f32x4`: four `f32` lanes in one register (SSE2, NEON, or an aligned array), the storage
 //!   and arithmetic of `Vec3A`.
 //! - `batch`: the loops over many points, with AVX and AVX2 versions chosen at run time.

@@ -5,14 +5,15 @@
 //! rounding would differ.
 //!
 //! The kernels are the products, the quaternion product and conjugate, (in [`inverse`]) the
-//! determinant and the inverses, and (in [`quat`]) the quaternion of a matrix and slerp; the
-//! rotation about a point stays scalar on aarch64, and the batch loop is the scalar one, which
-//! LLVM vectorises there.
+//! determinant and the inverses, (in [`quat`]) the quaternion of a matrix and slerp, and (in
+//! [`rotation`]) the rotation about a point; the batch loop is the scalar one, which LLVM
+//! vectorises on aarch64.
 
 use core::arch::aarch64::*;
 
 pub(crate) mod inverse;
 pub(crate) mod quat;
+pub(crate) mod rotation;
 
 /// The kernel overrides for `f32`, spliced into its `impl Kernels`.
 macro_rules! kernels {
@@ -105,6 +106,12 @@ macro_rules! kernels {
         fn mat4_determinant(m: &[[f32; 4]; 4]) -> f32 {
             // SAFETY: NEON is part of aarch64.
             unsafe { crate::kernels::neon_f32::inverse::determinant(m) }
+        }
+
+        #[inline(always)]
+        fn rotation_about(u: [f32; 3], s: f32, c: f32, d: [f32; 3]) -> Option<[[[f32; 4]; 4]; 2]> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::rotation::rotation_about(u, s, c, d) }
         }
 
         #[inline(always)]
