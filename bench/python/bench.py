@@ -175,10 +175,11 @@ def main():
     print("import:", imports, flush=True)
 
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "an unknown CPU")
     lines = [
         "# frames3d for Python: speed against its peers",
         "",
-        f"Written by `bench/python/bench.py` on commit `{commit}`: one thread, CPU time, float64, "
+        f"Written by `bench/python/bench.py` on commit `{commit}` ({cpu}): one thread, CPU time, float64, "
         f"{n:,} elements, the median of {rep} runs in which frames3d and the peers alternate; "
         f"frames3d {frames3d.__version__}, scipy {__import__('scipy').__version__}, numpy {np.__version__}, "
         f"numpy-quaternion {quaternion.__version__}, PyGLM {glm.version_info if hasattr(glm, 'version_info') else glm.__version__}. "
