@@ -4,7 +4,7 @@
 
 use core::arch::aarch64::*;
 
-use super::{load, to_array};
+use super::{load, to_array, transpose};
 use crate::kernels::{cold, scalar};
 
 /// Bytes of a table lookup (`vqtbl1q_u8`) that moves lanes `[a, b, c, d]` into place.
@@ -126,15 +126,11 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         // whole `Result` on the stack.
         let inv =
             if regular::<4>(det, rows, || vaddq_f32(vaddq_f32(vaddq_f32(sq(u0), sq(u1)), sq(u2)), sq(u3))) {
-                // Column j of the adjugate is element j of each row: trn2 gathers elements 0 and
-                // 2 of two swapped rows, trn1 elements 1 and 3.
-                let half = |v: float32x4_t| vreinterpretq_f64_f32(v);
-                let (e01, o01) = (half(vtrn2q_f32(u0, u1)), half(vtrn1q_f32(u0, u1)));
-                let (e23, o23) = (half(vtrn2q_f32(u2, u3)), half(vtrn1q_f32(u2, u3)));
-                let adj =
-                    [vzip1q_f64(e01, e23), vzip1q_f64(o01, o23), vzip2q_f64(e01, e23), vzip2q_f64(o01, o23)];
+                // Column j of the adjugate is element j of each row, element j ^ 1 of each
+                // swapped one.
+                let t = transpose([u0, u1, u2, u3]);
                 let rv = vdupq_n_f32(1.0 / det);
-                adj.map(|c| vmulq_f32(vreinterpretq_f32_f64(c), rv))
+                [t[1], t[0], t[3], t[2]].map(|c| vmulq_f32(c, rv))
             } else {
                 load(&cold::mat4_inverse(m)?)
             };
@@ -220,12 +216,8 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
             let rv = vdupq_n_f32(1.0 / det);
             let (r0, r1, r2) = (vmulq_f32(d[0], rv), vmulq_f32(d[1], rv), vmulq_f32(d[2], rv));
             // The inverse's column j: lane j + 1 (mod 3) of each rotated row, w lanes +0.
-            let zero = vdupq_n_f32(0.0);
-            let half = |v: float32x4_t| vreinterpretq_f64_f32(v);
-            let (e01, o01) = (half(vtrn1q_f32(r0, r1)), half(vtrn2q_f32(r0, r1)));
-            let (e2, o2) = (half(vtrn1q_f32(r2, zero)), half(vtrn2q_f32(r2, zero)));
-            let a = [vzip1q_f64(o01, o2), vzip2q_f64(e01, e2), vzip1q_f64(e01, e2)]
-                .map(|v| vreinterpretq_f32_f64(v));
+            let a = transpose([r0, r1, r2, vdupq_n_f32(0.0)]);
+            let a = [a[1], a[2], a[0]];
             let t = col[3];
             let at = vaddq_f32(
                 vaddq_f32(vmulq_laneq_f32::<0>(a[0], t), vmulq_laneq_f32::<1>(a[1], t)),
@@ -233,10 +225,10 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
             );
             // The last row [c₀w, c₁w, c₂w, c₃w] must be exactly (0, 0, 0, 1), and −A⁻¹d finite
             // (`x − x` is 0 exactly for finite x, NaN otherwise).
-            let w = vzip2q_f64(half(vtrn2q_f32(col[0], col[1])), half(vtrn2q_f32(col[2], col[3])));
+            let w = transpose(col)[3];
             let e3 = vld1q_f32([0.0, 0.0, 0.0, 1.0].as_ptr());
             let diff = vsubq_f32(at, at);
-            let ok = vandq_u32(vceqq_f32(vreinterpretq_f32_f64(w), e3), vceqq_f32(diff, diff));
+            let ok = vandq_u32(vceqq_f32(w, e3), vceqq_f32(diff, diff));
             if vminvq_u32(ok) != 0 {
                 // 0 − A⁻¹d with w = 1 − (±0) = 1.
                 let d = vsubq_f32(e3, at);

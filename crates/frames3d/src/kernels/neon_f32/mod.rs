@@ -174,6 +174,20 @@ pub(crate) unsafe fn load(m: &[[f32; 4]; 4]) -> [float32x4_t; 4] {
     }
 }
 
+/// The 4×4 transpose: element j of each of `r` in result j (`trn1`/`trn2` on pairs of lanes,
+/// then `zip` on pairs of pairs; results a caller does not use are not computed).
+#[inline(always)]
+pub(crate) unsafe fn transpose(r: [float32x4_t; 4]) -> [float32x4_t; 4] {
+    // SAFETY: NEON is part of aarch64.
+    unsafe {
+        let pairs = |v: float32x4_t| vreinterpretq_f64_f32(v);
+        let (e01, o01) = (pairs(vtrn1q_f32(r[0], r[1])), pairs(vtrn2q_f32(r[0], r[1])));
+        let (e23, o23) = (pairs(vtrn1q_f32(r[2], r[3])), pairs(vtrn2q_f32(r[2], r[3])));
+        [vzip1q_f64(e01, e23), vzip1q_f64(o01, o23), vzip2q_f64(e01, e23), vzip2q_f64(o01, o23)]
+            .map(|v| vreinterpretq_f32_f64(v))
+    }
+}
+
 /// The four lanes as an array.
 #[inline(always)]
 pub(crate) unsafe fn to_array(v: float32x4_t) -> [f32; 4] {

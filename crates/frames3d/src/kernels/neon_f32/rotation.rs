@@ -5,7 +5,7 @@
 use core::arch::aarch64::*;
 
 use super::inverse::{lanes, permute};
-use super::to_array;
+use super::{to_array, transpose};
 
 /// `scalar::rotation_about`: Rodrigues' columns as `(t·u_j)·u + (±s·u, c)` from the same
 /// products (`t·x·y` is formed once, as `(t·x)·y`, for both entries that use it), the transpose
@@ -30,11 +30,8 @@ pub(crate) unsafe fn rotation_about(u: [f32; 3], s: f32, c: f32, d: [f32; 3]) ->
         let r1 = column(p1, [-sz, c, sx, 0.0]);
         let r2 = column(p2, [sy, -sx, c, 0.0]);
         // Rᵀ's column j: element j of each of R's columns, lane 3 +0.
-        let (zero, half) = (vdupq_n_f32(0.0), |v: float32x4_t| vreinterpretq_f64_f32(v));
-        let (e01, o01) = (half(vtrn1q_f32(r0, r1)), half(vtrn2q_f32(r0, r1)));
-        let (e2, o2) = (half(vtrn1q_f32(r2, zero)), half(vtrn2q_f32(r2, zero)));
-        let rt =
-            [vzip1q_f64(e01, e2), vzip1q_f64(o01, o2), vzip2q_f64(e01, e2)].map(|v| vreinterpretq_f32_f64(v));
+        let [t0, t1, t2, _] = transpose([r0, r1, r2, vdupq_n_f32(0.0)]);
+        let rt = [t0, t1, t2];
         // d − M d with M d = (c₀x + c₁y) + c₂z; lane 3 is 0 − 0 = +0.
         let dv = vld1q_f32([d[0], d[1], d[2], 0.0].as_ptr());
         let apply = |m: [float32x4_t; 3]| {
