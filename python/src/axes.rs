@@ -33,106 +33,25 @@ impl<const I: usize, const J: usize, const L: usize, const INTRINSIC: bool> Axes
 /// `$body` with `$s` bound to the sequence `$seq` as a [`Fixed`] where it is one of the 24
 /// of three axes, else to `$seq` itself: `$body` is compiled once for each.
 macro_rules! with_fixed_axes {
-    ($seq:expr, $s:ident => $body:expr) => {{
+    ($seq:expr, $s:ident => $body:expr) => {
+        $crate::axes::with_fixed_axes!(@arms $seq, $s, $body;
+            [0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0],
+            [0, 1, 0], [0, 2, 0], [1, 0, 1], [1, 2, 1], [2, 0, 2], [2, 1, 2])
+    };
+    (@arms $seq:expr, $s:ident, $body:expr; $([$i:literal, $j:literal, $l:literal]),*) => {{
         use $crate::axes::Fixed;
         let seq: $crate::qmath::Sequence = $seq;
         match (seq.len, seq.axes, seq.intrinsic) {
-            (3, [0, 1, 2], true) => {
-                let $s = Fixed::<0, 1, 2, true>;
-                $body
-            }
-            (3, [0, 2, 1], true) => {
-                let $s = Fixed::<0, 2, 1, true>;
-                $body
-            }
-            (3, [1, 0, 2], true) => {
-                let $s = Fixed::<1, 0, 2, true>;
-                $body
-            }
-            (3, [1, 2, 0], true) => {
-                let $s = Fixed::<1, 2, 0, true>;
-                $body
-            }
-            (3, [2, 0, 1], true) => {
-                let $s = Fixed::<2, 0, 1, true>;
-                $body
-            }
-            (3, [2, 1, 0], true) => {
-                let $s = Fixed::<2, 1, 0, true>;
-                $body
-            }
-            (3, [0, 1, 0], true) => {
-                let $s = Fixed::<0, 1, 0, true>;
-                $body
-            }
-            (3, [0, 2, 0], true) => {
-                let $s = Fixed::<0, 2, 0, true>;
-                $body
-            }
-            (3, [1, 0, 1], true) => {
-                let $s = Fixed::<1, 0, 1, true>;
-                $body
-            }
-            (3, [1, 2, 1], true) => {
-                let $s = Fixed::<1, 2, 1, true>;
-                $body
-            }
-            (3, [2, 0, 2], true) => {
-                let $s = Fixed::<2, 0, 2, true>;
-                $body
-            }
-            (3, [2, 1, 2], true) => {
-                let $s = Fixed::<2, 1, 2, true>;
-                $body
-            }
-            (3, [0, 1, 2], false) => {
-                let $s = Fixed::<0, 1, 2, false>;
-                $body
-            }
-            (3, [0, 2, 1], false) => {
-                let $s = Fixed::<0, 2, 1, false>;
-                $body
-            }
-            (3, [1, 0, 2], false) => {
-                let $s = Fixed::<1, 0, 2, false>;
-                $body
-            }
-            (3, [1, 2, 0], false) => {
-                let $s = Fixed::<1, 2, 0, false>;
-                $body
-            }
-            (3, [2, 0, 1], false) => {
-                let $s = Fixed::<2, 0, 1, false>;
-                $body
-            }
-            (3, [2, 1, 0], false) => {
-                let $s = Fixed::<2, 1, 0, false>;
-                $body
-            }
-            (3, [0, 1, 0], false) => {
-                let $s = Fixed::<0, 1, 0, false>;
-                $body
-            }
-            (3, [0, 2, 0], false) => {
-                let $s = Fixed::<0, 2, 0, false>;
-                $body
-            }
-            (3, [1, 0, 1], false) => {
-                let $s = Fixed::<1, 0, 1, false>;
-                $body
-            }
-            (3, [1, 2, 1], false) => {
-                let $s = Fixed::<1, 2, 1, false>;
-                $body
-            }
-            (3, [2, 0, 2], false) => {
-                let $s = Fixed::<2, 0, 2, false>;
-                $body
-            }
-            (3, [2, 1, 2], false) => {
-                let $s = Fixed::<2, 1, 2, false>;
-                $body
-            }
+            $(
+                (3, [$i, $j, $l], true) => {
+                    let $s = Fixed::<$i, $j, $l, true>;
+                    $body
+                }
+                (3, [$i, $j, $l], false) => {
+                    let $s = Fixed::<$i, $j, $l, false>;
+                    $body
+                }
+            )*
             _ => {
                 let $s = seq;
                 $body
@@ -141,3 +60,24 @@ macro_rules! with_fixed_axes {
     }};
 }
 pub(crate) use with_fixed_axes;
+
+#[cfg(test)]
+mod tests {
+    use crate::qmath::Sequence;
+
+    /// Every three-axis sequence reaches its constants, not the run-time fallback.
+    #[test]
+    fn every_sequence_of_three_axes_is_fixed() {
+        for seq in ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"] {
+            for seq in [seq.to_string(), seq.to_uppercase()] {
+                let s = Sequence::parse(&seq, true).unwrap();
+                let name = with_fixed_axes!(s, k => std::any::type_name_of_val(&k));
+                assert!(name.contains("Fixed"), "{seq}: {name}");
+                let back = with_fixed_axes!(s, k => crate::axes::Axes::sequence(k));
+                assert_eq!((back.axes, back.intrinsic), (s.axes, s.intrinsic), "{seq}");
+            }
+        }
+        let two = Sequence::parse("xy", false).unwrap();
+        assert!(!with_fixed_axes!(two, k => std::any::type_name_of_val(&k)).contains("Fixed"));
+    }
+}
