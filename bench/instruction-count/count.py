@@ -1,7 +1,8 @@
 """Instructions per exported `f_*`/`g_*` function of one library, from `objdump -d`, `objdump -R`
 and `nm -D` (run by count.sh). A function's own instructions (not `ret` or padding), plus those of
 the functions it calls (one level, through direct calls and the GOT), printed as `own + called`;
-calls to rare paths (frames3d's `kernels::cold`, `regular_inverse`, `normalize_rare`) and panics
+calls to rare paths (frames3d's `kernels::cold`, `regular_inverse`, the checked affine inverse,
+`normalize_rare`, the rescaled slerp and nlerp) and panics
 are not counted (rare paths mark the row `†`)."""
 import re
 import sys
