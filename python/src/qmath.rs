@@ -420,7 +420,9 @@ pub fn from_rows(m: [[f64; 3]; 3]) -> Result<Q, frames3d::Error> {
 /// the matrix must go the slow way (not finite, not orthogonal, not positive).
 #[inline(always)]
 pub fn from_rows_lanes<F: Real>(m: [[F; 3]; 3]) -> ([F; 4], F::Mask) {
-    let sound = m.iter().flatten().fold(is_orthogonal(&m), |ok, x| ok & x.is_finite());
+    // No separate test of finiteness: each entry's square is in a diagonal element of M Mᵀ,
+    // which an infinity or a NaN takes out of the tolerance.
+    let sound = is_orthogonal(&m);
     // For an orthogonal matrix the determinant is ±1 to 1e-5: its sign is that of any
     // formula's, the library's included.
     let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
