@@ -131,14 +131,13 @@ mod imp {
             vgetq_lane_f32::<0>(p) + vgetq_lane_f32::<1>(p) + vgetq_lane_f32::<2>(p)
         }
     }
-    /// `a × b`, as the scalar formula (lane by lane from the arrays).
     /// `a × b` as `(a · b.yzx − a.yzx · b).yzx`, as on SSE2 (the same products and
     /// differences as the scalar formula), each `yzx` one table lookup.
     #[inline]
     pub(crate) fn cross(a: F32x4, b: F32x4) -> F32x4 {
         unsafe {
-            let idx = vld1q_u8([4, 5, 6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 12, 13, 14, 15].as_ptr());
-            let yzx = |v: F32x4| vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(v), idx));
+            use crate::kernels::neon_f32::{lanes, permute};
+            let yzx = |v: F32x4| permute(v, &lanes([1, 2, 0, 3]));
             yzx(vsubq_f32(vmulq_f32(a, yzx(b)), vmulq_f32(yzx(a), b)))
         }
     }

@@ -331,11 +331,7 @@ unsafe fn regular<const N: usize>(
     // SAFETY: SSE2 is part of x86-64; a transmute between types of the same size.
     unsafe {
         let r: [f32; 4] = core::mem::transmute(rows);
-        let f = if N == 4 { (r[0] + r[1]) + (r[2] + r[3]) } else { (r[0] + r[1]) + r[2] };
-        crate::kernels::scalar::adjugate_accurate::<f32, N>(det, f, || {
-            let p = if N == 4 { (r[0] * r[1]) * (r[2] * r[3]) } else { (r[0] * r[1]) * r[2] };
-            (p, hsum(adj_squares()))
-        })
+        crate::kernels::scalar::adjugate_accurate_rows::<N>(det, r, || hsum(adj_squares()))
     }
 }
 
@@ -605,14 +601,9 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
         let (c0, c1) = (_mm_setr_ps(f[0], f[1], f[2], f[3]), _mm_setr_ps(f[3], f[4], f[5], f[6]));
         let c2h = _mm_setr_ps(f[5], f[6], f[7], f[8]);
         let c2 = _mm_shuffle_ps::<{ lanes!(1, 2, 3, 3) }>(c2h, c2h);
-        // c₁ × c₂ = (c₁·c₂.yzx − c₁.yzx·c₂).yzx, lane for lane `Vector::cross`.
-        let yzx = |v: __m128| _mm_shuffle_ps::<{ lanes!(1, 2, 0, 3) }>(v, v);
-        let k = yzx(_mm_sub_ps(_mm_mul_ps(c1, yzx(c2)), _mm_mul_ps(yzx(c1), c2)));
-        let dots = _mm_mul_ps(c0, k);
-        let det = _mm_cvtss_f32(_mm_add_ss(
-            _mm_add_ss(dots, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(dots, dots)),
-            _mm_movehl_ps(dots, dots),
-        ));
+        // The inverse's determinant; the adjugate's rows it also forms are not used, so not
+        // computed.
+        let (_, det) = adjugate_rows(&[c0, c1, c2]);
         // Not `det <= 0`: a NaN determinant must go to the scalar code too.
         if det > 0.0 {
             let (m00, m11, m22) = (f[0], f[4], f[8]);

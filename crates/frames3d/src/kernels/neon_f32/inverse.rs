@@ -4,32 +4,29 @@
 
 use core::arch::aarch64::*;
 
-use super::{load, to_array, transpose};
+use super::{lanes, load, permute, to_array, transpose};
 use crate::kernels::{cold, scalar};
 
-/// Bytes of a table lookup (`vqtbl1q_u8`) that moves lanes `[a, b, c, d]` into place.
-pub(super) const fn lanes(l: [u8; 4]) -> [u8; 16] {
-    let mut t = [0; 16];
-    let mut i = 0;
-    while i < 16 {
-        t[i] = l[i / 4] * 4 + (i % 4) as u8;
-        i += 1;
-    }
-    t
-}
-
-/// The lanes of `v` rearranged by a table of [`lanes`].
+/// `((v₀² + v₁²) + v₂²) + …`, lane by lane: a row's sum of squares in each lane when `v` are
+/// a matrix's columns (the order of `scalar::row_squares`).
 #[inline(always)]
-pub(super) unsafe fn permute(v: float32x4_t, table: &[u8; 16]) -> float32x4_t {
-    // SAFETY: NEON is part of aarch64; a load of sixteen bytes.
-    unsafe { vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(v), vld1q_u8(table.as_ptr()))) }
-}
-
-/// `a·a`, lane by lane.
-#[inline(always)]
-unsafe fn sq(a: float32x4_t) -> float32x4_t {
+unsafe fn squares(v: &[float32x4_t]) -> float32x4_t {
     // SAFETY: NEON is part of aarch64.
-    unsafe { vmulq_f32(a, a) }
+    unsafe { v[1..].iter().fold(vmulq_f32(v[0], v[0]), |s, &x| vaddq_f32(s, vmulq_f32(x, x))) }
+}
+
+/// The columns of a 3×3 matrix (lane 3 of each another element, or 0), and its elements 0–3
+/// and 4–7 as loaded: the nine floats read as three pieces, the ones in which a 36-byte value
+/// is copied.
+#[inline(always)]
+pub(super) unsafe fn columns3(m: &[[f32; 3]; 3]) -> ([float32x4_t; 3], float32x4_t, float32x4_t) {
+    // SAFETY: NEON is part of aarch64; the loads read elements 0–3, 4–7 and 8 of the nine.
+    unsafe {
+        let f = m.as_flattened();
+        let (lo, hi) = (vld1q_f32(f.as_ptr()), vld1q_f32(f[4..].as_ptr()));
+        let last = vld1q_lane_f32::<0>(&f[8], vdupq_n_f32(0.0));
+        ([lo, vextq_f32::<3>(lo, hi), vextq_f32::<2>(hi, last)], lo, hi)
+    }
 }
 
 /// The test `scalar::adjugate_accurate` from `rows`, the sums of the squares of each row of a
@@ -42,14 +39,7 @@ unsafe fn regular<const N: usize>(
     adj_squares: impl FnOnce() -> float32x4_t,
 ) -> bool {
     // SAFETY: NEON is part of aarch64.
-    unsafe {
-        let r = to_array(rows);
-        let f = if N == 4 { (r[0] + r[1]) + (r[2] + r[3]) } else { (r[0] + r[1]) + r[2] };
-        scalar::adjugate_accurate::<f32, N>(det, f, || {
-            let p = if N == 4 { (r[0] * r[1]) * (r[2] * r[3]) } else { (r[0] * r[1]) * r[2] };
-            (p, vaddvq_f32(adj_squares()))
-        })
-    }
+    unsafe { scalar::adjugate_accurate_rows::<N>(det, to_array(rows), || vaddvq_f32(adj_squares())) }
 }
 
 /// The twelve 2×2 minors of `scalar::Cofactors` from the columns, with its products and
@@ -121,19 +111,17 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
         let u1 = row(true, 0, 2, 3, 5, 2, 1);
         let u2 = row(false, 0, 1, 3, 4, 2, 0);
         let u3 = row(true, 0, 1, 2, 3, 1, 0);
-        let rows = vaddq_f32(vaddq_f32(vaddq_f32(sq(col[0]), sq(col[1])), sq(col[2])), sq(col[3]));
         // The rare path's result joins the common one in registers, not through a copy of the
         // whole `Result` on the stack.
-        let inv =
-            if regular::<4>(det, rows, || vaddq_f32(vaddq_f32(vaddq_f32(sq(u0), sq(u1)), sq(u2)), sq(u3))) {
-                // Column j of the adjugate is element j of each row, element j ^ 1 of each
-                // swapped one.
-                let t = transpose([u0, u1, u2, u3]);
-                let rv = vdupq_n_f32(1.0 / det);
-                [t[1], t[0], t[3], t[2]].map(|c| vmulq_f32(c, rv))
-            } else {
-                load(&cold::mat4_inverse(m)?)
-            };
+        let inv = if regular::<4>(det, squares(&col), || squares(&[u0, u1, u2, u3])) {
+            // Column j of the adjugate is element j of each row, element j ^ 1 of each
+            // swapped one.
+            let t = transpose([u0, u1, u2, u3]);
+            let rv = vdupq_n_f32(1.0 / det);
+            [t[1], t[0], t[3], t[2]].map(|c| vmulq_f32(c, rv))
+        } else {
+            load(&cold::mat4_inverse(m)?)
+        };
         Ok(core::mem::transmute::<[float32x4_t; 4], [[f32; 4]; 4]>(inv))
     }
 }
@@ -144,7 +132,7 @@ pub(crate) unsafe fn inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::E
 /// `(z, x, y)` rows as cheaply as from `(x, y, z)` ones. And the determinant `c₀ · (c₁ × c₂)`,
 /// summed `(x + y) + z` as `Vector::dot`. Lane 3 of each row is `a₃b₃ − a₃b₃`.
 #[inline(always)]
-unsafe fn adjugate_zxy(c: &[float32x4_t; 3]) -> ([float32x4_t; 3], f32) {
+pub(super) unsafe fn adjugate_zxy(c: &[float32x4_t; 3]) -> ([float32x4_t; 3], f32) {
     // SAFETY: NEON is part of aarch64.
     unsafe {
         let yzx = |v: float32x4_t| permute(v, &lanes([1, 2, 0, 3]));
@@ -161,23 +149,16 @@ unsafe fn adjugate_zxy(c: &[float32x4_t; 3]) -> ([float32x4_t; 3], f32) {
 #[inline(always)]
 unsafe fn regular3(det: f32, c: &[float32x4_t; 3], d: &[float32x4_t; 3]) -> bool {
     // SAFETY: NEON is part of aarch64.
-    unsafe {
-        let sum = |v: &[float32x4_t; 3]| vaddq_f32(vaddq_f32(sq(v[0]), sq(v[1])), sq(v[2]));
-        regular::<3>(det, sum(c), || sum(d))
-    }
+    unsafe { regular::<3>(det, squares(c), || squares(d)) }
 }
 
 /// `scalar::mat3_inverse`: the inverse's rows are `(cⱼ₊₁ × cⱼ₊₂)/det` ([`adjugate_zxy`]),
 /// packed as the nine floats of the columns in two registers and a scalar.
 #[inline(always)]
 pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], crate::Error> {
-    // SAFETY: NEON is part of aarch64; the loads read the nine floats of `m` (as elements
-    // 0–3, 4–7 and 8).
+    // SAFETY: NEON is part of aarch64.
     unsafe {
-        let f = m.as_flattened();
-        let (lo, hi) = (vld1q_f32(f.as_ptr()), vld1q_f32(f[4..].as_ptr()));
-        let last = vld1q_lane_f32::<0>(&f[8], vdupq_n_f32(0.0));
-        let c = [lo, vextq_f32::<3>(lo, hi), vextq_f32::<2>(hi, last)];
+        let (c, _, _) = columns3(&m);
         let (d, det) = adjugate_zxy(&c);
         // The rare path's result joins the common one in registers (as rotated rows), not
         // through a copy of the whole `Result` on the stack.

@@ -174,6 +174,24 @@ pub(crate) unsafe fn load(m: &[[f32; 4]; 4]) -> [float32x4_t; 4] {
     }
 }
 
+/// Bytes of a table lookup (`vqtbl1q_u8`) that moves lanes `[a, b, c, d]` into place.
+pub(crate) const fn lanes(l: [u8; 4]) -> [u8; 16] {
+    let mut t = [0; 16];
+    let mut i = 0;
+    while i < 16 {
+        t[i] = l[i / 4] * 4 + (i % 4) as u8;
+        i += 1;
+    }
+    t
+}
+
+/// The lanes of `v` rearranged by a table of [`lanes`].
+#[inline(always)]
+pub(crate) unsafe fn permute(v: float32x4_t, table: &[u8; 16]) -> float32x4_t {
+    // SAFETY: NEON is part of aarch64; a load of sixteen bytes.
+    unsafe { vreinterpretq_f32_u8(vqtbl1q_u8(vreinterpretq_u8_f32(v), vld1q_u8(table.as_ptr()))) }
+}
+
 /// The 4×4 transpose: element j of each of `r` in result j (`trn1`/`trn2` on pairs of lanes,
 /// then `zip` on pairs of pairs; results a caller does not use are not computed).
 #[inline(always)]

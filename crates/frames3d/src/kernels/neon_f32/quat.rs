@@ -8,7 +8,7 @@ use core::arch::aarch64::*;
 #[cfg_attr(feature = "std", allow(unused_imports))]
 use crate::Float as _;
 
-use super::inverse::{lanes, permute};
+use super::inverse::{adjugate_zxy, columns3};
 use super::to_array;
 use crate::kernels::{cold, scalar};
 
@@ -26,20 +26,14 @@ unsafe fn length_squared(q: float32x4_t) -> f32 {
 /// errors) and a squared length that is not a positive normal number go to the scalar code.
 #[inline(always)]
 pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate::Error> {
-    // SAFETY: NEON is part of aarch64; the loads read the nine floats of `m` (as elements
-    // 0–3, 4–7 and 8).
+    // SAFETY: NEON is part of aarch64.
     unsafe {
-        // Column-major f₀…f₈: f₀ f₄ f₈ on the diagonal.
+        // Column-major f₀…f₈: f₀ f₄ f₈ on the diagonal; lo = f₀…f₃, hi = f₄…f₇.
         let f = m.as_flattened();
-        let (lo, hi) = (vld1q_f32(f.as_ptr()), vld1q_f32(f[4..].as_ptr()));
-        let last = vld1q_lane_f32::<0>(&f[8], vdupq_n_f32(0.0));
-        let (c0, c1, c2) = (lo, vextq_f32::<3>(lo, hi), vextq_f32::<2>(hi, last));
-        // c₁ × c₂ = k.yzx with k = c₁·c₂.yzx − c₁.yzx·c₂; c₀ₓ·(c₁ × c₂)ₓ and the rest are in
-        // lanes 1, 2 and 0 of c₀.zxy · k.
-        let yzx = |v: float32x4_t| permute(v, &lanes([1, 2, 0, 3]));
-        let k = vsubq_f32(vmulq_f32(c1, yzx(c2)), vmulq_f32(yzx(c1), c2));
-        let p = to_array(vmulq_f32(permute(c0, &lanes([2, 0, 1, 3])), k));
-        let det = (p[1] + p[2]) + p[0];
+        let (c, lo, hi) = columns3(&m);
+        // The inverse's determinant; the adjugate's rows it also forms are not used, so not
+        // computed.
+        let (_, det) = adjugate_zxy(&c);
         // Not `det <= 0`: a NaN determinant must go to the scalar code too.
         if det > 0.0 {
             let (m00, m11, m22) = (f[0], f[4], f[8]);

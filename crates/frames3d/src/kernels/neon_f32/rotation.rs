@@ -4,8 +4,7 @@
 
 use core::arch::aarch64::*;
 
-use super::inverse::{lanes, permute};
-use super::{to_array, transpose};
+use super::{lanes, permute, to_array, transpose};
 
 /// `scalar::rotation_about`: Rodrigues' columns as `(t·u_j)·u + (±s·u, c)` from the same
 /// products (`t·x·y` is formed once, as `(t·x)·y`, for both entries that use it), the transpose

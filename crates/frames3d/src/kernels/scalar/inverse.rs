@@ -49,6 +49,26 @@ pub(crate) fn adjugate_accurate<T: Float, const N: usize>(
     accurate_with_slack::<T, N>(det, f, rest, T::ONE)
 }
 
+/// [`adjugate_accurate`] as the `f32` SIMD kernels call it: `rows` the sums of the squares of
+/// each row of the matrix in lanes 0 to N − 1 (lane 3 ignored for N = 3), and `g()`, needed
+/// only where the first part does not decide, the sum of the squares of the adjugate's
+/// elements.
+#[inline(always)]
+#[cfg_attr(
+    not(any(
+        all(target_arch = "x86_64", not(feature = "scalar-math")),
+        all(target_arch = "aarch64", target_feature = "neon", not(feature = "scalar-math"))
+    )),
+    allow(dead_code)
+)]
+pub(crate) fn adjugate_accurate_rows<const N: usize>(det: f32, r: [f32; 4], g: impl FnOnce() -> f32) -> bool {
+    let f = if N == 4 { (r[0] + r[1]) + (r[2] + r[3]) } else { (r[0] + r[1]) + r[2] };
+    adjugate_accurate::<f32, N>(det, f, || {
+        let p = if N == 4 { (r[0] * r[1]) * (r[2] * r[3]) } else { (r[0] * r[1]) * r[2] };
+        (p, g())
+    })
+}
+
 /// [`adjugate_accurate`] with its bounds relaxed by 2: the scalar reference's test.
 #[inline(always)]
 pub(crate) fn adjugate_accurate_loose<T: Float, const N: usize>(

@@ -11,8 +11,8 @@ mod rotation;
 // The SIMD backends use these; without them (`scalar-math`, other targets) they are unused.
 #[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(unused_imports))]
 pub(crate) use inverse::{
-    Cofactors, adjugate_accurate, mat3_determinant, mat3_inverse, mat4_affine_inverse, mat4_determinant,
-    mat4_inverse,
+    Cofactors, adjugate_accurate, adjugate_accurate_rows, mat3_determinant, mat3_inverse,
+    mat4_affine_inverse, mat4_determinant, mat4_inverse,
 };
 pub(crate) use inverse::{exponent, largest, times_pow2};
 #[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(unused_imports))]
