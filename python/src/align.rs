@@ -1,6 +1,6 @@
-//! `Rotation.align_vectors`: Wahba's problem by Davenport's q-method (the same solution as
-//! scipy's Kabsch SVD), and scipy's exact alignment of a primary pair when a weight is
-//! infinite or there is one pair.
+//! `Rotation.align_vectors`: Wahba's problem by the singular value decomposition of
+//! `B = Σ wᵢ aᵢ bᵢᵀ` (Kabsch, as scipy), and scipy's exact alignment of a primary pair when a
+//! weight is infinite or there is one pair.
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -33,8 +33,12 @@ fn vectors(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<V>, Vec<usize>)>
     let f = Floats::new(obj, name)?;
     let shape = f.shape().to_vec();
     if !(shape == [3] || shape.len() == 2 && shape[1] == 3) {
+        // scipy's two messages: one input of the wrong shape, or a batch of them (no
+        // broadcasting here).
+        let whose =
+            if shape.len() > 2 { "inputs `a` and `b`".to_string() } else { format!("input `{name}`") };
         return Err(PyValueError::new_err(format!(
-            "Expected input `{name}` to have shape (3,) or (N, 3), got {}",
+            "Expected {whose} to have shape (3,) or (N, 3), got {} for `{name}`.",
             shape_text(&shape)
         )));
     }
@@ -123,21 +127,28 @@ fn wahba(a: &[V], b: &[V], w: &[f64]) -> (Q, f64, [[f64; 3]; 3]) {
         }
         total += wi * (dot(*ai, *ai) + dot(*bi, *bi));
     }
-    let (q, gain) = qmath::nearest_rotation(m);
-    let rssd = (total - 2.0 * gain).max(0.0).sqrt();
-    // Singular values: square roots of the eigenvalues of BᵀB, the last negative when
-    // det B < 0 (the reflection Kabsch corrects).
-    let mut btb = [[0.0; 4]; 4];
-    for r in 0..3 {
-        for c in 0..3 {
-            btb[r][c] = (0..3).map(|k| m[k][r] * m[k][c]).sum();
+    // Signed singular values: the last negative when det B < 0 (the reflection Kabsch
+    // corrects).
+    let (q, gain, s) = kabsch(m).unwrap_or_else(|| {
+        // B of rank 0 or 1 (the vectors all parallel): any rotation about them is as good;
+        // the q-method picks one.
+        let (q, gain) = qmath::nearest_rotation(m);
+        let mut btb = [[0.0; 4]; 4];
+        for r in 0..3 {
+            for c in 0..3 {
+                btb[r][c] = (0..3).map(|k| m[k][r] * m[k][c]).sum();
+            }
         }
-    }
-    let mut s = eigenvalues3(btb).map(|x| x.max(0.0).sqrt());
-    s.sort_by(|x, y| y.total_cmp(x));
-    if frames3d::DMat3::from_rows(m).determinant() < 0.0 {
-        s[2] = -s[2];
-    }
+        let (d, _) = qmath::jacobi(btb);
+        // The isolated zero of the 4th row stays at index 3.
+        let mut s = [d[0], d[1], d[2]].map(|x| x.max(0.0).sqrt());
+        s.sort_by(|x, y| y.total_cmp(x));
+        if frames3d::DMat3::from_rows(m).determinant() < 0.0 {
+            s[2] = -s[2];
+        }
+        (q, gain, s)
+    });
+    let rssd = (total - 2.0 * gain).max(0.0).sqrt();
     let zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
     let kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
     let mean_w = w.iter().sum::<f64>() / w.len() as f64;
@@ -151,12 +162,60 @@ fn wahba(a: &[V], b: &[V], w: &[f64]) -> (Q, f64, [[f64; 3]; 3]) {
     (q, rssd, sens)
 }
 
-/// The eigenvalues of a symmetric 3×3 matrix (held in the upper-left of a 4×4 whose last
-/// row and column are zero).
-fn eigenvalues3(m: [[f64; 4]; 4]) -> [f64; 3] {
-    let (d, _) = qmath::jacobi(m);
-    // The isolated zero of the 4th row stays at index 3.
-    [d[0], d[1], d[2]]
+/// The rotation `R` maximising `tr(Rᵀ B)` (`B` rows first), that maximum, and `B`'s signed
+/// singular values, largest first, by one-sided Jacobi rotations of `B`'s columns: unlike
+/// an eigenvector of the q-method's `K`, whose entries mix `B`'s, it keeps what a weight a
+/// million million times smaller says about the rotation about a heavy pair. `None` when
+/// `B` has rank below 2 (the rotation is not determined).
+fn kabsch(m: [[f64; 3]; 3]) -> Option<(Q, f64, [f64; 3])> {
+    // Columns of B V, turned until orthogonal; V accumulates the turns.
+    let mut w: [V; 3] = [0, 1, 2].map(|c| [m[0][c], m[1][c], m[2][c]]);
+    let mut v: [V; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for _sweep in 0..30 {
+        let mut turned = false;
+        for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+            let (alpha, beta, gamma) = (dot(w[i], w[i]), dot(w[j], w[j]), dot(w[i], w[j]));
+            if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha.sqrt() * beta.sqrt()) {
+                continue;
+            }
+            turned = true;
+            let zeta = (beta - alpha) / (2.0 * gamma);
+            // tan of the turn, the smaller root of t² + 2ζt − 1 (ζ² overflows only where
+            // t is 1/2ζ to rounding); `hypot` would raise the wheel's glibc floor to 2.35.
+            let t = if zeta.abs() > 1e150 {
+                0.5 / zeta
+            } else {
+                zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+            };
+            let c = 1.0 / (1.0 + t * t).sqrt();
+            let s = c * t;
+            for x in [&mut w, &mut v] {
+                let (xi, xj) = (x[i], x[j]);
+                x[i] = [0, 1, 2].map(|k| c * xi[k] - s * xj[k]);
+                x[j] = [0, 1, 2].map(|k| s * xi[k] + c * xj[k]);
+            }
+        }
+        if !turned {
+            break;
+        }
+    }
+    let mut order = [0, 1, 2];
+    order.sort_by(|&x, &y| dot(w[y], w[y]).total_cmp(&dot(w[x], w[x])));
+    let [w0, w1, w2] = order.map(|k| w[k]);
+    let [v0, v1, v2] = order.map(|k| v[k]);
+    let (s0, s1) = (norm(w0), norm(w1));
+    if !(s1 > 0.0 && s1.is_finite() && s0.is_finite()) {
+        return None;
+    }
+    let (u0, u1) = (w0.map(|x| x / s0), w1.map(|x| x / s1));
+    let u2 = cross(u0, u1);
+    // R = u0 v0ᵀ + u1 v1ᵀ + det(V) (u0 × u1) v2ᵀ: the third singular vector pair's sign
+    // as Kabsch's correction leaves it, whatever the sign of w2.
+    let det_v = dot(cross(v0, v1), v2).signum();
+    let r: [[f64; 3]; 3] = [0, 1, 2]
+        .map(|row| [0, 1, 2].map(|col| u0[row] * v0[col] + u1[row] * v1[col] + det_v * u2[row] * v2[col]));
+    let s2 = det_v * dot(w2, u2);
+    Some((qmath::from_rotation_rows(r), s0 + s1 + s2, [s0, s1, s2]))
 }
 
 /// The pair `p` aligned exactly (the shortest rotation taking `b[p]` to `a[p]`), then the

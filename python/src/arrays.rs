@@ -202,6 +202,21 @@ pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResu
     }
 }
 
+/// The batch shape of a constructor's ``num`` or ``shape`` (an int or a tuple of ints), as
+/// scipy takes them: neither is one element, ``num`` is ``(num,)``.
+pub fn num_or_shape(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
+    let bad = || PyValueError::new_err("`shape` must be an int or a tuple of ints");
+    match (num, shape) {
+        (Some(_), Some(_)) => Err(PyValueError::new_err("Only one of `num` or `shape` can be specified.")),
+        (Some(n), None) => Ok(vec![n]),
+        (None, None) => Ok(Vec::new()),
+        (None, Some(s)) => match s.extract::<usize>() {
+            Ok(n) => Ok(vec![n]),
+            Err(_) => s.extract::<Vec<usize>>().map_err(|_| bad()),
+        },
+    }
+}
+
 /// A shape as Python prints a tuple.
 pub fn shape_text(shape: &[usize]) -> String {
     match shape {
@@ -268,7 +283,7 @@ pub fn broadcast_shapes(a: &[usize], b: &[usize], what: &str) -> PyResult<Vec<us
             (x, 1) => x,
             _ => {
                 return Err(PyValueError::new_err(format!(
-                    "Cannot broadcast {what}: shapes {} and {}",
+                    "Cannot broadcast {what}. Expected broadcastable shapes in both {what}, got {} and {}.",
                     shape_text(a),
                     shape_text(b)
                 )));

@@ -116,7 +116,20 @@ impl batch::Lanes<4, 1> for Magnitude {
     }
 }
 
-/// The Hamilton product of two quaternions (the library's, operation for operation); never
+/// Quaternions (`[w, x, y, z]` when `scalar_first`) at unit length ([`qmath::unit`]);
+/// special where [`qmath::normalize`] must decide.
+pub struct Normalize {
+    pub scalar_first: bool,
+}
+
+impl batch::Lanes<4, 4> for Normalize {
+    #[inline(always)]
+    fn lanes<F: Real>(&self, c: [F; 4]) -> ([F; 4], F::Mask) {
+        qmath::unit(if self.scalar_first { [c[1], c[2], c[3], c[0]] } else { c })
+    }
+}
+
+/// The product of two unit quaternions at unit length ([`qmath::unit_product`]); never
 /// special.
 pub struct Compose;
 
@@ -125,7 +138,7 @@ impl batch::Lanes<8, 4> for Compose {
     #[inline(always)]
     fn lanes<F: Real>(&self, x: [F; 8]) -> ([F; 4], F::Mask) {
         let zero = F::splat(0.0);
-        (qmath::product([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]), zero.gt(zero))
+        (qmath::unit_product([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]), zero.gt(zero))
     }
 }
 
@@ -403,10 +416,15 @@ mod tests {
             lanes_match(&q, &ToRotvec { degrees }, "as_rotvec");
         }
         lanes_match(&q, &Magnitude, "magnitude");
+        for scalar_first in [false, true] {
+            let specials = lanes_match(&q, &Normalize { scalar_first }, "normalize");
+            // The zeros and the lanes of extreme magnitude at least, not everything.
+            assert!(specials >= q.len() / 6 && specials < q.len() / 2, "{specials}");
+        }
     }
 
     #[test]
-    fn four_lanes_compose_as_the_library_does() {
+    fn four_lanes_compose_as_one_lane_does() {
         four_lanes_run();
         let mut x = Numbers(0x1234_5678_9abc_def0);
         let mut normals = qmath::Normals::new(9);
@@ -423,7 +441,7 @@ mod tests {
         let (out, specials) = specials(&pairs, &Compose);
         assert!(specials.is_empty());
         for i in 0..a.len() {
-            assert!(same(&out[i], &qmath::compose(a[i], b[i])), "{:?} {:?}", a[i], b[i]);
+            assert!(same(&out[i], &qmath::compose_unit(a[i], b[i])), "{:?} {:?}", a[i], b[i]);
         }
     }
 

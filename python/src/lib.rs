@@ -24,6 +24,7 @@ mod gl;
 mod graph;
 mod kernels;
 mod lanes;
+mod mean;
 mod qmath;
 mod rotation;
 mod sink;

@@ -36,22 +36,72 @@ pub fn compose(p: Q, q: Q) -> Q {
     (dq(p) * dq(q)).to_array()
 }
 
+/// The product of two unit quaternions scaled back to unit length, in one lane or several.
+/// Each product is off unit length by an ulp or two; a chain that feeds its results back
+/// (`r = r * s * r`) squares that error each time round, until the quaternions are no
+/// longer rotations (scipy normalises its products for the same reason).
+#[inline(always)]
+pub fn unit_product<F: Real>(p: [F; 4], q: [F; 4]) -> [F; 4] {
+    let r = product(p, q);
+    let n = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+    let s = F::splat(1.0) / n.sqrt();
+    [r[0] * s, r[1] * s, r[2] * s, r[3] * s]
+}
+
+/// `p * q` as `Rotation.__mul__` gives it: [`unit_product`] of one pair.
+#[inline]
+pub fn compose_unit(p: Q, q: Q) -> Q {
+    unit_product(p, q)
+}
+
 #[inline]
 pub fn inverse(q: Q) -> Q {
     [-q[0], -q[1], -q[2], q[3]]
 }
 
-/// The rotation matrix, rows first (`m[row][col]`).
+/// The rotation matrix, rows first (`m[row][col]`), in scipy's form and order of
+/// operations: each diagonal element is `±x² ± y² ± z² + w²` rather than `1 − 2(y² + z²)`,
+/// so that the rounding of `|q|² ≈ 1` scales the matrix instead of shifting its diagonal:
+/// a quarter turn about an axis has exact zeros, as scipy's, where the other form leaves
+/// `±2.2e-16`. The off-diagonal elements are the other form's, bit for bit.
 #[inline]
 pub fn to_rows(q: Q) -> [[f64; 3]; 3] {
-    dq(q).to_mat3().to_rows()
+    let [x, y, z, w] = q;
+    let (x2, y2, z2, w2) = (x * x, y * y, z * z, w * w);
+    let (xy, zw, xz, yw, yz, xw) = (x * y, z * w, x * z, y * w, y * z, x * w);
+    [
+        [x2 - y2 - z2 + w2, 2.0 * (xy - zw), 2.0 * (xz + yw)],
+        [2.0 * (xy + zw), -x2 + y2 - z2 + w2, 2.0 * (yz - xw)],
+        [2.0 * (xz - yw), 2.0 * (yz + xw), -x2 - y2 + z2 + w2],
+    ]
 }
 
-/// `q` scaled to unit length by the library's `try_normalize` (which scales first where
-/// `|q|²` under- or overflows); `None` if it is zero or not finite.
+/// The rotation matrix of [`to_rows`] as the library's matrix.
+#[inline]
+pub fn to_mat3(q: Q) -> frames3d::DMat3 {
+    frames3d::DMat3::from_rows(to_rows(q))
+}
+
+/// `q` scaled to unit length; `None` if it is zero or not finite. Where `|q|²` is far from
+/// under- and overflow, scipy's `q / |q|` with its order of operations (so its bits: the
+/// same quaternions, matrices and angles from the same input); elsewhere the library's
+/// `try_normalize`, which scales first.
 #[inline]
 pub fn normalize(q: Q) -> Option<Q> {
-    dq(q).try_normalize().ok().map(DQuat::to_array)
+    match unit(q) {
+        (u, false) => Some(u),
+        _ => dq(q).try_normalize().ok().map(DQuat::to_array),
+    }
+}
+
+/// scipy's `q / |q|`, in one lane or several; special where `|q|²` is not well inside the
+/// normal range (zero, under- or overflowing, NaN), which [`normalize`] then takes.
+#[inline(always)]
+pub fn unit<F: Real>(q: [F; 4]) -> ([F; 4], F::Mask) {
+    let n = ((q[0] * q[0] + q[1] * q[1]) + q[2] * q[2]) + q[3] * q[3];
+    let s = n.sqrt();
+    let inside = n.gt(F::splat(1e-290)) & F::splat(1e290).gt(n);
+    ([q[0] / s, q[1] / s, q[2] / s, q[3] / s], !inside)
 }
 
 /// scipy's canonical sign: `w > 0`, or the first non-zero of `w, x, y, z` positive.

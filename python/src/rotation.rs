@@ -3,12 +3,12 @@
 //! intrinsic and lower case extrinsic, `apply` broadcasting).
 
 use frames3d::{Affine3A, DAffine3, DVec3, Vec3};
-use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
+use pyo3::exceptions::{PyNotImplementedError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use crate::arrays::{
-    Floats, Index, batch_shape, broadcast_shapes, scalar, shape_text, to_numpy, to_numpy_as,
+    Floats, Index, batch_shape, broadcast_shapes, num_or_shape, scalar, shape_text, to_numpy, to_numpy_as,
 };
 use crate::axes::with_fixed_axes;
 use crate::batch;
@@ -67,13 +67,16 @@ impl Rotation {
         let (chunks, _) = data.as_chunks::<4>();
         let py = quat.py();
         let q = maybe_detach(py, chunks.len(), || {
-            batch::try_map(chunks, |c| {
+            // Zero, non-finite, or beyond the four lanes' range: the scalar checks.
+            let special = |i, c: [f64; 4], q: &mut Q| {
                 let c = if scalar_first { [c[1], c[2], c[3], c[0]] } else { c };
                 if !c.iter().all(|x| x.is_finite()) {
-                    return Err(true);
+                    return Err((i, true));
                 }
-                qmath::normalize(c).ok_or(false)
-            })
+                *q = qmath::normalize(c).ok_or((i, false))?;
+                Ok(())
+            };
+            batch::lanes(chunks, &kernels::Normalize { scalar_first }, special)
         });
         match q {
             Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
@@ -97,14 +100,6 @@ impl Rotation {
         let total: usize = shape.iter().product();
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
         Ok((batch::map2(&self.q, &ia, &other.q, &ib, total, f), shape))
-    }
-
-    fn check_not_empty(&self, what: &str) -> PyResult<()> {
-        if self.q.is_empty() {
-            Err(PyValueError::new_err(format!("{what} of an empty rotation set is undefined.")))
-        } else {
-            Ok(())
-        }
     }
 }
 
@@ -241,7 +236,7 @@ impl Rotation {
             full[..full.len() - 1].to_vec()
         } else {
             return Err(PyValueError::new_err(format!(
-                "Expected `angles` to have shape (..., {}), got {}.",
+                "Expected last dimension of `angles` to match number of sequence axes specified: shape (..., {}), got {}.",
                 s.len,
                 shape_text(full)
             )));
@@ -336,38 +331,74 @@ impl Rotation {
         Ok(Rotation { q, shape, f32: fa.is_f32() && fb.is_f32() })
     }
 
-    /// The identity: one rotation, or ``num`` of them, or an array of ``shape``.
+    /// The identity: one rotation, or ``num`` of them, or an array of ``shape`` (an int or a
+    /// tuple of ints).
     ///
     /// >>> Rotation.identity().as_quat()
     /// array([0., 0., 0., 1.])
-    /// >>> Rotation.identity(3).shape
-    /// (3,)
+    /// >>> Rotation.identity(3).shape, Rotation.identity(shape=(2, 3)).shape
+    /// ((3,), (2, 3))
     #[staticmethod]
     #[pyo3(signature = (num = None, *, shape = None))]
-    fn identity(num: Option<usize>, shape: Option<Vec<usize>>) -> Rotation {
-        let shape = shape.or(num.map(|n| vec![n])).unwrap_or_default();
+    fn identity(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+        let shape = num_or_shape(num, shape)?;
         let n = shape.iter().product();
-        Rotation { q: vec![qmath::IDENTITY; n], shape, f32: false }
+        Ok(Rotation { q: vec![qmath::IDENTITY; n], shape, f32: false })
     }
 
-    /// Rotations drawn uniformly from all rotations (four normal deviates, normalised):
-    /// one, or ``num`` of them, reproducibly when ``seed`` is given.
+    /// Rotations drawn uniformly from all rotations (four normal deviates, normalised): one,
+    /// or ``num`` of them, or an array of ``shape``.
+    ///
+    /// ``seed`` (an int) draws them reproducibly with frames3d's own generator, the fastest
+    /// way. ``rng`` takes scipy's argument (a ``numpy.random.Generator``, or what
+    /// ``numpy.random.default_rng`` takes) and ``random_state`` scipy's older one (a
+    /// ``Generator``, a ``RandomState``, or an int seeding a ``RandomState``): the deviates
+    /// are then numpy's ``normal(size=(..., 4))``, so the rotations are scipy's for the same
+    /// generator state. With none of the three, frames3d's generator takes a seed from the
+    /// clock.
     ///
     /// >>> Rotation.random(4, seed=1).shape
     /// (4,)
     /// >>> bool(Rotation.random(seed=7).approx_equal(Rotation.random(seed=7)))
     /// True
+    /// >>> import numpy as np
+    /// >>> Rotation.random(2, rng=np.random.default_rng(0)).as_quat().round(6)
+    /// array([[ 0.186517, -0.195973,  0.950047,  0.155616],
+    ///        [-0.308495,  0.208245,  0.750981,  0.545429]])
     #[staticmethod]
-    #[pyo3(signature = (num = None, seed = None))]
-    fn random(num: Option<usize>, seed: Option<u64>) -> Rotation {
+    #[pyo3(signature = (num = None, seed = None, *, rng = None, random_state = None, shape = None))]
+    fn random(
+        py: Python<'_>,
+        num: Option<usize>,
+        seed: Option<u64>,
+        rng: Option<&Bound<'_, PyAny>>,
+        random_state: Option<&Bound<'_, PyAny>>,
+        shape: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Rotation> {
+        let shape = num_or_shape(num, shape)?;
+        let numpy_random = || py.import("numpy.random");
+        let generator = match (seed, rng, random_state) {
+            (_, None, None) => None,
+            (None, Some(rng), None) => Some(numpy_random()?.call_method1("default_rng", (rng,))?),
+            (None, None, Some(state)) => Some(if state.hasattr("normal")? {
+                state.clone()
+            } else {
+                numpy_random()?.call_method1("RandomState", (state,))?
+            }),
+            _ => return Err(PyValueError::new_err("Give at most one of `seed`, `rng` and `random_state`.")),
+        };
+        if let Some(g) = generator {
+            let size = PyTuple::new(py, [shape.as_slice(), &[4]].concat())?;
+            let kwargs = [("size", size)].into_py_dict(py)?;
+            return Rotation::from_quat_array(&g.call_method("normal", (), Some(&kwargs))?, false);
+        }
         let seed = seed.unwrap_or_else(|| {
             use std::time::{SystemTime, UNIX_EPOCH};
             SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64)
         });
         let mut g = qmath::Normals::new(seed);
-        let shape = num.map(|n| vec![n]).unwrap_or_default();
         let n = shape.iter().product();
-        Rotation { q: (0..n).map(|_| g.rotation()).collect(), shape, f32: false }
+        Ok(Rotation { q: (0..n).map(|_| g.rotation()).collect(), shape, f32: false })
     }
 
     /// The quaternions, shape (4,) or (..., 4), ``[x, y, z, w]`` (``[w, x, y, z]`` with
@@ -526,8 +557,13 @@ impl Rotation {
             return Ok(numpy::PyArray1::from_slice(py, &out).into_any());
         }
         let f = Floats::new(vectors, "vectors")?;
-        let vb = batch_shape(f.shape(), &[3], "vectors")?;
-        let shape = broadcast_shapes(&self.shape, vb, "rotations to vectors")?;
+        let vb = batch_shape(f.shape(), &[3], "vectors").map_err(|_| {
+            PyValueError::new_err(format!(
+                "Expected input of shape (3,) or (..., 3) for `vectors`, got {}.",
+                shape_text(f.shape())
+            ))
+        })?;
+        let shape = broadcast_shapes(&self.shape, vb, "rotations and vectors")?;
         let total: usize = shape.iter().product();
         let mut out_shape = shape.clone();
         out_shape.push(3);
@@ -541,7 +577,7 @@ impl Rotation {
             let dst = maybe_detach(py, total, || {
                 if q.len() == 1 {
                     // One rotation: its matrix once, then the library's affine map per point.
-                    let m = frames3d::DQuat::from_array(pick(q[0])).to_mat3().cast::<f32>();
+                    let m = qmath::to_mat3(pick(q[0])).cast::<f32>();
                     let a = Affine3A::from_mat3_translation(m, Vec3::ZERO);
                     batch::map(src, |[x, y, z]| a.transform_vector(Vec3::new(x, y, z)).to_array())
                 } else {
@@ -581,7 +617,7 @@ impl Rotation {
         let other = other.get();
         // Two single rotations skip the broadcasting (20 ns of a 95 ns call, measured).
         let (q, shape) = if self.shape.is_empty() && other.shape.is_empty() {
-            (vec![qmath::compose(self.q[0], other.q[0])], Vec::new())
+            (vec![qmath::compose_unit(self.q[0], other.q[0])], Vec::new())
         } else if self.shape == other.shape {
             // Pairs side by side: the product four at a time (the library's, the same bits).
             let nothing = |_, _, _: &mut Q| Ok::<(), std::convert::Infallible>(());
@@ -590,7 +626,7 @@ impl Rotation {
             (q.unwrap_or_default(), self.shape.clone())
         } else {
             let total = self.q.len().max(other.q.len());
-            maybe_detach(py, total, || self.pairwise(other, "rotations", qmath::compose))?
+            maybe_detach(py, total, || self.pairwise(other, "rotations", qmath::compose_unit))?
         };
         Ok(Rotation { q, shape, f32: self.f32 && other.f32 }.into_pyobject(py)?.into_any().unbind())
     }
@@ -602,7 +638,10 @@ impl Rotation {
     /// array([0. , 0. , 1.5])
     fn __pow__(&self, n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
         if modulus.is_some_and(|m| !m.is_none()) {
-            return Err(PyTypeError::new_err("modular exponentiation is not supported for rotations"));
+            return Err(PyNotImplementedError::new_err("modulus not supported for rotations"));
+        }
+        if n.cast::<numpy::PyUntypedArray>().is_ok_and(|a| numpy::PyUntypedArrayMethods::ndim(a) > 0) {
+            return Err(PyValueError::new_err("Array exponent must be a scalar"));
         }
         let n = scalar(n, "n")?;
         if !n.is_finite() {
@@ -680,53 +719,25 @@ impl Rotation {
     }
 
     /// The mean rotation (optionally weighted): the rotation whose quaternion is the
-    /// principal eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley's mean, as scipy).
+    /// principal eigenvector of ``Σ wᵢ qᵢ qᵢᵀ`` (Markley's mean, as scipy). ``weights``
+    /// broadcast to the batch; ``axis`` (an int or a tuple of ints) takes the means along
+    /// those axes of the batch only, as scipy's.
     ///
     /// >>> r = Rotation.from_euler("z", [-10, 10], degrees=True)
     /// >>> r.mean().as_euler("xyz", degrees=True).round(9)
     /// array([0., 0., 0.])
-    #[pyo3(signature = (weights = None))]
-    fn mean(&self, weights: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
-        self.check_not_empty("Mean")?;
-        let w: Option<Vec<f64>> = match weights {
-            None => None,
-            Some(w) if w.is_none() => None,
-            Some(w) => {
-                let f = Floats::new(w, "weights")?;
-                if f.shape() != self.shape.as_slice()
-                    && !(self.shape.is_empty() && f.shape().iter().product::<usize>() == 1)
-                {
-                    return Err(PyValueError::new_err(format!(
-                        "Expected `weights` to have shape {}, got {}",
-                        shape_text(&self.shape),
-                        shape_text(f.shape())
-                    )));
-                }
-                let w = f.f64s().into_owned();
-                if w.iter().any(|&x| !x.is_finite() || x < 0.0) {
-                    return Err(PyValueError::new_err("`weights` must be non-negative and finite."));
-                }
-                // The mean does not change with the weights' scale; scaled to at most 1, their
-                // sum cannot overflow.
-                let top = w.iter().fold(0.0f64, |a, &x| a.max(x));
-                if top == 0.0 {
-                    return Err(PyValueError::new_err("`weights` are all zero: the mean is undefined."));
-                }
-                Some(w.iter().map(|&x| x / top).collect())
-            }
-        };
-        let mut k = [[0.0; 4]; 4];
-        for (i, q) in self.q.iter().enumerate() {
-            let wi = w.as_ref().map_or(1.0, |w| w[i]);
-            for a in 0..4 {
-                for b in 0..4 {
-                    k[a][b] += wi * q[a] * q[b];
-                }
-            }
-        }
-        let (q, _) = qmath::top_eigenvector(k);
-        let q = qmath::normalize(q).ok_or_else(|| PyValueError::new_err("the weights are all zero"))?;
-        Ok(Rotation { q: vec![q], shape: Vec::new(), f32: self.f32 })
+    /// >>> r = Rotation.from_euler("z", [[0, 10], [20, 40]], degrees=True)
+    /// >>> r.mean(axis=1).as_euler("xyz", degrees=True).round(9)
+    /// array([[ 0.,  0.,  5.],
+    ///        [ 0.,  0., 30.]])
+    #[pyo3(signature = (weights = None, axis = None))]
+    fn mean(
+        &self,
+        weights: Option<&Bound<'_, PyAny>>,
+        axis: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Rotation> {
+        let (q, shape) = crate::mean::mean(&self.q, &self.shape, weights, axis)?;
+        Ok(Rotation { q, shape, f32: self.f32 })
     }
 
     /// Rotations between pairs ``r.slerp(other, t)``: along the shorter arc from ``self``
@@ -862,13 +873,22 @@ impl Rotation {
         crate::align::align_vectors(py, a, b, weights, return_sensitivity)
     }
 
-    fn __repr__(&self) -> String {
-        if self.shape.is_empty() {
-            let q = self.q[0];
-            format!("Rotation.from_quat([{}, {}, {}, {}])", q[0], q[1], q[2], q[3])
-        } else {
-            format!("<Rotation of shape {}>", shape_text(&self.shape))
-        }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        // scipy's: the matrices as numpy prints them (its print options apply), indented
+        // under the call.
+        let text = self.as_matrix(py)?.repr()?.to_string();
+        let indent = " ".repeat("Rotation.from_matrix(".len());
+        let lines: Vec<String> = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| if i == 0 { l.to_string() } else { format!("{indent}{l}") })
+            .collect();
+        Ok(format!("Rotation.from_matrix({})", lines.join("\n")))
+    }
+
+    /// Always true, as scipy's (a single rotation has no ``len``).
+    fn __bool__(&self) -> bool {
+        true
     }
 
     /// Pickles exactly: the stored quaternions, not renormalised on loading.
@@ -893,7 +913,7 @@ pub fn _rotation_from_state(quat: &Bound<'_, PyAny>, f32: bool) -> PyResult<Rota
 /// The map of float64 vectors by one rotation (or its inverse): its matrix once, then the
 /// library's affine map per vector.
 fn rotate(q: Q, inverse: bool) -> impl Fn([f64; 3]) -> [f64; 3] {
-    let m = frames3d::DQuat::from_array(if inverse { qmath::inverse(q) } else { q }).to_mat3();
+    let m = qmath::to_mat3(if inverse { qmath::inverse(q) } else { q });
     let a = DAffine3::from_mat3_translation(m, DVec3::ZERO);
     move |[x, y, z]| a.transform_vector(DVec3::new(x, y, z)).to_array()
 }

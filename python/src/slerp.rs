@@ -1,7 +1,7 @@
 //! `frames3d.Slerp`: spherical linear interpolation of rotations at known times, as scipy's
 //! `Slerp`.
 
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::arrays::Floats;
@@ -32,7 +32,16 @@ impl Slerp {
     /// ...
     /// ValueError: Times must be in strictly increasing order.
     #[new]
-    fn new(times: &Bound<'_, PyAny>, rotations: &Rotation) -> PyResult<Slerp> {
+    fn new(times: &Bound<'_, PyAny>, rotations: &Bound<'_, PyAny>) -> PyResult<Slerp> {
+        let rotations = rotations
+            .cast::<Rotation>()
+            .map_err(|_| PyTypeError::new_err("`rotations` must be a `Rotation` instance."))?
+            .get();
+        if rotations.shape.len() > 1 {
+            return Err(PyValueError::new_err(
+                "Rotations with more than 1 leading dimension are not supported.",
+            ));
+        }
         let f = Floats::new(times, "times")?;
         if f.shape().len() != 1 {
             return Err(PyValueError::new_err("Expected times to be specified in a 1 dimensional array"));
@@ -83,5 +92,23 @@ impl Slerp {
             })
         });
         Ok(Rotation { q: out, shape, f32: false })
+    }
+
+    /// The times given, as a float64 array.
+    ///
+    /// >>> Slerp([0, 2], Rotation.identity(2)).times
+    /// array([0., 2.])
+    #[getter]
+    fn times<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        numpy::PyArray1::from_slice(py, &self.times)
+    }
+
+    /// The rotations given, one per time.
+    ///
+    /// >>> len(Slerp([0, 2], Rotation.identity(2)).rotations)
+    /// 2
+    #[getter]
+    fn rotations(&self) -> Rotation {
+        Rotation { q: self.q.clone(), shape: vec![self.q.len()], f32: false }
     }
 }

@@ -89,7 +89,7 @@ impl Transform {
         let name = if vectors { "vectors" } else { "points" };
         let f = Floats::new(points, name)?;
         let vb = batch_shape(f.shape(), &[3], name)?;
-        let shape = broadcast_shapes(&self.shape, vb, &format!("transforms to {name}"))?;
+        let shape = broadcast_shapes(&self.shape, vb, &format!("transforms and {name}"))?;
         let total: usize = shape.iter().product();
         let mut out_shape = shape.clone();
         out_shape.push(3);
@@ -254,9 +254,9 @@ impl Transform {
     /// (2,)
     #[staticmethod]
     #[pyo3(signature = (num = None, *, shape = None))]
-    fn identity(num: Option<usize>, shape: Option<Vec<usize>>) -> Transform {
-        let shape = shape.or(num.map(|n| vec![n])).unwrap_or_default();
-        Transform::new(vec![DTransform::IDENTITY; shape.iter().product()], shape)
+    fn identity(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Transform> {
+        let shape = crate::arrays::num_or_shape(num, shape)?;
+        Ok(Transform::new(vec![DTransform::IDENTITY; shape.iter().product()], shape))
     }
 
     /// Transforms points (shape (3,) or (..., 3)); ``inverse=True`` applies the exact

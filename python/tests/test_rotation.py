@@ -150,7 +150,7 @@ def test_one_vector_gives_the_batch_bits_whatever_its_form():
     np.testing.assert_array_equal(r.apply([1, 2, 3]), r.apply([1.0, 2.0, 3.0]))
     assert r.apply(np.ones(3, np.float32)).dtype == np.float32
     assert r.apply([[1.0, 2.0, 3.0]]).shape == (1, 3)
-    with pytest.raises(ValueError, match=r"shape \(3,\) or \(\.\.\., 3\), got \(2,\)"):
+    with pytest.raises(ValueError, match=r"shape \(3,\) or \(\.\.\., 3\) for `vectors`, got \(2,\)"):
         r.apply([1.0, 2.0])
 
 

@@ -1,0 +1,130 @@
+//! `Rotation.mean`: Markley's mean of all the rotations, or along some axes of the batch,
+//! with weights broadcast to the batch (scipy's `mean(weights, axis)`).
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use crate::arrays::{Floats, Index, broadcast_shapes, shape_text};
+use crate::qmath::{self, Q};
+
+/// The axes of a batch of `shape` that `axis` names (None: all of them), positive, sorted
+/// and without repeats.
+fn reduced_axes(axis: Option<&Bound<'_, PyAny>>, shape: &[usize]) -> PyResult<Vec<usize>> {
+    let d = shape.len() as isize;
+    let given: Vec<isize> = match axis {
+        None => return Ok((0..shape.len()).collect()),
+        Some(a) if a.is_none() => return Ok((0..shape.len()).collect()),
+        Some(a) => match a.extract::<isize>() {
+            Ok(i) => vec![i],
+            Err(_) => a
+                .cast::<PyTuple>()
+                .ok()
+                .and_then(|t| t.extract::<Vec<isize>>().ok())
+                .ok_or_else(|| PyValueError::new_err("`axis` must be None, int, or tuple of ints."))?,
+        },
+    };
+    if given.iter().any(|&i| i < -d || i >= d) {
+        let text = match given.as_slice() {
+            [i] => format!("({i},)"),
+            _ => format!("({})", given.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")),
+        };
+        return Err(PyValueError::new_err(format!(
+            "axis {text} is out of bounds for rotation with shape {}.",
+            shape_text(shape)
+        )));
+    }
+    let mut axes: Vec<usize> = given.iter().map(|&i| i.rem_euclid(d) as usize).collect();
+    axes.sort_unstable();
+    axes.dedup();
+    Ok(axes)
+}
+
+/// The weights broadcast to the batch `shape`, scaled to at most 1 (the mean does not change
+/// with their scale, and scaled so their sums cannot overflow); `None` without weights.
+fn weights(w: Option<&Bound<'_, PyAny>>, shape: &[usize]) -> PyResult<Option<Vec<f64>>> {
+    let Some(w) = w.filter(|w| !w.is_none()) else {
+        return Ok(None);
+    };
+    let f = Floats::new(w, "weights")?;
+    if broadcast_shapes(f.shape(), shape, "weights").ok().as_deref() != Some(shape) {
+        return Err(PyValueError::new_err(format!(
+            "Expected `weights` to be broadcastable to rotation shape, got shape {} for {} rotations.",
+            shape_text(f.shape()),
+            shape_text(shape)
+        )));
+    }
+    let data = f.f64s();
+    if data.iter().any(|&x| !x.is_finite() || x < 0.0) {
+        return Err(PyValueError::new_err("`weights` must be non-negative and finite."));
+    }
+    let top = data.iter().fold(0.0f64, |a, &x| a.max(x));
+    let scale = if top > 0.0 { 1.0 / top } else { 1.0 };
+    let index = Index::new(f.shape(), shape);
+    let total: usize = shape.iter().product();
+    Ok(Some((0..total).map(|k| data[index.at(k)] * scale).collect()))
+}
+
+/// The mean of the rotations `q` (a batch of `shape`) along `axis`: a batch of the shape
+/// that is left, one rotation when no axis is left.
+pub fn mean(
+    q: &[Q],
+    shape: &[usize],
+    w: Option<&Bound<'_, PyAny>>,
+    axis: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(Vec<Q>, Vec<usize>)> {
+    if q.is_empty() {
+        return Err(PyValueError::new_err("Mean of an empty rotation set is undefined."));
+    }
+    if shape.is_empty() {
+        // One rotation: the mean of a batch of one (its weight checked), with no axis to name.
+        if axis.is_some_and(|a| !a.is_none()) {
+            return Err(PyValueError::new_err("A single rotation has no axis to take the mean along."));
+        }
+        return mean(q, &[1], w, None).map(|(q, _)| (q, Vec::new()));
+    }
+    let axes = reduced_axes(axis, shape)?;
+    let w = weights(w, shape)?;
+    let kept: Vec<usize> = (0..shape.len()).filter(|i| !axes.contains(i)).collect();
+    let out_shape: Vec<usize> = kept.iter().map(|&i| shape[i]).collect();
+    let outputs: usize = out_shape.iter().product();
+    // Each rotation's place in the output: its coordinates along the kept axes.
+    let mut strides = vec![0usize; shape.len()];
+    let mut s = 1;
+    for &i in kept.iter().rev() {
+        strides[i] = s;
+        s *= shape[i];
+    }
+    let mut sums = vec![[[0.0f64; 4]; 4]; outputs];
+    let mut coords = vec![0usize; shape.len()];
+    for (k, q) in q.iter().enumerate() {
+        let o: usize = coords.iter().zip(&strides).map(|(c, s)| c * s).sum();
+        let wk = w.as_ref().map_or(1.0, |w| w[k]);
+        for a in 0..4 {
+            for b in 0..4 {
+                sums[o][a][b] += wk * q[a] * q[b];
+            }
+        }
+        // The next rotation's coordinates (C order).
+        for i in (0..shape.len()).rev() {
+            coords[i] += 1;
+            if coords[i] < shape[i] {
+                break;
+            }
+            coords[i] = 0;
+        }
+    }
+    let means = sums
+        .into_iter()
+        .map(|k| {
+            // The trace is the weights' sum (the quaternions are unit): zero when all are.
+            if k[0][0] + k[1][1] + k[2][2] + k[3][3] == 0.0 {
+                return Err(PyValueError::new_err("`weights` are all zero: the mean is undefined."));
+            }
+            let (q, _) = qmath::top_eigenvector(k);
+            qmath::normalize(q)
+                .ok_or_else(|| PyValueError::new_err("`weights` are all zero: the mean is undefined."))
+        })
+        .collect::<PyResult<Vec<Q>>>()?;
+    Ok((means, out_shape))
+}

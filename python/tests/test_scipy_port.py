@@ -1,0 +1,171 @@
+"""Code written for scipy's Rotation runs unchanged on frames3d's: the arguments scipy takes,
+its results where it has one, its error messages' words (which ported tests match)."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as S
+from scipy.spatial.transform import Slerp as SSlerp
+
+from frames3d import Rotation as R
+from frames3d import Slerp
+
+
+@pytest.mark.parametrize("shape", [None, 1, 7, (2, 3)])
+def test_random_with_rng_gives_scipys_rotations(shape):
+    num, kw = (shape, {}) if isinstance(shape, int) or shape is None else (None, {"shape": shape})
+    for seed in (0, 12345):
+        want = S.random(num, rng=np.random.default_rng(seed), **kw).as_quat()
+        got = R.random(num, rng=np.random.default_rng(seed), **kw).as_quat()
+        assert got.shape == want.shape
+        np.testing.assert_allclose(got, want, rtol=0, atol=4e-16)
+        # An int goes through numpy's default_rng, as scipy's.
+        np.testing.assert_allclose(R.random(num, rng=seed, **kw).as_quat(), want, rtol=0, atol=4e-16)
+
+
+def test_random_state_is_scipys_older_argument():
+    want = S.random(3, random_state=5).as_quat()
+    np.testing.assert_allclose(R.random(3, random_state=5).as_quat(), want, rtol=0, atol=4e-16)
+    state = np.random.RandomState(8)
+    want = S.random(2, random_state=np.random.RandomState(8)).as_quat()
+    np.testing.assert_allclose(R.random(2, random_state=state).as_quat(), want, rtol=0, atol=4e-16)
+    # frames3d's own generator stays reproducible, and the arguments exclude each other.
+    np.testing.assert_array_equal(R.random(4, 3).as_quat(), R.random(4, seed=3).as_quat())
+    with pytest.raises(ValueError, match="at most one"):
+        R.random(2, seed=1, rng=2)
+    with pytest.raises(ValueError, match="Only one of `num` or `shape`"):
+        R.random(2, shape=(2,))
+
+
+def test_identity_takes_an_int_shape_and_refuses_others():
+    assert R.identity(shape=5).shape == (5,)
+    assert R.identity(shape=()).single
+    assert R.identity(shape=(2, 3)).as_quat().shape == (2, 3, 4)
+    for bad in (2.5, "3", (2, -1)):
+        with pytest.raises(ValueError, match="`shape` must be an int or a tuple of ints"):
+            R.identity(shape=bad)
+    with pytest.raises(ValueError, match="Only one of `num` or `shape` can be"):
+        R.identity(num=3, shape=(2, 2))
+
+
+def test_a_single_rotation_is_true_and_has_no_len():
+    assert R.identity() and R.identity(1) and R.identity(0)
+    with pytest.raises(TypeError, match="Single rotation has no len"):
+        len(R.identity())
+
+
+def test_quarter_turns_have_exact_zeros_as_scipys():
+    for axis in "xyz":
+        for angle in (90, 180, -90):
+            q = S.from_euler(axis, angle, degrees=True).as_quat()
+            np.testing.assert_array_equal(R.from_quat(q).as_matrix(), S.from_quat(q).as_matrix())
+    # And apply: a quarter turn about z takes x along y, with exact zeros.
+    r = R.from_quat([0, 0, 1, 1])
+    for v in (r.apply([1.0, 0.0, 0.0]), *r.apply([[1.0, 0.0, 0.0]] * 5)):
+        assert v[0] == 0.0 and v[2] == 0.0 and abs(v[1] - 1.0) <= 2.3e-16
+
+
+def test_quaternions_and_matrices_are_scipys_bit_for_bit():
+    # The same normalisation and the same formula, in the same order of operations.
+    g = np.random.default_rng(1)
+    q = g.standard_normal((10_000, 4)) * 10.0 ** g.uniform(-100, 100, (10_000, 1))
+    r, s = R.from_quat(q), S.from_quat(q)
+    np.testing.assert_array_equal(r.as_quat(), s.as_quat())
+    np.testing.assert_array_equal(r.as_matrix(), s.as_matrix())
+
+
+def test_products_stay_unit_when_fed_back():
+    # r = r * s * r squares each product's rounding error every time round unless each
+    # product is brought back to unit length (scipy's test of the same name).
+    qs = R.random(50, rng=0)
+    rs = R.random(1000, rng=1)
+    for s in qs:
+        rs = rs * s * rs
+        np.testing.assert_allclose(np.linalg.norm(rs.as_quat(), axis=1), 1.0, rtol=0, atol=1e-15)
+    # One pair and batches give the same bits.
+    a, b = R.random(64, seed=2), R.random(64, seed=3)
+    batch = (a * b).as_quat()
+    np.testing.assert_array_equal(np.array([(a[i] * b[i]).as_quat() for i in range(64)]), batch)
+    np.testing.assert_array_equal((a * b[5]).as_quat()[5], batch[5])
+
+
+@pytest.mark.parametrize("axis", [None, 0, 1, 2, -1, (0, 2), (1, 2), (), (0, 1, 2)])
+def test_mean_along_axes_is_scipys(axis):
+    g = np.random.default_rng(4)
+    q = g.standard_normal((3, 4, 5, 4))
+    w = g.uniform(0.1, 2.0, (3, 4, 5))
+    for weights in (None, w, w[0, 0]):
+        want = S.from_quat(q).mean(weights, axis=axis)
+        got = R.from_quat(q).mean(weights, axis=axis)
+        assert got.shape == want.shape
+        dots = np.abs(np.sum(got.as_quat() * want.as_quat(), axis=-1))
+        np.testing.assert_allclose(dots, 1.0, rtol=0, atol=1e-12)
+
+
+def test_mean_refuses_what_scipy_refuses():
+    r = R.random(6, seed=1)
+    with pytest.raises(ValueError, match="out of bounds"):
+        r.mean(axis=1)
+    with pytest.raises(ValueError, match="`axis` must be None, int, or tuple of ints"):
+        r.mean(axis=[0])
+    with pytest.raises(ValueError, match="broadcastable to rotation shape"):
+        r.mean(np.ones(5))
+    with pytest.raises(ValueError, match="non-negative"):
+        r.mean(-np.ones(6))
+    with pytest.raises(ValueError, match="all zero"):
+        R.random(seed=1, shape=(2, 3)).mean(np.array([[1.0, 1, 1], [0, 0, 0]]), axis=1)
+    with pytest.raises(ValueError, match="empty"):
+        R.identity(0).mean()
+    assert R.identity().mean().single
+
+
+def test_repr_is_scipys():
+    for q in ([0, 0, 0, 1], [[0.0, 1, 0, 1], [0, 0, 1, 1]], [[[0, 0, 0, 1]]], np.zeros((0, 4))):
+        if len(q) == 0:
+            assert repr(R.identity(0)) == repr(S.identity(0))
+            continue
+        assert repr(R.from_quat(q)) == repr(S.from_quat(q))
+
+
+def test_slerp_has_scipys_attributes_and_messages():
+    times, rots = [0, 1, 3], R.from_euler("z", [[0], [90], [90]], degrees=True)
+    s, ss = Slerp(times, rots), SSlerp(times, S.from_quat(rots.as_quat()))
+    np.testing.assert_array_equal(s.times, ss.times)
+    np.testing.assert_array_equal(s.rotations.as_quat(), rots.as_quat())
+    with pytest.raises(TypeError, match="must be a `Rotation` instance"):
+        Slerp(times, rots.as_quat())
+    with pytest.raises(ValueError, match="Rotations with more than 1 leading"):
+        Slerp([0, 1], R.identity(shape=(2, 2)))
+
+
+def test_error_messages_hold_scipys_words():
+    # The phrases scipy's own tests match, so that tests ported with the code pass too.
+    cases = [
+        (lambda: R.from_euler("xyz", [1, 2, 3, 4]), "Expected last dimension of `angles` to"),
+        (lambda: R.random(2) * R.random(3), "Cannot broadcast"),
+        (lambda: R.random(2).approx_equal(R.random(3)), "Expected broadcastable shapes in both rotations"),
+        (lambda: R.random(2).apply(np.ones((3, 3))), "Cannot broadcast"),
+        (lambda: R.identity().apply([1, 2]), "Expected input of shape"),
+        (lambda: R.align_vectors([1, 2, 3, 4], [1, 2, 3]), "Expected input `a` to have shape"),
+        (lambda: R.align_vectors([1, 2, 3], [1, 2, 3, 4]), "Expected input `b` to have shape"),
+        (lambda: R.align_vectors([[[1, 2, 3]]], [[[1, 2, 3]]]), "Expected inputs `a` and `b` to have shape"),
+        (lambda: R.identity() ** np.array([1, 2]), "Array exponent must be a scalar"),
+    ]
+    for call, words in cases:
+        with pytest.raises(ValueError, match=words):
+            call()
+    with pytest.raises(NotImplementedError, match="modulus not supported"):
+        pow(R.identity(), 1, 1)
+
+
+def test_heavy_weights_align_as_an_infinite_one():
+    # A weight 1e10 times the other's must give what an infinite one gives (scipy's test):
+    # an eigenvector of the q-method's K loses what the light pair says to K's rounding.
+    ds = S.from_rotvec(S.random(100, rng=0).as_rotvec() * 1e-4)
+    b = np.array([[-1.0, 0, 0], [0, 1, 0]])
+    for d in ds:
+        a = np.array([d.apply([1.0, 0, 0]), [0.0, 1, 0]])
+        exact, _ = R.align_vectors(a, b, weights=[np.inf, 1])
+        heavy, _ = R.align_vectors(a, b, weights=[1e10, 1])
+        np.testing.assert_allclose(heavy.as_matrix(), exact.as_matrix(), rtol=0, atol=1e-12)
+        want, _ = S.align_vectors(a, b, weights=[1e10, 1])
+        np.testing.assert_allclose(heavy.as_matrix(), want.as_matrix(), rtol=0, atol=1e-13)
