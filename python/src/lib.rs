@@ -17,6 +17,7 @@ mod alloc;
 mod arrays;
 mod axes;
 mod batch;
+mod davenport;
 mod errors;
 mod fastmath;
 mod frame;

@@ -347,7 +347,7 @@ impl Sequence {
 /// `a` (in [−2π, 2π]) moved into [−π, π] as scipy's compiled backend does: shifted by a
 /// turn only when outside, so that ±π stay as they are.
 #[inline(always)]
-fn wrap<F: Real>(a: F) -> F {
+pub fn wrap<F: Real>(a: F) -> F {
     use std::f64::consts::PI;
     let k = F::splat;
     let r = F::select(a.gt(k(PI)), a - k(2.0 * PI), a);

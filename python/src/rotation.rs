@@ -331,6 +331,28 @@ impl Rotation {
         Ok(Rotation { q, shape, f32: fa.is_f32() && fb.is_f32() })
     }
 
+    /// From Davenport angles: rotations by ``angles`` (shape (..., k), or a number for one
+    /// axis) about ``axes`` (k of them, 1 ≤ k ≤ 3: shape (3,), (k, 3) or (..., k, 3), any
+    /// lengths, each orthogonal to the next), ``order`` ``"e"``/``"extrinsic"`` (about the
+    /// fixed axes) or ``"i"``/``"intrinsic"`` (about the turning ones), as scipy's.
+    ///
+    /// >>> Rotation.from_davenport([[0, 0, 1], [1, 0, 0]], "extrinsic", [90, 90], degrees=True).as_matrix().round(12) + 0.0
+    /// array([[ 0., -1.,  0.],
+    ///        [ 0.,  0., -1.],
+    ///        [ 1.,  0.,  0.]])
+    #[staticmethod]
+    #[pyo3(signature = (axes, order, angles, degrees = false))]
+    fn from_davenport(
+        axes: &Bound<'_, PyAny>,
+        order: &str,
+        angles: &Bound<'_, PyAny>,
+        degrees: bool,
+    ) -> PyResult<Rotation> {
+        let f32 = Floats::new(angles, "angles")?.is_f32();
+        let (q, shape) = crate::davenport::from_davenport(axes, order, angles, degrees)?;
+        Ok(Rotation { q, shape, f32 })
+    }
+
     /// The identity: one rotation, or ``num`` of them, or an array of ``shape`` (an int or a
     /// tuple of ints).
     ///
@@ -484,6 +506,37 @@ impl Rotation {
             )?;
         }
         to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
+    }
+
+    /// Davenport angles: the angles about three axes, shape (..., 3, 3) or (3, 3), each
+    /// orthogonal to the next (any lengths), ``order`` ``"e"``/``"extrinsic"`` or
+    /// ``"i"``/``"intrinsic"``; scipy's ranges and gimbal-lock rule (first and third
+    /// angles in [−π, π], the third zero in gimbal lock, with scipy's warning). Basis axes
+    /// give ``as_euler``'s angles.
+    ///
+    /// >>> r = Rotation.from_davenport([[1, 0, 0], [0, 1, 1], [1, 0, 0]], "e", [10, 20, 30], degrees=True)
+    /// >>> r.as_davenport([[1, 0, 0], [0, 1, 1], [1, 0, 0]], "e", degrees=True).round(9)
+    /// array([10., 20., 30.])
+    #[pyo3(signature = (axes, order, degrees = false, *, suppress_warnings = false))]
+    fn as_davenport<'py>(
+        &self,
+        py: Python<'py>,
+        axes: &Bound<'py, PyAny>,
+        order: &str,
+        degrees: bool,
+        suppress_warnings: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (out, shape, locked) =
+            crate::davenport::as_davenport(&self.q, &self.shape, axes, order, degrees)?;
+        if locked && !suppress_warnings {
+            PyErr::warn(
+                py,
+                &py.get_type::<PyUserWarning>(),
+                c"Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles.",
+                1,
+            )?;
+        }
+        to_numpy_as(py, out, &shape, self.f32)
     }
 
     /// Modified Rodrigues parameters ``axis · tan(angle / 4)``, shape (3,) or (..., 3), for

@@ -1,6 +1,8 @@
 """Code written for scipy's Rotation runs unchanged on frames3d's: the arguments scipy takes,
 its results where it has one, its error messages' words (which ported tests match)."""
 
+import warnings
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation as S
@@ -169,3 +171,68 @@ def test_heavy_weights_align_as_an_infinite_one():
         np.testing.assert_allclose(heavy.as_matrix(), exact.as_matrix(), rtol=0, atol=1e-12)
         want, _ = S.align_vectors(a, b, weights=[1e10, 1])
         np.testing.assert_allclose(heavy.as_matrix(), want.as_matrix(), rtol=0, atol=1e-13)
+
+
+def random_orthogonal_axes(g, k):
+    """k axes of random lengths, each orthogonal to the next (the first and third need not be)."""
+    n = [g.standard_normal(3)]
+    for _ in range(k - 1):
+        v = g.standard_normal(3)
+        v -= v @ n[-1] / (n[-1] @ n[-1]) * n[-1]
+        n.append(v)
+    return np.array(n) * 10.0 ** g.uniform(-3, 3, (k, 1))
+
+
+@pytest.mark.parametrize("order", ["e", "extrinsic", "i", "intrinsic"])
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_davenport_angles_are_scipys(order, k):
+    g = np.random.default_rng(k)
+    for _ in range(20):
+        axes = random_orthogonal_axes(g, k)
+        angles = g.uniform(-np.pi, np.pi, (50, k))
+        want = S.from_davenport(axes, order, angles)
+        got = R.from_davenport(axes, order, angles)
+        assert abs(np.sum(got.as_quat() * want.as_quat(), axis=-1)).min() > 1 - 1e-13
+        if k == 3:
+            r = S.from_quat(g.standard_normal((50, 4)))
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                a, b = R.from_quat(r.as_quat()).as_davenport(axes, order), r.as_davenport(axes, order)
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-9)
+
+
+def test_davenport_of_basis_axes_is_euler():
+    r = R.random(1000, seed=4)
+    axes = np.eye(3)[[2, 0, 2]]
+    np.testing.assert_allclose(r.as_davenport(axes, "i"), r.as_euler("ZXZ"), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r.as_davenport(np.eye(3), "e"), r.as_euler("xyz"), rtol=0, atol=1e-12)
+    a = r.as_euler("zyx", degrees=True)
+    back = R.from_davenport(np.eye(3)[[2, 1, 0]], "extrinsic", a, degrees=True)
+    assert np.all(r.approx_equal(back, atol=1e-12))
+
+
+def test_davenport_broadcasts_and_warns_and_refuses_as_scipy():
+    g = np.random.default_rng(8)
+    axes = np.array([random_orthogonal_axes(g, 3) for _ in range(4)])  # shape (4, 3, 3)
+    angles = g.uniform(-1, 1, (2, 1, 3))
+    got, want = R.from_davenport(axes, "e", angles), S.from_davenport(axes, "e", angles)
+    assert got.shape == want.shape == (2, 4)
+    assert R.from_davenport([0, 0, 2], "e", 0.5).single
+    locked = R.from_euler("xyz", [20, 90, 0], degrees=True)
+    with pytest.warns(UserWarning, match="Gimbal lock"):
+        got = locked.as_davenport(np.eye(3), "e", degrees=True)
+    with pytest.warns(UserWarning, match="Gimbal lock"):
+        want = S.from_quat(locked.as_quat()).as_davenport(np.eye(3), "e", degrees=True)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
+    cases = [
+        (lambda: R.from_davenport(np.eye(3), "x", [1, 2, 3]), "order should be"),
+        (lambda: R.from_davenport(np.ones((3, 2)), "e", [1, 2, 3]), "Axes must be vectors of length 3"),
+        (lambda: R.from_davenport(np.ones((4, 3)), "e", [1, 2, 3, 4]), "Expected up to 3 axes"),
+        (lambda: R.from_davenport([[1, 0, 0], [1, 1, 0]], "e", [1, 2]), "Consecutive axes must be orthogonal"),
+        (lambda: R.from_davenport(np.eye(3), "e", [1, 2]), "Expected `angles` to match number of axes"),
+        (lambda: R.identity().as_davenport(np.eye(3)[:2], "e"), "Expected 3 axes"),
+        (lambda: R.from_davenport([[0, 0, 0], [1, 0, 0]], "e", [1, 2]), "zero"),
+    ]
+    for call, words in cases:
+        with pytest.raises(ValueError, match=words):
+            call()
