@@ -50,8 +50,13 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 
 fn graph_error(e: RustGraphError) -> PyErr {
     match e {
-        RustGraphError::UnknownFrame { .. } => UnknownFrameError::new_err(e.to_string()),
-        RustGraphError::DifferentTrees { .. } => NotConnectedError::new_err(e.to_string()),
+        // With the words of pytransform3d's messages, which its users' tests match.
+        RustGraphError::UnknownFrame { ref name, .. } => {
+            UnknownFrameError::new_err(format!("Unknown frame: {name:?} is not in the graph ({e})"))
+        }
+        RustGraphError::DifferentTrees { ref target, ref source, .. } => NotConnectedError::new_err(format!(
+            "Cannot compute path from frame {source:?} to frame {target:?}: {e}"
+        )),
         RustGraphError::NonFinite { .. } => errors::NonFiniteError::new_err(e.to_string()),
         _ => GraphError::new_err(e.to_string()),
     }
@@ -217,11 +222,14 @@ impl FrameGraph {
     }
 
     /// Removes the transform between the two frames (in whichever direction it was given);
-    /// the frames stay. Returns the graph.
+    /// the frames stay. Nothing happens when there is none, as in pytransform3d. Returns the
+    /// graph.
     ///
     /// >>> import numpy as np
     /// >>> g = FrameGraph().add_transform("a", "b", np.eye(4)).remove_transform("a", "b")
     /// >>> g.connected_components()
+    /// 2
+    /// >>> g.remove_transform("a", "b").remove_transform("a", "nowhere").connected_components()
     /// 2
     fn remove_transform<'py>(
         slf: &Bound<'py, Self>,
@@ -229,12 +237,17 @@ impl FrameGraph {
         to_frame: &str,
     ) -> PyResult<Bound<'py, Self>> {
         let g = &slf.get().graph;
-        if g.parent(from_frame).map_err(graph_error)?.as_deref() == Some(to_frame) {
-            g.remove_edge(to_frame, from_frame).map_err(graph_error)?;
-        } else {
-            g.remove_edge(from_frame, to_frame).map_err(graph_error)?;
+        let removed = match g.parent(from_frame) {
+            Ok(p) if p.as_deref() == Some(to_frame) => g.remove_edge(to_frame, from_frame),
+            Ok(_) => g.remove_edge(from_frame, to_frame),
+            Err(e) => Err(e),
+        };
+        match removed {
+            Ok(_) | Err(RustGraphError::NoEdge { .. } | RustGraphError::UnknownFrame { .. }) => {
+                Ok(slf.clone())
+            }
+            Err(e) => Err(graph_error(e)),
         }
-        Ok(slf.clone())
     }
 
     /// Removes a frame and the transforms that touch it. Returns the graph.
@@ -450,6 +463,19 @@ impl FrameGraph {
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<FrameGraph> {
         Ok(FrameGraph { graph: Graph::from_json(text).map_err(graph_error)? })
+    }
+
+    /// Pickles through the JSON (every frame, edge, history and the cache duration; a rigid
+    /// stamp, kept as a quaternion and written as its matrix, comes back to rounding).
+    ///
+    /// >>> import pickle, numpy as np
+    /// >>> pickle.loads(pickle.dumps(FrameGraph().add_transform("a", "b", np.eye(4)))).nodes
+    /// ['b', 'a']
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let ctor = py.get_type::<FrameGraph>().getattr("from_json")?;
+        let args = PyTuple::new(py, [slf.get().graph.to_json()])?;
+        PyTuple::new(py, [ctor, args.into_any()])
     }
 
     fn __len__(&self) -> usize {

@@ -92,6 +92,34 @@ def test_replacing_removing_and_errors():
     assert fg.nodes == ["b"]
 
 
+def test_pytransform3d_code_ports_unchanged():
+    # Its messages' words (which its users' tests match), a removal of what is not there as
+    # a no-op, and pickling.
+    fg = FrameGraph().add_transform("A", "B", np.eye(4)).add_transform("C", "D", np.eye(4))
+    with pytest.raises(KeyError, match='Cannot compute path from frame "A" to frame "D"'):
+        fg.get_transform("A", "D")
+    with pytest.raises(KeyError, match="Unknown frame"):
+        fg.get_transform("A", "G")
+    with pytest.raises(KeyError, match="not in the graph"):
+        fg.remove_frame("Any")
+    fg.add_transform("B", "C", np.eye(4))
+    fg.remove_transform("B", "C").remove_transform("B", "C").remove_transform("B", "Nowhere")
+    assert fg.connected_components() == 2
+    import pickle
+
+    g = np.random.default_rng(6)
+    m = random_rigid(g)
+    fg.add_transform("B", "C", m)
+    fg.set_transform_at("world", "robot", m, 1.0)
+    fg.set_transform_at("world", "robot", np.eye(4), 2.0)
+    back = pickle.loads(pickle.dumps(fg))
+    assert sorted(back.nodes) == sorted(fg.nodes)
+    np.testing.assert_array_equal(back.get_transform("A", "D"), fg.get_transform("A", "D"))
+    # Stamps are kept as quaternions and written as matrices: read back, to rounding.
+    for t in (1.0, 1.25, 2.0):
+        np.testing.assert_allclose(back.lookup_at("world", "robot", t), fg.lookup_at("world", "robot", t), atol=1e-15)
+
+
 def test_tf2_names_stamped_and_json():
     fg = FrameGraph()
     for k, t in enumerate([0.0, 1.0, 2.0]):
