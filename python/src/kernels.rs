@@ -129,16 +129,15 @@ impl batch::Lanes<4, 4> for Normalize {
     }
 }
 
-/// The product of two unit quaternions at unit length ([`qmath::unit_product`]); never
-/// special.
+/// The product of two unit quaternions at unit length ([`qmath::unit_product`]); special
+/// where the product is not near unit length (never, for unit quaternions).
 pub struct Compose;
 
 impl batch::Lanes<8, 4> for Compose {
     const COMPUTE_BOUND: bool = false;
     #[inline(always)]
     fn lanes<F: Real>(&self, x: [F; 8]) -> ([F; 4], F::Mask) {
-        let zero = F::splat(0.0);
-        (qmath::unit_product([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]), zero.gt(zero))
+        qmath::unit_product([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]])
     }
 }
 
@@ -439,9 +438,18 @@ mod tests {
             .unzip();
         let pairs = batch::Pair(&a, &b);
         let (out, specials) = specials(&pairs, &Compose);
-        assert!(specials.is_empty());
+        // The pairs of unit quaternions are never special; those of any magnitude nearly
+        // always are.
+        assert!(specials.iter().all(|i| i % 5 == 0) && specials.len() > a.len() / 6, "{}", specials.len());
         for i in 0..a.len() {
-            assert!(same(&out[i], &qmath::compose_unit(a[i], b[i])), "{:?} {:?}", a[i], b[i]);
+            if specials.binary_search(&i).is_err() {
+                assert!(same(&out[i], &qmath::compose_unit(a[i], b[i])), "{:?} {:?}", a[i], b[i]);
+            }
+        }
+        // And the unit ones come out at unit length to an ulp or two.
+        for (i, q) in out.iter().enumerate().filter(|(i, _)| i % 5 != 0) {
+            let n: f64 = q.iter().map(|x| x * x).sum();
+            assert!((n - 1.0).abs() < 1e-15, "{i}: {n}");
         }
     }
 

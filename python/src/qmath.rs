@@ -36,22 +36,34 @@ pub fn compose(p: Q, q: Q) -> Q {
     (dq(p) * dq(q)).to_array()
 }
 
-/// The product of two unit quaternions scaled back to unit length, in one lane or several.
-/// Each product is off unit length by an ulp or two; a chain that feeds its results back
-/// (`r = r * s * r`) squares that error each time round, until the quaternions are no
-/// longer rotations (scipy normalises its products for the same reason).
+/// The product of two unit quaternions scaled back to unit length, in one lane or several,
+/// and whether a lane is special. Each product is off unit length by an ulp or two; a chain
+/// that feeds its results back (`r = r * s * r`) squares that error each time round, until
+/// the quaternions are no longer rotations (scipy normalises its products for the same
+/// reason). Within 1e-6 of unit length, as every product of two of the package's unit
+/// quaternions is, one Newton step for `1/|r|` leaves an error of `(|r|² − 1)²`, below
+/// rounding, at the price of a multiplication; a lane further off is special, and
+/// [`compose_unit`] divides by the root instead.
 #[inline(always)]
-pub fn unit_product<F: Real>(p: [F; 4], q: [F; 4]) -> [F; 4] {
+pub fn unit_product<F: Real>(p: [F; 4], q: [F; 4]) -> ([F; 4], F::Mask) {
     let r = product(p, q);
     let n = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-    let s = F::splat(1.0) / n.sqrt();
-    [r[0] * s, r[1] * s, r[2] * s, r[3] * s]
+    let s = F::splat(1.5) - F::splat(0.5) * n;
+    let near = (n - F::splat(1.0)).abs().le(F::splat(1e-6));
+    ([r[0] * s, r[1] * s, r[2] * s, r[3] * s], !near)
 }
 
-/// `p * q` as `Rotation.__mul__` gives it: [`unit_product`] of one pair.
+/// `p * q` as `Rotation.__mul__` gives it: [`unit_product`] of one pair, or the product
+/// divided by its length where that is special.
 #[inline]
 pub fn compose_unit(p: Q, q: Q) -> Q {
-    unit_product(p, q)
+    match unit_product(p, q) {
+        (u, false) => u,
+        _ => {
+            let r = product(p, q);
+            normalize(r).unwrap_or(r)
+        }
+    }
 }
 
 #[inline]

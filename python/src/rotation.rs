@@ -672,10 +672,13 @@ impl Rotation {
         let (q, shape) = if self.shape.is_empty() && other.shape.is_empty() {
             (vec![qmath::compose_unit(self.q[0], other.q[0])], Vec::new())
         } else if self.shape == other.shape {
-            // Pairs side by side: the product four at a time (the library's, the same bits).
-            let nothing = |_, _, _: &mut Q| Ok::<(), std::convert::Infallible>(());
+            // Pairs side by side: the product four at a time (one pair's bits).
+            let exact = |_, x: [f64; 8], q: &mut Q| {
+                *q = qmath::compose_unit([x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]);
+                Ok::<(), std::convert::Infallible>(())
+            };
             let pairs = batch::Pair(&self.q, &other.q);
-            let q = maybe_detach(py, self.q.len(), || batch::lanes(&pairs, &kernels::Compose, nothing));
+            let q = maybe_detach(py, self.q.len(), || batch::lanes(&pairs, &kernels::Compose, exact));
             (q.unwrap_or_default(), self.shape.clone())
         } else {
             let total = self.q.len().max(other.q.len());
