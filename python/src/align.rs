@@ -7,18 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
 
 use crate::arrays::{Floats, shape_text, to_numpy};
-use crate::qmath::{self, Q};
+use crate::qmath::{self, Q, V, cross, dot};
 use crate::rotation::Rotation;
-
-type V = [f64; 3];
-
-fn dot(a: V, b: V) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: V, b: V) -> V {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
 
 fn norm(a: V) -> f64 {
     dot(a, a).sqrt()

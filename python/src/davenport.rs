@@ -5,17 +5,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::arrays::{Floats, Index, broadcast_shapes, shape_text};
-use crate::qmath::{self, Q};
-
-type V = [f64; 3];
-
-fn dot(a: V, b: V) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: V, b: V) -> V {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
+use crate::qmath::{self, Q, V, cross, dot};
 
 /// `"e"`/`"extrinsic"` → true, `"i"`/`"intrinsic"` → false.
 pub fn extrinsic(order: &str) -> PyResult<bool> {

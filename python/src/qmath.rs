@@ -17,6 +17,17 @@ pub fn dq(q: Q) -> DQuat {
     DQuat::from_array(q)
 }
 
+/// A 3-vector of `f64`.
+pub type V = [f64; 3];
+
+pub fn dot(a: V, b: V) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub fn cross(a: V, b: V) -> V {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
 /// The Hamilton product `p q` of `[x, y, z, w]` quaternions, in one lane or several.
 #[inline(always)]
 pub fn product<F: Real>(p: [F; 4], q: [F; 4]) -> [F; 4] {

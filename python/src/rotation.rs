@@ -103,6 +103,19 @@ impl Rotation {
     }
 }
 
+/// scipy's warning when angles were set by its gimbal-lock rule.
+fn gimbal_warning(py: Python<'_>, warn: bool) -> PyResult<()> {
+    if warn {
+        PyErr::warn(
+            py,
+            &py.get_type::<PyUserWarning>(),
+            c"Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles.",
+            1,
+        )?;
+    }
+    Ok(())
+}
+
 fn degrees_to_radians(x: f64, degrees: bool) -> f64 {
     if degrees { x.to_radians() } else { x }
 }
@@ -497,14 +510,7 @@ impl Rotation {
                 with_fixed_axes!(s, k => batch::lanes(q.as_slice(), &kernels::Euler { s: k, degrees }, lock));
             (out.unwrap_or_default().into_flattened(), locked.into_inner())
         });
-        if locked && !suppress_warnings {
-            PyErr::warn(
-                py,
-                &py.get_type::<PyUserWarning>(),
-                c"Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles.",
-                1,
-            )?;
-        }
+        gimbal_warning(py, locked && !suppress_warnings)?;
         to_numpy_as(py, out, &self.out_shape(&[3]), self.f32)
     }
 
@@ -528,14 +534,7 @@ impl Rotation {
     ) -> PyResult<Bound<'py, PyAny>> {
         let (out, shape, locked) =
             crate::davenport::as_davenport(&self.q, &self.shape, axes, order, degrees)?;
-        if locked && !suppress_warnings {
-            PyErr::warn(
-                py,
-                &py.get_type::<PyUserWarning>(),
-                c"Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles.",
-                1,
-            )?;
-        }
+        gimbal_warning(py, locked && !suppress_warnings)?;
         to_numpy_as(py, out, &shape, self.f32)
     }
 
