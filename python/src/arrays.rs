@@ -203,7 +203,7 @@ pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResu
 }
 
 /// The batch shape of a constructor's ``num`` or ``shape`` (an int or a tuple of ints), as
-/// scipy takes them: neither is one element, ``num`` is ``(num,)``.
+/// scipy takes them: neither gives a single element (shape ``()``), ``num`` gives ``(num,)``.
 pub fn num_or_shape(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
     let bad = || PyValueError::new_err("`shape` must be an int or a tuple of ints");
     match (num, shape) {

@@ -117,13 +117,15 @@ pub fn mean(
     let means = sums
         .into_iter()
         .map(|k| {
-            // The trace is the weights' sum (the quaternions are unit): zero when all are.
+            // The trace is the weights' sum (the quaternions are unit): zero when all are, or
+            // when an axis taken has no rotations.
+            let undefined =
+                || PyValueError::new_err("`weights` are all zero, or no rotations: the mean is undefined.");
             if k[0][0] + k[1][1] + k[2][2] + k[3][3] == 0.0 {
-                return Err(PyValueError::new_err("`weights` are all zero: the mean is undefined."));
+                return Err(undefined());
             }
             let (q, _) = qmath::top_eigenvector(k);
-            qmath::normalize(q)
-                .ok_or_else(|| PyValueError::new_err("`weights` are all zero: the mean is undefined."))
+            qmath::normalize(q).ok_or_else(undefined)
         })
         .collect::<PyResult<Vec<Q>>>()?;
     Ok((means, out_shape))
