@@ -43,6 +43,11 @@ CALLS = [
     lambda a, b: Rotation.random(3, seed=1).apply(a, inverse=True),
     lambda a, b: Rotation.random(3, seed=1).slerp(Rotation.identity(), a),
     lambda a, b: Rotation.random(3, seed=1).mean(a),
+    lambda a, b: Rotation.random(seed=1, shape=(2, 3)).mean(b, axis=1),
+    lambda a, b: Rotation.from_davenport(a, "e", b),
+    lambda a, b: Rotation.from_davenport([[1.0, 0, 0], [0, 1.0, 0]], "intrinsic", a, degrees=True),
+    lambda a, b: Rotation.random(3, seed=1).as_davenport(a, "i", suppress_warnings=True),
+    lambda a, b: Rotation.identity(shape=a),
     lambda a, b: Rotation.random(3, seed=1)[a],
     lambda a, b: Rotation.random(3, seed=1) ** a,
     lambda a, b: Rotation.align_vectors(a, b),
@@ -85,6 +90,11 @@ def test_finite_input_never_gives_nan(values):
         lambda: Rotation.from_rotvec(v[:3]).as_quat(),
         lambda: Transform.from_matrix(np.vstack([v[:12].reshape(3, 4), [0, 0, 0, 1]])).inv().as_matrix(),
         lambda: Rotation.from_quat(v[:4]).apply(v[4:7]),
+        lambda: Rotation.from_davenport(np.eye(3), "e", v[:3]).as_quat(),
+        lambda: Rotation.from_quat(v[:4]).as_davenport([[1, 0, 0], [0, 1, 1], [1, 0, 0]], "e", suppress_warnings=True),
+        lambda: Rotation.align_vectors(v[:6].reshape(2, 3), v[6:12].reshape(2, 3))[0].as_quat(),
+        lambda: Rotation.align_vectors(v[:6].reshape(2, 3), v[6:12].reshape(2, 3), [1e10, 1.0])[0].as_quat(),
+        lambda: Rotation.from_quat(v[:8].reshape(2, 4)).mean(np.abs(v[8:10])).as_quat(),
     ):
         try:
             out = call()
