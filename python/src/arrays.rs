@@ -217,6 +217,46 @@ pub fn num_or_shape(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyR
     }
 }
 
+/// The exponent of `x ** n` (a number, or an array of one element with no dimension), as
+/// scipy takes it; `pow`'s modulus is refused.
+pub fn exponent(n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<f64> {
+    if modulus.is_some_and(|m| !m.is_none()) {
+        return Err(pyo3::exceptions::PyNotImplementedError::new_err(format!(
+            "modulus not supported for {what}"
+        )));
+    }
+    if n.cast::<numpy::PyUntypedArray>().is_ok_and(|a| a.ndim() > 0) {
+        return Err(PyValueError::new_err("Array exponent must be a scalar"));
+    }
+    let n = scalar(n, "n")?;
+    if !n.is_finite() {
+        return Err(crate::errors::NonFiniteError::new_err("the exponent is not finite"));
+    }
+    Ok(n)
+}
+
+/// The shape of batches joined along their first axis (a single element counts as one):
+/// the trailing axes must agree.
+pub fn concatenated_shape<'a>(shapes: impl Iterator<Item = &'a [usize]>, what: &str) -> PyResult<Vec<usize>> {
+    let (mut first, mut tail): (usize, Option<&[usize]>) = (0, None);
+    for s in shapes {
+        let this: &[usize] = if s.len() > 1 { &s[1..] } else { &[] };
+        match tail {
+            Some(t) if s.len() > 1 && t != this => {
+                return Err(PyValueError::new_err(format!(
+                    "all {what} must have the same shape after the first axis"
+                )));
+            }
+            None if s.len() > 1 => tail = Some(this),
+            _ => {}
+        }
+        first += s.first().copied().unwrap_or(1);
+    }
+    let mut shape = vec![first];
+    shape.extend_from_slice(tail.unwrap_or_default());
+    Ok(shape)
+}
+
 /// A shape as Python prints a tuple.
 pub fn shape_text(shape: &[usize]) -> String {
     match shape {

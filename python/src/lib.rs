@@ -27,6 +27,7 @@ mod kernels;
 mod lanes;
 mod mean;
 mod qmath;
+mod rigid;
 mod rotation;
 mod sink;
 mod slerp;

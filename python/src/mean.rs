@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::arrays::{Floats, Index, broadcast_shapes, shape_text};
-use crate::qmath::{self, Q};
+use crate::qmath::{self, Q, V};
 
 /// The axes of a batch of `shape` that `axis` names (None: all of them), positive, sorted
 /// and without repeats.
@@ -65,6 +65,63 @@ fn weights(w: Option<&Bound<'_, PyAny>>, shape: &[usize]) -> PyResult<Option<Vec
     Ok(Some((0..total).map(|k| data[index.at(k)] * scale).collect()))
 }
 
+/// Where each element of a batch goes when the means are taken along some axes: the shape
+/// left, each element's place in it, and each element's weight.
+struct Groups {
+    shape: Vec<usize>,
+    place: Vec<usize>,
+    weight: Vec<f64>,
+}
+
+impl Groups {
+    fn new(
+        shape: &[usize],
+        w: Option<&Bound<'_, PyAny>>,
+        axis: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Groups> {
+        if shape.is_empty() {
+            // One element: the mean of a batch of one (its weight checked), with no axis.
+            if axis.is_some_and(|a| !a.is_none()) {
+                return Err(PyValueError::new_err("A single rotation has no axis to take the mean along."));
+            }
+            let g = Groups::new(&[1], w, None)?;
+            return Ok(Groups { shape: Vec::new(), ..g });
+        }
+        let axes = reduced_axes(axis, shape)?;
+        let total: usize = shape.iter().product();
+        let weight = weights(w, shape)?.unwrap_or_else(|| vec![1.0; total]);
+        let kept: Vec<usize> = (0..shape.len()).filter(|i| !axes.contains(i)).collect();
+        // An element's place: its coordinates along the kept axes, in C order.
+        let mut strides = vec![0usize; shape.len()];
+        let mut s = 1;
+        for &i in kept.iter().rev() {
+            strides[i] = s;
+            s *= shape[i];
+        }
+        let mut place = Vec::with_capacity(total);
+        let mut coords = vec![0usize; shape.len()];
+        for _ in 0..total {
+            place.push(coords.iter().zip(&strides).map(|(c, s)| c * s).sum());
+            for i in (0..shape.len()).rev() {
+                coords[i] += 1;
+                if coords[i] < shape[i] {
+                    break;
+                }
+                coords[i] = 0;
+            }
+        }
+        Ok(Groups { shape: kept.iter().map(|&i| shape[i]).collect(), place, weight })
+    }
+
+    fn outputs(&self) -> usize {
+        self.shape.iter().product()
+    }
+}
+
+fn undefined() -> PyErr {
+    PyValueError::new_err("`weights` are all zero, or no rotations: the mean is undefined.")
+}
+
 /// The mean of the rotations `q` (a batch of `shape`) along `axis`: a batch of the shape
 /// that is left, one rotation when no axis is left.
 pub fn mean(
@@ -76,42 +133,14 @@ pub fn mean(
     if q.is_empty() {
         return Err(PyValueError::new_err("Mean of an empty rotation set is undefined."));
     }
-    if shape.is_empty() {
-        // One rotation: the mean of a batch of one (its weight checked), with no axis to name.
-        if axis.is_some_and(|a| !a.is_none()) {
-            return Err(PyValueError::new_err("A single rotation has no axis to take the mean along."));
-        }
-        return mean(q, &[1], w, None).map(|(q, _)| (q, Vec::new()));
-    }
-    let axes = reduced_axes(axis, shape)?;
-    let w = weights(w, shape)?;
-    let kept: Vec<usize> = (0..shape.len()).filter(|i| !axes.contains(i)).collect();
-    let out_shape: Vec<usize> = kept.iter().map(|&i| shape[i]).collect();
-    let outputs: usize = out_shape.iter().product();
-    // Each rotation's place in the output: its coordinates along the kept axes.
-    let mut strides = vec![0usize; shape.len()];
-    let mut s = 1;
-    for &i in kept.iter().rev() {
-        strides[i] = s;
-        s *= shape[i];
-    }
-    let mut sums = vec![[[0.0f64; 4]; 4]; outputs];
-    let mut coords = vec![0usize; shape.len()];
+    let g = Groups::new(shape, w, axis)?;
+    let mut sums = vec![[[0.0f64; 4]; 4]; g.outputs()];
     for (k, q) in q.iter().enumerate() {
-        let o: usize = coords.iter().zip(&strides).map(|(c, s)| c * s).sum();
-        let wk = w.as_ref().map_or(1.0, |w| w[k]);
+        let (o, wk) = (g.place[k], g.weight[k]);
         for a in 0..4 {
             for b in 0..4 {
                 sums[o][a][b] += wk * q[a] * q[b];
             }
-        }
-        // The next rotation's coordinates (C order).
-        for i in (0..shape.len()).rev() {
-            coords[i] += 1;
-            if coords[i] < shape[i] {
-                break;
-            }
-            coords[i] = 0;
         }
     }
     let means = sums
@@ -119,8 +148,6 @@ pub fn mean(
         .map(|k| {
             // The trace is the weights' sum (the quaternions are unit): zero when all are, or
             // when an axis taken has no rotations.
-            let undefined =
-                || PyValueError::new_err("`weights` are all zero, or no rotations: the mean is undefined.");
             if k[0][0] + k[1][1] + k[2][2] + k[3][3] == 0.0 {
                 return Err(undefined());
             }
@@ -128,5 +155,27 @@ pub fn mean(
             qmath::normalize(q).ok_or_else(undefined)
         })
         .collect::<PyResult<Vec<Q>>>()?;
-    Ok((means, out_shape))
+    Ok((means, g.shape))
+}
+
+/// The weighted means of the vectors `v` (a batch of `shape`) along `axis`, as [`mean`]
+/// takes them.
+pub fn mean_vectors(
+    v: &[V],
+    shape: &[usize],
+    w: Option<&Bound<'_, PyAny>>,
+    axis: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<V>> {
+    let g = Groups::new(shape, w, axis)?;
+    let mut sums = vec![([0.0f64; 3], 0.0f64); g.outputs()];
+    for (k, v) in v.iter().enumerate() {
+        let (s, total) = &mut sums[g.place[k]];
+        for c in 0..3 {
+            s[c] += g.weight[k] * v[c];
+        }
+        *total += g.weight[k];
+    }
+    sums.into_iter()
+        .map(|(s, total)| if total > 0.0 { Ok(s.map(|x| x / total)) } else { Err(undefined()) })
+        .collect()
 }

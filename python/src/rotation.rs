@@ -3,12 +3,13 @@
 //! intrinsic and lower case extrinsic, `apply` broadcasting).
 
 use frames3d::{Affine3A, DAffine3, DVec3, Vec3};
-use pyo3::exceptions::{PyNotImplementedError, PyTypeError, PyUserWarning, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use crate::arrays::{
-    Floats, Index, batch_shape, broadcast_shapes, num_or_shape, scalar, shape_text, to_numpy, to_numpy_as,
+    Floats, Index, batch_shape, broadcast_shapes, concatenated_shape, exponent, num_or_shape, shape_text,
+    to_numpy, to_numpy_as,
 };
 use crate::axes::with_fixed_axes;
 use crate::batch;
@@ -692,16 +693,7 @@ impl Rotation {
     /// >>> (Rotation.from_rotvec([0, 0, 0.5]) ** 3).as_rotvec().round(12)
     /// array([0. , 0. , 1.5])
     fn __pow__(&self, n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
-        if modulus.is_some_and(|m| !m.is_none()) {
-            return Err(PyNotImplementedError::new_err("modulus not supported for rotations"));
-        }
-        if n.cast::<numpy::PyUntypedArray>().is_ok_and(|a| numpy::PyUntypedArrayMethods::ndim(a) > 0) {
-            return Err(PyValueError::new_err("Array exponent must be a scalar"));
-        }
-        let n = scalar(n, "n")?;
-        if !n.is_finite() {
-            return Err(errors::NonFiniteError::new_err("the exponent is not finite"));
-        }
+        let n = exponent(n, modulus, "rotations")?;
         let q = if n == 0.0 {
             vec![qmath::IDENTITY; self.q.len()]
         } else if n == 1.0 {
@@ -889,21 +881,11 @@ impl Rotation {
     fn concatenate(rotations: &Bound<'_, PyAny>) -> PyResult<Rotation> {
         let list = rotation_list(rotations)?;
         let list: Vec<&Rotation> = list.iter().map(|r| r.get()).collect();
-        let tail: Option<Vec<usize>> = list.iter().find(|r| r.shape.len() > 1).map(|r| r.shape[1..].to_vec());
+        let shape = concatenated_shape(list.iter().map(|r| r.shape.as_slice()), "rotations")?;
         let mut q = batch::with_capacity(list.iter().map(|r| r.q.len()).sum());
-        let mut first = 0;
         for r in &list {
-            let this_tail = if r.shape.len() > 1 { r.shape[1..].to_vec() } else { Vec::new() };
-            if tail.as_ref().is_some_and(|t| *t != this_tail) {
-                return Err(PyValueError::new_err(
-                    "all rotations must have the same shape after the first axis",
-                ));
-            }
-            first += r.shape.first().copied().unwrap_or(1);
             q.extend_from_slice(&r.q);
         }
-        let mut shape = vec![first];
-        shape.extend(tail.unwrap_or_default());
         let f32 = !list.is_empty() && list.iter().all(|r| r.f32);
         Ok(Rotation { q, shape, f32 })
     }

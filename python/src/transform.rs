@@ -12,6 +12,7 @@ use pyo3::types::PyTuple;
 use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, numpy_index, shape_text, to_numpy};
 use crate::batch;
 use crate::errors;
+use crate::rigid;
 use crate::rotation::{Rotation, maybe_detach};
 
 /// An affine transform, or a batch of them (any shape), with exact inverses.
@@ -53,6 +54,12 @@ impl Transform {
     /// Element `i`.
     fn at(&self, i: usize) -> DTransform {
         oriented(self.t[i], self.inverted)
+    }
+
+    /// `f` of each element's rotation and translation; `NotRotationError` if one is not
+    /// rigid.
+    fn each_rigid<O>(&self, f: impl Fn(rigid::Rigid) -> O) -> PyResult<Vec<O>> {
+        (0..self.t.len()).map(|i| rigid::parts(&self.at(i), i).map(&f)).collect()
     }
 
     /// The transforms of 4×4 matrices (rows as printed), shape (4, 4) or (..., 4, 4), and
@@ -233,19 +240,150 @@ impl Transform {
     /// >>> t, r.as_euler("xyz", degrees=True).round(9)
     /// (array([1., 2., 3.]), array([30.,  0.,  0.]))
     fn as_components<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let mut q = Vec::with_capacity(self.t.len());
-        for i in 0..self.t.len() {
-            let r = self.at(i).matrix().to_rows();
-            let m = [0, 1, 2].map(|row| [r[row][0], r[row][1], r[row][2]]);
-            if !crate::qmath::is_orthogonal(&m) || frames3d::DMat3::from_rows(m).determinant() <= 0.0 {
-                return Err(errors::NotRotationError::new_err(format!(
-                    "transform {i} is not rigid: its linear part is not a rotation"
-                )));
-            }
-            q.push(crate::qmath::from_rotation_rows(m));
-        }
-        let rotation = Rotation { q, shape: self.shape.clone(), f32: false };
+        let rotation = self.rotation()?;
         PyTuple::new(py, [self.translation(py)?, rotation.into_pyobject(py)?.into_any()])
+    }
+
+    /// The rotations of rigid transforms (scipy's ``RigidTransform.rotation``); one that is
+    /// not rigid raises ``NotRotationError``.
+    ///
+    /// >>> Transform.from_rotation(Rotation.from_rotvec([0, 0, 1])).rotation.as_rotvec().round(12)
+    /// array([0., 0., 1.])
+    #[getter]
+    fn rotation(&self) -> PyResult<Rotation> {
+        let q = (0..self.t.len())
+            .map(|i| rigid::parts(&self.at(i), i).map(|(q, _)| q))
+            .collect::<PyResult<_>>()?;
+        Ok(Rotation { q, shape: self.shape.clone(), f32: false })
+    }
+
+    /// Rigid transforms from exponential coordinates ``[ω, ρ]``, shape (6,) or (..., 6): the
+    /// rotation of the rotation vector ``ω`` and the translation ``V(ω) ρ`` (the exponential
+    /// of the twist, as scipy's ``RigidTransform.from_exp_coords``).
+    ///
+    /// >>> t = Transform.from_exp_coords([0, 0, np.pi / 2, 1, 0, 0])  # a quarter of a screw
+    /// >>> bool(np.allclose(t.apply([0, 0, 0]), [2 / np.pi, 2 / np.pi, 0]))
+    /// True
+    #[staticmethod]
+    fn from_exp_coords(exp_coords: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        let f = Floats::new(exp_coords, "exp_coords")?;
+        let shape = batch_shape(f.shape(), &[6], "exp_coords")?.to_vec();
+        let data = f.finite_f64s("exp_coords")?;
+        let t =
+            data.as_chunks::<6>().0.iter().enumerate().map(|(i, &x)| rigid::transform(rigid::from_exp(x), i));
+        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
+    }
+
+    /// The exponential coordinates ``[ω, ρ]`` of rigid transforms, shape (6,) or (..., 6)
+    /// (``ω`` of angle at most π).
+    ///
+    /// >>> t = Transform.from_exp_coords([0.1, 0.2, 0.3, 1, 2, 3])
+    /// >>> t.as_exp_coords().round(12)
+    /// array([0.1, 0.2, 0.3, 1. , 2. , 3. ])
+    fn as_exp_coords<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let out = self.each_rigid(rigid::to_exp)?;
+        to_numpy(py, out.into_flattened(), &self.out_shape(&[6]))
+    }
+
+    /// Rigid transforms from dual quaternions ``[real, dual]``, shape (8,) or (..., 8), each
+    /// part ``[x, y, z, w]`` (``[w, x, y, z]`` with ``scalar_first=True``); made unit first, as
+    /// scipy does.
+    ///
+    /// >>> Transform.from_dual_quat([0, 0, 0, 1, 0.5, 1, 1.5, 0]).translation
+    /// array([1., 2., 3.])
+    #[staticmethod]
+    #[pyo3(signature = (dual_quat, *, scalar_first = false))]
+    fn from_dual_quat(dual_quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<Transform> {
+        let f = Floats::new(dual_quat, "dual_quat")?;
+        let shape = batch_shape(f.shape(), &[8], "dual_quat")?.to_vec();
+        let data = f.finite_f64s("dual_quat")?;
+        let t = data
+            .as_chunks::<8>()
+            .0
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| rigid::transform(rigid::from_dual(d, scalar_first), i));
+        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
+    }
+
+    /// The unit dual quaternions ``[q, ½ (t, 0) q]`` of rigid transforms, shape (8,) or
+    /// (..., 8).
+    ///
+    /// >>> Transform.from_translation([1, 2, 3]).as_dual_quat()
+    /// array([0. , 0. , 0. , 1. , 0.5, 1. , 1.5, 0. ])
+    #[pyo3(signature = (*, scalar_first = false))]
+    fn as_dual_quat<'py>(&self, py: Python<'py>, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
+        let out = self.each_rigid(|m| rigid::to_dual(m, scalar_first))?;
+        to_numpy(py, out.into_flattened(), &self.out_shape(&[8]))
+    }
+
+    /// ``t ** n``: the rigid motion along the same screw ``n`` times as far (the exponential
+    /// coordinates scaled); ``-1`` is the exact inverse, ``0`` the identity.
+    ///
+    /// >>> (Transform.from_translation([1, 2, 3]) ** 2).translation
+    /// array([2., 4., 6.])
+    fn __pow__(&self, n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>) -> PyResult<Transform> {
+        let n = crate::arrays::exponent(n, modulus, "transforms")?;
+        if n == 1.0 {
+            return Ok(self.clone());
+        }
+        if n == -1.0 {
+            return Ok(self.inv());
+        }
+        if n == 0.0 {
+            return Ok(Transform::new(vec![DTransform::IDENTITY; self.t.len()], self.shape.clone()));
+        }
+        let parts = self.each_rigid(|m| rigid::power(m, n))?;
+        let t = parts.into_iter().enumerate().map(|(i, m)| rigid::transform(m, i));
+        Ok(Transform::new(t.collect::<PyResult<_>>()?, self.shape.clone()))
+    }
+
+    /// Joins transforms along the first axis (a single one counts as one), as scipy's
+    /// ``RigidTransform.concatenate``.
+    ///
+    /// >>> Transform.concatenate([Transform.identity(), Transform.identity(2)]).shape
+    /// (3,)
+    #[staticmethod]
+    fn concatenate(transforms: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        let list: Vec<Bound<'_, Transform>> = match transforms.cast::<Transform>() {
+            Ok(t) => vec![t.clone()],
+            Err(_) => transforms
+                .try_iter()?
+                .map(|x| {
+                    x?.cast_into::<Transform>()
+                        .map_err(|_| PyTypeError::new_err("input must contain Transform objects only"))
+                })
+                .collect::<PyResult<_>>()?,
+        };
+        let shape =
+            crate::arrays::concatenated_shape(list.iter().map(|t| t.get().shape.as_slice()), "transforms")?;
+        let t: Vec<DTransform> =
+            list.iter().flat_map(|t| (0..t.get().t.len()).map(|i| t.get().at(i))).collect();
+        Ok(Transform::new(t, shape))
+    }
+
+    /// The mean of rigid transforms: the mean of their rotations (as ``Rotation.mean``) and
+    /// the weighted mean of their translations, over all of them or along ``axis``.
+    ///
+    /// >>> Transform.from_translation([[0, 0, 0], [2, 4, 6]]).mean().translation
+    /// array([1., 2., 3.])
+    #[pyo3(signature = (weights = None, axis = None))]
+    fn mean(
+        &self,
+        weights: Option<&Bound<'_, PyAny>>,
+        axis: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Transform> {
+        let parts = self.each_rigid(|m| m)?;
+        let q: Vec<_> = parts.iter().map(|p| p.0).collect();
+        let (rotations, shape) = crate::mean::mean(&q, &self.shape, weights, axis)?;
+        let translations = crate::mean::mean_vectors(
+            &parts.iter().map(|p| p.1).collect::<Vec<_>>(),
+            &self.shape,
+            weights,
+            axis,
+        )?;
+        let t = rotations.into_iter().zip(translations).enumerate().map(|(i, m)| rigid::transform(m, i));
+        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
     }
 
     /// The identity: one, ``num`` of them, or an array of ``shape``.

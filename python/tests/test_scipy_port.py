@@ -236,3 +236,66 @@ def test_davenport_broadcasts_and_warns_and_refuses_as_scipy():
     for call, words in cases:
         with pytest.raises(ValueError, match=words):
             call()
+
+
+def random_rigid(g, n):
+    from scipy.spatial.transform import RigidTransform
+
+    t = g.standard_normal((n, 3)) * 10.0 ** g.uniform(-3, 3, (n, 1))
+    return RigidTransform.from_components(t, S.from_quat(g.standard_normal((n, 4))))
+
+
+def test_transform_has_rigid_transforms_forms_as_scipys():
+    from scipy.spatial.transform import RigidTransform
+
+    from frames3d import Transform
+
+    g = np.random.default_rng(10)
+    st = random_rigid(g, 500)
+    t = Transform.from_matrix(st.as_matrix())
+    assert np.all(np.abs(np.sum(t.rotation.as_quat() * st.rotation.as_quat(), axis=1)) > 1 - 1e-14)
+    # Exponential coordinates, also of small and half turns.
+    xi = np.concatenate([g.standard_normal((300, 3)) * 10.0 ** g.uniform(-9, 0.4, (300, 1)), g.standard_normal((300, 3))], axis=1)
+    np.testing.assert_allclose(Transform.from_exp_coords(xi).as_matrix(), RigidTransform.from_exp_coords(xi).as_matrix(), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(t.as_exp_coords(), st.as_exp_coords(), rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(Transform.from_exp_coords(t.as_exp_coords()).as_matrix(), t.as_matrix(), rtol=1e-12, atol=1e-9)
+    # Dual quaternions, both orders, and unnormalised ones made unit as scipy does.
+    for scalar_first in (False, True):
+        want = st.as_dual_quat(scalar_first=scalar_first)
+        got = t.as_dual_quat(scalar_first=scalar_first)
+        sign = np.sign(np.sum(got[:, :4] * want[:, :4], axis=1))[:, None]
+        np.testing.assert_allclose(got * sign, want, rtol=1e-12, atol=1e-9)
+        d = g.standard_normal((200, 8))
+        np.testing.assert_allclose(
+            Transform.from_dual_quat(d, scalar_first=scalar_first).as_matrix(),
+            RigidTransform.from_dual_quat(d, scalar_first=scalar_first).as_matrix(),
+            rtol=1e-12,
+            atol=1e-12,
+        )
+    # Powers along the screw, the exact inverse, the identity.
+    for n in (0, 1, -1, 2, 0.5, -2.5):
+        np.testing.assert_allclose((t**n).as_matrix(), (st**n).as_matrix(), rtol=1e-9, atol=1e-8)
+    np.testing.assert_array_equal((t**-1).as_matrix(), t.inv().as_matrix())
+    # Means along axes, with weights.
+    t2, st2 = Transform.from_matrix(st.as_matrix().reshape(20, 25, 4, 4)), RigidTransform.from_matrix(st.as_matrix().reshape(20, 25, 4, 4))
+    w = g.uniform(0.1, 2, (20, 25))
+    for axis in (None, 0, 1):
+        np.testing.assert_allclose(t2.mean(w, axis=axis).as_matrix(), st2.mean(w, axis=axis).as_matrix(), rtol=1e-9, atol=1e-9)
+    joined = Transform.concatenate([t[0], t[1:4], Transform.identity()])
+    assert joined.shape == (5,)
+    np.testing.assert_array_equal(joined.as_matrix()[1:4], t[1:4].as_matrix())
+
+
+def test_transform_rigid_forms_refuse_what_is_not_rigid():
+    from frames3d import NotRotationError, Transform
+
+    shear = Transform.from_matrix([[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    for call in (lambda: shear.rotation, shear.as_exp_coords, shear.as_dual_quat, lambda: shear**0.5, shear.mean):
+        with pytest.raises(NotRotationError):
+            call()
+    with pytest.raises(ValueError, match=r"\(6,\) or \(\.\.\., 6\)"):
+        Transform.from_exp_coords([1, 2, 3])
+    with pytest.raises(ValueError, match="Array exponent must be a scalar"):
+        Transform.identity() ** np.array([1.0, 2.0])
+    with pytest.raises(NotImplementedError, match="modulus not supported"):
+        pow(Transform.identity(), 2, 3)
