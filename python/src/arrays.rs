@@ -96,9 +96,10 @@ impl<'py> Floats<'py> {
                 // SAFETY: the GIL is held and the elements are copied at once, so nothing
                 // can write the array while it is read (numpy's borrow registry, which costs
                 // more than the copy, is for borrows that outlive the GIL).
+                // `as_slice` takes Fortran order too: only a C-ordered array is its slice.
                 let data = match unsafe { a.as_slice() } {
-                    Ok(s) => s.to_vec(),
-                    Err(_) => unsafe { a.as_array() }.iter().copied().collect(),
+                    Ok(s) if a.is_c_contiguous() => s.to_vec(),
+                    _ => unsafe { a.as_array() }.iter().copied().collect(),
                 };
                 return Ok(Floats::Short(data, a.shape().to_vec()));
             }
@@ -165,7 +166,11 @@ impl<'py> Floats<'py> {
 }
 
 fn c_order<'a, T: Element + Copy>(a: &'a PyReadonlyArrayDyn<'_, T>) -> Cow<'a, [T]> {
-    if let Ok(s) = a.as_slice() {
+    // numpy's `as_slice` gives a Fortran-ordered array's memory as well, in the wrong order
+    // for us: only a C-ordered one is borrowed.
+    if a.is_c_contiguous()
+        && let Ok(s) = a.as_slice()
+    {
         return Cow::Borrowed(s);
     }
     let view = a.as_array();

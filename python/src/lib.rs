@@ -23,6 +23,7 @@ mod fastmath;
 mod frame;
 mod gl;
 mod graph;
+mod groups;
 mod kernels;
 mod lanes;
 mod mean;

@@ -367,6 +367,21 @@ impl Rotation {
         Ok(Rotation { q, shape, f32 })
     }
 
+    /// A finite group of rotations, as scipy's: ``"Cn"`` (the ``n`` turns about ``axis``),
+    /// ``"Dn"`` (those and ``n`` half turns across ``axis``), ``"T"``, ``"O"``, ``"I"`` (the
+    /// 12, 24 and 60 rotations of the tetrahedron, the octahedron and the icosahedron).
+    ///
+    /// >>> [len(Rotation.create_group(g)) for g in ("C3", "D3", "T", "O", "I")]
+    /// [3, 6, 12, 24, 60]
+    #[staticmethod]
+    #[pyo3(signature = (group, axis = "Z"))]
+    fn create_group(group: &Bound<'_, PyAny>, axis: &str) -> PyResult<Rotation> {
+        let name: String =
+            group.extract().map_err(|_| PyValueError::new_err("`group` argument must be a string"))?;
+        let q = crate::groups::create_group(&name, axis)?;
+        Ok(Rotation { shape: vec![q.len()], q, f32: false })
+    }
+
     /// The identity: one rotation, or ``num`` of them, or an array of ``shape`` (an int or a
     /// tuple of ints).
     ///
