@@ -241,24 +241,20 @@ pub fn exponent(n: &Bound<'_, PyAny>, modulus: Option<&Bound<'_, PyAny>>, what: 
 }
 
 /// The shape of batches joined along their first axis (a single element counts as one):
-/// the trailing axes must agree.
-pub fn concatenated_shape<'a>(shapes: impl Iterator<Item = &'a [usize]>, what: &str) -> PyResult<Vec<usize>> {
-    let (mut first, mut tail): (usize, Option<&[usize]>) = (0, None);
-    for s in shapes {
-        let this: &[usize] = if s.len() > 1 { &s[1..] } else { &[] };
-        match tail {
-            Some(t) if s.len() > 1 && t != this => {
-                return Err(PyValueError::new_err(format!(
-                    "all {what} must have the same shape after the first axis"
-                )));
-            }
-            None if s.len() > 1 => tail = Some(this),
-            _ => {}
-        }
-        first += s.first().copied().unwrap_or(1);
+/// every batch's axes after the first must be the same.
+pub fn concatenated_shape<'a>(
+    shapes: impl Iterator<Item = &'a [usize]> + Clone,
+    what: &str,
+) -> PyResult<Vec<usize>> {
+    let rest = |s: &'a [usize]| if s.len() > 1 { &s[1..] } else { &[][..] };
+    let tail = shapes.clone().map(rest).find(|t| !t.is_empty()).unwrap_or_default();
+    if shapes.clone().any(|s| rest(s) != tail) {
+        return Err(PyValueError::new_err(format!(
+            "all {what} must have the same shape after the first axis"
+        )));
     }
-    let mut shape = vec![first];
-    shape.extend_from_slice(tail.unwrap_or_default());
+    let mut shape = vec![shapes.map(|s| s.first().copied().unwrap_or(1)).sum()];
+    shape.extend_from_slice(tail);
     Ok(shape)
 }
 

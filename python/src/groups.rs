@@ -1,6 +1,7 @@
 //! `Rotation.create_group`: the finite groups of rotations in 3-D (scipy's): the cyclic
 //! groups Cn, the dihedral groups Dn, and the rotations of the tetrahedron (T, 12), the
-//! octahedron (O, 24) and the icosahedron (I, 60).
+//! octahedron (O, 24) and the icosahedron (I, 60); and `Rotation.reduce`, the smallest
+//! rotation `l p r` with `l` and `r` from such groups.
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -117,4 +118,27 @@ pub fn create_group(name: &str, axis: &str) -> PyResult<Vec<Q>> {
         _ if name.starts_with('D') => dihedral(order(&name[1..])?, axis),
         _ => return Err(PyValueError::new_err("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'")),
     })
+}
+
+/// For each rotation `p`, the `l p r` of least angle with `l` from `left` and `r` from
+/// `right` (the largest `|w|`; the first such pair, `l` before `r`, as scipy's search), and
+/// the indices of `l` and `r`.
+pub fn reduce(p: &[Q], left: &[Q], right: &[Q]) -> (Vec<Q>, Vec<usize>, Vec<usize>) {
+    let (mut out, mut li, mut ri) = (Vec::with_capacity(p.len()), Vec::new(), Vec::new());
+    for &q in p {
+        let mut best = (f64::NEG_INFINITY, 0, 0, q);
+        for (i, &l) in left.iter().enumerate() {
+            let lq = qmath::compose(l, q);
+            for (j, &r) in right.iter().enumerate() {
+                let m = qmath::compose_unit(lq, r);
+                if m[3].abs() > best.0 {
+                    best = (m[3].abs(), i, j, m);
+                }
+            }
+        }
+        out.push(best.3);
+        li.push(best.1);
+        ri.push(best.2);
+    }
+    (out, li, ri)
 }

@@ -374,12 +374,55 @@ impl Rotation {
     /// >>> [len(Rotation.create_group(g)) for g in ("C3", "D3", "T", "O", "I")]
     /// [3, 6, 12, 24, 60]
     #[staticmethod]
-    #[pyo3(signature = (group, axis = "Z"))]
-    fn create_group(group: &Bound<'_, PyAny>, axis: &str) -> PyResult<Rotation> {
+    #[pyo3(signature = (group, axis = None))]
+    fn create_group(group: &Bound<'_, PyAny>, axis: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
         let name: String =
             group.extract().map_err(|_| PyValueError::new_err("`group` argument must be a string"))?;
-        let q = crate::groups::create_group(&name, axis)?;
+        let axis: String = match axis {
+            None => "Z".to_string(),
+            Some(a) => {
+                a.extract().map_err(|_| PyValueError::new_err("`axis` must be one of x, y, z, X, Y, Z"))?
+            }
+        };
+        let q = crate::groups::create_group(&name, &axis)?;
         Ok(Rotation { shape: vec![q.len()], q, f32: false })
+    }
+
+    /// Each rotation ``p`` reduced by groups: the ``l * p * r`` of least angle with ``l``
+    /// from ``left`` and ``r`` from ``right`` (either may be left out), as scipy's;
+    /// ``return_indices=True`` also gives the indices of ``l`` and ``r`` (``None`` for a
+    /// group left out; a batch even for one rotation, as scipy's).
+    ///
+    /// >>> g = Rotation.create_group("O")
+    /// >>> float(g[5].reduce(g).magnitude()) < 1e-12
+    /// True
+    #[pyo3(signature = (left = None, right = None, return_indices = false))]
+    fn reduce<'py>(
+        &self,
+        py: Python<'py>,
+        left: Option<&Rotation>,
+        right: Option<&Rotation>,
+        return_indices: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let one = [qmath::IDENTITY];
+        let (l, r) = (left.map_or(&one[..], |g| &g.q[..]), right.map_or(&one[..], |g| &g.q[..]));
+        let (q, li, ri) = if left.is_none() && right.is_none() {
+            (self.q.clone(), Vec::new(), Vec::new())
+        } else {
+            crate::groups::reduce(&self.q, l, r)
+        };
+        let reduced = self.same_shape(q).into_pyobject(py)?.into_any();
+        if !return_indices {
+            return Ok(reduced);
+        }
+        let indices = |given: bool, i: Vec<usize>| -> Bound<'py, PyAny> {
+            if given {
+                numpy::PyArray1::from_vec(py, i.into_iter().map(|k| k as i64).collect()).into_any()
+            } else {
+                py.None().into_bound(py)
+            }
+        };
+        Ok(PyTuple::new(py, [reduced, indices(left.is_some(), li), indices(right.is_some(), ri)])?.into_any())
     }
 
     /// The identity: one rotation, or ``num`` of them, or an array of ``shape`` (an int or a

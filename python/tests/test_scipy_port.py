@@ -299,3 +299,52 @@ def test_transform_rigid_forms_refuse_what_is_not_rigid():
         Transform.identity() ** np.array([1.0, 2.0])
     with pytest.raises(NotImplementedError, match="modulus not supported"):
         pow(Transform.identity(), 2, 3)
+
+
+@pytest.mark.parametrize("name", ["C1", "C2", "C7", "D1", "D2", "D5", "T", "O", "I"])
+@pytest.mark.parametrize("axis", ["X", "y", "Z"])
+def test_groups_are_scipys(name, axis):
+    got, want = R.create_group(name, axis), S.create_group(name, axis)
+    assert len(got) == len(want)
+    # The same rotations (each quaternion up to its sign), in any order.
+    d = np.abs(got.as_quat() @ want.as_quat().T)
+    assert np.all(np.abs(d.max(axis=1) - 1) < 1e-12) and np.all(np.abs(d.max(axis=0) - 1) < 1e-12)
+    # A group: closed under composition.
+    products = np.array([(a * b).as_quat() for a in got[:8] for b in got])
+    assert np.all(np.abs(products @ got.as_quat().T).max(axis=1) > 1 - 1e-12)
+
+
+def test_groups_refuse_what_scipy_refuses():
+    for bad, words in ((3, "must be a string"), ("C0", "positive"), ("Q", "must be one of"), ("Cx", "must be one of")):
+        with pytest.raises(ValueError, match=words):
+            R.create_group(bad)
+    for axis in ("A", "b", 0, False):
+        with pytest.raises(ValueError, match="`axis` must be one of"):
+            R.create_group("C1", axis)
+
+
+def test_reduce_is_scipys_search():
+    rng = np.random.default_rng(14)
+    l, r, p = S.random(5, rng=rng), S.random(10, rng=rng), S.random(7, rng=rng)
+    fl, fr, fp = (R.from_quat(x.as_quat()) for x in (l, r, p))
+    reduced, li, ri = fp.reduce(fl, fr, return_indices=True)
+    want, wl, wr = p.reduce(l, r, return_indices=True)
+    np.testing.assert_array_equal(li, wl)
+    np.testing.assert_array_equal(ri, wr)
+    np.testing.assert_allclose(np.abs(np.sum(reduced.as_quat() * want.as_quat(), axis=1)), 1, atol=1e-12)
+    g = R.create_group("I")
+    assert np.all(g.reduce(g).magnitude() < 1e-12)
+    assert g[-1].reduce(g).single
+    single, a, b = R.identity().reduce(return_indices=True)
+    assert single.single and a is None and b is None
+    only_left, a, b = fp.reduce(fl, return_indices=True)
+    assert a.shape == (7,) and b is None
+
+
+def test_concatenate_refuses_different_trailing_shapes():
+    with pytest.raises(ValueError, match="same shape after the first axis"):
+        R.concatenate([R.identity(shape=(5, 2)), R.identity(1)])
+    with pytest.raises(ValueError, match="same shape after the first axis"):
+        R.concatenate([R.identity(), R.identity(shape=(2, 3))])
+    assert R.concatenate([R.identity(shape=(2, 3)), R.identity(shape=(4, 3))]).shape == (6, 3)
+    assert R.concatenate([R.identity(), R.identity(2)]).shape == (3,)
