@@ -258,6 +258,21 @@ pub fn concatenated_shape<'a>(
     Ok(shape)
 }
 
+/// One object of the class `T`, or an iterable of them, as a list (`concatenate`'s argument);
+/// anything else in it is a `TypeError` naming the class (`what`).
+pub fn instances<'py, T: pyo3::PyClass>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Vec<Bound<'py, T>>> {
+    if let Ok(one) = obj.cast::<T>() {
+        return Ok(vec![one.clone()]);
+    }
+    obj.try_iter()?
+        .map(|item| {
+            item?.cast_into::<T>().map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err(format!("input must contain {what} objects only"))
+            })
+        })
+        .collect()
+}
+
 /// A shape as Python prints a tuple.
 pub fn shape_text(shape: &[usize]) -> String {
     match shape {

@@ -6,6 +6,7 @@ use pyo3::prelude::*;
 
 use crate::arrays::{Floats, Index, broadcast_shapes, shape_text};
 use crate::qmath::{self, Q, V, cross, dot};
+use crate::rotation::Rotation;
 
 /// `"e"`/`"extrinsic"` → true, `"i"`/`"intrinsic"` → false.
 pub fn extrinsic(order: &str) -> PyResult<bool> {
@@ -60,13 +61,13 @@ fn axes(obj: &Bound<'_, PyAny>, want: Option<usize>) -> PyResult<(Vec<usize>, us
     Ok((batch, k, out))
 }
 
-/// `from_davenport(axes, order, angles, degrees)`: the quaternions and their batch shape.
+/// `from_davenport(axes, order, angles, degrees)`: the rotations (float32 like the angles).
 pub fn from_davenport(
     axes_obj: &Bound<'_, PyAny>,
     order: &str,
     angles: &Bound<'_, PyAny>,
     degrees: bool,
-) -> PyResult<(Vec<Q>, Vec<usize>)> {
+) -> PyResult<Rotation> {
     let extrinsic = extrinsic(order)?;
     let (ab, k, axes) = axes(axes_obj, None)?;
     let f = Floats::new(angles, "angles")?;
@@ -95,7 +96,7 @@ pub fn from_davenport(
             qmath::normalize(q).unwrap_or(qmath::IDENTITY)
         })
         .collect();
-    Ok((q, shape))
+    Ok(Rotation { q, shape, f32: f.is_f32() })
 }
 
 /// `as_davenport(axes, order, degrees)`: the angles of each rotation `q` (a batch of

@@ -7,6 +7,7 @@ use pyo3::types::PyTuple;
 
 use crate::arrays::{Floats, Index, broadcast_shapes, shape_text};
 use crate::qmath::{self, Q, V};
+use crate::rigid::Rigid;
 
 /// The axes of a batch of `shape` that `axis` names (None: all of them), positive, sorted
 /// and without repeats.
@@ -134,6 +135,29 @@ pub fn mean(
         return Err(PyValueError::new_err("Mean of an empty rotation set is undefined."));
     }
     let g = Groups::new(shape, w, axis)?;
+    Ok((rotation_means(q, &g)?, g.shape))
+}
+
+/// The means of rigid motions (rotation, translation) along `axis`, as [`mean`] takes them:
+/// the rotations' means and the translations' weighted means, the groups found once.
+pub fn mean_rigid(
+    parts: &[Rigid],
+    shape: &[usize],
+    w: Option<&Bound<'_, PyAny>>,
+    axis: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(Vec<Rigid>, Vec<usize>)> {
+    if parts.is_empty() {
+        return Err(PyValueError::new_err("Mean of an empty rotation set is undefined."));
+    }
+    let g = Groups::new(shape, w, axis)?;
+    let q: Vec<Q> = parts.iter().map(|p| p.0).collect();
+    let v: Vec<V> = parts.iter().map(|p| p.1).collect();
+    let means = rotation_means(&q, &g)?.into_iter().zip(vector_means(&v, &g)?).collect();
+    Ok((means, g.shape))
+}
+
+/// Markley's mean of each group's rotations.
+fn rotation_means(q: &[Q], g: &Groups) -> PyResult<Vec<Q>> {
     let mut sums = vec![[[0.0f64; 4]; 4]; g.outputs()];
     for (k, q) in q.iter().enumerate() {
         let (o, wk) = (g.place[k], g.weight[k]);
@@ -143,8 +167,7 @@ pub fn mean(
             }
         }
     }
-    let means = sums
-        .into_iter()
+    sums.into_iter()
         .map(|k| {
             // The trace is the weights' sum (the quaternions are unit): zero when all are, or
             // when an axis taken has no rotations.
@@ -154,19 +177,11 @@ pub fn mean(
             let (q, _) = qmath::top_eigenvector(k);
             qmath::normalize(q).ok_or_else(undefined)
         })
-        .collect::<PyResult<Vec<Q>>>()?;
-    Ok((means, g.shape))
+        .collect()
 }
 
-/// The weighted means of the vectors `v` (a batch of `shape`) along `axis`, as [`mean`]
-/// takes them.
-pub fn mean_vectors(
-    v: &[V],
-    shape: &[usize],
-    w: Option<&Bound<'_, PyAny>>,
-    axis: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Vec<V>> {
-    let g = Groups::new(shape, w, axis)?;
+/// The weighted mean of each group's vectors.
+fn vector_means(v: &[V], g: &Groups) -> PyResult<Vec<V>> {
     let mut sums = vec![([0.0f64; 3], 0.0f64); g.outputs()];
     for (k, v) in v.iter().enumerate() {
         let (s, total) = &mut sums[g.place[k]];

@@ -122,20 +122,6 @@ fn degrees_to_radians(x: f64, degrees: bool) -> f64 {
 }
 
 /// The `Rotation` or the list of them given to `concatenate` (borrowed, not copied).
-fn rotation_list<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, Rotation>>> {
-    if let Ok(r) = obj.cast::<Rotation>() {
-        return Ok(vec![r.clone()]);
-    }
-    let mut out = Vec::new();
-    for item in obj.try_iter()? {
-        let item = item?;
-        let r = item
-            .cast_into::<Rotation>()
-            .map_err(|_| PyTypeError::new_err("input must contain Rotation objects only"))?;
-        out.push(r);
-    }
-    Ok(out)
-}
 
 #[pymethods]
 impl Rotation {
@@ -362,9 +348,7 @@ impl Rotation {
         angles: &Bound<'_, PyAny>,
         degrees: bool,
     ) -> PyResult<Rotation> {
-        let f32 = Floats::new(angles, "angles")?.is_f32();
-        let (q, shape) = crate::davenport::from_davenport(axes, order, angles, degrees)?;
-        Ok(Rotation { q, shape, f32 })
+        crate::davenport::from_davenport(axes, order, angles, degrees)
     }
 
     /// A finite group of rotations, as scipy's: ``"Cn"`` (the ``n`` turns about ``axis``),
@@ -937,7 +921,7 @@ impl Rotation {
     /// (3,)
     #[staticmethod]
     fn concatenate(rotations: &Bound<'_, PyAny>) -> PyResult<Rotation> {
-        let list = rotation_list(rotations)?;
+        let list = crate::arrays::instances::<Rotation>(rotations, "Rotation")?;
         let list: Vec<&Rotation> = list.iter().map(|r| r.get()).collect();
         let shape = concatenated_shape(list.iter().map(|r| r.shape.as_slice()), "rotations")?;
         let mut q = batch::with_capacity(list.iter().map(|r| r.q.len()).sum());

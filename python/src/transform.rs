@@ -56,6 +56,19 @@ impl Transform {
         oriented(self.t[i], self.inverted)
     }
 
+    /// Rigid transforms of `f` of each row of `N` numbers (shape (N,) or (..., N), finite).
+    fn from_rigid_rows<const N: usize>(
+        obj: &Bound<'_, PyAny>,
+        name: &str,
+        f: impl Fn([f64; N]) -> rigid::Rigid,
+    ) -> PyResult<Transform> {
+        let input = Floats::new(obj, name)?;
+        let shape = batch_shape(input.shape(), &[N], name)?.to_vec();
+        let data = input.finite_f64s(name)?;
+        let t = data.as_chunks::<N>().0.iter().enumerate().map(|(i, &x)| rigid::transform(f(x), i));
+        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
+    }
+
     /// `f` of each element's rotation and translation; `NotRotationError` if one is not
     /// rigid.
     fn each_rigid<O>(&self, f: impl Fn(rigid::Rigid) -> O) -> PyResult<Vec<O>> {
@@ -251,9 +264,7 @@ impl Transform {
     /// array([0., 0., 1.])
     #[getter]
     fn rotation(&self) -> PyResult<Rotation> {
-        let q = (0..self.t.len())
-            .map(|i| rigid::parts(&self.at(i), i).map(|(q, _)| q))
-            .collect::<PyResult<_>>()?;
+        let q = self.each_rigid(|(q, _)| q)?;
         Ok(Rotation { q, shape: self.shape.clone(), f32: false })
     }
 
@@ -266,12 +277,7 @@ impl Transform {
     /// True
     #[staticmethod]
     fn from_exp_coords(exp_coords: &Bound<'_, PyAny>) -> PyResult<Transform> {
-        let f = Floats::new(exp_coords, "exp_coords")?;
-        let shape = batch_shape(f.shape(), &[6], "exp_coords")?.to_vec();
-        let data = f.finite_f64s("exp_coords")?;
-        let t =
-            data.as_chunks::<6>().0.iter().enumerate().map(|(i, &x)| rigid::transform(rigid::from_exp(x), i));
-        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
+        Transform::from_rigid_rows::<6>(exp_coords, "exp_coords", rigid::from_exp)
     }
 
     /// The exponential coordinates ``[ω, ρ]`` of rigid transforms, shape (6,) or (..., 6)
@@ -294,16 +300,7 @@ impl Transform {
     #[staticmethod]
     #[pyo3(signature = (dual_quat, *, scalar_first = false))]
     fn from_dual_quat(dual_quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<Transform> {
-        let f = Floats::new(dual_quat, "dual_quat")?;
-        let shape = batch_shape(f.shape(), &[8], "dual_quat")?.to_vec();
-        let data = f.finite_f64s("dual_quat")?;
-        let t = data
-            .as_chunks::<8>()
-            .0
-            .iter()
-            .enumerate()
-            .map(|(i, &d)| rigid::transform(rigid::from_dual(d, scalar_first), i));
-        Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
+        Transform::from_rigid_rows::<8>(dual_quat, "dual_quat", |d| rigid::from_dual(d, scalar_first))
     }
 
     /// The unit dual quaternions ``[q, ½ (t, 0) q]`` of rigid transforms, shape (8,) or
@@ -345,16 +342,7 @@ impl Transform {
     /// (3,)
     #[staticmethod]
     fn concatenate(transforms: &Bound<'_, PyAny>) -> PyResult<Transform> {
-        let list: Vec<Bound<'_, Transform>> = match transforms.cast::<Transform>() {
-            Ok(t) => vec![t.clone()],
-            Err(_) => transforms
-                .try_iter()?
-                .map(|x| {
-                    x?.cast_into::<Transform>()
-                        .map_err(|_| PyTypeError::new_err("input must contain Transform objects only"))
-                })
-                .collect::<PyResult<_>>()?,
-        };
+        let list = crate::arrays::instances::<Transform>(transforms, "Transform")?;
         let shape =
             crate::arrays::concatenated_shape(list.iter().map(|t| t.get().shape.as_slice()), "transforms")?;
         let t: Vec<DTransform> =
@@ -373,16 +361,8 @@ impl Transform {
         weights: Option<&Bound<'_, PyAny>>,
         axis: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Transform> {
-        let parts = self.each_rigid(|m| m)?;
-        let q: Vec<_> = parts.iter().map(|p| p.0).collect();
-        let (rotations, shape) = crate::mean::mean(&q, &self.shape, weights, axis)?;
-        let translations = crate::mean::mean_vectors(
-            &parts.iter().map(|p| p.1).collect::<Vec<_>>(),
-            &self.shape,
-            weights,
-            axis,
-        )?;
-        let t = rotations.into_iter().zip(translations).enumerate().map(|(i, m)| rigid::transform(m, i));
+        let (means, shape) = crate::mean::mean_rigid(&self.each_rigid(|m| m)?, &self.shape, weights, axis)?;
+        let t = means.into_iter().enumerate().map(|(i, m)| rigid::transform(m, i));
         Ok(Transform::new(t.collect::<PyResult<_>>()?, shape))
     }
 
