@@ -24,6 +24,7 @@ mod frame;
 mod gl;
 mod graph;
 mod groups;
+mod indexing;
 mod kernels;
 mod lanes;
 mod mean;

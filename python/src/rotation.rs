@@ -36,7 +36,7 @@ pub fn maybe_detach<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, n: usize, 
 /// array([0., 1., 0.])
 /// >>> len(Rotation.from_rotvec(np.zeros((5, 3))))
 /// 5
-#[pyclass(module = "frames3d", frozen)]
+#[pyclass(module = "frames3d")]
 #[derive(Clone)]
 pub struct Rotation {
     pub q: Vec<Q>,
@@ -709,7 +709,7 @@ impl Rotation {
         let Ok(other) = other.cast::<Rotation>() else {
             return Ok(py.NotImplemented());
         };
-        let other = other.get();
+        let other = &*other.try_borrow()?;
         // Two single rotations skip the broadcasting (20 ns of a 95 ns call, measured).
         let (q, shape) = if self.shape.is_empty() && other.shape.is_empty() {
             (vec![qmath::compose_unit(self.q[0], other.q[0])], Vec::new())
@@ -871,8 +871,38 @@ impl Rotation {
         if self.shape.is_empty() {
             return Err(PyTypeError::new_err("Single rotation is not subscriptable."));
         }
-        let (picked, shape) = crate::arrays::numpy_index(py, &self.shape, index)?;
+        let (picked, shape) = crate::indexing::numpy_index(py, &self.shape, index)?;
         Ok(Rotation { q: batch::map(&picked, |i| self.q[i]), shape, f32: self.f32 })
+    }
+
+    /// Replaces the rotations a numpy index selects with ``value``'s, broadcast to the
+    /// selection as numpy assigns (scipy's ``__setitem__``); the batch keeps its shape and
+    /// dtype.
+    ///
+    /// >>> r = Rotation.identity(3)
+    /// >>> r[1:] = Rotation.from_euler("z", 90, degrees=True)
+    /// >>> r.as_euler("xyz", degrees=True)[:, 2].round(9)
+    /// array([ 0., 90., 90.])
+    fn __setitem__(
+        slf: &Bound<'_, Self>,
+        index: &Bound<'_, PyAny>,
+        value: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        let shape = slf.try_borrow()?.shape.clone();
+        if shape.is_empty() {
+            return Err(PyTypeError::new_err("Single rotation is not subscriptable."));
+        }
+        let value =
+            value.cast::<Rotation>().map_err(|_| PyTypeError::new_err("value must be a Rotation object"))?;
+        // Copied first: in `r[:] = r` both sides are one object.
+        let (src, src_shape) = {
+            let v = value.try_borrow()?;
+            (v.q.clone(), v.shape.clone())
+        };
+        let plan = crate::indexing::Assignment::new(slf.py(), &shape, index, &src_shape)?;
+        // An error, not a wait, if another thread is reading this batch with the GIL released.
+        plan.write(&mut slf.try_borrow_mut()?.q, &src);
+        Ok(())
     }
 
     /// The number of rotations along the first axis; a single rotation has no length.
@@ -889,7 +919,7 @@ impl Rotation {
     /// [True, True]
     fn __iter__(slf: &Bound<'_, Self>) -> PyResult<Py<PyAny>> {
         let py = slf.py();
-        let r = slf.get();
+        let r = &*slf.try_borrow()?;
         let n = r.__len__()?;
         let items = (0..n)
             .map(|i| r.__getitem__(py, &(i as i64).into_pyobject(py)?.into_any()))
@@ -922,7 +952,8 @@ impl Rotation {
     #[staticmethod]
     fn concatenate(rotations: &Bound<'_, PyAny>) -> PyResult<Rotation> {
         let list = crate::arrays::instances::<Rotation>(rotations, "Rotation")?;
-        let list: Vec<&Rotation> = list.iter().map(|r| r.get()).collect();
+        let refs = list.iter().map(|r| r.try_borrow()).collect::<Result<Vec<_>, _>>()?;
+        let list: Vec<&Rotation> = refs.iter().map(|r| &**r).collect();
         let shape = concatenated_shape(list.iter().map(|r| r.shape.as_slice()), "rotations")?;
         let mut q = batch::with_capacity(list.iter().map(|r| r.q.len()).sum());
         for r in &list {
@@ -973,7 +1004,7 @@ impl Rotation {
     /// Pickles exactly: the stored quaternions, not renormalised on loading.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
-        let r = slf.get();
+        let r = &*slf.try_borrow()?;
         let quats = to_numpy(py, r.q.as_flattened().to_vec(), &r.out_shape(&[4]))?;
         let ctor = py.import("frames3d._frames3d")?.getattr("_rotation_from_state")?;
         let args = PyTuple::new(py, [quats, pyo3::types::PyBool::new(py, r.f32).to_owned().into_any()])?;

@@ -36,7 +36,7 @@ impl Slerp {
         let rotations = rotations
             .cast::<Rotation>()
             .map_err(|_| PyTypeError::new_err("`rotations` must be a `Rotation` instance."))?
-            .get();
+            .try_borrow()?;
         if rotations.shape.len() > 1 {
             return Err(PyValueError::new_err(
                 "Rotations with more than 1 leading dimension are not supported.",

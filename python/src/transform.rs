@@ -9,9 +9,10 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, numpy_index, shape_text, to_numpy};
+use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, shape_text, to_numpy};
 use crate::batch;
 use crate::errors;
+use crate::indexing::numpy_index;
 use crate::rigid;
 use crate::rotation::{Rotation, maybe_detach};
 
@@ -27,7 +28,7 @@ use crate::rotation::{Rotation, maybe_detach};
 /// array([4., 6., 6.])
 /// >>> t.inv().apply(t.apply([1, 2, 3])).round(12)
 /// array([1., 2., 3.])
-#[pyclass(module = "frames3d", frozen)]
+#[pyclass(module = "frames3d")]
 #[derive(Clone)]
 pub struct Transform {
     t: Arc<Vec<DTransform>>,
@@ -343,10 +344,9 @@ impl Transform {
     #[staticmethod]
     fn concatenate(transforms: &Bound<'_, PyAny>) -> PyResult<Transform> {
         let list = crate::arrays::instances::<Transform>(transforms, "Transform")?;
-        let shape =
-            crate::arrays::concatenated_shape(list.iter().map(|t| t.get().shape.as_slice()), "transforms")?;
-        let t: Vec<DTransform> =
-            list.iter().flat_map(|t| (0..t.get().t.len()).map(|i| t.get().at(i))).collect();
+        let list = list.iter().map(|t| t.try_borrow()).collect::<Result<Vec<_>, _>>()?;
+        let shape = crate::arrays::concatenated_shape(list.iter().map(|t| t.shape.as_slice()), "transforms")?;
+        let t: Vec<DTransform> = list.iter().flat_map(|t| (0..t.t.len()).map(|i| t.at(i))).collect();
         Ok(Transform::new(t, shape))
     }
 
@@ -446,7 +446,7 @@ impl Transform {
         let Ok(other) = other.cast::<Transform>() else {
             return Ok(py.NotImplemented());
         };
-        let other = other.get();
+        let other = &*other.try_borrow()?;
         let shape = broadcast_shapes(&self.shape, &other.shape, "transforms")?;
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
         let total: usize = shape.iter().product();
@@ -468,6 +468,43 @@ impl Transform {
         let (picked, shape) = numpy_index(py, &self.shape, index)?;
         let t = batch::map(&picked, |i| self.t[i]);
         Ok(Transform { t: Arc::new(t), inverted: self.inverted, shape })
+    }
+
+    /// Replaces the transforms a numpy index selects with ``value``'s, broadcast to the
+    /// selection as numpy assigns (scipy's ``RigidTransform.__setitem__``). A batch that
+    /// shares its storage with another (``t.inv()`` shares ``t``'s) is copied first, so only
+    /// this one changes.
+    ///
+    /// >>> t = Transform.identity(3)
+    /// >>> t[0] = Transform.from_translation([9, 9, 9])
+    /// >>> t.translation
+    /// array([[9., 9., 9.],
+    ///        [0., 0., 0.],
+    ///        [0., 0., 0.]])
+    fn __setitem__(
+        slf: &Bound<'_, Self>,
+        index: &Bound<'_, PyAny>,
+        value: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        let (shape, inverted) = {
+            let t = slf.try_borrow()?;
+            (t.shape.clone(), t.inverted)
+        };
+        if shape.is_empty() {
+            return Err(PyTypeError::new_err("Single transform is not subscriptable."));
+        }
+        let value = value
+            .cast::<Transform>()
+            .map_err(|_| PyTypeError::new_err("value must be a Transform object"))?;
+        // Stored the way this batch stores its elements (each exact: an inverse is a swap).
+        let (src, src_shape) = {
+            let v = value.try_borrow()?;
+            ((0..v.t.len()).map(|i| oriented(v.at(i), inverted)).collect::<Vec<_>>(), v.shape.clone())
+        };
+        let plan = crate::indexing::Assignment::new(slf.py(), &shape, index, &src_shape)?;
+        let mut t = slf.try_borrow_mut()?;
+        plan.write(Arc::make_mut(&mut t.t).as_mut_slice(), &src);
+        Ok(())
     }
 
     /// The number of transforms along the first axis; a single one has no length.
@@ -506,7 +543,7 @@ impl Transform {
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
-        let m = slf.get().as_matrix(py, false)?;
+        let m = slf.try_borrow()?.as_matrix(py, false)?;
         let ctor = py.get_type::<Transform>().getattr("from_matrix")?;
         PyTuple::new(py, [ctor, PyTuple::new(py, [m])?.into_any()])
     }

@@ -49,6 +49,8 @@ CALLS = [
     lambda a, b: Rotation.random(3, seed=1).as_davenport(a, "i", suppress_warnings=True),
     lambda a, b: Rotation.identity(shape=a),
     lambda a, b: Rotation.random(3, seed=1)[a],
+    lambda a, b: Rotation.random(3, seed=1).__setitem__(a, Rotation.identity()),
+    lambda a, b: Transform.identity(2).__setitem__(a, Transform.identity(3)),
     lambda a, b: Rotation.random(3, seed=1) ** a,
     lambda a, b: Rotation.align_vectors(a, b),
     lambda a, b: Rotation.align_vectors(a, a, b),

@@ -9,7 +9,7 @@ from scipy.spatial.transform import Rotation as S
 from scipy.spatial.transform import Slerp as SSlerp
 
 from frames3d import Rotation as R
-from frames3d import Slerp
+from frames3d import Slerp, Transform
 
 
 @pytest.mark.parametrize("shape", [None, 1, 7, (2, 3)])
@@ -348,3 +348,84 @@ def test_concatenate_refuses_different_trailing_shapes():
         R.concatenate([R.identity(), R.identity(shape=(2, 3))])
     assert R.concatenate([R.identity(shape=(2, 3)), R.identity(shape=(4, 3))]).shape == (6, 3)
     assert R.concatenate([R.identity(), R.identity(2)]).shape == (3,)
+
+
+# Indices on a batch of shape (4, 3), with the shape numpy gives the selection.
+SET_INDICES = [
+    1,
+    -1,
+    slice(None),
+    slice(3, 0, -2),
+    [2, 0, 2],
+    np.array([True, False, True, True]),
+    (1, 2),
+    (slice(None), 0),
+    (Ellipsis, -1),
+    (np.array([0, 3]), np.array([2, 1])),
+    np.array([[True, False, True]] * 4),
+]
+
+
+@pytest.mark.parametrize("index", SET_INDICES, ids=repr)
+def test_setitem_assigns_as_numpy_assigns(index):
+    g = np.random.default_rng(7)
+    q = g.normal(size=(4, 3, 4))
+    selected = np.empty((4, 3))[index].shape
+    # The same index on the arrays of quaternions and matrices: the batch axes, then all.
+    on_batch = index if isinstance(index, tuple) else (index,)
+    # Every value shape numpy broadcasts into the selection: itself, a single rotation,
+    # its last axis alone, and with leading axes of length 1.
+    values = [selected, (), selected[-1:], (1, 1) + selected]
+    for vshape in values:
+        r, want = R.from_quat(q), R.from_quat(q).as_quat()
+        v = R.from_quat(g.normal(size=vshape + (4,)))
+        want[on_batch + (slice(None),)] = v.as_quat()
+        r[index] = v
+        np.testing.assert_array_equal(r.as_quat(), want)
+        t = Transform.from_components(g.normal(size=(4, 3, 3)), R.from_quat(q))
+        w = Transform.from_components(g.normal(size=vshape + (3,)), v)
+        want = t.as_matrix()
+        want[on_batch + (slice(None),) * 2] = w.as_matrix()
+        t[index] = w
+        np.testing.assert_array_equal(t.as_matrix(), want)
+
+
+def test_setitem_ports_scipys_and_refuses_what_it_refuses():
+    r = R.random(10, rng=1)
+    r[1:6] = R.random(5, rng=2)
+    np.testing.assert_array_equal(r[1:6].as_quat(), R.random(5, rng=2).as_quat())
+    r[:] = r  # both sides one object
+    np.testing.assert_array_equal(r[1:6].as_quat(), R.random(5, rng=2).as_quat())
+    with pytest.raises(TypeError, match="not subscriptable"):
+        R.identity()[0] = R.identity()
+    with pytest.raises(TypeError, match="Rotation object"):
+        r[0] = 1
+    with pytest.raises(TypeError, match="not subscriptable"):
+        Transform.identity()[0] = Transform.identity()
+    with pytest.raises(TypeError, match="Transform object"):
+        Transform.identity(2)[0] = np.eye(4)
+    # A value that does not broadcast, or a bad index, raises and changes nothing.
+    before = r.as_quat()
+    with pytest.raises(ValueError, match="could not broadcast"):
+        r[0:2] = R.identity(3)
+    with pytest.raises(IndexError):
+        r[10] = R.identity()
+    with pytest.raises(IndexError):
+        r["a"] = R.identity()
+    np.testing.assert_array_equal(r.as_quat(), before)
+
+
+def test_setitem_changes_only_its_own_batch():
+    t = Transform.from_translation([[1.0, 2, 3], [4, 5, 6]])
+    inverse, picked = t.inv(), t[0]
+    inverse[1] = Transform.from_translation([7.0, 8, 9])
+    # The inverse shared t's storage: t is unchanged; the inverse reads back what was set.
+    np.testing.assert_array_equal(t.translation, [[1.0, 2, 3], [4, 5, 6]])
+    np.testing.assert_array_equal(inverse.translation, [[-1.0, -2, -3], [7, 8, 9]])
+    np.testing.assert_array_equal(inverse.inv().translation, [[1.0, 2, 3], [-7, -8, -9]])
+    np.testing.assert_array_equal(picked.translation, [1.0, 2, 3])
+    # A float32 batch stays float32.
+    r = R.from_quat(np.array([[0, 0, 0, 1.0]] * 3, dtype=np.float32))
+    r[0] = R.from_euler("z", 90, degrees=True)
+    assert r.as_quat().dtype == np.float32
+    np.testing.assert_allclose(r[0].as_euler("xyz", degrees=True), [0, 0, 90], atol=1e-5)
