@@ -1,7 +1,7 @@
 """Type stubs of the compiled module (python/src/*.rs)."""
 
 from collections.abc import Iterable, Iterator
-from typing import Any, overload
+from typing import Any, Literal, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -100,6 +100,17 @@ class Rotation:
 class Slerp:
     def __init__(self, times: ArrayLike, rotations: Rotation) -> None: ...
     def __call__(self, times: ArrayLike) -> Rotation: ...
+    @property
+    def times(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def rotations(self) -> Rotation: ...
+
+class RotationSpline:
+    def __init__(self, times: ArrayLike, rotations: Rotation) -> None: ...
+    @overload
+    def __call__(self, times: ArrayLike, order: Literal[0] = 0) -> Rotation: ...
+    @overload
+    def __call__(self, times: ArrayLike, order: Literal[1, 2]) -> npt.NDArray[np.float64]: ...
     @property
     def times(self) -> npt.NDArray[np.float64]: ...
     @property

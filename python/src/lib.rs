@@ -31,8 +31,10 @@ mod mean;
 mod qmath;
 mod rigid;
 mod rotation;
+mod rotvec;
 mod sink;
 mod slerp;
+mod spline;
 mod threads;
 mod transform;
 
@@ -43,6 +45,7 @@ fn _frames3d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<rotation::Rotation>()?;
     m.add_class::<transform::Transform>()?;
     m.add_class::<slerp::Slerp>()?;
+    m.add_class::<spline::RotationSpline>()?;
     m.add_class::<frame::Frame>()?;
     m.add_function(wrap_pyfunction!(frame::alignment_factors, m)?)?;
     gl::register(m)?;

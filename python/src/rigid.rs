@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 
 use crate::errors;
 use crate::qmath::{self, Q, V, cross, dot};
+use crate::rotvec;
 
 /// A rigid motion `x ↦ R(q) x + t`, `q` a unit quaternion.
 pub type Rigid = (Q, V);
@@ -36,23 +37,11 @@ fn add_scaled(a: V, s: f64, b: V) -> V {
 }
 
 /// `V(ω) v = v + k1 ω × v + k2 ω × (ω × v)`, the map from a twist's `ρ` to the translation
-/// (`inverse`: its inverse, `v − ½ ω × v + k ω × (ω × v)`). Near zero the coefficients'
-/// series, where their closed forms lose every digit.
+/// (`inverse`: its inverse, `v − ½ ω × v + k ω × (ω × v)`), with the coefficients of
+/// [`rotvec`], accurate at every angle.
 fn translation_map(w: V, v: V, inverse: bool) -> V {
     let a = dot(w, w).sqrt();
-    let a2 = a * a;
-    let (k1, k2) = if inverse {
-        let k = if a < 1e-3 {
-            1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0
-        } else {
-            (1.0 - 0.5 * a / (0.5 * a).tan()) / a2
-        };
-        (-0.5, k)
-    } else if a < 1e-3 {
-        (0.5 - a2 / 24.0 + a2 * a2 / 720.0, 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0)
-    } else {
-        ((1.0 - a.cos()) / a2, (a - a.sin()) / (a2 * a))
-    };
+    let (k1, k2) = if inverse { (-0.5, rotvec::ka(a)) } else { (rotvec::ja(a), rotvec::jb(a)) };
     let wv = cross(w, v);
     add_scaled(add_scaled(v, k1, wv), k2, cross(w, wv))
 }

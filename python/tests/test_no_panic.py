@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from frames3d import Frame, FrameGraph, Rotation, Slerp, Transform, alignment_factors, gl
+from frames3d import Frame, FrameGraph, Rotation, RotationSpline, Slerp, Transform, alignment_factors, gl
 
 EXPECTED = (ValueError, TypeError, IndexError, KeyError)
 
@@ -55,6 +55,8 @@ CALLS = [
     lambda a, b: Rotation.align_vectors(a, b),
     lambda a, b: Rotation.align_vectors(a, a, b),
     lambda a, b: Slerp(a, Rotation.random(3, seed=2)),
+    lambda a, b: RotationSpline(a, Rotation.random(3, seed=2)),
+    lambda a, b: RotationSpline([0.0, 1.0, 2.5], Rotation.random(3, seed=2))(a, 2),
     lambda a, b: Slerp([0.0, 1.0, 2.0], Rotation.random(3, seed=2))(a),
     lambda a, b: Transform.from_matrix(a),
     lambda a, b: Transform.from_components(a, Rotation.identity()),
