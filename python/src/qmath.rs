@@ -28,15 +28,18 @@ pub fn cross(a: V, b: V) -> V {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
-/// The Hamilton product `p q` of `[x, y, z, w]` quaternions, in one lane or several.
+/// The Hamilton product `p q` of `[x, y, z, w]` quaternions, in one lane or several, summed
+/// as scipy sums it: `(p_w q_v + q_w p_v) + p_v × q_v` and `p_w q_w − p_v · q_v` term by term.
+/// Its pairs cancel exactly where they should, so `r.inv() * r` is exactly the identity (the
+/// order `p_w q_x + p_x q_w + …` leaves ulps of `s²` behind).
 #[inline(always)]
 pub fn product<F: Real>(p: [F; 4], q: [F; 4]) -> [F; 4] {
     let [px, py, pz, pw] = p;
     let [qx, qy, qz, qw] = q;
     [
-        pw * qx + px * qw + py * qz - pz * qy,
-        pw * qy - px * qz + py * qw + pz * qx,
-        pw * qz + px * qy - py * qx + pz * qw,
+        (pw * qx + qw * px) + (py * qz - pz * qy),
+        (pw * qy + qw * py) + (pz * qx - px * qz),
+        (pw * qz + qw * pz) + (px * qy - py * qx),
         pw * qw - px * qx - py * qy - pz * qz,
     ]
 }

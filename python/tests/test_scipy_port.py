@@ -429,3 +429,14 @@ def test_setitem_changes_only_its_own_batch():
     r[0] = R.from_euler("z", 90, degrees=True)
     assert r.as_quat().dtype == np.float32
     np.testing.assert_allclose(r[0].as_euler("xyz", degrees=True), [0, 0, 90], atol=1e-5)
+
+
+def test_a_rotation_times_its_inverse_has_no_vector_part():
+    # Products are summed in scipy's order, whose pairs cancel exactly: a rotation composed
+    # with its inverse (or with itself, on an interval of a constant spline) turns by
+    # exactly nothing, as scipy's does.
+    r = R.from_quat(np.random.default_rng(4).normal(size=(10_000, 4)))
+    for p in (r.inv() * r, r * r.inv()):
+        np.testing.assert_array_equal(p.as_quat()[:, :3], 0.0)
+        np.testing.assert_array_equal(p.magnitude(), 0.0)
+    np.testing.assert_array_equal((r[0].inv() * r[0]).as_rotvec(), [0.0, 0.0, 0.0])
