@@ -113,8 +113,18 @@ impl<'py> Floats<'py> {
         }
         let py = obj.py();
         let np = py.import("numpy")?;
-        let converted = np
-            .getattr("asarray")?
+        let asarray = np.getattr("asarray")?;
+        // Complex numbers would lose their imaginary parts to the cast (numpy only warns).
+        let kind: String = match asarray.call1((obj,)) {
+            Ok(a) => a.getattr("dtype")?.getattr("kind")?.extract()?,
+            Err(_) => String::new(),
+        };
+        if kind == "c" {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "`{name}` must hold real numbers, got complex ones"
+            )));
+        }
+        let converted = asarray
             .call1((obj, np.getattr("float64")?))
             .map_err(|e| PyValueError::new_err(format!("`{name}` must be an array of numbers: {e}")))?;
         match converted.cast_into::<PyArrayDyn<f64>>() {
@@ -209,10 +219,18 @@ pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResu
 
 /// The batch shape of a constructor's ``num`` or ``shape`` (an int or a tuple of ints), as
 /// scipy takes them: neither gives a single element (shape ``()``), ``num`` gives ``(num,)``.
-pub fn num_or_shape(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
+/// `conjunction` is the word scipy's message uses ("or" for `Rotation`, "and" for
+/// `RigidTransform`).
+pub fn num_or_shape(
+    num: Option<usize>,
+    shape: Option<&Bound<'_, PyAny>>,
+    conjunction: &str,
+) -> PyResult<Vec<usize>> {
     let bad = || PyValueError::new_err("`shape` must be an int or a tuple of ints");
     match (num, shape) {
-        (Some(_), Some(_)) => Err(PyValueError::new_err("Only one of `num` or `shape` can be specified.")),
+        (Some(_), Some(_)) => {
+            Err(PyValueError::new_err(format!("Only one of `num` {conjunction} `shape` can be specified.")))
+        }
         (Some(n), None) => Ok(vec![n]),
         (None, None) => Ok(Vec::new()),
         (None, Some(s)) => match s.extract::<usize>() {
@@ -339,7 +357,7 @@ pub fn broadcast_shapes(a: &[usize], b: &[usize], what: &str) -> PyResult<Vec<us
             (x, 1) => x,
             _ => {
                 return Err(PyValueError::new_err(format!(
-                    "Cannot broadcast {what}. Expected broadcastable shapes in both {what}, got {} and {}.",
+                    "Cannot broadcast {what} (operands could not be broadcast together). Expected broadcastable shapes in both {what}, got {} and {}.",
                     shape_text(a),
                     shape_text(b)
                 )));

@@ -419,7 +419,7 @@ impl Rotation {
     #[staticmethod]
     #[pyo3(signature = (num = None, *, shape = None))]
     fn identity(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
-        let shape = num_or_shape(num, shape)?;
+        let shape = num_or_shape(num, shape, "or")?;
         let n = shape.iter().product();
         Ok(Rotation { q: vec![qmath::IDENTITY; n], shape, f32: false })
     }
@@ -453,7 +453,7 @@ impl Rotation {
         random_state: Option<&Bound<'_, PyAny>>,
         shape: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Rotation> {
-        let shape = num_or_shape(num, shape)?;
+        let shape = num_or_shape(num, shape, "or")?;
         let numpy_random = || py.import("numpy.random");
         let generator = match (seed, rng, random_state) {
             (_, None, None) => None,

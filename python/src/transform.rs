@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use frames3d::{DMat4, DPoint3, DTransform, DVec3};
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -13,6 +13,7 @@ use crate::arrays::{Floats, Index, batch_shape, broadcast_shapes, shape_text, to
 use crate::batch;
 use crate::errors;
 use crate::indexing::numpy_index;
+use crate::qmath;
 use crate::rigid;
 use crate::rotation::{Rotation, maybe_detach};
 
@@ -109,7 +110,13 @@ impl Transform {
     ) -> PyResult<Py<PyAny>> {
         let name = if vectors { "vectors" } else { "points" };
         let f = Floats::new(points, name)?;
-        let vb = batch_shape(f.shape(), &[3], name)?;
+        // scipy's words ("Expected vector to have shape"), with the argument named.
+        let vb = batch_shape(f.shape(), &[3], name).map_err(|_| {
+            PyValueError::new_err(format!(
+                "Expected vector to have shape (3,) or (..., 3) for `{name}`, got {}.",
+                shape_text(f.shape())
+            ))
+        })?;
         let shape = broadcast_shapes(&self.shape, vb, &format!("transforms and {name}"))?;
         let total: usize = shape.iter().product();
         let mut out_shape = shape.clone();
@@ -150,13 +157,46 @@ fn matrix_rows(t: &DTransform, inverse: bool) -> [[f64; 4]; 4] {
 
 #[pymethods]
 impl Transform {
-    /// ``Transform(matrix)`` is ``Transform.from_matrix(matrix)``.
+    /// ``Transform(matrix)`` is ``Transform.from_matrix(matrix)``: the affine maps as given.
+    /// With ``normalize=True`` (scipy's ``RigidTransform`` default) each linear part is
+    /// replaced by the nearest rotation, as ``Rotation.from_matrix`` does (a non-positive
+    /// determinant is a ``NotRotationError``), giving rigid transforms. ``copy`` is scipy's
+    /// and changes nothing: the matrices are always copied.
     ///
     /// >>> Transform([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]).apply([0, 0, 0])
     /// array([2., 0., 0.])
+    /// >>> import numpy as np
+    /// >>> Transform(np.diag([2.0, 2.0, 2.0, 1.0]), normalize=True).as_matrix()[0]
+    /// array([1., 0., 0., 0.])
     #[new]
-    fn py_new(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
-        Transform::from_matrix(py, matrix)
+    #[pyo3(signature = (matrix, normalize = false, copy = true))]
+    fn py_new(py: Python<'_>, matrix: &Bound<'_, PyAny>, normalize: bool, copy: bool) -> PyResult<Transform> {
+        let _ = copy;
+        if !normalize {
+            return Transform::from_matrix(py, matrix);
+        }
+        let f = Floats::new(matrix, "matrix")?;
+        let shape = batch_shape(f.shape(), &[4, 4], "matrix")?.to_vec();
+        let data = f.finite_f64s("matrix")?;
+        let t = crate::arrays::matrices::<4>(&data)
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                if m[3] != [0.0, 0.0, 0.0, 1.0] {
+                    return Err(errors::NotAffineError::new_err(format!(
+                        "Expected last row of transformation matrix {i} to be exactly [0, 0, 0, 1]"
+                    )));
+                }
+                let linear = [0, 1, 2].map(|r| [m[r][0], m[r][1], m[r][2]]);
+                let q = qmath::from_rows(linear).map_err(|_| {
+                    errors::NotRotationError::new_err(format!(
+                        "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}"
+                    ))
+                })?;
+                rigid::transform((q, [m[0][3], m[1][3], m[2][3]]), i)
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(Transform::new(t, shape))
     }
 
     /// From 4×4 matrices, shape (4, 4) or (..., 4, 4), rows as printed (``m[row, col]``). The
@@ -172,8 +212,13 @@ impl Transform {
     /// frames3d.SingularMatrixError: matrix 0: matrix is singular
     #[staticmethod]
     fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
-        let (t, shape) = Transform::read_matrices(py, matrix, "matrix")?
-            .map_err(|(i, e)| errors::library(e, &format!("matrix {i}")))?;
+        let (t, shape) = Transform::read_matrices(py, matrix, "matrix")?.map_err(|(i, e)| match e {
+            // scipy's words, which ported code matches.
+            frames3d::Error::NotAffine => errors::NotAffineError::new_err(format!(
+                "Expected last row of transformation matrix {i} to be exactly [0, 0, 0, 1]"
+            )),
+            _ => errors::library(e, &format!("matrix {i}")),
+        })?;
         Ok(Transform::new(t, shape))
     }
 
@@ -373,7 +418,7 @@ impl Transform {
     #[staticmethod]
     #[pyo3(signature = (num = None, *, shape = None))]
     fn identity(num: Option<usize>, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Transform> {
-        let shape = crate::arrays::num_or_shape(num, shape)?;
+        let shape = crate::arrays::num_or_shape(num, shape, "and")?;
         Ok(Transform::new(vec![DTransform::IDENTITY; shape.iter().product()], shape))
     }
 

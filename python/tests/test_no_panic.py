@@ -4,6 +4,7 @@ its frames3d subclasses, TypeError, IndexError, KeyError), never a Rust panic
 (pyo3's PanicException) and never a result holding NaN from finite input."""
 
 import os
+import warnings
 
 import numpy as np
 import pytest
@@ -106,3 +107,21 @@ def test_finite_input_never_gives_nan(values):
             continue
         # Rotating a 1e300 vector may overflow to ∞ as IEEE arithmetic does; never NaN.
         assert not np.any(np.isnan(out)), (values, out)
+
+
+def test_complex_numbers_are_refused_not_cast():
+    # numpy's cast to float would drop the imaginary parts with only a warning.
+    z = np.array([[1 + 2j, 0, 0, 1]])
+    calls = [
+        lambda: Rotation.from_quat(z),
+        lambda: Rotation.from_rotvec(z[:, :3]),
+        lambda: Rotation.identity().apply([1j, 0, 0]),
+        lambda: Transform.from_translation(z[:, :3]),
+        lambda: gl.Context().load_matrix(np.eye(4) * (1 + 1j)),
+        lambda: FrameGraph().add_transform("a", "b", np.eye(4) * (1 + 0j)),
+    ]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for f in calls:
+            with pytest.raises(TypeError, match="complex"):
+                f()
