@@ -440,3 +440,23 @@ def test_a_rotation_times_its_inverse_has_no_vector_part():
         np.testing.assert_array_equal(p.as_quat()[:, :3], 0.0)
         np.testing.assert_array_equal(p.magnitude(), 0.0)
     np.testing.assert_array_equal((r[0].inv() * r[0]).as_rotvec(), [0.0, 0.0, 0.0])
+
+
+def test_transform_normalize_is_scipys_rigid_transform():
+    from scipy.spatial.transform import RigidTransform
+
+    g = np.random.default_rng(9)
+    m = np.tile(np.eye(4), (20, 1, 1))
+    m[:, :3, :3] = S.random(20, rng=g).as_matrix() + g.normal(size=(20, 3, 3)) * 1e-3
+    m[:, :3, 3] = g.normal(size=(20, 3))
+    want = RigidTransform(m, normalize=True).as_matrix()
+    np.testing.assert_allclose(Transform(m, normalize=True).as_matrix(), want, rtol=0, atol=1e-12)
+    # As given without it (an affine map kept exactly), and copy= changes nothing.
+    np.testing.assert_array_equal(Transform(m, copy=False).as_matrix(), m)
+    bad = np.diag([-1.0, 1, 1, 1])
+    with pytest.raises(ValueError, match="Non-positive determinant"):
+        Transform(bad, normalize=True)
+    bad = np.eye(4)
+    bad[3, 0] = 1.0
+    with pytest.raises(ValueError, match="last row of transformation matrix 0"):
+        Transform(bad, normalize=True)
