@@ -200,10 +200,14 @@ fn coefficients(times: &[f64], q: &[Q]) -> PyResult<Vec<[DVec3; 3]>> {
             [(r * -2.0 + (w + e) * d) / (d * d * d), (r * 3.0 - w * (2.0 * d) - e * d) / (d * d), w]
         })
         .collect();
-    if !coeff.iter().flatten().all(|c| c.x.is_finite() && c.y.is_finite() && c.z.is_finite()) {
+    if !coeff.iter().flatten().all(finite) {
         return Err(overflow());
     }
     Ok(coeff)
+}
+
+fn finite(v: &DVec3) -> bool {
+    v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
 }
 
 fn overflow() -> PyErr {
@@ -230,7 +234,6 @@ fn rates(dt: &[f64], rv: &[DVec3], mean: &[DVec3]) -> PyResult<(Vec<DVec3>, Vec<
         (0..m).map(|k| (rv[k] / (dt[k] * dt[k]) + rv[k + 1] / (dt[k + 1] * dt[k + 1])) * 6.0).collect();
     b0[0] -= to_rate[0] * first * (2.0 / dt[0]);
     b0[m - 1] -= to_dot[n - 1] * last * (2.0 / dt[n - 1]);
-    let finite = |v: &DVec3| v.x.is_finite() && v.y.is_finite() && v.z.is_finite();
     if !b0.iter().all(finite) || !diag.iter().all(|d| d.is_finite()) {
         return Err(overflow());
     }
@@ -262,10 +265,11 @@ fn rates(dt: &[f64], rv: &[DVec3], mean: &[DVec3]) -> PyResult<(Vec<DVec3>, Vec<
 }
 
 /// The solution of the block-tridiagonal system `L_k x_{k-1} + d_k x_k + U_k x_{k+1} = b_k`
-/// (`L_0` and `U_{m-1}` unused) by block elimination. The system is block diagonally
-/// dominant for rotation vectors of angle at most π, so no pivoting between blocks is
-/// needed; a singular pivot block (never, then) leaves that row's unknowns NaN, which the
-/// caller's finiteness check reports.
+/// (`L_0` and `U_{m-1}` unused) by block elimination. For rotation vectors of angle at most π
+/// the system is block diagonally dominant (the blocks are normal matrices, `L_k` of norm at
+/// most `2/Δt_k` and `U_k` at most `π/Δt_{k+1}`, against `d_k = 4/Δt_k + 4/Δt_{k+1}`), so
+/// no pivoting between blocks is needed; a singular pivot block (never, then) leaves NaN
+/// unknowns, which the caller takes for an iteration that did not converge.
 fn solve_block_tridiagonal(lower: &[DMat3], diag: &[f64], upper: &[DMat3], b: &[DVec3]) -> Vec<DVec3> {
     let m = b.len();
     let mut c: Vec<DMat3> = Vec::with_capacity(m);
