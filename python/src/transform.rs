@@ -286,8 +286,12 @@ impl Transform {
     /// >>> Transform.from_rotation(Rotation.from_euler("z", 90, degrees=True)).apply([1, 0, 0]).round(12) + 0.0
     /// array([0., 1., 0.])
     #[staticmethod]
-    fn from_rotation(rotation: &Rotation) -> PyResult<Transform> {
-        Transform::from_components(None, Some(rotation))
+    fn from_rotation(rotation: &Bound<'_, PyAny>) -> PyResult<Transform> {
+        let rotation = rotation
+            .cast::<Rotation>()
+            .map_err(|_| PyTypeError::new_err("Expected `rotation` to be a `Rotation` instance."))?
+            .try_borrow()?;
+        Transform::from_components(None, Some(&rotation))
     }
 
     /// The translations and the rotations of rigid transforms, ``(translation, Rotation)``

@@ -460,3 +460,5 @@ def test_transform_normalize_is_scipys_rigid_transform():
     bad[3, 0] = 1.0
     with pytest.raises(ValueError, match="last row of transformation matrix 0"):
         Transform(bad, normalize=True)
+    with pytest.raises(TypeError, match="Expected `rotation` to be a `Rotation` instance"):
+        Transform.from_rotation(np.eye(3))
