@@ -114,19 +114,18 @@ impl<'py> Floats<'py> {
         let py = obj.py();
         let np = py.import("numpy")?;
         let asarray = np.getattr("asarray")?;
-        // Complex numbers would lose their imaginary parts to the cast (numpy only warns).
-        let kind: String = match asarray.call1((obj,)) {
-            Ok(a) => a.getattr("dtype")?.getattr("kind")?.extract()?,
-            Err(_) => String::new(),
-        };
+        let not_numbers =
+            |e: PyErr| PyValueError::new_err(format!("`{name}` must be an array of numbers: {e}"));
+        // Read once as numpy reads it, then cast: complex numbers would lose their imaginary
+        // parts to the cast (numpy only warns).
+        let array = asarray.call1((obj,)).map_err(not_numbers)?;
+        let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
         if kind == "c" {
             return Err(pyo3::exceptions::PyTypeError::new_err(format!(
                 "`{name}` must hold real numbers, got complex ones"
             )));
         }
-        let converted = asarray
-            .call1((obj, np.getattr("float64")?))
-            .map_err(|e| PyValueError::new_err(format!("`{name}` must be an array of numbers: {e}")))?;
+        let converted = asarray.call1((array, np.getattr("float64")?)).map_err(not_numbers)?;
         match converted.cast_into::<PyArrayDyn<f64>>() {
             Ok(a) => Ok(Floats::F64(a.readonly())),
             Err(_) => Err(PyValueError::new_err(format!("`{name}` must be an array of numbers"))),

@@ -39,6 +39,20 @@ create_exception!(
     "An OpenGL error (GL_INVALID_VALUE, GL_STACK_OVERFLOW, …); `code` holds its GL enum value."
 );
 
+/// scipy's words for matrix `i` of a batch that is not a rotation (ported code matches them).
+pub fn not_rotation_matrix(i: usize) -> PyErr {
+    NotRotationError::new_err(format!(
+        "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}"
+    ))
+}
+
+/// scipy's words for transformation matrix `i` of a batch whose last row is not (0, 0, 0, 1).
+pub fn not_affine_matrix(i: usize) -> PyErr {
+    NotAffineError::new_err(format!(
+        "Expected last row of transformation matrix {i} to be exactly [0, 0, 0, 1]"
+    ))
+}
+
 /// The Python exception for the library's error, its message prefixed by `context`.
 pub fn library(e: frames3d::Error, context: &str) -> PyErr {
     use frames3d::Error as E;

@@ -186,9 +186,7 @@ impl Rotation {
         });
         match result {
             Ok(q) => Ok(Rotation { q, shape, f32: f.is_f32() }),
-            Err((i, frames3d::Error::NotRotation)) => Err(errors::NotRotationError::new_err(format!(
-                "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}"
-            ))),
+            Err((i, frames3d::Error::NotRotation)) => Err(errors::not_rotation_matrix(i)),
             Err((i, e)) => Err(errors::library(e, &format!("rotation matrix {i}"))),
         }
     }

@@ -183,16 +183,10 @@ impl Transform {
             .enumerate()
             .map(|(i, m)| {
                 if m[3] != [0.0, 0.0, 0.0, 1.0] {
-                    return Err(errors::NotAffineError::new_err(format!(
-                        "Expected last row of transformation matrix {i} to be exactly [0, 0, 0, 1]"
-                    )));
+                    return Err(errors::not_affine_matrix(i));
                 }
                 let linear = [0, 1, 2].map(|r| [m[r][0], m[r][1], m[r][2]]);
-                let q = qmath::from_rows(linear).map_err(|_| {
-                    errors::NotRotationError::new_err(format!(
-                        "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}"
-                    ))
-                })?;
+                let q = qmath::from_rows(linear).map_err(|_| errors::not_rotation_matrix(i))?;
                 rigid::transform((q, [m[0][3], m[1][3], m[2][3]]), i)
             })
             .collect::<PyResult<Vec<_>>>()?;
@@ -214,9 +208,7 @@ impl Transform {
     fn from_matrix(py: Python<'_>, matrix: &Bound<'_, PyAny>) -> PyResult<Transform> {
         let (t, shape) = Transform::read_matrices(py, matrix, "matrix")?.map_err(|(i, e)| match e {
             // scipy's words, which ported code matches.
-            frames3d::Error::NotAffine => errors::NotAffineError::new_err(format!(
-                "Expected last row of transformation matrix {i} to be exactly [0, 0, 0, 1]"
-            )),
+            frames3d::Error::NotAffine => errors::not_affine_matrix(i),
             _ => errors::library(e, &format!("matrix {i}")),
         })?;
         Ok(Transform::new(t, shape))
