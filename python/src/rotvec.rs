@@ -158,6 +158,17 @@ pub fn acceleration_term(r: DVec3, rd: DVec3) -> DVec3 {
     (c * n1(x) + r.cross(c) * n2(x)) * r.dot(rd) + rd.cross(c) * jb(x)
 }
 
+/// The derivative of [`acceleration_term`] in `ṙ`, as a matrix: for the step `δ`,
+/// `(r·δ) w + (r·ṙ)(n1 [r]× + n2 [r]×²) δ + jb (δ × c + ṙ × (r × δ))`, with `c = r × ṙ` and
+/// `w = n1 c + n2 r × c`.
+pub fn acceleration_term_jacobian(r: DVec3, rd: DVec3) -> DMat3 {
+    let (x, s) = (r.length(), skew(r));
+    let c = r.cross(rd);
+    let w = c * n1(x) + r.cross(c) * n2(x);
+    let outer = DMat3::from_cols(w * r.x, w * r.y, w * r.z);
+    outer + (s * n1(x) + s * s * n2(x)) * r.dot(rd) + (skew(rd) * s - skew(c)) * jb(x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -184,6 +195,24 @@ mod tests {
             let rd = DVec3::new(0.5, 0.25, -1.0);
             let (a, b) = (rate(r, rd), rate_matrix(r) * rd);
             assert!((a - b).length() < 1e-15, "{a:?} {b:?}");
+        }
+    }
+
+    #[test]
+    fn the_jacobian_is_the_derivative() {
+        // Central differences of the quadratic term (exact for a quadratic but for rounding).
+        for (r, rd) in [
+            (DVec3::new(1e-6, 2e-6, 0.0), DVec3::new(0.5, 0.25, -1.0)),
+            (DVec3::new(0.3, -0.2, 0.1), DVec3::new(-2.0, 1.0, 0.5)),
+            (DVec3::new(1.0, 2.0, -1.5), DVec3::new(0.1, 0.7, 0.2)),
+        ] {
+            let j = acceleration_term_jacobian(r, rd);
+            let h = 1e-4;
+            for (col, e) in [DVec3::X, DVec3::Y, DVec3::Z].into_iter().enumerate() {
+                let d = (acceleration_term(r, rd + e * h) - acceleration_term(r, rd - e * h)) / (2.0 * h);
+                let got = j.col(col);
+                assert!((got - d).length() < 1e-9 * (1.0 + d.length()), "{r:?} {rd:?}: {got:?} {d:?}");
+            }
         }
     }
 }

@@ -3,8 +3,8 @@
 //! one's followed by the rotation of a rotation vector `r(s)` cubic in the time `s` since
 //! the interval began; the angular rates at the inner times are those that make the angular
 //! acceleration continuous (a block-tridiagonal system, nonlinear in the rates, solved by
-//! scipy's fixed-point iteration); the end rates are the first and last intervals' mean
-//! rates, as scipy's.
+//! Newton's method where scipy iterates to a fixed point); the end rates are the first and
+//! last intervals' mean rates, as scipy's.
 
 use frames3d::{DMat3, DVec3};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -13,16 +13,18 @@ use pyo3::prelude::*;
 use crate::arrays::{Floats, to_numpy};
 use crate::errors;
 use crate::qmath::{self, Q};
-use crate::rotation::Rotation;
+use crate::rotation::{Rotation, maybe_detach};
 use crate::rotvec;
 
-/// The fixed-point iteration's tolerance (scipy's) and its limit on rounds. scipy stops after
-/// 10 rounds, converged or not; for rotations far apart the iteration needs more (for random
-/// rotations at random times: a median of 19 rounds, 48 for nine in ten, measured), and
-/// stopping early leaves rates that are not the spline's, sometimes by orders of magnitude.
-/// Here it goes on until it converges, and a batch that has not after `MAX_ITER` rounds is
-/// refused.
+/// The solver's tolerance (scipy's, on each round's change of the rates) and its limits: on
+/// one Newton solve's rounds and on the stages of [`System::solve`]. scipy's fixed-point
+/// iteration stops after 10 rounds, converged or not; for random rotations at random times it
+/// needs a median of 19 (48 for nine in ten, and 4 % never converge: measured), and stopping
+/// early leaves rates that are not the spline's, sometimes by orders of magnitude. Newton's
+/// method converges in a handful of rounds where the fixed point does, and in most cases where
+/// it does not; a system it cannot solve is refused.
 const MAX_ITER: usize = 200;
+const MAX_STAGES: usize = 200;
 const TOL: f64 = 1e-9;
 
 /// Interpolates rotations with a continuous angular rate and angular acceleration: between
@@ -128,31 +130,33 @@ impl RotationSpline {
             (i, t - self.times[i], c0, c1, c2)
         };
         if order == 0 {
-            let q = ts
-                .iter()
-                .map(|&t| {
-                    let (i, s, c0, c1, c2) = at(t);
-                    let r = ((c0 * s + c1) * s + c2) * s;
-                    qmath::compose_unit(self.q[i], qmath::from_rotvec(r.to_array()))
-                })
-                .collect();
+            let q = maybe_detach(py, ts.len(), || {
+                ts.iter()
+                    .map(|&t| {
+                        let (i, s, c0, c1, c2) = at(t);
+                        let r = ((c0 * s + c1) * s + c2) * s;
+                        qmath::compose_unit(self.q[i], qmath::from_rotvec(r.to_array()))
+                    })
+                    .collect()
+            });
             return Ok(Rotation { q, shape, f32: false }.into_pyobject(py)?.into_any());
         }
-        let out: Vec<f64> = ts
-            .iter()
-            .flat_map(|&t| {
-                let (_, s, c0, c1, c2) = at(t);
-                let r = ((c0 * s + c1) * s + c2) * s;
-                let rd = (c0 * (3.0 * s) + c1 * 2.0) * s + c2;
-                let v = if order == 1 {
-                    rotvec::rate(r, rd)
-                } else {
-                    let rdd = c0 * (6.0 * s) + c1 * 2.0;
-                    rotvec::rate(r, rdd) + rotvec::acceleration_term(r, rd)
-                };
-                v.to_array()
-            })
-            .collect();
+        let out: Vec<f64> = maybe_detach(py, ts.len(), || {
+            ts.iter()
+                .flat_map(|&t| {
+                    let (_, s, c0, c1, c2) = at(t);
+                    let r = ((c0 * s + c1) * s + c2) * s;
+                    let rd = (c0 * (3.0 * s) + c1 * 2.0) * s + c2;
+                    let v = if order == 1 {
+                        rotvec::rate(r, rd)
+                    } else {
+                        let rdd = c0 * (6.0 * s) + c1 * 2.0;
+                        rotvec::rate(r, rdd) + rotvec::acceleration_term(r, rd)
+                    };
+                    v.to_array()
+                })
+                .collect()
+        });
         if !out.iter().all(|x| x.is_finite()) {
             return Err(errors::FloatOverflowError::new_err(
                 "the angular rates or accelerations at these times overflow",
@@ -217,68 +221,162 @@ fn overflow() -> PyErr {
 }
 
 /// The angular rate at each interval's start and the derivative of its rotation vector at its
-/// end, for three rotations or more: the rates at the inner times solve, by fixed-point
-/// iteration, the continuity of the angular acceleration (linear in the rates but for its
-/// term quadratic in `ṙ`, which each round takes from the last).
+/// end, for three rotations or more: the rates at the inner times solve the continuity of the
+/// angular acceleration (see [`System`]). Newton's method from the intervals' mean rates
+/// finds them in a few rounds where the rotations are close; where it stalls (far-apart
+/// rotations over very unequal intervals: the residual's norm has local minima that are not
+/// roots), the quadratic term is brought in gradually from the linear system's solution, each
+/// stage solved by Newton's method from the one before.
 fn rates(dt: &[f64], rv: &[DVec3], mean: &[DVec3]) -> PyResult<(Vec<DVec3>, Vec<DVec3>)> {
     let n = rv.len();
-    let m = n - 1; // the inner times
-    let to_dot: Vec<DMat3> = rv.iter().map(|&r| rotvec::rotvec_dot_matrix(r)).collect();
-    let to_rate: Vec<DMat3> = rv.iter().map(|&r| rotvec::rate_matrix(r)).collect();
-    let (first, last) = (mean[0], mean[n - 1]);
-    // Row k (inner time k + 1): L_k x_{k-1} + d_k x_k + U_k x_{k+1} = b_k.
-    let diag: Vec<f64> = (0..m).map(|k| 4.0 * (1.0 / dt[k] + 1.0 / dt[k + 1])).collect();
-    let lower: Vec<DMat3> = (0..m).map(|k| to_rate[k] * (2.0 / dt[k])).collect();
-    let upper: Vec<DMat3> = (0..m).map(|k| to_dot[k + 1] * (2.0 / dt[k + 1])).collect();
-    let mut b0: Vec<DVec3> =
-        (0..m).map(|k| (rv[k] / (dt[k] * dt[k]) + rv[k + 1] / (dt[k + 1] * dt[k + 1])) * 6.0).collect();
-    b0[0] -= to_rate[0] * first * (2.0 / dt[0]);
-    b0[m - 1] -= to_dot[n - 1] * last * (2.0 / dt[n - 1]);
-    if !b0.iter().all(finite) || !diag.iter().all(|d| d.is_finite()) {
-        return Err(overflow());
-    }
-    let mut x: Vec<DVec3> = mean[..m].to_vec();
-    let mut settled = false;
-    for _ in 0..MAX_ITER {
-        let b: Vec<DVec3> =
-            (0..m).map(|k| b0[k] - rotvec::acceleration_term(rv[k], to_dot[k] * x[k])).collect();
-        let new = solve_block_tridiagonal(&lower, &diag, &upper, &b);
-        settled = new.iter().zip(&x).all(|(a, b)| {
-            let (a, b) = (a.to_array(), b.to_array());
-            (0..3).all(|i| (a[i] - b[i]).abs() < TOL * (1.0 + a[i].abs()))
-        });
-        x = new;
-        // A diverging iteration stops at the first non-finite rate: not converged.
-        if settled || !x.iter().all(finite) {
-            break;
-        }
-    }
-    if !settled {
-        return Err(PyValueError::new_err(format!(
-            "The angular rates at the inner times did not converge in {MAX_ITER} rounds: the rotations turn too far between these times for a spline; give rotations at more times."
-        )));
-    }
-    let mut starts = vec![first];
+    let system = System::new(dt, rv, mean)?;
+    let x = system.solve(&mean[..n - 1]).ok_or_else(|| {
+        PyValueError::new_err(
+            "The angular rates at the inner times did not converge: the rotations turn too far between these times for a spline; give rotations at more times.",
+        )
+    })?;
+    let mut starts = vec![mean[0]];
     starts.extend_from_slice(&x);
-    let ends = (0..n).map(|k| to_dot[k] * if k < m { x[k] } else { last }).collect();
+    let ends = (0..n).map(|k| system.to_dot[k] * if k < x.len() { x[k] } else { mean[n - 1] }).collect();
     Ok((starts, ends))
 }
 
+/// The continuity of the angular acceleration at the inner times, `T x + s·g(x) = b` for the
+/// rates `x` (`s = 1`; smaller `s` for the stages of [`System::solve`]): `T` block-tridiagonal,
+/// row `k` (inner time `k + 1`) `L_k x_{k-1} + d_k x_k + U_k x_{k+1}`, and `g_k` the term
+/// quadratic in `ṙ`, of `x_k` alone, so the Jacobian `T + s·diag(∂g_k)` is block-tridiagonal
+/// too.
+struct System<'a> {
+    rv: &'a [DVec3],
+    to_dot: Vec<DMat3>,
+    diag: Vec<f64>,
+    lower: Vec<DMat3>,
+    upper: Vec<DMat3>,
+    b: Vec<DVec3>,
+}
+
+impl<'a> System<'a> {
+    fn new(dt: &[f64], rv: &'a [DVec3], mean: &[DVec3]) -> PyResult<Self> {
+        let n = rv.len();
+        let m = n - 1;
+        let to_dot: Vec<DMat3> = rv.iter().map(|&r| rotvec::rotvec_dot_matrix(r)).collect();
+        let to_rate: Vec<DMat3> = rv.iter().map(|&r| rotvec::rate_matrix(r)).collect();
+        let diag: Vec<f64> = (0..m).map(|k| 4.0 * (1.0 / dt[k] + 1.0 / dt[k + 1])).collect();
+        let lower: Vec<DMat3> = (0..m).map(|k| to_rate[k] * (2.0 / dt[k])).collect();
+        let upper: Vec<DMat3> = (0..m).map(|k| to_dot[k + 1] * (2.0 / dt[k + 1])).collect();
+        let mut b: Vec<DVec3> =
+            (0..m).map(|k| (rv[k] / (dt[k] * dt[k]) + rv[k + 1] / (dt[k + 1] * dt[k + 1])) * 6.0).collect();
+        b[0] -= to_rate[0] * mean[0] * (2.0 / dt[0]);
+        b[m - 1] -= to_dot[n - 1] * mean[n - 1] * (2.0 / dt[n - 1]);
+        if !b.iter().all(finite) || !diag.iter().all(|d| d.is_finite()) {
+            return Err(overflow());
+        }
+        Ok(System { rv, to_dot, diag, lower, upper, b })
+    }
+
+    /// The rates: Newton's method from `start`, else the stages `s → 1` from the linear
+    /// system's solution, the stride halved where a stage fails and doubled where it succeeds.
+    fn solve(&self, start: &[DVec3]) -> Option<Vec<DVec3>> {
+        if let Some(x) = self.newton(start.to_vec(), 1.0) {
+            return Some(x);
+        }
+        let mut x = self.newton(start.to_vec(), 0.0)?;
+        let (mut s, mut stride) = (0.0_f64, 0.125_f64);
+        for _ in 0..MAX_STAGES {
+            let next = (s + stride).min(1.0);
+            match self.newton(x.clone(), next) {
+                Some(y) if next == 1.0 => return Some(y),
+                Some(y) => (x, s, stride) = (y, next, (2.0 * stride).min(0.5)),
+                None if stride < 1e-6 => return None,
+                None => stride *= 0.5,
+            }
+        }
+        None
+    }
+
+    /// `T x + s·g(x) − b`.
+    fn residual(&self, x: &[DVec3], s: f64) -> Vec<DVec3> {
+        let m = x.len();
+        (0..m)
+            .map(|k| {
+                let mut r = x[k] * self.diag[k] - self.b[k];
+                if s != 0.0 {
+                    r += rotvec::acceleration_term(self.rv[k], self.to_dot[k] * x[k]) * s;
+                }
+                if k > 0 {
+                    r += self.lower[k] * x[k - 1];
+                }
+                if k + 1 < m {
+                    r += self.upper[k] * x[k + 1];
+                }
+                r
+            })
+            .collect()
+    }
+
+    /// Newton's method for `T x + s·g(x) = b` from `x`, each step halved until `|F|²`
+    /// shrinks (Armijo's test); converged when a full step moves every rate by less than
+    /// scipy's tolerance (`TOL·(1 + |x|)`), `None` if it stalls first.
+    fn newton(&self, mut x: Vec<DVec3>, s: f64) -> Option<Vec<DVec3>> {
+        let size = |f: &[DVec3]| f.iter().map(|v| v.length_squared()).sum::<f64>();
+        let mut f = self.residual(&x, s);
+        for _ in 0..MAX_ITER {
+            let pivots: Vec<DMat3> = (0..x.len())
+                .map(|k| {
+                    let g = rotvec::acceleration_term_jacobian(self.rv[k], self.to_dot[k] * x[k]);
+                    DMat3::IDENTITY * self.diag[k] + g * self.to_dot[k] * s
+                })
+                .collect();
+            let rhs: Vec<DVec3> = f.iter().map(|&v| -v).collect();
+            let step = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &rhs);
+            if !step.iter().all(finite) {
+                return None;
+            }
+            let small = step.iter().zip(&x).all(|(d, a)| {
+                let (d, a) = (d.to_array(), a.to_array());
+                (0..3).all(|i| d[i].abs() < TOL * (1.0 + a[i].abs()))
+            });
+            let f0 = size(&f);
+            let mut lambda = 1.0;
+            loop {
+                let next: Vec<DVec3> = x.iter().zip(&step).map(|(&a, &d)| a + d * lambda).collect();
+                let g = self.residual(&next, s);
+                if size(&g) <= (1.0 - 1e-4 * lambda) * f0 {
+                    (x, f) = (next, g);
+                    break;
+                }
+                if small {
+                    // At the root to rounding: the residual cannot shrink further.
+                    return Some(x);
+                }
+                lambda *= 0.5;
+                if lambda < 1e-10 {
+                    return None;
+                }
+            }
+            if small && lambda == 1.0 {
+                return Some(x);
+            }
+        }
+        None
+    }
+}
+
 /// The solution of the block-tridiagonal system `L_k x_{k-1} + d_k x_k + U_k x_{k+1} = b_k`
-/// (`L_0` and `U_{m-1}` unused) by block elimination. For rotation vectors of angle at most π
-/// the system is block diagonally dominant (the blocks are normal matrices, `L_k` of norm at
-/// most `2/Δt_k` and `U_k` at most `π/Δt_{k+1}`, against `d_k = 4/Δt_k + 4/Δt_{k+1}`), so
-/// no pivoting between blocks is needed; a singular pivot block (never, then) leaves NaN
-/// unknowns, which the caller takes for an iteration that did not converge.
-fn solve_block_tridiagonal(lower: &[DMat3], diag: &[f64], upper: &[DMat3], b: &[DVec3]) -> Vec<DVec3> {
+/// (`L_0` and `U_{m-1}` unused) by block elimination, without pivoting between blocks: `T`
+/// alone is block diagonally dominant (the blocks are normal matrices, `L_k` of norm at most
+/// `2/Δt_k` and `U_k` at most `π/Δt_{k+1}`, against `d_k = 4/Δt_k + 4/Δt_{k+1}`), and where
+/// the quadratic term's Jacobian makes a pivot block singular the unknowns come out NaN,
+/// which [`System::newton`] takes for a step that failed.
+fn solve_block_tridiagonal(lower: &[DMat3], diag: &[DMat3], upper: &[DMat3], b: &[DVec3]) -> Vec<DVec3> {
     let m = b.len();
     let mut c: Vec<DMat3> = Vec::with_capacity(m);
     let mut y: Vec<DVec3> = Vec::with_capacity(m);
     for k in 0..m {
         let (pivot, rhs) = if k == 0 {
-            (DMat3::IDENTITY * diag[0], b[0])
+            (diag[0], b[0])
         } else {
-            (DMat3::IDENTITY * diag[k] - lower[k] * c[k - 1], b[k] - lower[k] * y[k - 1])
+            (diag[k] - lower[k] * c[k - 1], b[k] - lower[k] * y[k - 1])
         };
         let inv = pivot.try_inverse().unwrap_or(DMat3::IDENTITY * f64::NAN);
         c.push(inv * upper[k]);

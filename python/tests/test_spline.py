@@ -11,6 +11,15 @@ from frames3d import Rotation as R
 from frames3d import RotationSpline
 
 
+class Converged(SS):
+    """scipy's spline with its fixed-point iteration run to convergence (its own stops after
+    ten rounds at a tolerance of 1e-9 on the change of the rates, where this package's Newton
+    steps go on to the root)."""
+
+    MAX_ITER = 10_000
+    TOL = 1e-14
+
+
 def smooth(g, n):
     """A trajectory sampled densely enough that scipy's ten rounds converge."""
     times = np.cumsum(g.uniform(0.5, 2.0, n)) * 10.0 ** g.uniform(-2, 2)
@@ -22,7 +31,7 @@ def smooth(g, n):
 def test_agrees_with_scipy(seed):
     g = np.random.default_rng(seed)
     times, q = smooth(g, int(g.integers(2, 12)))
-    ours, theirs = RotationSpline(times, R.from_quat(q)), SS(times, S.from_quat(q))
+    ours, theirs = RotationSpline(times, R.from_quat(q)), Converged(times, S.from_quat(q))
     span = times[-1] - times[0]
     t = np.concatenate([times, g.uniform(times[0] - 0.1 * span, times[-1] + 0.1 * span, 50)])
     # scipy's closed forms lose digits for angles just above its series' threshold (1e-4), where
@@ -44,30 +53,49 @@ def wild(seed):
     return np.cumsum(g.uniform(0.05, 3.0, n)), g.normal(size=(n, 4))
 
 
-def test_is_the_spline_it_claims_to_be_or_refuses():
+def check_spline(times, q):
+    """The spline of these rotations at these times is what it claims to be, or is refused
+    (then returns False)."""
+    try:
+        s = RotationSpline(times, R.from_quat(q))
+    except ValueError as e:
+        assert "did not converge" in str(e)
+        return False
+    # Through the rotations given, at their times.
+    np.testing.assert_allclose(s(times).as_quat(canonical=True), R.from_quat(q).as_quat(canonical=True), atol=1e-12)
+    # Rate and acceleration continuous at the inner times: the value just before (the
+    # earlier interval's cubic) meets the value at the time (the later one's).
+    inner = times[1:-1]
+    before = np.nextafter(inner, -np.inf)
+    for order in (1, 2):
+        a, b = s(before, order), s(inner, order)
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-9 * (1 + np.abs(b).max()))
+    # The end rates: the end intervals' mean angular rates.
+    mean = (R.from_quat(q[:-1]).inv() * R.from_quat(q[1:])).as_rotvec() / np.diff(times)[:, None]
+    np.testing.assert_allclose(s(times[[0, -1]], 1), mean[[0, -1]], atol=1e-9 * (1 + np.abs(mean).max()))
+    return True
+
+
+def test_is_the_spline_it_claims_to_be():
     refused = 0
     for seed in range(60):
         times, q = wild(seed)
-        try:
-            s = RotationSpline(times, R.from_quat(q))
-        except ValueError as e:
-            assert "did not converge" in str(e)
-            refused += 1
-            continue
-        # Through the rotations given, at their times.
-        np.testing.assert_allclose(s(times).as_quat(canonical=True), R.from_quat(q).as_quat(canonical=True), atol=1e-12)
-        # Rate and acceleration continuous at the inner times: the value just before (the
-        # earlier interval's cubic) meets the value at the time (the later one's).
-        inner = times[1:-1]
-        before = np.nextafter(inner, -np.inf)
-        for order in (1, 2):
-            a, b = s(before, order), s(inner, order)
-            np.testing.assert_allclose(a, b, rtol=0, atol=1e-7 * (1 + np.abs(b).max()))
-        # The end rates: the end intervals' mean angular rates.
-        mean = (R.from_quat(q[:-1]).inv() * R.from_quat(q[1:])).as_rotvec() / np.diff(times)[:, None]
-        np.testing.assert_allclose(s(times[[0, -1]], 1), mean[[0, -1]], atol=1e-9)
-    # Some of these do not converge at all; most do (scipy stops after ten rounds either way).
-    assert 0 < refused < 10
+        refused += not check_spline(times, q)
+    # scipy's fixed point does not converge for some of these; Newton's method solves all.
+    assert refused == 0
+
+
+def test_far_apart_over_unequal_intervals():
+    # Intervals from 1e-3 to 1e2 s between random rotations (rates up to thousands of rad/s):
+    # plain Newton stalls on 578 of 3000 such cases, the staged solve on 9 (each at a fold of
+    # the path of roots from the linear system's: a singular Jacobian, which stages in the
+    # quadratic term's weight cannot pass).
+    refused = 0
+    for seed in range(100):
+        g = np.random.default_rng(seed)
+        n = int(g.integers(3, 40))
+        refused += not check_spline(np.cumsum(10.0 ** g.uniform(-3, 2, n)), g.normal(size=(n, 4)))
+    assert refused <= 2
 
 
 def test_refuses_what_scipy_refuses():
@@ -106,3 +134,21 @@ def test_keeps_what_it_was_given():
     np.testing.assert_array_equal(s.times, times)
     np.testing.assert_array_equal(s.rotations.as_quat(), R.from_quat(q).as_quat())
     assert s(np.array([])).shape == (0,) and s(np.array([]), 2).shape == (0, 3)
+
+
+def test_threads_evaluate_one_spline_alike():
+    # Long evaluations release the GIL: threads sharing one spline get what one thread gets.
+    from concurrent.futures import ThreadPoolExecutor
+
+    g = np.random.default_rng(5)
+    times, q = smooth(g, 50)
+    s = RotationSpline(times, R.from_quat(q))
+    batches = [g.uniform(times[0], times[-1], 20_000) for _ in range(6)]
+    for order in (0, 1, 2):
+        want = [s(t, order) for t in batches]
+        with ThreadPoolExecutor(3) as pool:
+            got = list(pool.map(lambda t: s(t, order), batches))
+        for w, x in zip(want, got):
+            if order == 0:
+                w, x = w.as_quat(), x.as_quat()
+            np.testing.assert_array_equal(x, w)
