@@ -62,7 +62,9 @@ macro_rules! kernels {
             }
         }
 
-        #[inline]
+        // Inlined before LLVM's scalar replacement runs: later, the caller's copy of the point
+        // stayed on the stack (five more instructions than glam's).
+        #[inline(always)]
         fn mat4_affine_point(m: &[[f32; 4]; 4], p: [f32; 3]) -> [f32; 3] {
             use crate::kernels::neon_f32::{linear, load, to_array};
             use core::arch::aarch64::*;
