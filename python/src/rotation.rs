@@ -36,7 +36,7 @@ pub fn maybe_detach<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, n: usize, 
 /// array([0., 1., 0.])
 /// >>> len(Rotation.from_rotvec(np.zeros((5, 3))))
 /// 5
-#[pyclass(module = "frames3d")]
+#[pyclass(module = "frames3d", sequence)]
 #[derive(Clone)]
 pub struct Rotation {
     pub q: Vec<Q>,

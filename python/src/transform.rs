@@ -29,7 +29,7 @@ use crate::rotation::{Rotation, maybe_detach};
 /// array([4., 6., 6.])
 /// >>> t.inv().apply(t.apply([1, 2, 3])).round(12)
 /// array([1., 2., 3.])
-#[pyclass(module = "frames3d")]
+#[pyclass(module = "frames3d", sequence)]
 #[derive(Clone)]
 pub struct Transform {
     t: Arc<Vec<DTransform>>,

@@ -55,6 +55,19 @@ def test_a_single_rotation_is_true_and_has_no_len():
         len(R.identity())
 
 
+def test_numpy_arrays_of_rotations_and_transforms_as_scipys():
+    # numpy sees a batch as a sequence of its elements (scipy's classes are Python
+    # sequences); a single one is an object scalar.
+    for cls, many in ((R, R.random(2, seed=1)), (Transform, Transform.from_translation([[1.0, 2, 3], [4, 5, 6]]))):
+        one = many[0]
+        assert np.array(one).shape == ()
+        a = np.array(many)
+        assert a.shape == (2,) and a.dtype == object and all(isinstance(x, cls) for x in a)
+        np.testing.assert_array_equal(a[1].as_matrix(), many[1].as_matrix())
+        assert np.array([one]).shape == (1,) and np.array([many]).shape == (1, 2)
+        np.testing.assert_array_equal(np.array([many])[0, 0].as_matrix(), many[0].as_matrix())
+
+
 def test_quarter_turns_have_exact_zeros_as_scipys():
     for axis in "xyz":
         for angle in (90, 180, -90):
