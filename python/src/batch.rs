@@ -211,9 +211,7 @@ unsafe fn lanes_avx<A: Inputs<I> + ?Sized, K: Lanes<I, O>, E, const I: usize, co
                 }
             }
         }
-        for y in y {
-            out.push(y);
-        }
+        out.push_group(y);
         i += 4;
     }
     Ok(())

@@ -77,6 +77,29 @@ impl<O: Copy> Sink<'_, O> {
         slot.write(o);
     }
 
+    /// Appends the `K` results of one group of lanes: one bounds check and one length update
+    /// for all of them (per result, they were a fifth of a quaternion product's instructions).
+    #[inline(always)]
+    pub fn push_group<const K: usize>(&mut self, group: [O; K]) {
+        let Some(slots) = self.dst.get_mut(self.len..self.len + K) else {
+            return group.into_iter().for_each(|o| self.push(o));
+        };
+        self.len += K;
+        #[cfg(target_arch = "x86_64")]
+        if self.stream {
+            use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
+            let (src, dst) = (group.as_ptr() as *const __m128i, slots.as_mut_ptr() as *mut __m128i);
+            for k in 0..K * std::mem::size_of::<O>() / 16 {
+                // SAFETY: as in `push`: whole 16-byte blocks, aligned slots, `O: Copy`.
+                unsafe { _mm_stream_si128(dst.add(k), _mm_loadu_si128(src.add(k))) };
+            }
+            return;
+        }
+        for (slot, o) in slots.iter_mut().zip(group) {
+            slot.write(o);
+        }
+    }
+
     /// How many were written, the streamed stores made visible first.
     fn finish(self) -> usize {
         #[cfg(target_arch = "x86_64")]
@@ -201,6 +224,20 @@ mod tests {
                     assert_eq!(collect_parallel(n, threads, failing), Err(n / 2), "{threads} threads, {n}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn groups_fill_their_slots_streamed_or_not_and_stop_when_full() {
+        // 16 MiB of 16-byte results is streamed; 6 is not, and its last group finds 2 slots.
+        for n in [6, 1 << 20] {
+            let out = collect(n, |s: &mut Sink<'_, [u64; 2]>| {
+                for i in (0..n as u64 + 4).step_by(4) {
+                    s.push_group([[i, 1], [i + 1, 2], [i + 2, 3], [i + 3, 4]]);
+                }
+            });
+            let want: Vec<[u64; 2]> = (0..n as u64).map(|i| [i, i % 4 + 1]).collect();
+            assert_eq!(out, want, "{n}");
         }
     }
 
