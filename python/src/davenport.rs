@@ -131,7 +131,6 @@ pub fn as_davenport(
 /// form of Bernardes and Viollet's method (scipy's): the rotation turned by the angle λ
 /// between the first and third axes about the second, then read as Euler angles are.
 fn angles(q: Q, n: [V; 3], extrinsic: bool) -> ([f64; 3], bool) {
-    use std::f64::consts::PI;
     // The method reads extrinsic angles; intrinsic ones are the axes and angles reversed.
     let [n1, mut n2, n3] = if extrinsic { n } else { [n[2], n[1], n[0]] };
     let mut n12 = cross(n1, n2);
@@ -148,25 +147,11 @@ fn angles(q: Q, n: [V; 3], extrinsic: bool) -> ([f64; 3], bool) {
     let t = qmath::compose(turn, q);
     let v = [t[0], t[1], t[2]];
     let (a, b, c, d) = (t[3], dot(v, n1), dot(v, n2), dot(v, n12));
-    let half_sum = b.atan2(a);
-    let half_diff = d.atan2(c);
-    let middle = 2.0 * (c * c + d * d).sqrt().atan2((a * a + b * b).sqrt());
-    const EPS: f64 = 1e-7;
-    let near_zero = middle.abs() <= EPS;
-    let near_pi = (middle - PI).abs() <= EPS;
-    let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
-    let mut out = [0.0, middle - lambda, 0.0];
-    if near_zero || near_pi {
-        // Gimbal lock: the first angle takes it all, the third is zero.
-        out[0] =
-            if near_zero { 2.0 * half_sum } else { 2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 } };
-    } else {
-        out[first] = half_sum - half_diff;
-        out[third] = half_sum + half_diff;
-    }
+    let (mut out, locked) = qmath::angles_of_halves(a, b, c, d, extrinsic);
+    out[1] -= lambda;
     let mut out = out.map(qmath::wrap);
     if flipped {
         out[1] = -out[1];
     }
-    (out, near_zero || near_pi)
+    (out, locked)
 }

@@ -343,23 +343,8 @@ impl Sequence {
         } else {
             (q[3] - q[j], q[i] + q[l] * k(sign), q[j] + q[3], q[l] * k(sign) - q[i])
         };
-        let half_sum = atan2(b, a);
-        let half_diff = atan2(d, c);
-        // a, b, c, d are at most 2 in size: the plain root neither overflows nor loses digits.
-        let middle = k(2.0) * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
-        let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
-        const EPS: f64 = 1e-7;
-        let near_zero = middle.abs().le(k(EPS));
-        let near_pi = (middle - k(std::f64::consts::PI)).abs().le(k(EPS));
-        let locked = near_zero | near_pi;
-        let mut angles = [k(0.0), middle, k(0.0)];
-        angles[first] = half_sum - half_diff;
-        angles[third] = half_sum + half_diff;
-        // Locked: the first angle takes it all, the third is zero.
-        let turn = if extrinsic { -1.0 } else { 1.0 };
-        let all = F::select(near_zero, k(2.0) * half_sum, k(2.0) * half_diff * k(turn));
-        angles[0] = F::select(locked, all, angles[0]);
-        angles[2] = F::select(locked, k(0.0), angles[2]);
+        let (mut angles, locked) = angles_of_halves(a, b, c, d, extrinsic);
+        let third = if extrinsic { 2 } else { 0 };
         if !symmetric {
             angles[third] = angles[third] * k(sign);
             angles[1] = angles[1] - k(std::f64::consts::FRAC_PI_2);
@@ -368,6 +353,34 @@ impl Sequence {
         // was left out of line, and its AVX operations with it (twice the time).
         ([wrap(angles[0]), wrap(angles[1]), wrap(angles[2])], locked)
     }
+}
+
+/// The last step of Bernardes and Viollet's method, shared by Euler and Davenport angles: the
+/// angles `[first, middle, third]` (the first and third in the order of `extrinsic`) from its
+/// four numbers, the half-sum `atan2(b, a)` and half-difference `atan2(d, c)` of the outer
+/// angles, and the middle one from the lengths of the two pairs; and whether the middle angle
+/// is within 1e-7 of 0 or π (gimbal lock: then the first angle takes it all, the third is
+/// zero, as scipy does).
+#[inline(always)]
+pub fn angles_of_halves<F: Real>(a: F, b: F, c: F, d: F, extrinsic: bool) -> ([F; 3], F::Mask) {
+    let k = F::splat;
+    let half_sum = atan2(b, a);
+    let half_diff = atan2(d, c);
+    // a, b, c, d are at most 2 in size: the plain root neither overflows nor loses digits.
+    let middle = k(2.0) * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
+    let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
+    const EPS: f64 = 1e-7;
+    let near_zero = middle.abs().le(k(EPS));
+    let near_pi = (middle - k(std::f64::consts::PI)).abs().le(k(EPS));
+    let locked = near_zero | near_pi;
+    let mut angles = [k(0.0), middle, k(0.0)];
+    angles[first] = half_sum - half_diff;
+    angles[third] = half_sum + half_diff;
+    let turn = if extrinsic { -1.0 } else { 1.0 };
+    let all = F::select(near_zero, k(2.0) * half_sum, k(2.0) * half_diff * k(turn));
+    angles[0] = F::select(locked, all, angles[0]);
+    angles[2] = F::select(locked, k(0.0), angles[2]);
+    (angles, locked)
 }
 
 /// `a` (in [−2π, 2π]) moved into [−π, π] as scipy's compiled backend does: shifted by a
