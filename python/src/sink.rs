@@ -77,8 +77,8 @@ impl<O: Copy> Sink<'_, O> {
         slot.write(o);
     }
 
-    /// Appends the `K` results of one group of lanes: one bounds check and one length update
-    /// for all of them (per result, they were a fifth of a quaternion product's instructions).
+    /// Appends the `K` results of one group of lanes: one bounds check, one length update and
+    /// one test of `stream` for all of them, where [`push`](Self::push) makes them per result.
     #[inline(always)]
     pub fn push_group<const K: usize>(&mut self, group: [O; K]) {
         let Some(slots) = self.dst.get_mut(self.len..self.len + K) else {
