@@ -108,6 +108,17 @@ impl<T: Real> Quaternion<T> {
         [self.x, self.y, self.z, self.w]
     }
 
+    /// The components as one array, read as one 16- or 32-byte value (as `Vector4::as_array`):
+    /// built from the four fields, the copy reached the NEON product split, one lane through a
+    /// shift (23 instructions on aarch64, glam's 22).
+    #[inline(always)]
+    pub(crate) fn as_array(&self) -> &[T; 4] {
+        // SAFETY: `#[repr(C)]` with four fields of `T` and nothing between them: the first
+        // `4 · size_of::<T>()` bytes are a `[T; 4]`, and the struct's alignment (16) is at
+        // least the array's.
+        unsafe { &*(self as *const Self as *const [T; 4]) }
+    }
+
     /// The four components as `[x, y, z, w]`; the same as [`to_array`](Self::to_array).
     ///
     /// ```
@@ -699,7 +710,7 @@ impl<T: Real> Mul for Quaternion<T> {
     /// As rotations, `(a * b)` applies `b` first, like matrices.
     #[inline]
     fn mul(self, o: Self) -> Self {
-        let [x, y, z, w] = T::quat_mul([self.x, self.y, self.z, self.w], [o.x, o.y, o.z, o.w]);
+        let [x, y, z, w] = T::quat_mul(*self.as_array(), *o.as_array());
         Self { x, y, z, w }
     }
 }

@@ -80,6 +80,17 @@ impl<T: Real> Vector4<T> {
         [self.x, self.y, self.z, self.w]
     }
 
+    /// The elements as one array, read as one 16- or 32-byte value: built from the four
+    /// fields instead (`to_array`), the copy reached the NEON kernels split, and LLVM moved a
+    /// lane through an integer register (Mat4 × Vec4: 14 instructions on aarch64, 11 this way).
+    #[inline(always)]
+    pub(crate) fn as_array(&self) -> &[T; 4] {
+        // SAFETY: `#[repr(C)]` with four fields of `T` and nothing between them: the first
+        // `4 · size_of::<T>()` bytes are a `[T; 4]`, and the struct's alignment (16) is at
+        // least the array's.
+        unsafe { &*(self as *const Self as *const [T; 4]) }
+    }
+
     /// Dot product.
     ///
     /// ```
