@@ -578,7 +578,7 @@ impl<T: Real> Mul<Vector4<T>> for Matrix4<T> {
     type Output = Vector4<T>;
     #[inline]
     fn mul(self, v: Vector4<T>) -> Vector4<T> {
-        Vector4::from_array(T::mat4_mul_vec4(&self.m, *v.as_array()))
+        Vector4::from_array(T::mat4_mul_vec4(&self.m, v.to_array()))
     }
 }
 

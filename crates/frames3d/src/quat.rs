@@ -105,18 +105,13 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     #[must_use]
     pub const fn to_array(self) -> [T; 4] {
-        [self.x, self.y, self.z, self.w]
-    }
-
-    /// The components as one array, read as one 16- or 32-byte value (as `Vector4::as_array`):
-    /// built from the four fields, the copy reached the NEON product split, one lane through a
-    /// shift (23 instructions on aarch64, glam's 22).
-    #[inline(always)]
-    pub(crate) fn as_array(&self) -> &[T; 4] {
+        // Read as one 16- or 32-byte value: an array built from the four fields reached the
+        // NEON kernels split by LLVM, one lane through a shift (Mat4 × Vec4 and the quaternion
+        // product, 14 and 23 instructions on aarch64 against glam's 11 and 22).
         // SAFETY: `#[repr(C)]` with four fields of `T` and nothing between them: the first
         // `4 · size_of::<T>()` bytes are a `[T; 4]`, and the struct's alignment (16) is at
         // least the array's.
-        unsafe { &*(self as *const Self as *const [T; 4]) }
+        unsafe { *(&self as *const Self as *const [T; 4]) }
     }
 
     /// The four components as `[x, y, z, w]`; the same as [`to_array`](Self::to_array).
@@ -710,7 +705,7 @@ impl<T: Real> Mul for Quaternion<T> {
     /// As rotations, `(a * b)` applies `b` first, like matrices.
     #[inline]
     fn mul(self, o: Self) -> Self {
-        let [x, y, z, w] = T::quat_mul(*self.as_array(), *o.as_array());
+        let [x, y, z, w] = T::quat_mul(self.to_array(), o.to_array());
         Self { x, y, z, w }
     }
 }

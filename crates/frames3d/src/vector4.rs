@@ -77,18 +77,13 @@ impl<T: Real> Vector4<T> {
     #[inline]
     #[must_use]
     pub const fn to_array(self) -> [T; 4] {
-        [self.x, self.y, self.z, self.w]
-    }
-
-    /// The elements as one array, read as one 16- or 32-byte value: built from the four
-    /// fields instead (`to_array`), the copy reached the NEON kernels split, and LLVM moved a
-    /// lane through an integer register (Mat4 × Vec4: 14 instructions on aarch64, 11 this way).
-    #[inline(always)]
-    pub(crate) fn as_array(&self) -> &[T; 4] {
+        // Read as one 16- or 32-byte value: an array built from the four fields reached the
+        // NEON kernels split by LLVM, one lane through a shift (Mat4 × Vec4 and the quaternion
+        // product, 14 and 23 instructions on aarch64 against glam's 11 and 22).
         // SAFETY: `#[repr(C)]` with four fields of `T` and nothing between them: the first
         // `4 · size_of::<T>()` bytes are a `[T; 4]`, and the struct's alignment (16) is at
         // least the array's.
-        unsafe { &*(self as *const Self as *const [T; 4]) }
+        unsafe { *(&self as *const Self as *const [T; 4]) }
     }
 
     /// Dot product.
