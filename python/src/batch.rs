@@ -7,6 +7,48 @@ use crate::lanes::Real;
 pub use crate::sink::{Sink, with_capacity};
 use crate::sink::{collect, collect_parallel};
 
+/// Numbers of a batch's results: [`all_finite`] checks them.
+pub trait Float: Copy {
+    /// Whether every number of `x` is finite.
+    fn all_finite(x: &[Self]) -> bool;
+}
+
+/// [`Float`] for `f64` and `f32`: an `or` of the bits of `x · 0`, which has only a sign bit
+/// set while every `x` is finite (`x · 0` is `±0`, NaN for an infinity or a NaN). A loop the
+/// compiler vectorises, where one of compares and branches would not be; with AVX where the
+/// CPU has it (half the instructions of SSE2's: 0.25 ns a float64 vector here).
+macro_rules! impl_float {
+    ($t:ty) => {
+        impl Float for $t {
+            fn all_finite(x: &[$t]) -> bool {
+                #[inline(always)]
+                fn portable(x: &[$t]) -> bool {
+                    x.iter().fold(0, |acc, &x| acc | (x * 0.0).to_bits()) << 1 == 0
+                }
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx") {
+                    #[target_feature(enable = "avx")]
+                    unsafe fn avx(x: &[$t]) -> bool {
+                        portable(x)
+                    }
+                    // SAFETY: the CPU has AVX.
+                    return unsafe { avx(x) };
+                }
+                portable(x)
+            }
+        }
+    };
+}
+
+impl_float!(f64);
+impl_float!(f32);
+
+/// Whether every number of `x` is finite: the check of the results of the batch loops that
+/// can overflow from finite operands.
+pub fn all_finite<F: Float>(x: &[F]) -> bool {
+    F::all_finite(x)
+}
+
 /// `f` of each element.
 pub fn map<A: Copy, O: Copy>(a: &[A], f: impl Fn(A) -> O) -> Vec<O> {
     collect(a.len(), |out| a.iter().for_each(|&x| out.push(f(x))))
@@ -32,16 +74,65 @@ pub fn map2<A: Copy, B: Copy, O: Copy>(
     total: usize,
     f: impl Fn(A, B) -> O,
 ) -> Vec<O> {
+    if let (Index::Same, Index::Same) = (ia, ib) {
+        return collect(total, |out| a.iter().zip(b).for_each(|(&x, &y)| out.push(f(x, y))));
+    }
     let mut out = with_capacity(total);
+    extend2(&mut out, (a, ia), (b, ib), 0..total, &f);
+    out
+}
+
+/// Appends outputs `range` of [`map2`] to `out`, each broadcasting case in its own loop.
+#[inline(always)]
+fn extend2<A: Copy, B: Copy, O>(
+    out: &mut Vec<O>,
+    (a, ia): (&[A], &Index),
+    (b, ib): (&[B], &Index),
+    range: std::ops::Range<usize>,
+    f: &impl Fn(A, B) -> O,
+) {
     match (ia, ib) {
         (Index::Same, Index::Same) => {
-            return collect(total, |out| a.iter().zip(b).for_each(|(&x, &y)| out.push(f(x, y))));
+            out.extend(a[range.clone()].iter().zip(&b[range]).map(|(&x, &y)| f(x, y)))
         }
-        (Index::One, Index::Same) => out.extend(b.iter().map(|&y| f(a[0], y))),
-        (Index::Same, Index::One) => out.extend(a.iter().map(|&x| f(x, b[0]))),
-        _ => out.extend((0..total).map(|k| f(a[ia.at(k)], b[ib.at(k)]))),
+        (Index::One, Index::Same) => out.extend(b[range].iter().map(|&y| f(a[0], y))),
+        (Index::Same, Index::One) => out.extend(a[range].iter().map(|&x| f(x, b[0]))),
+        _ => out.extend(range.map(|k| f(a[ia.at(k)], b[ib.at(k)]))),
     }
-    out
+}
+
+/// Results checked a block at a time, just after the block is written (still in the cache;
+/// a pass over the whole batch afterwards would read it back from memory): 12 KiB of
+/// float64 vectors.
+const CHECKED_BLOCK: usize = 512;
+
+/// [`map2`] for results that can overflow from finite operands: `None` if one is not
+/// [`all_finite`].
+pub fn map2_finite<A: Copy, B: Copy, F: Float, const K: usize>(
+    a: &[A],
+    ia: &Index,
+    b: &[B],
+    ib: &Index,
+    total: usize,
+    f: impl Fn(A, B) -> [F; K],
+) -> Option<Vec<[F; K]>> {
+    let mut out = with_capacity(total);
+    for start in (0..total).step_by(CHECKED_BLOCK) {
+        extend2(&mut out, (a, ia), (b, ib), start..total.min(start + CHECKED_BLOCK), &f);
+        if !all_finite(out[start..].as_flattened()) {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// [`map`] for results that can overflow from finite operands: `None` if one is not
+/// [`all_finite`].
+pub fn map_finite<A: Copy, F: Float, const K: usize>(
+    a: &[A],
+    f: impl Fn(A) -> [F; K],
+) -> Option<Vec<[F; K]>> {
+    map2_finite(&[()], &Index::One, a, &Index::Same, a.len(), |(), x| f(x))
 }
 
 /// Slerp of the pairs `(a[i], b[i], t[i])` (slices of one length): the library's batch slerp
@@ -236,6 +327,37 @@ mod tests {
             );
             let g = |i: u64| [i as f64; 3];
             assert_eq!(map(&a, g), a.iter().map(|&i| g(i)).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
+    fn all_finite_sees_every_infinity_and_nan_and_nothing_else() {
+        let finite = [0.0, -0.0, 5e-324, -1e-310, 1.0, -f64::MAX, f64::MAX, f64::MIN_POSITIVE];
+        let finite32 = [0.0, -0.0, 1e-45, -1e-40, 1.0, -f32::MAX, f32::MAX, f32::MIN_POSITIVE];
+        assert!(all_finite(&finite) && all_finite(&finite32) && all_finite::<f64>(&[]));
+        for bad in [f64::INFINITY, -f64::INFINITY, f64::NAN, -f64::NAN] {
+            for at in [0, 3, 7] {
+                let (mut x, mut y) = (finite, finite32);
+                (x[at], y[at]) = (bad, bad as f32);
+                assert!(!all_finite(&x) && !all_finite(&y));
+            }
+        }
+    }
+
+    #[test]
+    fn checked_maps_refuse_an_overflow_in_any_block_and_keep_the_rest() {
+        let n = 3 * CHECKED_BLOCK + 5;
+        let a: Vec<f64> = (0..n).map(|i| i as f64).collect();
+        let f = |x: f64, y: f64| [x * y, x, -y];
+        let want: Vec<[f64; 3]> = a.iter().map(|&x| f(x, 2.0)).collect();
+        assert_eq!(map2_finite(&a, &Index::Same, &[2.0], &Index::One, n, f), Some(want.clone()));
+        assert_eq!(map_finite(&a, |x| f(x, 2.0)), Some(want));
+        for at in [0, CHECKED_BLOCK - 1, CHECKED_BLOCK, n - 1] {
+            let mut b = a.clone();
+            b[at] = f64::MAX;
+            assert_eq!(map2_finite(&b, &Index::Same, &[2.0], &Index::One, n, f), None, "{at}");
+            assert_eq!(map2_finite(&[2.0], &Index::One, &b, &Index::Same, n, f), None, "{at}");
+            assert_eq!(map2_finite(&b, &Index::Same, &a, &Index::Same, n, |x, y| f(x, 2.0 + y)), None);
         }
     }
 }

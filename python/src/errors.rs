@@ -53,6 +53,17 @@ pub fn not_affine_matrix(i: usize) -> PyErr {
     ))
 }
 
+/// Why a batch's results were not all finite: `NonFiniteError` if `input` (named `name`)
+/// holds an infinity or a NaN, else `FloatOverflowError` (finite input, results beyond the
+/// largest float).
+pub fn not_finite<F: Copy + Into<f64>>(input: &[F], name: &str) -> PyErr {
+    if input.iter().all(|&x| x.into().is_finite()) {
+        FloatOverflowError::new_err(format!("the results for these `{name}` overflow"))
+    } else {
+        NonFiniteError::new_err(format!("Found non-finite values in `{name}`."))
+    }
+}
+
 /// The Python exception for the library's error, its message prefixed by `context`.
 pub fn library(e: frames3d::Error, context: &str) -> PyErr {
     use frames3d::Error as E;

@@ -57,7 +57,8 @@ impl Frame {
         let data = input.f64s();
         let (chunks, _) = data.as_chunks::<3>();
         let frame = &self.frame;
-        let out = maybe_detach(py, chunks.len(), || batch::map(chunks, |c| f(frame, c)));
+        let out = maybe_detach(py, chunks.len(), || batch::map_finite(chunks, |c| f(frame, c)));
+        let out = out.ok_or_else(|| errors::not_finite(&data, name))?;
         Ok(to_numpy(py, out.into_flattened(), &shape)?.unbind())
     }
 }

@@ -182,15 +182,36 @@ fn rotation_means(q: &[Q], g: &Groups) -> PyResult<Vec<Q>> {
 
 /// The weighted mean of each group's vectors.
 fn vector_means(v: &[V], g: &Groups) -> PyResult<Vec<V>> {
-    let mut sums = vec![([0.0f64; 3], 0.0f64); g.outputs()];
-    for (k, v) in v.iter().enumerate() {
-        let (s, total) = &mut sums[g.place[k]];
-        for c in 0..3 {
-            s[c] += g.weight[k] * v[c];
+    let sums = |scale: f64| {
+        let mut sums = vec![([0.0f64; 3], 0.0f64); g.outputs()];
+        for (k, v) in v.iter().enumerate() {
+            let (s, total) = &mut sums[g.place[k]];
+            for c in 0..3 {
+                s[c] += g.weight[k] * (scale * v[c]);
+            }
+            *total += g.weight[k];
         }
-        *total += g.weight[k];
-    }
-    sums.into_iter()
-        .map(|(s, total)| if total > 0.0 { Ok(s.map(|x| x / total)) } else { Err(undefined()) })
+        sums
+    };
+    let plain = sums(1.0);
+    // A sum of vectors near the largest float may overflow, their mean cannot: those sums
+    // again with every vector scaled by 2⁻⁶⁴ (exact), for the components that overflowed.
+    let scaled =
+        if plain.iter().all(|(s, _)| s.iter().all(|x| x.is_finite())) { None } else { Some(sums(TINY)) };
+    plain
+        .into_iter()
+        .enumerate()
+        .map(|(o, (s, total))| {
+            if total <= 0.0 {
+                return Err(undefined());
+            }
+            Ok(std::array::from_fn(|c| match &scaled {
+                Some(scaled) if !s[c].is_finite() => scaled[o].0[c] / total / TINY,
+                _ => s[c] / total,
+            }))
+        })
         .collect()
 }
+
+/// 2⁻⁶⁴.
+const TINY: f64 = 1.0 / 18446744073709551616.0;

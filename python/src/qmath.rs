@@ -215,17 +215,34 @@ pub fn from_rotvec(v: [f64; 3]) -> Q {
     if let (q, false) = from_rotvec_lanes(v) {
         return q;
     }
-    // Squares that would overflow: the length of the scaled vector, scaled back; and angles
-    // beyond the polynomial's range, by the C library.
+    // Squares that would overflow: the direction of the scaled vector and the half angle
+    // `(m / 2) |v / m|`, which stays finite where the angle itself may not (|v| up to √3 times
+    // the largest float); and angles beyond the polynomial's range, by the C library.
     let m = v.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
-    let angle = if m > 1e150 {
+    if m > 1e150 {
         let s = v.map(|x| x / m);
-        m * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
-    } else {
-        (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
-    };
+        let n = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+        let (sin, cos) = ((0.5 * m) * n).sin_cos();
+        return [s[0] * sin / n, s[1] * sin / n, s[2] * sin / n, cos];
+    }
+    let angle = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let (sin, cos) = (angle / 2.0).sin_cos();
     [v[0] * sin / angle, v[1] * sin / angle, v[2] * sin / angle, cos]
+}
+
+/// `q` to the power `n`: the rotation about the same axis by `n` times the angle (in [0, π]).
+pub fn power(q: Q, n: f64) -> Q {
+    let r = to_rotvec(q);
+    let v = r.map(|x| x * n);
+    if v.iter().all(|x| x.is_finite()) {
+        return from_rotvec(v);
+    }
+    // `θ n` overflows, but a quarter of it does not: the half angle's sine and cosine by the
+    // double-angle formulas.
+    let theta = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+    let (s, c) = ((0.25 * theta) * n).sin_cos();
+    let k = 2.0 * s * c / theta;
+    [r[0] * k, r[1] * k, r[2] * k, (c - s) * (c + s)]
 }
 
 /// The rotation by `angle` about axis number `axis` (0, 1, 2 for x, y, z).

@@ -647,6 +647,9 @@ impl Rotation {
             // One rotation, one float64 vector: no broadcasting and no vectors to allocate
             // (they were most of a 240 ns call). The batch's formula, so the batch's bits.
             let out = rotate(self.q[0], inverse)(v);
+            if !batch::all_finite(&out) {
+                return Err(errors::not_finite(&v, "vectors"));
+            }
             return Ok(numpy::PyArray1::from_slice(py, &out).into_any());
         }
         let f = Floats::new(vectors, "vectors")?;
@@ -664,17 +667,19 @@ impl Rotation {
         let ir = Index::new(&self.shape, &shape);
         let iv = Index::new(vb, &shape);
         let q = &self.q;
+        // Every result checked: a vector within a factor 2 of the largest float may rotate
+        // beyond it.
         if f.is_f32() {
             let src = f.f32s();
-            let (src, _) = src.as_chunks::<3>();
+            let (rows, _) = src.as_chunks::<3>();
             let dst = maybe_detach(py, total, || {
                 if q.len() == 1 {
                     // One rotation: its matrix once, then the library's affine map per point.
                     let m = qmath::to_mat3(pick(q[0])).cast::<f32>();
                     let a = Affine3A::from_mat3_translation(m, Vec3::ZERO);
-                    batch::map(src, |[x, y, z]| a.transform_vector(Vec3::new(x, y, z)).to_array())
+                    batch::map_finite(rows, |[x, y, z]| a.transform_vector(Vec3::new(x, y, z)).to_array())
                 } else {
-                    batch::map2(q, &ir, src, &iv, total, |q, [x, y, z]| {
+                    batch::map2_finite(q, &ir, rows, &iv, total, |q, [x, y, z]| {
                         frames3d::DQuat::from_array(pick(q))
                             .cast::<f32>()
                             .rotate_vector(Vec3::new(x, y, z))
@@ -682,19 +687,21 @@ impl Rotation {
                     })
                 }
             });
+            let dst = dst.ok_or_else(|| errors::not_finite(&src, "vectors"))?;
             return to_numpy(py, dst.into_flattened(), &out_shape);
         }
         let src = f.f64s();
-        let (src, _) = src.as_chunks::<3>();
+        let (rows, _) = src.as_chunks::<3>();
         let dst = maybe_detach(py, total, || {
             if q.len() == 1 {
-                batch::map(src, rotate(q[0], inverse))
+                batch::map_finite(rows, rotate(q[0], inverse))
             } else {
-                batch::map2(q, &ir, src, &iv, total, |q, [x, y, z]| {
+                batch::map2_finite(q, &ir, rows, &iv, total, |q, [x, y, z]| {
                     frames3d::DQuat::from_array(pick(q)).rotate_vector(DVec3::new(x, y, z)).to_array()
                 })
             }
         });
+        let dst = dst.ok_or_else(|| errors::not_finite(&src, "vectors"))?;
         to_numpy(py, dst.into_flattened(), &out_shape)
     }
 
@@ -741,7 +748,7 @@ impl Rotation {
         } else if n == -1.0 {
             self.q.iter().map(|&q| qmath::inverse(q)).collect()
         } else {
-            self.q.iter().map(|&q| qmath::from_rotvec(qmath::to_rotvec(q).map(|x| x * n))).collect()
+            self.q.iter().map(|&q| qmath::power(q, n)).collect()
         };
         Ok(self.same_shape(q))
     }

@@ -131,7 +131,7 @@ impl RotationSpline {
             (i, t - self.times[i], c0, c1, c2)
         };
         if order == 0 {
-            let q = maybe_detach(py, ts.len(), || {
+            let q: Vec<Q> = maybe_detach(py, ts.len(), || {
                 ts.iter()
                     .map(|&t| {
                         let (i, s, c0, c1, c2) = at(t);
@@ -140,6 +140,12 @@ impl RotationSpline {
                     })
                     .collect()
             });
+            // Only far outside the times, where the cubic's rotation vector overflows.
+            if !q.iter().flatten().all(|x| x.is_finite()) {
+                return Err(errors::FloatOverflowError::new_err(
+                    "the rotation vectors at these times overflow",
+                ));
+            }
             return Ok(Rotation { q, shape, f32: false }.into_pyobject(py)?.into_any());
         }
         let out: Vec<f64> = maybe_detach(py, ts.len(), || {

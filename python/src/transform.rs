@@ -125,23 +125,66 @@ impl Transform {
         let (src, _) = src.as_chunks::<3>();
         let (it, iv) = (Index::new(&self.shape, &shape), Index::new(vb, &shape));
         let inverse = inverse != self.inverted;
-        let apply = move |t: DTransform, [x, y, z]: [f64; 3]| {
-            let t = oriented(t, inverse);
-            if vectors {
-                t.transform_vector(DVec3::new(x, y, z)).to_array()
-            } else {
-                t.transform_point(DPoint3::new(x, y, z)).to_array()
-            }
-        };
         let all = &self.t;
-        let dst = maybe_detach(py, total, || batch::map2(all, &it, src, &iv, total, apply));
-        let flat = dst.into_flattened();
-        Ok(if f.is_f32() {
-            to_numpy(py, batch::map(&flat, |x| x as f32), &out_shape)?
+        // Every result checked: a point near the largest float (or float32's) may move beyond
+        // it.
+        let out = if f.is_f32() {
+            let dst = maybe_detach(py, total, || {
+                map_rows(all, &it, src, &iv, total, (inverse, vectors), |x| x as f32)
+            });
+            dst.map(|d| to_numpy(py, d.into_flattened(), &out_shape))
         } else {
-            to_numpy(py, flat, &out_shape)?
+            let dst =
+                maybe_detach(py, total, || map_rows(all, &it, src, &iv, total, (inverse, vectors), |x| x));
+            dst.map(|d| to_numpy(py, d.into_flattened(), &out_shape))
+        };
+        let out = out.ok_or_else(|| errors::not_finite(src.as_flattened(), name))?;
+        Ok(out?.unbind())
+    }
+}
+
+/// The points (or, with `vectors`, the vectors) `v` mapped by the transforms `t` (or their
+/// inverses), broadcast, each number rounded by `round`; `None` where one overflows. The
+/// flags choose one of four loops here, so that no loop tests them per element.
+fn map_rows<F: batch::Float>(
+    t: &[DTransform],
+    it: &Index,
+    v: &[[f64; 3]],
+    iv: &Index,
+    total: usize,
+    (inverse, vectors): (bool, bool),
+    round: impl Fn(f64) -> F,
+) -> Option<Vec<[F; 3]>> {
+    let rows = Rows { t, it, v, iv, total };
+    match (inverse, vectors) {
+        (false, false) => rows.map(|t, [x, y, z]| t.transform_point(DPoint3::new(x, y, z)).to_array(), round),
+        (false, true) => rows.map(|t, [x, y, z]| t.transform_vector(DVec3::new(x, y, z)).to_array(), round),
+        (true, false) => {
+            rows.map(|t, [x, y, z]| t.inverse().transform_point(DPoint3::new(x, y, z)).to_array(), round)
         }
-        .unbind())
+        (true, true) => {
+            rows.map(|t, [x, y, z]| t.inverse().transform_vector(DVec3::new(x, y, z)).to_array(), round)
+        }
+    }
+}
+
+/// The operands of [`map_rows`].
+struct Rows<'a> {
+    t: &'a [DTransform],
+    it: &'a Index,
+    v: &'a [[f64; 3]],
+    iv: &'a Index,
+    total: usize,
+}
+
+impl Rows<'_> {
+    /// One of [`map_rows`]' loops (generic: each `f` gets its own).
+    fn map<F: batch::Float>(
+        &self,
+        f: impl Fn(DTransform, [f64; 3]) -> [f64; 3],
+        round: impl Fn(f64) -> F,
+    ) -> Option<Vec<[F; 3]>> {
+        batch::map2_finite(self.t, self.it, self.v, self.iv, self.total, |t, v| f(t, v).map(&round))
     }
 }
 
@@ -492,9 +535,22 @@ impl Transform {
         let (ia, ib) = (Index::new(&self.shape, &shape), Index::new(&other.shape, &shape));
         let total: usize = shape.iter().product();
         let (sa, sb) = (self.inverted, other.inverted);
-        let t = maybe_detach(py, total, || {
-            batch::map2(&self.t, &ia, &other.t, &ib, total, |a, b| oriented(a, sa) * oriented(b, sb))
+        let (t, ok) = maybe_detach(py, total, || {
+            // Checked in the loop: the products are streamed past the caches.
+            let ok = std::cell::Cell::new(true);
+            let product = |a, b| {
+                let p = oriented(a, sa) * oriented(b, sb);
+                ok.set(ok.get() & p.is_finite());
+                p
+            };
+            (batch::map2(&self.t, &ia, &other.t, &ib, total, product), ok.get())
         });
+        if !ok {
+            // The operands are finite (each transform is checked where it is made).
+            return Err(errors::FloatOverflowError::new_err(
+                "the products of these transforms overflow (a translation beyond the largest float)",
+            ));
+        }
         Ok(Transform::new(t, shape).into_pyobject(py)?.into_any().unbind())
     }
 

@@ -1,7 +1,8 @@
 """Bad input of every kind — wrong shapes, dtypes, NaN, infinities, huge and tiny numbers,
 empty arrays, strings, None — gives a Python exception of the documented kinds (ValueError and
 its frames3d subclasses, TypeError, IndexError, KeyError), never a Rust panic
-(pyo3's PanicException) and never a result holding NaN from finite input."""
+(pyo3's PanicException), and finite input never a result holding NaN or an infinity: an
+answer beyond the largest float is a FloatOverflowError."""
 
 import os
 import warnings
@@ -11,7 +12,18 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from frames3d import Frame, FrameGraph, Rotation, RotationSpline, Slerp, Transform, alignment_factors, gl
+from frames3d import (
+    FloatOverflowError,
+    Frame,
+    FrameGraph,
+    NonFiniteError,
+    Rotation,
+    RotationSpline,
+    Slerp,
+    Transform,
+    alignment_factors,
+    gl,
+)
 
 EXPECTED = (ValueError, TypeError, IndexError, KeyError)
 
@@ -83,9 +95,11 @@ def test_bad_input_raises_only_the_documented_exceptions(k, a, b):
 
 
 @settings(max_examples=int(os.environ.get("FRAMES3D_EXAMPLES", 300)), deadline=None, database=None)
-@given(st.lists(st.floats(-1e300, 1e300, allow_nan=False), min_size=16, max_size=16))
-def test_finite_input_never_gives_nan(values):
+@given(st.lists(st.one_of(st.floats(-1.7976931348623157e308, 1.7976931348623157e308), st.floats(-10, 10)), min_size=16, max_size=16))
+def test_finite_input_never_gives_nan_or_infinity(values):
     v = np.array(values)
+    r = lambda k: Rotation.from_quat(v[k : k + 4]) if np.any(v[k : k + 4]) else Rotation.identity()  # noqa: E731
+    t = lambda k: Transform.from_components(v[k : k + 3], r(k + 3))  # noqa: E731
     for call in (
         lambda: Rotation.from_quat(v[:4]).as_matrix(),
         lambda: Rotation.from_quat(v[:4]).as_euler("zyx", suppress_warnings=True),
@@ -93,8 +107,22 @@ def test_finite_input_never_gives_nan(values):
         lambda: Rotation.from_matrix(v[:9].reshape(3, 3)).as_quat(),
         lambda: Rotation.from_matrix(v[:9].reshape(3, 3), assume_valid=True).as_quat(),
         lambda: Rotation.from_rotvec(v[:3]).as_quat(),
+        lambda: Rotation.from_rotvec(v[:3], degrees=True).as_quat(),
+        lambda: (r(0) ** v[4]).as_quat(),
         lambda: Transform.from_matrix(np.vstack([v[:12].reshape(3, 4), [0, 0, 0, 1]])).inv().as_matrix(),
-        lambda: Rotation.from_quat(v[:4]).apply(v[4:7]),
+        lambda: r(0).apply(v[4:7]),
+        lambda: r(0).apply(v[4:10].reshape(2, 3).astype(np.float32)),
+        lambda: Rotation.concatenate([r(0), r(4)]).apply(v[8:14].reshape(2, 3)),
+        lambda: t(0).apply(v[7:10]),
+        lambda: t(0).apply_vectors(v[7:10], inverse=True),
+        lambda: t(0).apply(v[7:10].astype(np.float32)),
+        lambda: (t(0) * t(7)).as_matrix(),
+        lambda: (t(0) ** v[15]).as_matrix(),
+        lambda: Transform.concatenate([t(0), t(7)]).mean().as_matrix(),
+        lambda: Frame([1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], v[:3]).point(v[3:6]),
+        lambda: Frame([1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], v[:3]).point_coordinates(v[3:6]),
+        lambda: RotationSpline([0.0, 1.0, 2.5], Rotation.random(3, seed=2))(v[:4]).as_quat(),
+        lambda: RotationSpline([0.0, 1.0, 2.5], Rotation.random(3, seed=2))(v[:4], 2),
         lambda: Rotation.from_davenport(np.eye(3), "e", v[:3]).as_quat(),
         lambda: Rotation.from_quat(v[:4]).as_davenport([[1, 0, 0], [0, 1, 1], [1, 0, 0]], "e", suppress_warnings=True),
         lambda: Rotation.align_vectors(v[:6].reshape(2, 3), v[6:12].reshape(2, 3))[0].as_quat(),
@@ -102,11 +130,65 @@ def test_finite_input_never_gives_nan(values):
         lambda: Rotation.from_quat(v[:8].reshape(2, 4)).mean(np.abs(v[8:10])).as_quat(),
     ):
         try:
-            out = call()
-        except ValueError:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # numpy's own cast of the input to float32
+                out = call()
+        except ValueError:  # FloatOverflowError among them: an answer beyond the range
             continue
-        # Rotating a 1e300 vector may overflow to ∞ as IEEE arithmetic does; never NaN.
-        assert not np.any(np.isnan(out)), (values, out)
+        assert np.all(np.isfinite(out)), (values, out)
+
+
+def test_results_beyond_the_largest_float_are_errors_not_infinities():
+    r45 = Rotation.from_euler("z", 45, degrees=True)
+    big = Transform.from_components([1e308, 1e308, 0])
+    for call in (
+        lambda: r45.apply([1.7e308, 1.7e308, 0.0]),  # (0, 2.4e308, 0)
+        lambda: r45.apply(np.array([[3e38, 3e38, 0.0]], dtype=np.float32)),
+        lambda: Rotation.concatenate([r45, r45]).apply([1.7e308, 1.7e308, 0.0]),
+        lambda: big.apply([1e308, 0, 0]),
+        lambda: Transform.from_components([3e38, 0, 0]).apply(np.array([3e38, 0, 0], dtype=np.float32)),
+        lambda: big * big,
+        lambda: big**2,
+        lambda: Frame([1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [1e308, 0, 0]).point([1e308, 0, 0]),
+        lambda: RotationSpline([0.0, 1.0, 2.0], Rotation.random(3, seed=1))([1e200]),
+    ):
+        try:
+            out = call()
+        except FloatOverflowError:
+            continue
+        assert np.all(np.isfinite(out if isinstance(out, np.ndarray) else out.as_quat())), out
+    with pytest.raises(FloatOverflowError):
+        r45.apply([1.7e308, 1.7e308, 0.0])
+    with pytest.raises(FloatOverflowError, match="points"):
+        Transform.from_components([3e38, 0, 0]).apply(np.array([3e38, 0, 0], dtype=np.float32))
+    with pytest.raises(FloatOverflowError):
+        big * big
+    # Non-finite input is its own error, whichever the path.
+    for v in ([np.nan, 0, 0], np.array([[np.inf, 0, 0]] * 600)):
+        with pytest.raises(NonFiniteError):
+            r45.apply(v)
+        with pytest.raises(NonFiniteError):
+            big.apply(v)
+
+
+def test_huge_representable_answers_are_computed_not_refused():
+    # A rotation vector longer than the largest float: its half angle still is one.
+    half = 1.7e308 / 2 * np.sqrt(3)
+    np.testing.assert_allclose(
+        Rotation.from_rotvec([1.7e308] * 3).as_quat(canonical=False),
+        [*(np.sin(half) / np.sqrt(3),) * 3, np.cos(half)],
+        rtol=1e-15,
+    )
+    # r ** n where the angle n θ overflows: the half angle's sine and cosine by doubling.
+    got = (Rotation.from_rotvec([0, 0, 1.0]) ** 1.7e308).as_quat(canonical=False)
+    np.testing.assert_allclose(got, [0, 0, np.sin(1.7e308 / 2), np.cos(1.7e308 / 2)], atol=1e-15)
+    # The mean of translations near the largest float, whose sum overflows.
+    a, b = Transform.from_translation([1.6e308, -1.6e308, 1.0]), Transform.from_translation([1.2e308, -1.7e308, 3.0])
+    np.testing.assert_allclose(Transform.concatenate([a, b]).mean().translation, [1.4e308, -1.65e308, 2.0], rtol=1e-15)
+    # Points near the largest float that stay within it.
+    half_turn = Rotation.from_quat([0, 0, 1.0, 0])  # its matrix is exactly diag(-1, -1, 1)
+    np.testing.assert_array_equal(half_turn.apply([1.7e308, 1.0, -1.7e308]), [-1.7e308, -1.0, -1.7e308])
+    np.testing.assert_array_equal(Transform.from_rotation(half_turn).apply([1.7e308, 1.0, 0]), [-1.7e308, -1.0, 0])
 
 
 def test_complex_numbers_are_refused_not_cast():
