@@ -58,6 +58,7 @@ fn graph_error(e: RustGraphError) -> PyErr {
             "Cannot compute path from frame {source:?} to frame {target:?}: {e}"
         )),
         RustGraphError::NonFinite { .. } => errors::NonFiniteError::new_err(e.to_string()),
+        RustGraphError::Overflow { .. } => errors::FloatOverflowError::new_err(e.to_string()),
         _ => GraphError::new_err(e.to_string()),
     }
 }

@@ -28,7 +28,7 @@ pub fn parts(t: &DTransform, i: usize) -> PyResult<Rigid> {
 /// The transform (with its exact inverse) of a rigid motion.
 pub fn transform((q, t): Rigid, i: usize) -> PyResult<DTransform> {
     DTransform::try_from_rotation_translation(qmath::dq(q), DVec3::new(t[0], t[1], t[2])).map_err(|e| {
-        // Every caller checked its input finite: a part that is not overflowed on the way.
+        // Every caller checked its input: a part that is not finite overflowed on the way.
         let e = if e == frames3d::Error::NonFinite { frames3d::Error::Overflow } else { e };
         errors::library(e, &format!("transform {i}"))
     })

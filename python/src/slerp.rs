@@ -22,6 +22,13 @@ pub struct Slerp {
     q: Vec<qmath::Q>,
 }
 
+/// How far `t` is from `a` towards `b` (`a < b`), also where `b − a` overflows (times more
+/// than the largest float apart): then the same of the halves.
+fn fraction(t: f64, a: f64, b: f64) -> f64 {
+    let d = b - a;
+    if d.is_finite() { (t - a) / d } else { (0.5 * t - 0.5 * a) / (0.5 * b - 0.5 * a) }
+}
+
 #[pymethods]
 impl Slerp {
     /// ``times``: 1-D, strictly increasing; ``rotations``: as many, one per time.
@@ -88,7 +95,7 @@ impl Slerp {
                 let t = ts[k];
                 // The interval [known[i], known[i + 1]] holding t.
                 let i = known.partition_point(|&k| k <= t).clamp(1, known.len() - 1) - 1;
-                (q[i], q[i + 1], (t - known[i]) / (known[i + 1] - known[i]))
+                (q[i], q[i + 1], fraction(t, known[i], known[i + 1]))
             })
         });
         Ok(Rotation { q: out, shape, f32: false })

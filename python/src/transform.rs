@@ -188,6 +188,16 @@ impl Rows<'_> {
     }
 }
 
+/// `FloatOverflowError` unless every number of `out`, made from finite transforms, is finite
+/// (a translation near the largest float may give coordinates beyond it).
+fn finite_or_overflow(out: &[f64], what: &str) -> PyResult<()> {
+    if batch::all_finite(out) {
+        Ok(())
+    } else {
+        Err(errors::FloatOverflowError::new_err(format!("the {what} of these transforms overflow")))
+    }
+}
+
 /// `t`, or its inverse.
 #[inline(always)]
 fn oriented(t: DTransform, inverse: bool) -> DTransform {
@@ -373,6 +383,7 @@ impl Transform {
     /// array([0.1, 0.2, 0.3, 1. , 2. , 3. ])
     fn as_exp_coords<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let out = self.each_rigid(rigid::to_exp)?;
+        finite_or_overflow(out.as_flattened(), "exponential coordinates")?;
         to_numpy(py, out.into_flattened(), &self.out_shape(&[6]))
     }
 
@@ -396,6 +407,7 @@ impl Transform {
     #[pyo3(signature = (*, scalar_first = false))]
     fn as_dual_quat<'py>(&self, py: Python<'py>, scalar_first: bool) -> PyResult<Bound<'py, PyAny>> {
         let out = self.each_rigid(|m| rigid::to_dual(m, scalar_first))?;
+        finite_or_overflow(out.as_flattened(), "dual quaternions")?;
         to_numpy(py, out.into_flattened(), &self.out_shape(&[8]))
     }
 

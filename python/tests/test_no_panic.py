@@ -163,6 +163,14 @@ def test_results_beyond_the_largest_float_are_errors_not_infinities():
         Transform.from_components([3e38, 0, 0]).apply(np.array([3e38, 0, 0], dtype=np.float32))
     with pytest.raises(FloatOverflowError):
         big * big
+    # A lookup through two edges each 1e308 along x (it answered a zero translation before).
+    far = np.eye(4)
+    far[0, 3] = 1e308
+    g = FrameGraph().add_transform("a", "b", far).add_transform("b", "c", far)
+    np.testing.assert_array_equal(g.get_transform("a", "b"), far)
+    for source, target in (("a", "c"), ("c", "a")):
+        with pytest.raises(FloatOverflowError, match="beyond the largest float"):
+            g.get_transform(source, target)
     # Non-finite input is its own error, whichever the path.
     for v in ([np.nan, 0, 0], np.array([[np.inf, 0, 0]] * 600)):
         with pytest.raises(NonFiniteError):
@@ -185,6 +193,10 @@ def test_huge_representable_answers_are_computed_not_refused():
     # The mean of translations near the largest float, whose sum overflows.
     a, b = Transform.from_translation([1.6e308, -1.6e308, 1.0]), Transform.from_translation([1.2e308, -1.7e308, 3.0])
     np.testing.assert_allclose(Transform.concatenate([a, b]).mean().translation, [1.4e308, -1.65e308, 2.0], rtol=1e-15)
+    # Slerp between times more than the largest float apart.
+    ends = Rotation.from_rotvec([[0, 0, 0.0], [0, 0, 1.0]])
+    got = Slerp([-1.7e308, 1.7e308], ends)([-1.7e308, 0.0, 0.85e308, 1.7e308]).as_rotvec()
+    np.testing.assert_allclose(got[:, 2], [0.0, 0.5, 0.75, 1.0], rtol=1e-15, atol=1e-300)
     # Points near the largest float that stay within it.
     half_turn = Rotation.from_quat([0, 0, 1.0, 0])  # its matrix is exactly diag(-1, -1, 1)
     np.testing.assert_array_equal(half_turn.apply([1.7e308, 1.0, -1.7e308]), [-1.7e308, -1.0, -1.7e308])

@@ -95,6 +95,14 @@ pub enum GraphError {
         /// What it was.
         what: &'static str,
     },
+    /// The transform between two frames is beyond the largest float: the product of the
+    /// edges between them overflows (translations that add up past 1.8·10³⁰⁸).
+    Overflow {
+        /// The target frame.
+        target: String,
+        /// The source frame.
+        source: String,
+    },
     /// A frame name that is empty.
     EmptyName,
     /// A graph file that does not parse or does not follow the schema (`docs/frame-graph.md`).
@@ -176,6 +184,11 @@ impl fmt::Display for GraphError {
                  and translation); a neighbouring stamp is not rigid"
             ),
             Self::NonFinite { what } => write!(f, "{what} must be finite"),
+            Self::Overflow { target, source } => write!(
+                f,
+                "the transform {target:?} ← {source:?} is beyond the largest float: the product \
+                 of the edges between them overflows"
+            ),
             Self::EmptyName => f.write_str("a frame name must not be empty"),
             Self::Json(m) => write!(f, "graph file: {m}"),
             Self::Urdf(m) => write!(f, "URDF: {m}"),

@@ -240,7 +240,8 @@ impl FrameGraph {
     /// `lookup(b, a)` is exactly `lookup(a, b).inverse()`.
     ///
     /// Errors: [`GraphError::UnknownFrame`] (with the closest names),
-    /// [`GraphError::DifferentTrees`], [`GraphError::NoCommonTime`].
+    /// [`GraphError::DifferentTrees`], [`GraphError::NoCommonTime`], [`GraphError::Overflow`]
+    /// (an answer beyond the largest float).
     ///
     /// ```
     /// use frames3d::{DPoint3, DTransform, DVec3};

@@ -185,12 +185,14 @@ impl History {
         let (Value::Rigid(a), Value::Rigid(b)) = (&self.values[i - 1], &self.values[i]) else {
             return Err(TimeError::NotRigid);
         };
+        // `t1 − t0` is finite: no two stamps are kept further apart than the cache's duration.
         Ok(Pose::Rigid(a.interpolate(b, (time - t0) / (t1 - t0)).affine()))
     }
 
     /// The stamps, oldest first, as `(time, transform)`.
     pub(crate) fn stamps(&self) -> impl Iterator<Item = (f64, DTransform)> + '_ {
-        self.times.iter().zip(&self.values).map(|(&t, v)| (t, v.pose().transform()))
+        // A stored stamp came with its finite inverse: each converts.
+        self.times.iter().zip(&self.values).filter_map(|(&t, v)| Some((t, v.pose().transform()?)))
     }
 
     /// How many stamps are kept.
@@ -234,13 +236,13 @@ mod tests {
             h.insert(t, shift(t)).unwrap();
         }
         assert_eq!(h.range(), Some((1.0, 5.0)));
-        assert_eq!(h.at(2.0).unwrap().transform(), shift(2.0));
-        let mid = h.at(4.0).unwrap().transform().matrix().translation_part();
+        assert_eq!(h.at(2.0).unwrap().transform(), Some(shift(2.0)));
+        let mid = h.at(4.0).unwrap().transform().unwrap().matrix().translation_part();
         assert!((mid.x - 4.0).abs() < 1e-15);
         assert_eq!(h.at(0.5).err(), Some(TimeError::OutOfRange { earliest: 1.0, latest: 5.0 }));
         assert_eq!(h.at(5.5).err(), Some(TimeError::OutOfRange { earliest: 1.0, latest: 5.0 }));
         h.insert(3.0, shift(30.0)).unwrap();
-        assert_eq!(h.at(3.0).unwrap().transform(), shift(30.0));
+        assert_eq!(h.at(3.0).unwrap().transform(), Some(shift(30.0)));
         assert_eq!(h.len(), 4);
     }
 

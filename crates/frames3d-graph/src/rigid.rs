@@ -38,7 +38,13 @@ impl Rigid {
     /// linearly, the rotation by slerp along the shorter arc (as tf2 interpolates).
     pub(crate) fn interpolate(&self, b: &Self, s: f64) -> Self {
         let rotation = self.rotation.slerp(b.rotation, s);
-        let translation = self.translation + (b.translation - self.translation) * s;
+        let (a, b) = (self.translation, b.translation);
+        let mut translation = a + (b - a) * s;
+        if !translation.is_finite() {
+            // Translations near the largest float whose difference overflows: the weighted
+            // sum, which stays between them.
+            translation = a * (1.0 - s) + b * s;
+        }
         Self { rotation, translation }
     }
 }
@@ -66,23 +72,25 @@ fn rigid_inverse(a: &DAffine3) -> DAffine3 {
 }
 
 impl Pose {
-    /// `self⁻¹ ∘ b`.
-    pub(crate) fn inverse_after(&self, b: &Self) -> DTransform {
+    /// `self⁻¹ ∘ b`; `None` where it overflows.
+    pub(crate) fn inverse_after(&self, b: &Self) -> Option<DTransform> {
         match (self, b) {
             (Self::Rigid(a), Self::Rigid(b)) => Self::Rigid(rigid_inverse(a) * *b).transform(),
-            _ => self.transform().inverse() * b.transform(),
+            _ => Some(self.transform()?.inverse() * b.transform()?).filter(DTransform::is_finite),
         }
     }
 
-    /// The transform, with its inverse: a rigid map's `[Rᵀ | −Rᵀd]`.
-    pub(crate) fn transform(&self) -> DTransform {
+    /// The transform, with its inverse: a rigid map's `[Rᵀ | −Rᵀd]`; `None` where a number
+    /// of it is not finite (a product of edges that overflowed).
+    pub(crate) fn transform(&self) -> Option<DTransform> {
         match self {
             // A product of rotations to rounding (far fewer than the few hundred that
-            // try_from_rigid_matrix allows); the general inverse stands in for the unreachable.
-            Self::Rigid(a) => DTransform::try_from_rigid_matrix(a.matrix())
-                .or_else(|_| DTransform::try_from(*a))
-                .unwrap_or(DTransform::IDENTITY),
-            Self::General(t) => *t,
+            // try_from_rigid_matrix allows), or the general inverse; either fails only for a
+            // matrix that is not finite.
+            Self::Rigid(a) => {
+                DTransform::try_from_rigid_matrix(a.matrix()).or_else(|_| DTransform::try_from(*a)).ok()
+            }
+            Self::General(t) => Some(*t).filter(DTransform::is_finite),
         }
     }
 }
@@ -146,7 +154,7 @@ mod tests {
         let a = Rigid::from_transform(&DTransform::rotation_x(0.2), STAMP_TOLERANCE).unwrap();
         let b = DTransform::translation(DVec3::new(2.0, 0.0, 0.0)) * DTransform::rotation_x(1.0);
         let b = Rigid::from_transform(&b, STAMP_TOLERANCE).unwrap();
-        let m = Pose::Rigid(a.interpolate(&b, 0.5).affine()).transform().matrix();
+        let m = Pose::Rigid(a.interpolate(&b, 0.5).affine()).transform().unwrap().matrix();
         let want =
             (DTransform::translation(DVec3::new(1.0, 0.0, 0.0)) * DTransform::rotation_x(0.6)).matrix();
         assert!(diff(m, want) < 1e-15, "{m:?}");
@@ -161,9 +169,11 @@ mod tests {
         let a = DTransform::translation(DVec3::new(1.0, -2.0, 0.5)) * DTransform::rotation_y(0.4);
         let b = DTransform::translation(DVec3::new(0.0, 3.0, 1.0)) * DTransform::rotation_z(-1.1);
         let (pa, pb) = (Pose::Rigid(DAffine3::from(a)), Pose::Rigid(DAffine3::from(b)));
-        assert!(diff(pa.inverse_after(&pb).matrix(), (a.inverse() * b).matrix()) < 1e-15);
-        assert_eq!(pa.transform().inverse_matrix().to_mat3(), a.matrix().to_mat3().transpose());
+        assert!(diff(pa.inverse_after(&pb).unwrap().matrix(), (a.inverse() * b).matrix()) < 1e-15);
+        assert_eq!(pa.transform().unwrap().inverse_matrix().to_mat3(), a.matrix().to_mat3().transpose());
         let s = DTransform::try_uniform_scaling(2.0).unwrap();
-        assert!(diff(Pose::General(s).inverse_after(&pa).matrix(), (s.inverse() * a).matrix()) < 1e-15);
+        assert!(
+            diff(Pose::General(s).inverse_after(&pa).unwrap().matrix(), (s.inverse() * a).matrix()) < 1e-15
+        );
     }
 }

@@ -43,7 +43,8 @@ impl Edge {
     /// The static transform, if the edge is static.
     pub(crate) fn fixed_transform(&self) -> Option<DTransform> {
         match self {
-            Self::Rigid(a) => Some(Pose::Rigid(a.unpack()).transform()),
+            // A stored edge's numbers are finite.
+            Self::Rigid(a) => Pose::Rigid(a.unpack()).transform(),
             Self::General(t) => Some(**t),
             _ => None,
         }
@@ -454,8 +455,11 @@ impl Tree {
         // One order for both directions, so that lookup(b, a) is exactly lookup(a, b)'s inverse.
         let (lo, hi) = (t.min(s), t.max(s));
         match self.compose(lo, hi, time) {
-            Ok(r) if t > s => Ok(r.inverse()),
-            Ok(r) => Ok(r),
+            Ok(Some(r)) if t > s => Ok(r.inverse()),
+            Ok(Some(r)) => Ok(r),
+            Ok(None) => {
+                Err(GraphError::Overflow { target: self.name(t).to_owned(), source: self.name(s).to_owned() })
+            }
             Err(None) => Err(self.different_trees(t, s)),
             // Different trees come first where an edge's time is wrong too.
             Err(Some(e)) => {
@@ -467,8 +471,9 @@ impl Tree {
 
     /// `target ← source` by composing upwards from each to their lowest common ancestor:
     /// ancestor ← source and ancestor ← target, then the one inverted into the other.
-    /// `Err(None)` if they are in different trees, `Err(Some(e))` for an edge's time error.
-    fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<DTransform, Option<GraphError>> {
+    /// `Ok(None)` where the product overflows, `Err(None)` if they are in different trees,
+    /// `Err(Some(e))` for an edge's time error.
+    fn compose(&self, t: u32, s: u32, time: Option<f64>) -> Result<Option<DTransform>, Option<GraphError>> {
         let (mut a, mut b) = (t, s);
         let (mut from_target, mut from_source) = (Acc::Identity, Acc::Identity);
         while self.links[at(a)].depth > self.links[at(b)].depth {
@@ -493,11 +498,12 @@ impl Tree {
 }
 
 /// A product of edges on the way up, composed in place: nothing yet, rigid maps (matrices
-/// alone), or general ones (with their inverses).
+/// alone), general ones (with their inverses), or one whose numbers overflowed.
 enum Acc {
     Identity,
     Rigid(DAffine3),
     General(DTransform),
+    Overflowed,
 }
 
 impl Acc {
@@ -508,7 +514,10 @@ impl Acc {
         match self {
             Self::Identity => *self = Self::Rigid(*e),
             Self::Rigid(a) => *a = *e * *a,
-            Self::General(a) => *a = Pose::Rigid(*e).transform() * *a,
+            Self::General(a) => {
+                *self = Pose::Rigid(*e).transform().map_or(Self::Overflowed, |e| Self::General(e * *a))
+            }
+            Self::Overflowed => {}
         }
     }
 
@@ -517,22 +526,26 @@ impl Acc {
     fn general_up(&mut self, e: &DTransform) {
         match self {
             Self::Identity => *self = Self::General(*e),
-            Self::Rigid(a) => *self = Self::General(*e * Pose::Rigid(*a).transform()),
+            Self::Rigid(a) => {
+                *self = Pose::Rigid(*a).transform().map_or(Self::Overflowed, |a| Self::General(*e * a))
+            }
             Self::General(a) => *a = *e * *a,
+            Self::Overflowed => {}
         }
     }
 
-    /// `self⁻¹ · b`.
-    fn inverse_after(&self, b: &Self) -> DTransform {
+    /// `self⁻¹ · b`; `None` where either or the result overflowed.
+    fn inverse_after(&self, b: &Self) -> Option<DTransform> {
         let pose = |x: &Self| match x {
-            Self::Identity => None,
-            Self::Rigid(a) => Some(Pose::Rigid(*a)),
-            Self::General(t) => Some(Pose::General(*t)),
+            Self::Identity => Some(None),
+            Self::Rigid(a) => Some(Some(Pose::Rigid(*a))),
+            Self::General(t) => Some(Some(Pose::General(*t))),
+            Self::Overflowed => None,
         };
-        match (pose(self), pose(b)) {
-            (None, None) => DTransform::IDENTITY,
+        match (pose(self)?, pose(b)?) {
+            (None, None) => Some(DTransform::IDENTITY),
             (None, Some(s)) => s.transform(),
-            (Some(t), None) => t.transform().inverse(),
+            (Some(t), None) => t.transform().map(|t| t.inverse()),
             (Some(t), Some(s)) => t.inverse_after(&s),
         }
     }

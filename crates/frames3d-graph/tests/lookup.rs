@@ -163,6 +163,28 @@ fn unknown_frames_name_the_closest() {
 }
 
 #[test]
+fn a_lookup_beyond_the_largest_float_is_an_error_not_a_wrong_answer() {
+    // a → b → c, each 10³⁰⁸ along x: c ← a is 2·10³⁰⁸ along x, past the largest float (the
+    // lookup answered the identity's zero translation here before).
+    let far = DTransform::translation(DVec3::new(1e308, 0.0, 0.0));
+    let scaled = far * DTransform::try_uniform_scaling(2.0).unwrap();
+    for (first, second) in [(far, far), (scaled, far), (far, scaled), (scaled, scaled)] {
+        let g = FrameGraph::new();
+        g.set_transform("c", "b", first).unwrap();
+        g.set_transform("b", "a", second).unwrap();
+        g.set_transform("c", "side", far.inverse().with_spaces()).unwrap();
+        for (target, source) in [("c", "a"), ("a", "c"), ("side", "a"), ("a", "side")] {
+            let e = g.lookup(target, source).unwrap_err();
+            assert_eq!(e, GraphError::Overflow { target: target.into(), source: source.into() });
+            assert!(e.to_string().contains("beyond the largest float"), "{e}");
+        }
+        // The lookups within the range still answer, exactly.
+        assert_eq!(g.lookup("b", "a").unwrap(), second);
+        assert_eq!(g.lookup("side", "c").unwrap(), far);
+    }
+}
+
+#[test]
 fn different_trees_name_their_roots() {
     let g = FrameGraph::new();
     g.set_transform("map", "odom", DTransform::IDENTITY).unwrap();

@@ -196,6 +196,18 @@ fn the_history_is_bounded_by_the_cache_duration() {
 }
 
 #[test]
+fn interpolating_between_translations_near_the_largest_float_stays_between_them() {
+    // Their difference, 3.4·10³⁰⁸, overflows; the point halfway does not.
+    let g = FrameGraph::new();
+    g.set_transform_at("a", "b", at_x(1.7e308), 0.0).unwrap();
+    g.set_transform_at("a", "b", at_x(-1.7e308), 1.0).unwrap();
+    for (time, x) in [(0.0, 1.7e308), (0.5, 0.0), (0.75, -0.85e308), (1.0, -1.7e308)] {
+        let p = g.lookup_at("a", "b", time).unwrap() * DPoint3::ORIGIN;
+        assert!((p.x - x).abs() <= 1e-15 * x.abs() && p.y == 0.0 && p.z == 0.0, "{time}: {p:?}");
+    }
+}
+
+#[test]
 fn interpolation_needs_rigid_stamps() {
     let g = FrameGraph::new();
     g.set_transform_at("a", "b", DTransform::try_uniform_scaling(2.0).unwrap(), 0.0).unwrap();
