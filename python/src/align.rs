@@ -10,8 +10,39 @@ use crate::arrays::{Floats, shape_text, to_numpy};
 use crate::qmath::{self, Q, V, cross, dot};
 use crate::rotation::Rotation;
 
+/// The length, right wherever it is representable (the library's rescaling where the square
+/// under- or overflows).
 fn norm(a: V) -> f64 {
-    dot(a, a).sqrt()
+    frames3d::DVec3::from_array(a).length()
+}
+
+/// `x · 2^k`, exact unless the result is subnormal (`2^k` itself may not be a float).
+fn times_pow2(x: f64, k: i32) -> f64 {
+    x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2)
+}
+
+/// The exponent that brings the largest of `x` near 1 where it is so large or so small that
+/// products of three such numbers leave the range (0 otherwise, and for zeros).
+fn extreme_exponent(x: impl Iterator<Item = f64>) -> i32 {
+    let m = x.filter(|x| x.is_finite()).fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || (1e-100..=1e100).contains(&m) { 0 } else { m.log2().floor() as i32 }
+}
+
+/// `√(Σ wᵢ |aᵢ − R bᵢ|²)` over the pairs but `skip`, at every scale: the differences taken on
+/// vectors brought near 1 by one power of two, the weights relative to the largest.
+fn residual(a: &[V], b: &[V], w: &[f64], q: Q, skip: Option<usize>) -> f64 {
+    let k = extreme_exponent(a.iter().chain(b).flatten().copied());
+    let wmax = w.iter().enumerate().filter(|&(i, _)| Some(i) != skip).fold(0.0f64, |m, (_, &x)| m.max(x));
+    if wmax == 0.0 {
+        return 0.0;
+    }
+    let mut sum = 0.0;
+    for i in (0..a.len()).filter(|&i| Some(i) != skip) {
+        let e = rotate(q, b[i].map(|x| times_pow2(x, -k)));
+        let d = [0, 1, 2].map(|c| times_pow2(a[i][c], -k) - e[c]);
+        sum += w[i] / wmax * dot(d, d);
+    }
+    times_pow2(sum.sqrt() * wmax.sqrt(), k)
 }
 
 fn rotate(q: Q, v: V) -> V {
@@ -81,18 +112,45 @@ pub fn align_vectors<'py>(
     if infinite.len() > 1 {
         return Err(PyValueError::new_err("Only one infinite weight is allowed"));
     }
-    let (q, rssd, sensitivity) = if let Some(&p) = infinite.first() {
-        if return_sensitivity {
-            return Err(PyValueError::new_err(
-                "Cannot return sensitivity matrix with an infinite weight or one vector pair",
-            ));
-        }
-        let (q, rssd) = primary(&a, &b, &w, p)?;
-        (q, rssd, None)
-    } else {
-        let (q, rssd, s) = wahba(&a, &b, &w);
-        (q, rssd, Some(s))
+    if !infinite.is_empty() && return_sensitivity {
+        return Err(PyValueError::new_err(
+            "Cannot return sensitivity matrix with an infinite weight or one vector pair",
+        ));
+    }
+    // Vectors or weights so large or small that `Σ wᵢ aᵢ bᵢᵀ` or the squares would leave the
+    // range: the rotation of the vectors and weights each scaled by a power of two (it is the
+    // same rotation), the residual at every scale, the sensitivity scaled back.
+    let (ka, kb, kw) = (
+        extreme_exponent(a.iter().flatten().copied()),
+        extreme_exponent(b.iter().flatten().copied()),
+        extreme_exponent(w.iter().copied()),
+    );
+    let solve = |a: &[V], b: &[V], w: &[f64]| match infinite.first() {
+        Some(&p) => primary(a, b, w, p).map(|(q, rssd)| (q, rssd, None)),
+        None => Ok(wahba(a, b, w)).map(|(q, rssd, s)| (q, rssd, Some(s))),
     };
+    let (q, rssd, sensitivity) = if (ka, kb, kw) == (0, 0, 0) {
+        solve(&a, &b, &w)?
+    } else {
+        let scaled = |v: &[V], k: i32| v.iter().map(|v| v.map(|x| times_pow2(x, -k))).collect::<Vec<_>>();
+        let ws: Vec<f64> = w.iter().map(|&x| times_pow2(x, -kw)).collect();
+        let (q, _, s) = solve(&scaled(&a, ka), &scaled(&b, kb), &ws)?;
+        // The primary pair's own residual is not counted where it is aligned exactly.
+        let skip = infinite.first().copied().filter(|&p| n > 1 || w[p] == f64::INFINITY);
+        let s = s.map(|s| s.map(|row| row.map(|x| times_pow2(x, -ka - kb))));
+        (q, residual(&a, &b, &w, q, skip), s)
+    };
+    if !rssd.is_finite() {
+        return Err(crate::errors::FloatOverflowError::new_err(
+            "the residual of these vectors is beyond the largest float",
+        ));
+    }
+    if return_sensitivity && sensitivity.is_some_and(|s| !s.iter().flatten().all(|x| x.is_finite())) {
+        return Err(crate::errors::FloatOverflowError::new_err(
+            "the sensitivity of these vectors is beyond the largest float (or infinite: they do not \
+             determine the rotation)",
+        ));
+    }
     let r = Rotation::one(q).into_pyobject(py)?.into_any();
     let rssd = PyFloat::new(py, rssd).into_any();
     if return_sensitivity {

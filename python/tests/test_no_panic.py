@@ -193,6 +193,24 @@ def test_huge_representable_answers_are_computed_not_refused():
     # The mean of translations near the largest float, whose sum overflows.
     a, b = Transform.from_translation([1.6e308, -1.6e308, 1.0]), Transform.from_translation([1.2e308, -1.7e308, 3.0])
     np.testing.assert_allclose(Transform.concatenate([a, b]).mean().translation, [1.4e308, -1.65e308, 2.0], rtol=1e-15)
+    # align_vectors where the squares or Σ w a bᵀ leave the range: the rotation of the scaled
+    # vectors and weights (the same rotation), the residual and the sensitivity scaled back.
+    g = np.random.default_rng(0)
+    a, b, w = g.standard_normal((5, 3)), g.standard_normal((5, 3)), g.random(5)
+    r0, e0, s0 = Rotation.align_vectors(a, b, w, return_sensitivity=True)
+    for sa, sb, sw in [(1e120, 1, 1), (1, 1e-150, 1), (1e200, 1e-250, 1e-200), (1e-300, 1e100, 1e250), (1, 1, 1e300)]:
+        r, e, s = Rotation.align_vectors(a * sa, b * sb, w * sw, return_sensitivity=True)
+        assert r.approx_equal(r0, atol=1e-15)
+        m = max(sa, sb)  # the residual computed directly, on the differences scaled by m
+        d = (a * sa - r.apply(b * sb)) / m
+        np.testing.assert_allclose(e, np.sqrt(sw) * m * np.sqrt(np.sum(w * np.sum(d**2, axis=1))), rtol=1e-14)
+        np.testing.assert_allclose(s * sa * sb, s0, rtol=1e-14)
+    # One pair of lengths 1e-96 and 1e240: a quarter turn (the identity before).
+    r, e = Rotation.align_vectors([1e-96, 0, 0], [0, 1e240, 0])
+    np.testing.assert_allclose(r.apply([0, 1.0, 0]), [1.0, 0, 0], atol=1e-15)
+    assert e == 1e240
+    with pytest.raises(FloatOverflowError, match="sensitivity"):
+        Rotation.align_vectors(np.zeros((3, 3)), np.zeros((3, 3)), return_sensitivity=True)
     # Slerp between times more than the largest float apart.
     ends = Rotation.from_rotvec([[0, 0, 0.0], [0, 0, 1.0]])
     got = Slerp([-1.7e308, 1.7e308], ends)([-1.7e308, 0.0, 0.85e308, 1.7e308]).as_rotvec()
