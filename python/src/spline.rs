@@ -330,6 +330,10 @@ impl<'a> System<'a> {
         for _ in 0..MAX_ITER {
             let pivots: Vec<DMat3> = (0..x.len())
                 .map(|k| {
+                    if s == 0.0 {
+                        // The linear stage: no quadratic term to differentiate.
+                        return DMat3::IDENTITY * self.diag[k];
+                    }
                     let g = rotvec::acceleration_term_jacobian(self.rv[k], self.to_dot[k] * x[k]);
                     DMat3::IDENTITY * self.diag[k] + g * self.to_dot[k] * s
                 })
