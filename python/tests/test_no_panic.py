@@ -1,8 +1,8 @@
 """Bad input of every kind — wrong shapes, dtypes, NaN, infinities, huge and tiny numbers,
 empty arrays, strings, None — gives a Python exception of the documented kinds (ValueError and
 its frames3d subclasses, TypeError, IndexError, KeyError), never a Rust panic
-(pyo3's PanicException), and finite input never a result holding NaN or an infinity: an
-answer beyond the largest float is a FloatOverflowError."""
+(pyo3's PanicException), and finite input never a result holding NaN or an infinity (gl
+aside: it computes as Mesa does): an answer beyond the largest float is a FloatOverflowError."""
 
 import os
 import warnings
