@@ -16,7 +16,7 @@ pub trait Float: Copy {
 /// [`Float`] for `f64` and `f32`: an `or` of the bits of `x · 0`, which has only a sign bit
 /// set while every `x` is finite (`x · 0` is `±0`, NaN for an infinity or a NaN). A loop the
 /// compiler vectorises, where one of compares and branches would not be; with AVX where the
-/// CPU has it (half the instructions of SSE2's: 0.25 ns a float64 vector here).
+/// CPU has it (four float64s an instruction, SSE2's two).
 macro_rules! impl_float {
     ($t:ty) => {
         impl Float for $t {
