@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
 
 use crate::arrays::{Floats, shape_text, to_numpy};
+use crate::batch;
 use crate::qmath::{self, Q, V, cross, dot};
 use crate::rotation::Rotation;
 
@@ -145,7 +146,7 @@ pub fn align_vectors<'py>(
             "the residual of these vectors is beyond the largest float",
         ));
     }
-    if return_sensitivity && sensitivity.is_some_and(|s| !s.iter().flatten().all(|x| x.is_finite())) {
+    if return_sensitivity && sensitivity.is_some_and(|s| !batch::all_finite(s.as_flattened())) {
         return Err(crate::errors::FloatOverflowError::new_err(
             "the sensitivity of these vectors is beyond the largest float (or infinite: they do not \
              determine the rotation)",

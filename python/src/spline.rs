@@ -11,6 +11,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::arrays::{Floats, to_numpy};
+use crate::batch;
 use crate::errors;
 use crate::qmath::{self, Q};
 use crate::rotation::{Rotation, maybe_detach};
@@ -141,7 +142,7 @@ impl RotationSpline {
                     .collect()
             });
             // Only far outside the times, where the cubic's rotation vector overflows.
-            if !q.iter().flatten().all(|x| x.is_finite()) {
+            if !batch::all_finite(q.as_flattened()) {
                 return Err(errors::FloatOverflowError::new_err(
                     "the rotation vectors at these times overflow",
                 ));
@@ -164,7 +165,7 @@ impl RotationSpline {
                 })
                 .collect()
         });
-        if !out.iter().all(|x| x.is_finite()) {
+        if !batch::all_finite(&out) {
             return Err(errors::FloatOverflowError::new_err(
                 "the angular rates or accelerations at these times overflow",
             ));
