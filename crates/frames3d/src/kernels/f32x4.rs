@@ -123,21 +123,25 @@ mod imp {
     pub(crate) fn abs(a: F32x4) -> F32x4 {
         unsafe { vabsq_f32(a) }
     }
-    /// `(x·x' + y·y') + z·z'`.
+    /// `(x·x' + y·y') + z·z'`, written on the lanes as scalars: LLVM then multiplies all
+    /// lanes at once and adds x and y pairwise (`faddp`), as for glam's; from one vector
+    /// product it shuffles each lane out instead (one instruction more).
     #[inline]
     pub(crate) fn dot3(a: F32x4, b: F32x4) -> f32 {
         unsafe {
-            let p = vmulq_f32(a, b);
-            vgetq_lane_f32::<0>(p) + vgetq_lane_f32::<1>(p) + vgetq_lane_f32::<2>(p)
+            let l = |v: F32x4| (vgetq_lane_f32::<0>(v), vgetq_lane_f32::<1>(v), vgetq_lane_f32::<2>(v));
+            let ((ax, ay, az), (bx, by, bz)) = (l(a), l(b));
+            ax * bx + ay * by + az * bz
         }
     }
     /// `a × b` as `(a · b.yzx − a.yzx · b).yzx`, as on SSE2 (the same products and
-    /// differences as the scalar formula), each `yzx` one table lookup.
+    /// differences as the scalar formula). Each `yzx` is a rotation of the lanes (`ext`) and
+    /// x copied into lane 2: two instructions, where keeping the padding lane in place takes
+    /// three.
     #[inline]
     pub(crate) fn cross(a: F32x4, b: F32x4) -> F32x4 {
         unsafe {
-            use crate::kernels::neon_f32::{lanes, permute};
-            let yzx = |v: F32x4| permute(v, &lanes([1, 2, 0, 3]));
+            let yzx = |v: F32x4| vcopyq_laneq_f32::<2, 0>(vextq_f32::<1>(v, v), v);
             yzx(vsubq_f32(vmulq_f32(a, yzx(b)), vmulq_f32(yzx(a), b)))
         }
     }
