@@ -2,7 +2,7 @@
 and `nm -D` (run by count.sh). A function's own instructions (not `ret` or padding), plus those of
 the functions it calls (one level, through direct calls and the GOT), printed as `own + called`;
 calls to rare paths (frames3d's `kernels::cold`, `regular_inverse`, the checked affine inverse,
-`normalize_rare`, the rescaled slerp and nlerp) and panics
+`normalize_rare`, `normalize_or_rare`, the rescaled slerp and nlerp) and panics
 are not counted (rare paths mark the row `†`)."""
 import re
 import sys
@@ -34,7 +34,7 @@ for line in disasm.splitlines():
     elif via_got and via_got[1] in got:
         calls[addr].add(got[via_got[1]])
 
-rare = re.compile(r"4cold|regular_inverse|inverse_checked|normalize_rare|_rescaled")
+rare = re.compile(r"4cold|regular_inverse|inverse_checked|normalize(_or)?_rare|_rescaled")
 for m in re.finditer(r"^0*([0-9a-f]+) \w ([fg]_\w+)$", symbols, re.M):
     a, export = m[1], m[2]
     own, called, mark = size.get(a, 0), 0, ""

@@ -161,11 +161,18 @@ impl<S> Vec3A<S> {
     /// ```
     #[inline]
     pub fn try_normalize(self) -> Result<Self, Error> {
-        let ls = self.length_squared();
-        if ls.is_positive_normal() {
-            return Ok(self / ls.sqrt());
+        match self.normalize_common() {
+            Some(u) => Ok(u),
+            None => normalize_rare(self.to_vec3()),
         }
-        normalize_rare(self.to_vec3())
+    }
+
+    /// The common path of the normalisations: `self / |self|` where the squared length is a
+    /// positive normal number, `None` elsewhere.
+    #[inline]
+    fn normalize_common(self) -> Option<Self> {
+        let ls = self.length_squared();
+        ls.is_positive_normal().then(|| self / ls.sqrt())
     }
 
     /// The unit vector in the same direction, or `fallback` where
@@ -178,7 +185,10 @@ impl<S> Vec3A<S> {
     #[inline]
     #[must_use]
     pub fn normalize_or(self, fallback: Self) -> Self {
-        self.try_normalize().unwrap_or(fallback)
+        match self.normalize_common() {
+            Some(u) => u,
+            None => Self::from_lanes(normalize_or_rare(self.v, fallback.v)),
+        }
     }
 
     /// The unit vector in the same direction, or zero where
@@ -354,4 +364,18 @@ impl<Src, Dst> Mul<Vec3A<Src>> for Affine3A<Src, Dst, f32> {
 #[inline(never)]
 fn normalize_rare<S>(v: Vec3<S>) -> Result<Vec3A<S>, Error> {
     v.try_normalize().map(Vec3A::from_vec3)
+}
+
+/// `normalize_or` for the same vectors. The C ABI passes the lanes in registers, where Rust's
+/// passes them and the `Result` through memory, so the common path needs no stack frame (on
+/// aarch64 it is 14 instructions, glam's 23; on x86-64 16, glam's 36).
+#[cold]
+#[inline(never)]
+// Called only from Rust: the lint's concern, a C caller's idea of `__m128`, does not arise.
+#[allow(improper_ctypes_definitions)]
+extern "C" fn normalize_or_rare(v: F32x4, fallback: F32x4) -> F32x4 {
+    match normalize_rare::<Untyped>(Vec3A::from_lanes(v).to_vec3()) {
+        Ok(u) => u.v,
+        Err(_) => fallback,
+    }
 }

@@ -267,6 +267,9 @@ mod tests {
                 a.try_normalize().map(|n| bits3(n.to_array())),
                 u.try_normalize().map(|n| bits3(n.to_array()))
             );
+            // Their own path to the rare case (its lanes in registers), so tested apart.
+            same(a.normalize_or(b), u.normalize_or(v));
+            same(a.normalize_or_zero(), u.normalize_or_zero());
             assert_eq!(a.is_finite(), u.is_finite());
             assert_eq!(a.is_nan(), u.is_nan());
             assert_eq!(a.is_normalized(), u.is_normalized());
