@@ -1012,14 +1012,30 @@ fn mathbench_rows(
         .gl
         .3
         .transform_vector3a(b.gv3a[j]));
-    x100!("Vec3A cross ×100", |b: &Block, j: usize| b.fv3a[j].cross(b.fv3a[(j + 1) % K]), |b: &Block, j: usize| b
-        .gv3a[j]
-        .cross(b.gv3a[(j + 1) % K]));
-    x100!("Vec3A dot ×100", |b: &Block, j: usize| b.fv3a[j].dot(b.fv3a[(j + 1) % K]), |b: &Block, j: usize| b
-        .gv3a[j]
-        .dot(b.gv3a[(j + 1) % K]));
-    x100!("Vec3A normalize ×100", |b: &Block, j: usize| b.fv3a[j].normalize_or_zero(), |b: &Block, j: usize| b.gv3a[j]
-        .normalize_or_zero());
+    x100!(
+        "Vec3A cross ×100",
+        |b: &Block, j: usize| b.fv3a[j].cross(b.fv3a[(j + 1) % K]),
+        |b: &Block, j: usize| b.gv3a[j].cross(b.gv3a[(j + 1) % K])
+    );
+    x100!(
+        "Vec3A dot ×100",
+        |b: &Block, j: usize| b.fv3a[j].dot(b.fv3a[(j + 1) % K]),
+        |b: &Block, j: usize| b.gv3a[j].dot(b.gv3a[(j + 1) % K])
+    );
+    x100!(
+        "Vec3A normalize ×100",
+        |b: &Block, j: usize| b.fv3a[j].normalize_or_zero(),
+        |b: &Block, j: usize| b.gv3a[j].normalize_or_zero()
+    );
+    // One call each, as mathbench-rs's vector3 rows.
+    ab("Vec3A cross", &blocks, |b| sink(b.fv3a[0].cross(b.fv3a[1])), |b| sink(b.gv3a[0].cross(b.gv3a[1])));
+    ab("Vec3A dot", &blocks, |b| sink(b.fv3a[0].dot(b.fv3a[1])), |b| sink(b.gv3a[0].dot(b.gv3a[1])));
+    ab(
+        "Vec3A normalize",
+        &blocks,
+        |b| sink(b.fv3a[0].normalize_or_zero()),
+        |b| sink(b.gv3a[0].normalize_or_zero()),
+    );
     ab("Vec3A return self", &blocks, |b| sink(black_box(b.fv3a[0])), |b| sink(black_box(b.gv3a[0])));
     ab("affine multiply", &blocks, |b| sink(b.fr.3 * b.fr.3), |b| sink(b.gl.3 * b.gl.3));
     ab("mat4 multiply (held)", &blocks, |b| sink(b.fr.1 * b.fr.1), |b| sink(b.gl.1 * b.gl.1));
