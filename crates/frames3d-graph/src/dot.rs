@@ -2,6 +2,7 @@
 
 use core::fmt::Write;
 
+use crate::error::Seconds;
 use crate::{EdgeKind, FrameGraph};
 
 /// A DOT identifier: the name in double quotes, with `"` and `\` escaped.
@@ -39,7 +40,10 @@ impl FrameGraph {
             let label = match e.kind {
                 EdgeKind::Static(_) => "static".to_owned(),
                 EdgeKind::Stamped(stamps) => match (stamps.first(), stamps.last()) {
-                    (Some((t0, _)), Some((t1, _))) => format!("{} stamps, {t0} s to {t1} s", stamps.len()),
+                    (Some((t, _)), _) if stamps.len() == 1 => format!("1 stamp at {}", Seconds(*t)),
+                    (Some((t0, _)), Some((t1, _))) => {
+                        format!("{} stamps, {} to {}", stamps.len(), Seconds(*t0), Seconds(*t1))
+                    }
                     _ => "no stamps".to_owned(),
                 },
             };

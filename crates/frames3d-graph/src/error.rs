@@ -120,6 +120,21 @@ pub enum GraphError {
     },
 }
 
+/// A time in seconds as a message shows it: `2.5 s`, and `1e300 s` where plain digits would
+/// run to hundreds (`{}` writes every digit of a large `f64`).
+pub(crate) struct Seconds(pub f64);
+
+impl fmt::Display for Seconds {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a != 0.0 && !(1e-5..1e16).contains(&a) {
+            write!(f, "{:e} s", self.0)
+        } else {
+            write!(f, "{} s", self.0)
+        }
+    }
+}
+
 fn did_you_mean(f: &mut fmt::Formatter<'_>, closest: &[String]) -> fmt::Result {
     match closest {
         [] => Ok(()),
@@ -159,29 +174,31 @@ impl fmt::Display for GraphError {
             ),
             Self::NoEdge { parent, child } => write!(f, "no edge {parent:?} → {child:?}"),
             Self::TimeOutOfRange { parent, child, time, earliest, latest } => {
-                if time < earliest {
-                    write!(
-                        f,
-                        "time {time} s is {} s before the earliest transform {parent:?} → {child:?} \
-                         (kept: {earliest} s to {latest} s)",
-                        earliest - time
-                    )
+                let (gap, side, end) = if time < earliest {
+                    (earliest - time, "before", "earliest")
                 } else {
-                    write!(
-                        f,
-                        "time {time} s is {} s after the latest transform {parent:?} → {child:?} \
-                         (kept: {earliest} s to {latest} s)",
-                        time - latest
-                    )
+                    (time - latest, "after", "latest")
+                };
+                write!(f, "time {} is ", Seconds(*time))?;
+                // Times more than the largest float apart: the gap itself has no float.
+                if gap.is_finite() {
+                    write!(f, "{} ", Seconds(gap))?;
                 }
+                write!(
+                    f,
+                    "{side} the {end} transform {parent:?} → {child:?} (kept: {} to {})",
+                    Seconds(*earliest),
+                    Seconds(*latest)
+                )
             }
             Self::NoCommonTime { target, source } => {
                 write!(f, "the stamped transforms between {target:?} and {source:?} have no time in common")
             }
             Self::NotRigid { parent, child, time } => write!(
                 f,
-                "interpolating {parent:?} → {child:?} at {time} s needs rigid transforms (rotation \
-                 and translation); a neighbouring stamp is not rigid"
+                "interpolating {parent:?} → {child:?} at {} needs rigid transforms (rotation \
+                 and translation); a neighbouring stamp is not rigid",
+                Seconds(*time)
             ),
             Self::NonFinite { what } => write!(f, "{what} must be finite"),
             Self::Overflow { target, source } => write!(

@@ -161,6 +161,23 @@ fn times_outside_the_history_say_how_far() {
 }
 
 #[test]
+fn far_times_read_in_exponent_notation() {
+    let g = FrameGraph::new();
+    // One stamp: a history keeps a window of seconds, narrower than a float's step here.
+    g.set_transform_at("map", "odom", at_x(0.0), 1e308).unwrap();
+    assert_eq!(
+        g.lookup_at("map", "odom", 2.5e-7).unwrap_err().to_string(),
+        "time 2.5e-7 s is 1e308 s before the earliest transform \"map\" → \"odom\" (kept: 1e308 s to 1e308 s)"
+    );
+    // More than the largest float apart: no gap to give, and no "inf".
+    assert_eq!(
+        g.lookup_at("map", "odom", -1e308).unwrap_err().to_string(),
+        "time -1e308 s is before the earliest transform \"map\" → \"odom\" (kept: 1e308 s to 1e308 s)"
+    );
+    assert!(g.to_dot().contains("1 stamp at 1e308 s"), "{}", g.to_dot());
+}
+
+#[test]
 fn static_edges_hold_at_every_time_and_the_latest_is_common() {
     let g = FrameGraph::new();
     g.set_transform("world", "map", at_x(100.0)).unwrap();
