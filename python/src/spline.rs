@@ -18,7 +18,8 @@ use crate::rotation::{Rotation, maybe_detach};
 use crate::rotvec;
 
 /// The solver's tolerance (scipy's, on each round's change of the rates) and its limits: on
-/// one Newton solve's rounds and on the stages of [`System::solve`]. scipy's fixed-point
+/// one Newton solve's rounds, on the stages of [`System::solve`] and on the steps of
+/// [`System::continuation`]. scipy's fixed-point
 /// iteration stops after 10 rounds, converged or not; for random rotations at random times it
 /// needs a median of 19 (48 for nine in ten, and 4 % never converge: measured), and stopping
 /// early leaves rates that are not the spline's, sometimes by orders of magnitude. Newton's
@@ -27,6 +28,7 @@ use crate::rotvec;
 /// solve is refused.
 const MAX_ITER: usize = 200;
 const MAX_STAGES: usize = 200;
+const MAX_STEPS: usize = 1000;
 const TOL: f64 = 1e-9;
 
 /// Interpolates rotations with a continuous angular rate and angular acceleration: between
@@ -234,7 +236,8 @@ fn overflow() -> PyErr {
 /// finds them in a few rounds where the rotations are close; where it stalls (far-apart
 /// rotations over very unequal intervals: the residual's norm has local minima that are not
 /// roots), the quadratic term is brought in gradually from the linear system's solution, each
-/// stage solved by Newton's method from the one before.
+/// stage solved by Newton's method from the one before, and where a stage stalls at a fold
+/// of that path, the path is followed by its arclength.
 fn rates(dt: &[f64], rv: &[DVec3], mean: &[DVec3]) -> PyResult<(Vec<DVec3>, Vec<DVec3>)> {
     let n = rv.len();
     let system = System::new(dt, rv, mean)?;
@@ -283,23 +286,149 @@ impl<'a> System<'a> {
     }
 
     /// The rates: Newton's method from `start`, else the stages `s → 1` from the linear
-    /// system's solution, the stride halved where a stage fails and doubled where it succeeds.
+    /// system's solution, the stride halved where a stage fails and doubled where it succeeds,
+    /// else the path of roots followed by its arclength ([`Self::continuation`]).
     fn solve(&self, start: &[DVec3]) -> Option<Vec<DVec3>> {
         if let Some(x) = self.newton(start.to_vec(), 1.0) {
             return Some(x);
         }
-        let mut x = self.newton(start.to_vec(), 0.0)?;
+        let linear = self.newton(start.to_vec(), 0.0)?;
+        let mut x = linear.clone();
         let (mut s, mut stride) = (0.0_f64, 0.125_f64);
         for _ in 0..MAX_STAGES {
             let next = (s + stride).min(1.0);
             match self.newton(x.clone(), next) {
                 Some(y) if next == 1.0 => return Some(y),
                 Some(y) => (x, s, stride) = (y, next, (2.0 * stride).min(0.5)),
-                None if stride < 1e-6 => return None,
+                None if stride < 1e-6 => break,
                 None => stride *= 0.5,
             }
         }
+        self.continuation(linear)
+    }
+
+    /// The roots `(x, s)` of `T x + s·g(x) = b` from the linear system's root `(x₀, 0)` to
+    /// `s = 1`, followed by pseudo-arclength continuation (Keller's): each step predicts along
+    /// the path's tangent and corrects by Newton's method on the system and one more equation,
+    /// that the correction be normal to the tangent. Where the path folds (`s` turns back, the
+    /// Jacobian in `x` singular) the arclength still increases, so the steps pass the fold,
+    /// where stages in `s` cannot. Rates are measured in units of the linear root's size.
+    /// Once a step crosses `s = 1`, Newton's method at `s = 1` from the point between gives
+    /// the rates, converged as [`Self::newton`]'s.
+    fn continuation(&self, x0: Vec<DVec3>) -> Option<Vec<DVec3>> {
+        let m = x0.len() as f64;
+        let w2 = (x0.iter().map(|v| v.length_squared()).sum::<f64>() / m).max(1.0);
+        let dot = |a: &[DVec3], b: &[DVec3]| a.iter().zip(b).map(|(u, v)| u.dot(*v)).sum::<f64>() / w2;
+        // The tangent `(b, 1)/|(b, 1)|` with `J b = −g`, turned to continue `previous`.
+        let tangent = |x: &[DVec3], s: f64, previous: Option<(&[DVec3], f64)>| {
+            let minus_g: Vec<DVec3> = self.quadratic(x).iter().map(|&v| -v).collect();
+            let b = solve_block_tridiagonal(&self.lower, &self.pivots(x, s), &self.upper, &minus_g);
+            let norm = (dot(&b, &b) + 1.0).sqrt();
+            if !b.iter().all(finite) || !norm.is_finite() {
+                return None;
+            }
+            let sign = match previous {
+                Some((px, ps)) if dot(&b, px) + ps < 0.0 => -1.0,
+                _ => 1.0,
+            };
+            let k = sign / norm;
+            Some((b.iter().map(|&v| v * k).collect::<Vec<_>>(), k))
+        };
+        let (mut x, mut s) = (x0, 0.0_f64);
+        let (mut tx, mut ts) = tangent(&x, s, None)?;
+        let mut h = 0.125_f64;
+        for _ in 0..MAX_STEPS {
+            let xp: Vec<DVec3> = x.iter().zip(&tx).map(|(&a, &d)| a + d * h).collect();
+            let sp = s + h * ts;
+            // A step is taken where the corrector converges and the path turns by less than
+            // 37° over it (a longer step may land on another branch of roots).
+            let taken = self.corrector(&xp, sp, &tx, ts, &dot).and_then(|(y, sigma, rounds)| {
+                let (nx, ns) = tangent(&y, sigma, Some((&tx, ts)))?;
+                (dot(&nx, &tx) + ns * ts >= 0.8).then_some((y, sigma, rounds, nx, ns))
+            });
+            match taken {
+                Some((y, sigma, ..)) if sigma >= 1.0 => {
+                    let f = (1.0 - s) / (sigma - s);
+                    let between = x.iter().zip(&y).map(|(&a, &b)| a + (b - a) * f).collect();
+                    if let Some(root) = self.newton(between, 1.0) {
+                        return Some(root);
+                    }
+                    // Too far from the root for Newton's method: a shorter step, nearer `s = 1`.
+                    h *= 0.5;
+                }
+                // Back past the linear system's one root: not a path to `s = 1`.
+                Some((_, sigma, ..)) if sigma < -0.5 => return None,
+                Some((y, sigma, rounds, nx, ns)) => {
+                    (x, s, tx, ts) = (y, sigma, nx, ns);
+                    if rounds <= 3 {
+                        h = (2.0 * h).min(64.0);
+                    }
+                }
+                None => h *= 0.5,
+            }
+            if h < 1e-9 {
+                return None;
+            }
+        }
         None
+    }
+
+    /// Newton's method on `F(y, σ) = 0` and `⟨t, (y, σ) − (yₚ, σₚ)⟩ = 0` from the predicted
+    /// point, the tangent `t = (tx, ts)`: each round two solves with the Jacobian in `y` (for
+    /// `−F` and for `−g`) and the bordered system's last unknown from the second equation.
+    fn corrector(
+        &self,
+        xp: &[DVec3],
+        sp: f64,
+        tx: &[DVec3],
+        ts: f64,
+        dot: &dyn Fn(&[DVec3], &[DVec3]) -> f64,
+    ) -> Option<(Vec<DVec3>, f64, usize)> {
+        let (mut y, mut sigma) = (xp.to_vec(), sp);
+        for round in 1..=12 {
+            let pivots = self.pivots(&y, sigma);
+            let minus = |v: Vec<DVec3>| v.iter().map(|&u| -u).collect::<Vec<_>>();
+            let a =
+                solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(self.residual(&y, sigma)));
+            let b = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(self.quadratic(&y)));
+            let offset: Vec<DVec3> = y.iter().zip(xp).map(|(&u, &v)| u - v).collect();
+            let normal = dot(tx, &offset) + ts * (sigma - sp);
+            let ds = (-normal - dot(tx, &a)) / (dot(tx, &b) + ts);
+            if !ds.is_finite() || !a.iter().chain(&b).all(finite) {
+                return None;
+            }
+            let step: Vec<DVec3> = a.iter().zip(&b).map(|(&u, &v)| u + v * ds).collect();
+            let small = ds.abs() < TOL
+                && step.iter().zip(&y).all(|(d, u)| {
+                    let (d, u) = (d.to_array(), u.to_array());
+                    (0..3).all(|i| d[i].abs() < TOL * (1.0 + u[i].abs()))
+                });
+            y.iter_mut().zip(&step).for_each(|(u, &d)| *u += d);
+            sigma += ds;
+            if small {
+                return Some((y, sigma, round));
+            }
+        }
+        None
+    }
+
+    /// The quadratic term `g(x)`, each row's `g_k(x_k)`.
+    fn quadratic(&self, x: &[DVec3]) -> Vec<DVec3> {
+        (0..x.len()).map(|k| rotvec::acceleration_term(self.rv[k], self.to_dot[k] * x[k])).collect()
+    }
+
+    /// The Jacobian's diagonal blocks at `(x, s)`: `d_k + s·∂g_k`.
+    fn pivots(&self, x: &[DVec3], s: f64) -> Vec<DMat3> {
+        (0..x.len())
+            .map(|k| {
+                if s == 0.0 {
+                    // The linear stage: no quadratic term to differentiate.
+                    return DMat3::IDENTITY * self.diag[k];
+                }
+                let g = rotvec::acceleration_term_jacobian(self.rv[k], self.to_dot[k] * x[k]);
+                DMat3::IDENTITY * self.diag[k] + g * self.to_dot[k] * s
+            })
+            .collect()
     }
 
     /// `T x + s·g(x) − b`.
@@ -329,16 +458,7 @@ impl<'a> System<'a> {
         let size = |f: &[DVec3]| f.iter().map(|v| v.length_squared()).sum::<f64>();
         let mut f = self.residual(&x, s);
         for _ in 0..MAX_ITER {
-            let pivots: Vec<DMat3> = (0..x.len())
-                .map(|k| {
-                    if s == 0.0 {
-                        // The linear stage: no quadratic term to differentiate.
-                        return DMat3::IDENTITY * self.diag[k];
-                    }
-                    let g = rotvec::acceleration_term_jacobian(self.rv[k], self.to_dot[k] * x[k]);
-                    DMat3::IDENTITY * self.diag[k] + g * self.to_dot[k] * s
-                })
-                .collect();
+            let pivots = self.pivots(&x, s);
             let rhs: Vec<DVec3> = f.iter().map(|&v| -v).collect();
             let step = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &rhs);
             if !step.iter().all(finite) {

@@ -85,17 +85,24 @@ def test_is_the_spline_it_claims_to_be():
     assert refused == 0
 
 
+def unequal(seed):
+    """Random rotations over intervals from 1e-3 to 1e2 s (rates up to thousands of rad/s)."""
+    g = np.random.default_rng(seed)
+    n = int(g.integers(3, 40))
+    return np.cumsum(10.0 ** g.uniform(-3, 2, n)), g.normal(size=(n, 4))
+
+
 def test_far_apart_over_unequal_intervals():
-    # Intervals from 1e-3 to 1e2 s between random rotations (rates up to thousands of rad/s):
-    # plain Newton stalls on 578 of 3000 such cases, the staged solve on 9 (each at a fold of
-    # the path of roots from the linear system's: a singular Jacobian, which stages in the
-    # quadratic term's weight cannot pass).
-    refused = 0
-    for seed in range(100):
-        g = np.random.default_rng(seed)
-        n = int(g.integers(3, 40))
-        refused += not check_spline(np.cumsum(10.0 ** g.uniform(-3, 2, n)), g.normal(size=(n, 4)))
-    assert refused <= 2
+    # Plain Newton stalls on 578 of the first 3000 seeds; none of 20,000 is refused.
+    assert all(check_spline(*unequal(seed)) for seed in range(100))
+
+
+def test_folds_of_the_path_of_roots():
+    # The staged solve (the quadratic term brought in by steps of its weight) stalls on these
+    # of the first 3000: each at a fold of the path of roots from the linear system's (the
+    # Jacobian singular, the weight turning back). Continuation by arclength passes the folds.
+    for seed in [287, 451, 870, 884, 935, 1125, 1292, 2084, 2357]:
+        assert check_spline(*unequal(seed)), seed
 
 
 def test_refuses_what_scipy_refuses():
