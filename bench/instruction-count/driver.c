@@ -1,7 +1,8 @@
 /* Calls one exported function of libinstruction_count.so K times on fixed inputs, for
  * executed.py, which counts the instructions qemu executes (executed.sh). Every function is
- * called as f(a, b, 0.3f, c): under the aarch64 procedure call standard its pointers are the
- * first pointer arguments in order and 0.3 its float argument (slerp's t, the rotation's angle). */
+ * called as f(a, b, 0.3f, c): under the aarch64 procedure call standard and x86-64's System V
+ * ABI its pointers are the first pointer arguments in order and 0.3 its float argument (slerp's
+ * t, the rotation's angle). */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>

@@ -1,7 +1,7 @@
-"""Instructions executed per call on aarch64, counted by qemu (`-d in_asm,exec,nochain`: each
-translated block's instructions, and each block's every execution), for one exported function
-of the NEON build of libinstruction_count.so on fixed inputs (driver.c): the common path a
-call takes where count.py counts every instruction of the code. Per call: (E(2K) − E(K)) / K of
+"""Instructions executed per call, counted by qemu (`-d in_asm,exec,nochain`: each translated
+block's instructions, and each block's every execution), for one exported function of
+libinstruction_count.so on fixed inputs (driver.c), on aarch64 (the NEON build) and x86-64
+(SSE2): the common path a call takes where count.py counts every instruction of the code. Per call: (E(2K) − E(K)) / K of
 the function less the same of an empty one, so the loop's and the call's own instructions and
 the `ret` are not counted, as in count.py. Run by executed.sh."""
 import re
@@ -9,8 +9,9 @@ import subprocess
 import sys
 import tempfile
 
-driver, lib = sys.argv[1:3]
-only = sys.argv[3] if len(sys.argv) > 3 else ""  # the rows whose operation contains this
+# (qemu, driver, library) for aarch64, then for x86-64.
+TARGETS = [("qemu-aarch64", *sys.argv[1:3]), ("qemu-x86_64", *sys.argv[3:5])]
+only = sys.argv[5] if len(sys.argv) > 5 else ""  # the rows whose operation contains this
 K = 100  # K and 2K of the same number of digits, so that reading them costs the same
 
 # (operation, input kind, what the row says about the input); the functions f_op, g_op and,
@@ -27,13 +28,14 @@ ROWS = [
     ("affine_mul", "transform", ""), ("rotation_about", "axis", "axis (1, 2, 3), 0.3 rad"),
 ]
 
-symbols = subprocess.run(["aarch64-linux-gnu-nm", "-D", "--defined-only", lib], capture_output=True, text=True).stdout
+symbols = subprocess.run(["nm", "-D", "--defined-only", TARGETS[1][2]], capture_output=True, text=True).stdout
 exported = set(re.findall(r" T (\w+)$", symbols, re.M))
 
 
-def executed(function, k, kind):
+def executed(target, function, k, kind):
+    qemu, driver, lib = target
     with tempfile.NamedTemporaryFile("r", suffix=".log") as log:
-        subprocess.run(["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu", "-d", "in_asm,exec,nochain", "-D", log.name,
+        subprocess.run([qemu, "-L", "/usr/aarch64-linux-gnu", "-d", "in_asm,exec,nochain", "-D", log.name,
                         driver, lib, function, str(k), kind], check=True, capture_output=True)
         text = log.read()
     size, start = {}, None
@@ -51,9 +53,9 @@ def executed(function, k, kind):
     return sum(size[pc] for pc in re.findall(r"^Trace \d+: \S+ \[[0-9a-f]+/0*([0-9a-f]+)/", text, re.M))
 
 
-def per_call(function, kind):
+def per_call(target, function, kind):
     def loop(f):
-        e = [executed(f, k * K, kind) for k in (1, 2, 3)]
+        e = [executed(target, f, k * K, kind) for k in (1, 2, 3)]
         # The same count for each K more calls, or the count is not one path's.
         assert e[2] - e[1] == e[1] - e[0], (f, kind, e)
         return (e[1] - e[0]) / K
@@ -63,9 +65,9 @@ def per_call(function, kind):
     return int(per)
 
 
-print("| operation (input) | frames3d, NEON | glam | glam + checks |")
-print("|---|---|---|---|")
+print("| operation (input) | aarch64: frames3d, NEON | glam | glam + checks | x86-64: frames3d | glam | glam + checks |")
+print("|---|---|---|---|---|---|---|")
 for op, kind, note in (r for r in ROWS if only in r[0]):
-    cells = [str(per_call(f"{p}_{op}{s}", kind)) if f"{p}_{op}{s}" in exported else "—"
-             for p, s in (("f", ""), ("g", ""), ("g", "_checked"))]
+    cells = [str(per_call(t, f"{p}_{op}{s}", kind)) if f"{p}_{op}{s}" in exported else "—"
+             for t in TARGETS for p, s in (("f", ""), ("g", ""), ("g", "_checked"))]
     print(f"| {op}{f' ({note})' if note else ''} | " + " | ".join(cells) + " |")

@@ -471,7 +471,7 @@ impl<T: Real> Matrix4<T> {
     /// ```
     #[inline]
     pub fn try_inverse_affine(self) -> Result<Self, Error> {
-        T::mat4_affine_inverse(self.m).map(|m| Self { m })
+        T::mat4_affine_inverse(self.m).map(|c| Self { m: c.0 })
     }
 
     /// `M p` for a point, assuming `M` is affine (the last row is ignored).

@@ -66,6 +66,14 @@ mod tests;
 
 use crate::{Error, Float};
 
+/// A 4×4 matrix's columns aligned as `Matrix4`'s: in a `Result` the matrix then sits at
+/// offset 16, where LLVM moves it as four 16-byte vectors. At offset 4 (after the `Error`
+/// tag, as a plain array lies) it was copied through the stack in pieces: 20 of the NEON
+/// affine inverse's 133 instructions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(16))]
+pub struct Columns4<T>(pub [[T; 4]; 4]);
+
 /// The kernels, with the scalar reference as the default of each; `f32` and `f64` override
 /// them per backend. Arrays in and out, column-major; quaternions `[x, y, z, w]`.
 pub trait Kernels: Float {
@@ -111,8 +119,8 @@ pub trait Kernels: Float {
     }
     /// The inverse of an affine 4×4 matrix.
     #[inline]
-    fn mat4_affine_inverse(m: [[Self; 4]; 4]) -> Result<[[Self; 4]; 4], Error> {
-        scalar::mat4_affine_inverse(m)
+    fn mat4_affine_inverse(m: [[Self; 4]; 4]) -> Result<Columns4<Self>, Error> {
+        scalar::mat4_affine_inverse(m).map(Columns4)
     }
     /// The determinant of a 4×4 matrix.
     #[inline]

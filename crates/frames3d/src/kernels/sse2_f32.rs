@@ -146,9 +146,9 @@ macro_rules! kernels {
         }
 
         #[inline]
-        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
-            unsafe { crate::kernels::sse2_f32::affine_inverse(m) }
+            unsafe { crate::kernels::sse2_f32::affine_inverse(m).map(crate::kernels::Columns4) }
         }
 
         #[inline]

@@ -28,9 +28,9 @@ macro_rules! kernels {
         }
 
         #[inline(always)]
-        fn mat4_affine_inverse(m: [[f64; 4]; 4]) -> Result<[[f64; 4]; 4], crate::Error> {
+        fn mat4_affine_inverse(m: [[f64; 4]; 4]) -> Result<crate::kernels::Columns4<f64>, crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
-            unsafe { crate::kernels::sse2_f64::affine_inverse_f64(m) }
+            unsafe { crate::kernels::sse2_f64::affine_inverse_f64(m).map(crate::kernels::Columns4) }
         }
 
         #[inline(always)]

@@ -5,7 +5,7 @@
 use core::arch::aarch64::*;
 
 use super::{lanes, load, permute, to_array, transpose};
-use crate::kernels::{cold, scalar};
+use crate::kernels::{Columns4, cold, scalar};
 
 /// `((v₀² + v₁²) + v₂²) + …`, lane by lane: a row's sum of squares in each lane when `v` are
 /// a matrix's columns (the order of `scalar::row_squares`).
@@ -187,35 +187,39 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
 /// sufficient test [`regular`] (which implies a finite `A⁻¹`), an exact last row and a finite
 /// `−A⁻¹d`, are decided at once; where any fails, the scalar code decides, errors and all.
 #[inline(always)]
-pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<Columns4<f32>, crate::Error> {
     // SAFETY: NEON is part of aarch64.
     unsafe {
         let col = load(&m);
         let c = [col[0], col[1], col[2]];
         let (d, det) = adjugate_zxy(&c);
-        if regular3(det, &c, &d) {
-            let rv = vdupq_n_f32(1.0 / det);
-            let (r0, r1, r2) = (vmulq_f32(d[0], rv), vmulq_f32(d[1], rv), vmulq_f32(d[2], rv));
-            // The inverse's column j: lane j + 1 (mod 3) of each rotated row, w lanes +0.
-            let a = transpose([r0, r1, r2, vdupq_n_f32(0.0)]);
-            let a = [a[1], a[2], a[0]];
-            let t = col[3];
-            let at = vaddq_f32(
-                vaddq_f32(vmulq_laneq_f32::<0>(a[0], t), vmulq_laneq_f32::<1>(a[1], t)),
-                vmulq_laneq_f32::<2>(a[2], t),
-            );
-            // The last row [c₀w, c₁w, c₂w, c₃w] must be exactly (0, 0, 0, 1), and −A⁻¹d finite
-            // (`x − x` is 0 exactly for finite x, NaN otherwise).
-            let w = transpose(col)[3];
-            let e3 = vld1q_f32([0.0, 0.0, 0.0, 1.0].as_ptr());
-            let diff = vsubq_f32(at, at);
-            let ok = vandq_u32(vceqq_f32(w, e3), vceqq_f32(diff, diff));
-            if vminvq_u32(ok) != 0 {
-                // 0 − A⁻¹d with w = 1 − (±0) = 1.
-                let d = vsubq_f32(e3, at);
-                return Ok([to_array(a[0]), to_array(a[1]), to_array(a[2]), to_array(d)]);
+        // The rare path's result joins the common one in registers, so that one `Result` is
+        // made, not one on each path met through a copy on the stack.
+        let inv = 'fast: {
+            if regular3(det, &c, &d) {
+                let rv = vdupq_n_f32(1.0 / det);
+                let (r0, r1, r2) = (vmulq_f32(d[0], rv), vmulq_f32(d[1], rv), vmulq_f32(d[2], rv));
+                // The inverse's column j: lane j + 1 (mod 3) of each rotated row, w lanes +0.
+                let a = transpose([r0, r1, r2, vdupq_n_f32(0.0)]);
+                let a = [a[1], a[2], a[0]];
+                let t = col[3];
+                let at = vaddq_f32(
+                    vaddq_f32(vmulq_laneq_f32::<0>(a[0], t), vmulq_laneq_f32::<1>(a[1], t)),
+                    vmulq_laneq_f32::<2>(a[2], t),
+                );
+                // The last row [c₀w, c₁w, c₂w, c₃w] must be exactly (0, 0, 0, 1), and −A⁻¹d
+                // finite (`x − x` is 0 exactly for finite x, NaN otherwise).
+                let w = transpose(col)[3];
+                let e3 = vld1q_f32([0.0, 0.0, 0.0, 1.0].as_ptr());
+                let diff = vsubq_f32(at, at);
+                let ok = vandq_u32(vceqq_f32(w, e3), vceqq_f32(diff, diff));
+                if vminvq_u32(ok) != 0 {
+                    // 0 − A⁻¹d with w = 1 − (±0) = 1.
+                    break 'fast [a[0], a[1], a[2], vsubq_f32(e3, at)];
+                }
             }
-        }
-        cold::mat4_affine_inverse(m)
+            load(&cold::mat4_affine_inverse(m)?)
+        };
+        Ok(Columns4(inv.map(|v| to_array(v))))
     }
 }

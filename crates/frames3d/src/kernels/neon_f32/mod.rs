@@ -99,7 +99,7 @@ macro_rules! kernels {
         }
 
         #[inline]
-        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+        fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
             // SAFETY: NEON is part of aarch64.
             unsafe { crate::kernels::neon_f32::inverse::affine_inverse(m) }
         }
