@@ -312,7 +312,7 @@ impl<Src, Dst, T: Real> Affine3A<Src, Dst, T> {
     /// ```
     #[inline]
     pub fn try_inverse(&self) -> Result<Affine3A<Dst, Src, T>, Error> {
-        self.m.try_inverse_affine().map(Affine3A::from_affine_matrix)
+        T::affine3a_inverse(self.m.m).map(|c| Affine3A::from_affine_matrix(Matrix4 { m: c.0 }))
     }
 
     /// The same map with other space markers (no arithmetic).

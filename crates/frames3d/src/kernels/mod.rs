@@ -122,6 +122,12 @@ pub trait Kernels: Float {
     fn mat4_affine_inverse(m: [[Self; 4]; 4]) -> Result<Columns4<Self>, Error> {
         scalar::mat4_affine_inverse(m).map(Columns4)
     }
+    /// [`mat4_affine_inverse`](Self::mat4_affine_inverse) of a matrix whose last row is
+    /// exactly `(0, 0, 0, 1)` (an `Affine3A`'s): a kernel may skip that check.
+    #[inline]
+    fn affine3a_inverse(m: [[Self; 4]; 4]) -> Result<Columns4<Self>, Error> {
+        Self::mat4_affine_inverse(m)
+    }
     /// The determinant of a 4×4 matrix.
     #[inline]
     fn mat4_determinant(m: &[[Self; 4]; 4]) -> Self {

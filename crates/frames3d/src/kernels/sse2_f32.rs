@@ -148,7 +148,13 @@ macro_rules! kernels {
         #[inline]
         fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
             // SAFETY: SSE2 is part of x86-64.
-            unsafe { crate::kernels::sse2_f32::affine_inverse(m).map(crate::kernels::Columns4) }
+            unsafe { crate::kernels::sse2_f32::affine_inverse::<true>(m).map(crate::kernels::Columns4) }
+        }
+
+        #[inline]
+        fn affine3a_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { crate::kernels::sse2_f32::affine_inverse::<false>(m).map(crate::kernels::Columns4) }
         }
 
         #[inline]
@@ -476,9 +482,12 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
 /// product `−A⁻¹d`, so the same bits. The checks are the sufficient test [`regular`] (which
 /// implies a finite `A⁻¹`), an exact last row and a finite `−A⁻¹d`, all decided at once;
 /// when any fails, the scalar code decides, errors and all. (The same 3×3 inverse as
-/// [`mat3_inverse`].)
+/// [`mat3_inverse`].) `ROW`: whether to check the last row (an `Affine3A`'s is exact by
+/// construction).
 #[inline(always)]
-pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], crate::Error> {
+pub(crate) unsafe fn affine_inverse<const ROW: bool>(
+    m: [[f32; 4]; 4],
+) -> Result<[[f32; 4]; 4], crate::Error> {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads and stores of [f32; 4].
     unsafe {
@@ -508,10 +517,14 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<[[f32; 4]; 4], c
                 );
                 // The last row, [c₀w, c₁w, c₂w, c₃w], must be exactly (0, 0, 0, 1), and −A⁻¹d finite
                 // (`x − x` is 0 exactly for finite x, NaN otherwise).
-                let w = _mm_movehl_ps(_mm_unpackhi_ps(col[2], col[3]), _mm_unpackhi_ps(col[0], col[1]));
                 let e3 = _mm_setr_ps(0.0, 0.0, 0.0, 1.0);
                 let diff = _mm_sub_ps(at, at);
-                if _mm_movemask_ps(_mm_or_ps(_mm_cmpneq_ps(w, e3), _mm_cmpunord_ps(diff, diff))) == 0 {
+                let mut bad = _mm_cmpunord_ps(diff, diff);
+                if ROW {
+                    let w = _mm_movehl_ps(_mm_unpackhi_ps(col[2], col[3]), _mm_unpackhi_ps(col[0], col[1]));
+                    bad = _mm_or_ps(_mm_cmpneq_ps(w, e3), bad);
+                }
+                if _mm_movemask_ps(bad) == 0 {
                     // 0 − A⁻¹d with w = 1 − 0 = 1 (the w lane of `at` is 0·t = +0).
                     let d = _mm_sub_ps(e3, at);
                     break 'fast [a[0], a[1], a[2], d];

@@ -450,6 +450,23 @@ proptest! {
         }
     }
 
+    /// `Affine3A::try_inverse`, whose kernel skips the last row's check: the bits and errors of
+    /// the scalar reference for every affine matrix.
+    #[test]
+    fn affine3a_inverse_matches_the_scalar_reference(a in affine_f32()) {
+        let m = Mat4::from_cols_array(&a);
+        if let Ok(t) = crate::Affine3A::try_from_matrix(m) {
+            match (t.try_inverse(), m.inverse_affine_scalar()) {
+                (Ok(g), Ok(e)) => {
+                    for (g, e) in g.matrix().to_cols_array().iter().zip(&e.to_cols_array()) {
+                        prop_assert!(same(*g, *e), "{} vs {}", g, e);
+                    }
+                }
+                (g, e) => prop_assert_eq!(g.map(|g| g.matrix()), e),
+            }
+        }
+    }
+
     /// The f64 kernel: the f32 entries widened and scaled to f64-only magnitudes, translations
     /// that overflow, and every element of the last row off its value (or a -0 that is not).
     #[test]

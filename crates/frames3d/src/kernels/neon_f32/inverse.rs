@@ -186,8 +186,11 @@ pub(crate) unsafe fn mat3_inverse(m: [[f32; 3]; 3]) -> Result<[[f32; 3]; 3], cra
 /// and the product `−A⁻¹d` (as `Matrix3 * Vector` sums it), so the same bits. The checks, the
 /// sufficient test [`regular`] (which implies a finite `A⁻¹`), an exact last row and a finite
 /// `−A⁻¹d`, are decided at once; where any fails, the scalar code decides, errors and all.
+/// `ROW`: whether to check the last row (an `Affine3A`'s is exact by construction).
 #[inline(always)]
-pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<Columns4<f32>, crate::Error> {
+pub(crate) unsafe fn affine_inverse<const ROW: bool>(
+    m: [[f32; 4]; 4],
+) -> Result<Columns4<f32>, crate::Error> {
     // SAFETY: NEON is part of aarch64.
     unsafe {
         let col = load(&m);
@@ -209,10 +212,12 @@ pub(crate) unsafe fn affine_inverse(m: [[f32; 4]; 4]) -> Result<Columns4<f32>, c
                 );
                 // The last row [c₀w, c₁w, c₂w, c₃w] must be exactly (0, 0, 0, 1), and −A⁻¹d
                 // finite (`x − x` is 0 exactly for finite x, NaN otherwise).
-                let w = transpose(col)[3];
                 let e3 = vld1q_f32([0.0, 0.0, 0.0, 1.0].as_ptr());
                 let diff = vsubq_f32(at, at);
-                let ok = vandq_u32(vceqq_f32(w, e3), vceqq_f32(diff, diff));
+                let mut ok = vceqq_f32(diff, diff);
+                if ROW {
+                    ok = vandq_u32(ok, vceqq_f32(transpose(col)[3], e3));
+                }
                 if vminvq_u32(ok) != 0 {
                     // 0 − A⁻¹d with w = 1 − (±0) = 1.
                     break 'fast [a[0], a[1], a[2], vsubq_f32(e3, at)];

@@ -101,7 +101,13 @@ macro_rules! kernels {
         #[inline]
         fn mat4_affine_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
             // SAFETY: NEON is part of aarch64.
-            unsafe { crate::kernels::neon_f32::inverse::affine_inverse(m) }
+            unsafe { crate::kernels::neon_f32::inverse::affine_inverse::<true>(m) }
+        }
+
+        #[inline]
+        fn affine3a_inverse(m: [[f32; 4]; 4]) -> Result<crate::kernels::Columns4<f32>, crate::Error> {
+            // SAFETY: NEON is part of aarch64.
+            unsafe { crate::kernels::neon_f32::inverse::affine_inverse::<false>(m) }
         }
 
         #[inline]
