@@ -50,6 +50,13 @@ static void fill(float *m, const char *kind) {
         double n = sqrt(14), h = 22.5 * M_PI / 180;
         memcpy(m, (float[]){(float)(sin(h) / n), (float)(2 * sin(h) / n), (float)(3 * sin(h) / n), (float)cos(h)}, 16);
     } else if (!strcmp(kind, "mat3rot")) rotation(m, 3, 45, 1, 2, 3);
+    else if (!strcmp(kind, "mat3thin")) { /* the rotation of diag(1, 0.05, 0.05): the accuracy test's second part */
+        rotation(m, 3, 45, 1, 2, 3);
+        for (int i = 3; i < 9; i++) m[i] *= 0.05f;
+    } else if (!strcmp(kind, "affinethin")) {
+        affine(m, 0);
+        for (int i = 4; i < 12; i++) m[i] *= 0.05f;
+    }
     else if (!strcmp(kind, "mat3gen")) memcpy(m, gen3, sizeof gen3);
     else if (!strcmp(kind, "mat4gen")) memcpy(m, gen4, sizeof gen4);
     else if (!strcmp(kind, "affine")) affine(m, 0);

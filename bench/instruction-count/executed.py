@@ -19,11 +19,13 @@ K = 100  # K and 2K of the same number of digits, so that reading them costs the
 ROWS = [
     ("mat3_mul", "mat3gen", ""), ("mat3_mul_vec3", "mat3gen", ""), ("mat3_determinant", "mat3gen", ""),
     ("mat3_inverse", "mat3rot", "a rotation"), ("mat3_inverse", "mat3gen", "a general matrix"),
+    ("mat3_inverse", "mat3thin", "a rotation of diag(1, 0.05, 0.05)"),
     ("mat4_mul", "mat4gen", ""), ("mat4_mul_vec4", "mat4gen", ""), ("mat4_determinant", "mat4gen", ""),
     ("mat4_inverse", "affine", "a rotation and translation"), ("mat4_inverse", "mat4gen", "a general matrix"),
     ("quat_mul", "quat", ""), ("quat_mul_vec3", "quat", ""),
     ("quat_from_mat3", "mat3rot", "a rotation"), ("quat_slerp", "quat", "30° and 45° turns, t = 0.3"),
     ("affine3a_mul", "affine", ""), ("affine3a_point", "affine", ""), ("affine3a_inverse", "affine", "a rotation and translation"),
+    ("affine3a_inverse", "affinethin", "the same of diag(1, 0.05, 0.05)"),
     ("vec3a_cross", "vec", ""), ("vec3a_dot", "vec", ""), ("vec3a_normalize_or_zero", "vec", "(1, 2, 3)"),
     ("affine_mul", "transform", ""), ("rotation_about", "axis", "axis (1, 2, 3), 0.3 rad"),
 ]

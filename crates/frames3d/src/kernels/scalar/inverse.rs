@@ -100,6 +100,14 @@ fn accurate_with_slack<T: Float, const N: usize>(
     let d2 = det * det * slack;
     d2 > fn0 * k + tau
         && (d2 * c * n >= fn0 || {
+            // On aarch64 LLVM computed `rest` for every matrix and selected (`fccmp`): 14 of
+            // the NEON 3×3 inverse's 89 instructions for a rotation. An empty `asm!` has
+            // effects it may not hoist past the test, so this is a branch there, as on x86-64.
+            #[cfg(target_arch = "aarch64")]
+            // SAFETY: an empty instruction sequence.
+            unsafe {
+                core::arch::asm!("", options(nomem, nostack, preserves_flags))
+            };
             let (p, g) = rest();
             p <= f * g * c * slack
         })
