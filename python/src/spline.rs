@@ -387,10 +387,11 @@ impl<'a> System<'a> {
         let (mut y, mut sigma) = (xp.to_vec(), sp);
         for round in 1..=12 {
             let pivots = self.pivots(&y, sigma);
-            let minus = |v: Vec<DVec3>| v.iter().map(|&u| -u).collect::<Vec<_>>();
-            let a =
-                solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(self.residual(&y, sigma)));
-            let b = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(self.quadratic(&y)));
+            let minus = |v: &[DVec3]| v.iter().map(|&u| -u).collect::<Vec<_>>();
+            let g = self.quadratic(&y);
+            let f = self.residual_with(&y, sigma, |k| g[k]);
+            let a = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(&f));
+            let b = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(&g));
             let offset: Vec<DVec3> = y.iter().zip(xp).map(|(&u, &v)| u - v).collect();
             let normal = dot(tx, &offset) + ts * (sigma - sp);
             let ds = (-normal - dot(tx, &a)) / (dot(tx, &b) + ts);
@@ -414,7 +415,11 @@ impl<'a> System<'a> {
 
     /// The quadratic term `g(x)`, each row's `g_k(x_k)`.
     fn quadratic(&self, x: &[DVec3]) -> Vec<DVec3> {
-        (0..x.len()).map(|k| rotvec::acceleration_term(self.rv[k], self.to_dot[k] * x[k])).collect()
+        (0..x.len()).map(|k| self.quadratic_row(x, k)).collect()
+    }
+
+    fn quadratic_row(&self, x: &[DVec3], k: usize) -> DVec3 {
+        rotvec::acceleration_term(self.rv[k], self.to_dot[k] * x[k])
     }
 
     /// The Jacobian's diagonal blocks at `(x, s)`: `d_k + s·∂g_k`.
@@ -433,12 +438,17 @@ impl<'a> System<'a> {
 
     /// `T x + s·g(x) − b`.
     fn residual(&self, x: &[DVec3], s: f64) -> Vec<DVec3> {
+        self.residual_with(x, s, |k| self.quadratic_row(x, k))
+    }
+
+    /// [`Self::residual`] with `g`'s rows from `g(k)` (the corrector has them already).
+    fn residual_with(&self, x: &[DVec3], s: f64, g: impl Fn(usize) -> DVec3) -> Vec<DVec3> {
         let m = x.len();
         (0..m)
             .map(|k| {
                 let mut r = x[k] * self.diag[k] - self.b[k];
                 if s != 0.0 {
-                    r += rotvec::acceleration_term(self.rv[k], self.to_dot[k] * x[k]) * s;
+                    r += g(k) * s;
                 }
                 if k > 0 {
                     r += self.lower[k] * x[k - 1];
