@@ -368,7 +368,7 @@ fn normalize_rare<S>(v: Vec3<S>) -> Result<Vec3A<S>, Error> {
 
 /// `normalize_or` for the same vectors. The C ABI passes the lanes in registers, where Rust's
 /// passes them and the `Result` through memory, so the common path needs no stack frame (on
-/// aarch64 it is 14 instructions, glam's 23; on x86-64 16, glam's 36).
+/// aarch64 it executes 14 instructions, glam's 23; on x86-64 16, glam's 29).
 #[cold]
 #[inline(never)]
 // Called only from Rust: the lint's concern, a C caller's idea of `__m128`, does not arise.
