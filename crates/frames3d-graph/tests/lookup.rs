@@ -97,8 +97,11 @@ proptest! {
                 continue;
             }
             let got = got.unwrap();
-            let want = w[a].0.try_inverse().unwrap() * w[b].0;
-            let scale = want.abs().max().max(1.0);
+            let inv_a = w[a].0.try_inverse().unwrap();
+            let want = inv_a * w[b].0;
+            // The oracle's rounding grows with its factors, not with its result (W_a⁻¹ W_a is
+            // the identity however far W_a is from the root): |W_a⁻¹|·|W_b| bounds it.
+            let scale = (inv_a.abs() * w[b].0.abs()).max().max(1.0);
             let err = (na_matrix(&got) - want).abs().max() / scale;
             prop_assert!(err < 1e-12, "{a} ← {b}: error {err:e}\n{got:?}\n{want}");
             // The inverse is exact: the reverse lookup is the same pair of matrices swapped.
