@@ -881,6 +881,24 @@ fn main() {
             })
             .collect();
         ab("f64 transform inverse", &tr, |((f, _), _)| sink(f.inverse()), |((_, g), _)| sink(g.inverse()));
+        // The same maps as frames3d's `DAffine3`, glam's type's size (96 bytes, not 256).
+        let af: Vec<((frames3d::DAffine3, glam::DAffine3), [f64; 3])> =
+            tr.iter().map(|((f, g), p)| ((frames3d::DAffine3::from(*f), *g), *p)).collect();
+        ab(
+            "f64 affine point",
+            &af,
+            |((f, _), p)| sink(*f * frames3d::DPoint3::from_array(*p)),
+            |((_, g), p)| sink(g.transform_point3(glam::DVec3::from_array(*p))),
+        );
+        ab(
+            "f64 affine vector",
+            &af,
+            |((f, _), p)| sink(*f * frames3d::DVec3::from_array(*p)),
+            |((_, g), p)| sink(g.transform_vector3(glam::DVec3::from_array(*p))),
+        );
+        let af2: Vec<((frames3d::DAffine3, glam::DAffine3), (frames3d::DAffine3, glam::DAffine3))> =
+            (0..af.len()).map(|i| (af[i].0, af[(i + 1) % af.len()].0)).collect();
+        ab("f64 affine multiply", &af2, |((a, _), (b, _))| sink(*a * *b), |((_, a), (_, b))| sink(*a * *b));
         ab(
             "f64 transform point",
             &tr,

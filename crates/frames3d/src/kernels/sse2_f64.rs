@@ -145,34 +145,36 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
     }
 }
 
-/// `scalar::mat4_determinant` for `f64` with SSE2: `Cofactors`' twelve 2×2 minors two at a
-/// time, each pair `a·b − c·d` lane by lane from the columns' (row 0, row 1) and (row 2, row 3)
-/// halves by one unpack per operand, then the six products `s₀c₅, s₁c₄, …` three multiplies
-/// and summed left to right as the scalar code does: the same bits.
+/// `scalar::mat4_determinant` for `f64` with SSE2: `Cofactors`' twelve 2×2 minors, each
+/// `a·b − c·d` as the two lanes of one product `h_j · swap(h_k)` of the columns' (row r, row
+/// r + 1) halves, subtracted two minors at a time; the six products `s₀c₅, s₁c₄, …` three
+/// multiplies and summed left to right as the scalar code does: the same bits. Nine shuffles a
+/// half, where forming each operand by unpacking took twelve (and three more to pair the c's).
 #[inline(always)]
 pub(crate) unsafe fn determinant_f64(m: &[[f64; 4]; 4]) -> f64 {
     use core::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86-64; unaligned loads of [f64; 2].
     unsafe {
-        // For the rows (r, r + 1) of columns j: h[j] = (a(r, j), a(r + 1, j)); the minors
-        // (j, k) are a(r, j)·a(r + 1, k) − a(r + 1, j)·a(r, k), in `Cofactors`' order (0, 1),
-        // (0, 2), (0, 3), (1, 2), (1, 3), (2, 3), as three pairs.
-        let minors = |h: [__m128d; 4]| {
-            let (lo, hi) = (_mm_unpacklo_pd, _mm_unpackhi_pd);
-            let pair = |a: __m128d, b: __m128d, c: __m128d, d: __m128d| {
-                _mm_sub_pd(_mm_mul_pd(a, b), _mm_mul_pd(c, d))
-            };
-            [
-                pair(lo(h[0], h[0]), hi(h[1], h[2]), hi(h[0], h[0]), lo(h[1], h[2])),
-                pair(lo(h[0], h[1]), hi(h[3], h[2]), hi(h[0], h[1]), lo(h[3], h[2])),
-                pair(lo(h[1], h[2]), hi(h[3], h[3]), hi(h[1], h[2]), lo(h[3], h[3])),
-            ]
-        };
-        let s = minors(m.map(|c| _mm_loadu_pd(c.as_ptr())));
-        let c = minors(m.map(|c| _mm_loadu_pd(c.as_ptr().add(2))));
         let swap = |x: __m128d| _mm_shuffle_pd::<1>(x, x);
-        // (s₀c₅, s₁c₄), (s₂c₃, s₃c₂), (s₄c₁, s₅c₀).
-        let t = [_mm_mul_pd(s[0], swap(c[2])), _mm_mul_pd(s[1], swap(c[1])), _mm_mul_pd(s[2], swap(c[0]))];
+        // For the rows (r, r + 1) of columns j: h[j] = (a(r, j), a(r + 1, j)), and
+        // p(j, k) = h[j]·swap(h[k]) = (a(r, j)·a(r + 1, k), a(r + 1, j)·a(r, k)): the minor
+        // (j, k) is its first lane less its second. Two minors' at once: `pair`.
+        let products = |h: [__m128d; 4]| {
+            let w = [swap(h[1]), swap(h[2]), swap(h[3])];
+            let p = move |j: usize, k: usize| _mm_mul_pd(h[j], w[k - 1]);
+            let pair = |x: __m128d, y: __m128d| _mm_sub_pd(_mm_unpacklo_pd(x, y), _mm_unpackhi_pd(x, y));
+            move |(j, k): (usize, usize), (l, n): (usize, usize)| pair(p(j, k), p(l, n))
+        };
+        let s = products(m.map(|c| _mm_loadu_pd(c.as_ptr())));
+        let c = products(m.map(|c| _mm_loadu_pd(c.as_ptr().add(2))));
+        // `Cofactors`' order of minors: (0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3). The c's
+        // are paired reversed, (c₅, c₄), (c₃, c₂), (c₁, c₀), so that (s₀c₅, s₁c₄), (s₂c₃,
+        // s₃c₂), (s₄c₁, s₅c₀) are three lane-wise products.
+        let t = [
+            _mm_mul_pd(s((0, 1), (0, 2)), c((2, 3), (1, 3))),
+            _mm_mul_pd(s((0, 3), (1, 2)), c((1, 2), (0, 3))),
+            _mm_mul_pd(s((1, 3), (2, 3)), c((0, 2), (0, 1))),
+        ];
         let (t0, t1) = (_mm_cvtsd_f64(t[0]), _mm_cvtsd_f64(_mm_unpackhi_pd(t[0], t[0])));
         let (t2, t3) = (_mm_cvtsd_f64(t[1]), _mm_cvtsd_f64(_mm_unpackhi_pd(t[1], t[1])));
         let (t4, t5) = (_mm_cvtsd_f64(t[2]), _mm_cvtsd_f64(_mm_unpackhi_pd(t[2], t[2])));
