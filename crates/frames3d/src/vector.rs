@@ -177,7 +177,7 @@ impl<T: Real, S> Vector<T, S> {
         let ls = self.length_squared();
         // The common case first: a normal, finite |v|².
         if ls.is_positive_normal() {
-            return Ok(self / ls.sqrt());
+            return Ok(self.unit_of_length(ls.sqrt()));
         }
         if !self.is_finite() {
             return Err(Error::NonFinite);
@@ -188,7 +188,16 @@ impl<T: Real, S> Vector<T, S> {
         }
         // |v|² under- or overflowed: scale the largest coordinate to 1 first.
         let s = self / m;
-        Ok(s / s.length())
+        Ok(s.unit_of_length(s.length()))
+    }
+
+    /// `self` over its `length`. `f32` divides: one instruction for the three lanes, each
+    /// quotient correctly rounded. `f64` multiplies by `1/length`, within an ulp of the
+    /// quotients: its three quotients take two divider instructions, on the unit the square
+    /// root has just used (1.32× glam's time), where the reciprocal takes one.
+    #[inline(always)]
+    fn unit_of_length(self, length: T) -> Self {
+        if core::mem::size_of::<T>() == 8 { self * (T::ONE / length) } else { self / length }
     }
 
     /// The unit vector in the same direction, or `fallback` where
