@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""The f64 arctangent polynomial of `quat::atan_octant_f64` (slerp's angle): fit and check.
+"""The arctangent polynomials of slerp's angle: fit and check.
+
+`quat::atan_octant_f64` (f64 slerp):
 
 Fits Q(s) = (atan(sqrt s)/sqrt s - 1)/s on [0, 1/4] by interpolation at Chebyshev
 nodes in 60-digit arithmetic (mpmath), prints the coefficients rounded to f64 and the
@@ -7,6 +9,12 @@ polynomial's error, then runs the Rust function's operations in Python floats (I
 same order) against the exact arctangent and prints the worst error in ulps.
 
     python3 scripts/atan_fit.py            # needs mpmath (pip install mpmath)
+
+`quat::atan_sqrt` (f32 slerp, evaluated in f64): P(r) = atan(sqrt r)/sqrt r on [0, 1], the
+degree-12 interpolant at Chebyshev nodes, so that atan(sqrt r) = sqrt(r) P(r) needs no
+reduction and no division but r's own; checked the same way in relative error:
+
+    python3 scripts/atan_fit.py --sqrt
 """
 import math
 import random
@@ -16,7 +24,10 @@ import mpmath as mp
 mp.mp.dps = 60
 # u = y/x <= 1/2 below the split, |u| <= 1/3 above it (u = (y - x)/(x + y)).
 SMAX = mp.mpf("0.25")
-DEGREE = int(__import__("sys").argv[1]) if len(__import__("sys").argv) > 1 else 11
+ARGS = __import__("sys").argv[1:]
+SQRT = "--sqrt" in ARGS
+ARGS = [a for a in ARGS if a != "--sqrt"]
+DEGREE = int(ARGS[0]) if ARGS else (12 if SQRT else 11)
 
 
 def q_exact(s):
@@ -84,5 +95,41 @@ def main():
     print(f"atan_octant_f64: worst {mp.nstr(worst_ulps, 3)} ulps, at y, x = {at}")
 
 
+def sqrt_exact(r):
+    if r == 0:
+        return mp.mpf(1)
+    return mp.atan(mp.sqrt(r)) / mp.sqrt(r)
+
+
+def fit_sqrt(n):
+    nodes = [mp.mpf(1) / 2 + mp.mpf(1) / 2 * mp.cos(mp.pi * (k + mp.mpf(1) / 2) / (n + 1)) for k in range(n + 1)]
+    a = mp.matrix([[x**j for j in range(n + 1)] for x in nodes])
+    c = mp.lu_solve(a, mp.matrix([sqrt_exact(x) for x in nodes]))
+    return [float(c[j]) for j in range(n + 1)]
+
+
+def main_sqrt():
+    p = fit_sqrt(DEGREE)
+    print("ATAN_SQRT =", [repr(v) for v in p])
+    worst = max(
+        abs(sum(mp.mpf(c) * r**j for j, c in enumerate(p)) / sqrt_exact(r) - 1)
+        for r in (mp.mpf(i) / 4000 for i in range(4001))
+    )
+    print(f"polynomial: relative error <= {mp.nstr(worst, 3)}")
+    rng = random.Random(1)
+    worst_rel, at = 0, None
+    for i in range(200_000):
+        z = i / 200_000 if i % 2 else rng.random()
+        x2 = 2.0 ** rng.uniform(-30, 30)
+        y2 = z * x2
+        r = y2 / x2
+        got = math.sqrt(r) * estrin(p, r)
+        exact = mp.atan2(mp.sqrt(y2), mp.sqrt(x2))
+        e = abs(mp.mpf(got) / exact - 1) if exact else abs(mp.mpf(got))
+        if e > worst_rel:
+            worst_rel, at = e, (y2, x2)
+    print(f"atan_sqrt: worst relative error {mp.nstr(worst_rel, 3)} (an f32 ulp is 6e-8), at y2, x2 = {at}")
+
+
 if __name__ == "__main__":
-    main()
+    main_sqrt() if SQRT else main()

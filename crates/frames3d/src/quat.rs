@@ -605,7 +605,7 @@ impl<T: Real> Quaternion<T> {
     /// to the normalisation), so nearly equal inputs need no special case. `b` is negated when
     /// `|a + b| < |a − b|`, that is when `a·b < 0` (same rotation, shorter way). `sinc` is its
     /// Taylor series on [0, π/2] (exact to rounding there); in `f32` the result is within 2·ε of
-    /// the textbook formula evaluated in `f64` (measured worst 1.35·ε, `tests/accuracy.rs`), in
+    /// the textbook formula evaluated in `f64` (measured worst 1.23·ε, `tests/accuracy.rs`), in
     /// `f64` within 3·ε of that formula with the platform's `atan2` and `sin` (worst 2.00·ε).
     ///
     /// ```

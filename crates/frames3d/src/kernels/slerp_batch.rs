@@ -48,9 +48,9 @@ unsafe fn slerp_f64_avx(a: &[[f64; 4]], b: &[[f64; 4]], t: &[f64], dst: &mut [[f
             ]
         };
         let load = |q: &[[f64; 4]]| transpose([0, 1, 2, 3].map(|l| _mm256_loadu_pd(q[l].as_ptr())));
-        // ((w² + x²) + y²) + z², the scalar code's order.
+        // (x² + z²) + (y² + w²), the scalar code's order.
         let length_squared =
-            |[x, y, z, w]: [__m256d; 4]| add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
+            |[x, y, z, w]: [__m256d; 4]| add(add(mul(x, x), mul(z, z)), add(mul(y, y), mul(w, w)));
         // `Float::is_positive_normal`: MIN_POSITIVE ≤ x < ∞ (false for NaN).
         let positive_normal = |x: __m256d| {
             _mm256_and_pd(

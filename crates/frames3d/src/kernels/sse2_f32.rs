@@ -686,8 +686,7 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 }
 
 /// `scalar::quat_slerp` for `f32` with SSE2, operation for operation, so the same bits:
-/// `|a ∓ b|²` side by side in two lanes (each summed `((w² + x²) + y²) + z²`, as
-/// `Quaternion::dot` does), the arctangent by the same scalar `f64` code, both `sinc`
+/// `|a ∓ b|²` side by side in two lanes (each summed `(x² + z²) + (y² + w²)`), the arctangent by the same scalar `f64` code, both `sinc`
 /// polynomials in the lanes of one vector, and the weighted sum and its normalisation as
 /// vectors. Inputs the scalar code sends elsewhere (non-finite or tiny lengths, `sinc`
 /// arguments beyond π/2, which need `sin`) and lengths whose sum overflows go to the scalar
@@ -702,8 +701,9 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
         let (d2, s2) = (_mm_mul_ps(d, d), _mm_mul_ps(s, s));
         let lo = _mm_unpacklo_ps(d2, s2); // [x²₋, x²₊, y²₋, y²₊]
         let hi = _mm_unpackhi_ps(d2, s2); // [z²₋, z²₊, w²₋, w²₊]
-        let l = _mm_add_ps(_mm_movehl_ps(hi, hi), lo);
-        let l = _mm_add_ps(_mm_add_ps(l, _mm_movehl_ps(lo, lo)), hi);
+        // (x² + z²) + (y² + w²) in lanes 0 (a − b) and 1 (a + b).
+        let u = _mm_add_ps(lo, hi);
+        let l = _mm_add_ps(u, _mm_movehl_ps(u, u));
         let l1 = _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(l, l);
         let (lm, lp) = (_mm_cvtss_f32(l), _mm_cvtss_f32(l1));
         // With both finite (a NaN or infinity makes the sum fail), plain min and max are
@@ -711,8 +711,7 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
         let (y2, x2) = (_mm_cvtss_f32(_mm_min_ss(l, l1)), _mm_cvtss_f32(_mm_max_ss(l, l1)));
         let half_pi = core::f64::consts::FRAC_PI_2 as f32;
         if lm + lp < f32::INFINITY && crate::Float::is_positive_normal(x2) {
-            let theta =
-                2.0 * crate::kernels::scalar::atan_octant(f64::from(y2).sqrt(), f64::from(x2).sqrt()) as f32;
+            let theta = 2.0 * crate::kernels::scalar::atan_sqrt(f64::from(y2), f64::from(x2)) as f32;
             let (k0, k1) = (1.0 - t, t);
             let (x0, x1) = (k0 * theta, k1 * theta);
             if x0.abs() <= half_pi && x1.abs() <= half_pi {
@@ -732,12 +731,10 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
                     _mm_mul_ps(va, _mm_shuffle_ps::<{ lanes!(0, 0, 0, 0) }>(w, w)),
                     _mm_mul_ps(vb, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(w, w)),
                 );
-                // |q|² = ((w² + x²) + y²) + z², then q·(1/|q|).
+                // |q|² = (x² + z²) + (y² + w²), then q·(1/|q|).
                 let q2 = _mm_mul_ps(q, q);
-                let n = _mm_add_ss(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q2, q2), q2);
-                let n = _mm_add_ss(n, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(q2, q2));
-                let n = _mm_add_ss(n, _mm_movehl_ps(q2, q2));
-                let n = _mm_cvtss_f32(n);
+                let h = _mm_add_ps(q2, _mm_movehl_ps(q2, q2));
+                let n = _mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(h, h)));
                 // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
                 // the scalar code's rescaled path.
                 if !crate::Float::is_positive_normal(n) {

@@ -83,7 +83,7 @@ pub(super) use kernels;
 
 /// `scalar::quat_slerp` for `f64` with SSE2, operation for operation, so the same bits:
 /// [`quat_slerp`]'s steps on pairs. `|a ∓ b|²` side by side in one register (each summed
-/// `((w² + x²) + y²) + z²`), the arctangent by the same scalar code, both `sinc` polynomials
+/// `(x² + z²) + (y² + w²)`), the arctangent by the same scalar code, both `sinc` polynomials
 /// (Estrin's scheme on twelve terms, as `quat::estrin`) in the two lanes of one register, and
 /// the weighted sum and its normalisation as two pairs. Inputs the scalar code sends
 /// elsewhere (an infinite or tiny length, `sinc` arguments beyond π/2) go to the scalar code.
@@ -97,9 +97,10 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
         let sq = |v: __m128d| _mm_mul_pd(v, v);
         let (d0, d1) = (sq(_mm_sub_pd(a0, b0)), sq(_mm_sub_pd(a1, b1)));
         let (s0, s1) = (sq(_mm_add_pd(a0, b0)), sq(_mm_add_pd(a1, b1)));
-        // [x²₋, x²₊] and so on: the two sums side by side, in the scalar code's order.
-        let l = _mm_add_pd(_mm_unpackhi_pd(d1, s1), _mm_unpacklo_pd(d0, s0));
-        let l = _mm_add_pd(_mm_add_pd(l, _mm_unpackhi_pd(d0, s0)), _mm_unpacklo_pd(d1, s1));
+        // (x² + z², y² + w²) of a − b and of a + b, then the two sums side by side, in the
+        // scalar code's order: (x² + z²) + (y² + w²).
+        let (ud, us) = (_mm_add_pd(d0, d1), _mm_add_pd(s0, s1));
+        let l = _mm_add_pd(_mm_unpacklo_pd(ud, us), _mm_unpackhi_pd(ud, us));
         let (lm, lp) = (_mm_cvtsd_f64(l), _mm_cvtsd_f64(_mm_unpackhi_pd(l, l)));
         // `f64::min` and `max` are `Float`'s (a NaN loses), so NaN input follows the scalar
         // code's path; an infinite length fails the test below, as in `half_angle`.
@@ -125,10 +126,9 @@ pub(crate) unsafe fn quat_slerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4
                 let (wa, wb) = (_mm_unpacklo_pd(w, w), _mm_unpackhi_pd(w, w));
                 let q0 = _mm_add_pd(_mm_mul_pd(a0, wa), _mm_mul_pd(b0, wb));
                 let q1 = _mm_add_pd(_mm_mul_pd(a1, wa), _mm_mul_pd(b1, wb));
-                // |q|² = ((w² + x²) + y²) + z², then q·(1/|q|).
-                let (p0, p1) = (sq(q0), sq(q1));
-                let n = _mm_add_sd(_mm_add_sd(_mm_unpackhi_pd(p1, p1), p0), _mm_unpackhi_pd(p0, p0));
-                let n = _mm_cvtsd_f64(_mm_add_sd(n, p1));
+                // |q|² = (x² + z²) + (y² + w²), then q·(1/|q|).
+                let h = _mm_add_pd(sq(q0), sq(q1));
+                let n = _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
                 // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
                 // the scalar code's rescaled path.
                 if !crate::Float::is_positive_normal(n) {

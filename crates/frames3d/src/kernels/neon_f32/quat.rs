@@ -67,7 +67,7 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
 }
 
 /// `scalar::quat_slerp`: `|a ∓ b|²` side by side in two lanes (each summed
-/// `((w² + x²) + y²) + z²`, as `Quaternion::dot` does), the arctangent by the same scalar `f64`
+/// `(x² + z²) + (y² + w²)`), the arctangent by the same scalar `f64`
 /// code, both `sinc` polynomials in the two lanes of one register, and the weighted sum and its
 /// normalisation as vectors. Inputs the scalar code sends elsewhere (non-finite or tiny
 /// lengths, `sinc` arguments beyond π/2, which need `sin`) and lengths whose sum overflows go
@@ -79,17 +79,17 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
         let (va, vb) = (vld1q_f32(a.as_ptr()), vld1q_f32(b.as_ptr()));
         let (d, s) = (vsubq_f32(va, vb), vaddq_f32(va, vb));
         let (d2, s2) = (vmulq_f32(d, d), vmulq_f32(s, s));
-        // [x²₋, x²₊, y²₋, y²₊] and [z²₋, z²₊, w²₋, w²₊]: each sum in two lanes.
-        let (lo, hi) = (vzip1q_f32(d2, s2), vzip2q_f32(d2, s2));
-        let l = vadd_f32(vget_high_f32(hi), vget_low_f32(lo));
-        let l = vadd_f32(vadd_f32(l, vget_high_f32(lo)), vget_low_f32(hi));
+        // [x²₋, x²₊, y²₋, y²₊] and [z²₋, z²₊, w²₋, w²₊]: each sum, (x² + z²) + (y² + w²), in
+        // two lanes.
+        let u = vaddq_f32(vzip1q_f32(d2, s2), vzip2q_f32(d2, s2));
+        let l = vadd_f32(vget_low_f32(u), vget_high_f32(u));
         let (lm, lp) = (vget_lane_f32::<0>(l), vget_lane_f32::<1>(l));
         // With both finite (a NaN or infinity makes the sum fail), the pairwise min and max
         // are `Float::min` and `Float::max`.
         let (y2, x2) = (vget_lane_f32::<0>(vpmin_f32(l, l)), vget_lane_f32::<0>(vpmax_f32(l, l)));
         let half_pi = core::f64::consts::FRAC_PI_2 as f32;
         if lm + lp < f32::INFINITY && crate::Float::is_positive_normal(x2) {
-            let theta = 2.0 * scalar::atan_octant(f64::from(y2).sqrt(), f64::from(x2).sqrt()) as f32;
+            let theta = 2.0 * scalar::atan_sqrt(f64::from(y2), f64::from(x2)) as f32;
             let (k0, k1) = (1.0 - t, t);
             let (x0, x1) = (k0 * theta, k1 * theta);
             if x0.abs() <= half_pi && x1.abs() <= half_pi {
@@ -106,7 +106,9 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
                 let sign = vld1_f32([1.0, 1.0f32.copysign(lp - lm)].as_ptr());
                 let w = vmul_f32(vmul_f32(vld1_f32([k0, k1].as_ptr()), sinc), sign);
                 let q = vaddq_f32(vmulq_lane_f32::<0>(va, w), vmulq_lane_f32::<1>(vb, w));
-                let n = length_squared(q);
+                // (x² + z²) + (y² + w²): the halves added, then the two lanes.
+                let h = vmul_f32(vget_low_f32(q), vget_low_f32(q));
+                let n = vpadds_f32(vadd_f32(h, vmul_f32(vget_high_f32(q), vget_high_f32(q))));
                 // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
                 // the scalar code's rescaled path.
                 if !crate::Float::is_positive_normal(n) {

@@ -17,7 +17,7 @@ pub(crate) use inverse::{
 pub(crate) use inverse::{exponent, largest, times_pow2};
 #[cfg_attr(not(all(target_arch = "x86_64", not(feature = "scalar-math"))), allow(unused_imports))]
 pub(crate) use quat::{
-    ATAN_Q, PI_4_LO, SINC, atan_octant, atan_octant_f64, nlerp_rescaled, quat_from_mat3, quat_slerp,
+    ATAN_Q, PI_4_LO, SINC, atan_octant_f64, atan_sqrt, nlerp_rescaled, quat_from_mat3, quat_slerp,
 };
 pub(crate) use rotation::{rodrigues_unit, rotation_about};
 

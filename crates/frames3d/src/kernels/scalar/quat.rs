@@ -26,6 +26,12 @@ impl<F: Float> Q<F> {
     fn length_squared(self) -> F {
         self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
     }
+    /// `(x² + z²) + (y² + w²)`: slerp's order, two sums deep where `length_squared` is three
+    /// (the halves of a register added, then its two lanes).
+    #[inline(always)]
+    fn length_squared_pairs(self) -> F {
+        (self.x * self.x + self.z * self.z) + (self.y * self.y + self.w * self.w)
+    }
     #[inline(always)]
     fn scale(self, s: F) -> Self {
         Self { w: self.w * s, x: self.x * s, y: self.y * s, z: self.z * s }
@@ -105,7 +111,7 @@ pub(crate) fn quat_from_mat3<F: Float>(m: [[F; 3]; 3]) -> Result<[F; 4], Error> 
 pub(crate) fn quat_slerp<F: Float>(a: [F; 4], b: [F; 4], t: F) -> [F; 4] {
     let (a, b) = (Q::from_xyzw(a), Q::from_xyzw(b));
     let q = slerp_sum(a, b, t);
-    let n = q.length_squared();
+    let n = q.length_squared_pairs();
     if !n.is_positive_normal() {
         return slerp_rescaled(a, b, t);
     }
@@ -118,7 +124,7 @@ fn slerp_sum<F: Float>(a: Q<F>, b: Q<F>, t: F) -> Q<F> {
     // The shorter arc uses s·b with s = ±1 such that |a − s·b| ≤ |a + s·b| (the sign of a·b,
     // as |a + b|² − |a − b|² = 4a·b): the two lengths, their order and s come straight from
     // |a ∓ b|², with no dot product before them and no branch (which way is as good as random).
-    let (lm, lp) = (a.sub(b).length_squared(), a.add(b).length_squared());
+    let (lm, lp) = (a.sub(b).length_squared_pairs(), a.add(b).length_squared_pairs());
     let theta = F::TWO * half_angle(lm.min(lp), lm.max(lp));
     // sin(kθ)/sin θ = k · sinc(kθ)/sinc θ; the common 1/sinc θ is left to the final
     // normalisation, which removes any common factor.
@@ -163,47 +169,51 @@ fn rescaled<F: Float>(a: [F; 4], b: [F; 4], t: F, sum: impl FnOnce([F; 4], [F; 4
     Q::from_xyzw(q).normalize().map_or(IDENTITY.map(F::from_f64), Q::to_xyzw)
 }
 
-/// `atan(√s)/√s ≈ P(s)` on `[0, 1.02·tan²(π/8)]`, lowest degree first.
-const P: [f64; 7] = [
-    0.999_999_999_975_420_3,
-    -0.333_333_319_547_472_9,
-    0.199_998_729_501_029_5,
-    -0.142_812_884_865_148_76,
-    0.110_367_936_365_723_77,
-    -0.084_354_210_306_453_85,
-    0.046_638_979_041_309_22,
+/// `atan(√r)/√r ≈ P(r)` on `[0, 1]`, lowest degree first: the degree-12 interpolant at
+/// Chebyshev nodes, fitted in 50-digit arithmetic and rounded to `f64`
+/// (`scripts/atan_fit.py --sqrt`); relative error below 1.2e-11, far under an `f32` ulp.
+const ATAN_SQRT: [f64; 13] = [
+    0.999_999_999_988_738_1,
+    -0.333_333_329_516_572_2,
+    0.199_999_783_362_170_84,
+    -0.142_852_256_081_602_1,
+    0.111_053_067_324_244_64,
+    -0.090_491_790_937_205_77,
+    0.074_952_623_780_996_96,
+    -0.060_221_963_879_374_33,
+    0.043_646_589_442_816_67,
+    -0.026_005_995_977_608_62,
+    0.011_427_633_277_375_594,
+    -0.003_195_425_240_736_394_4,
+    0.000_419_227_860_112_728_97,
 ];
-/// tan(π/8) = √2 − 1.
-const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 
-/// `atan2(√y2, √x2)` for `0 ≤ y2 ≲ x2`, the half angle slerp needs (in `[0, π/4]`, a little
-/// more when rounding makes `y2` exceed `x2`), from the two squared lengths.
+/// `atan2(√y2, √x2)` for `0 ≤ y2 ≲ x2`, the half angle slerp needs (in `[0, π/4]`), from the
+/// two squared lengths.
 ///
-/// Evaluated in `f64`, after both square roots (for `f32`, exact enough that the lengths are
-/// not rounded to `f32` first). `f32`: one reduction, `atan z = π/4 + atan((z − 1)/(z + 1))`
-/// for `z = y/x > tan(π/8)`, leaves `|u| ≤ tan(π/8)`, where `atan u = u·P(u²)` with `P` the
-/// degree-6 interpolant of `atan(√s)/√s` at Chebyshev nodes on `s ∈ [0, 1.02·tan²(π/8)]`
-/// (error below 1e-11, far under an `f32` ulp; [`atan_octant`]). `f64`: its own reduction and
-/// polynomial ([`atan_octant_f64`], within 1.5 ulps, at a fraction of the time of the
-/// platform's `atan2`). Zeros, infinities and NaN go to `atan2`.
+/// `f32`: evaluated in `f64` as `√r·P(r)` for `r = y2/x2 ∈ [0, 1]` ([`atan_sqrt`]): one
+/// division, and the square root beside the polynomial rather than before it, where a
+/// reduction at π/8 took two square roots, a division and the polynomial one after the
+/// other. `f64`: the lengths' square roots, then its own reduction and polynomial
+/// ([`atan_octant_f64`], within 1.5 ulps, at a fraction of the time of the platform's
+/// `atan2`). Zeros, infinities and NaN go to `atan2`.
 #[inline]
 fn half_angle<F: Float>(y2: F, x2: F) -> F {
     if !(x2.is_positive_normal() && y2 < F::INFINITY) {
         return y2.sqrt().atan2(x2.sqrt());
     }
-    let (y, x) = (y2.to_f64().sqrt(), x2.to_f64().sqrt());
-    F::from_f64(if F::EPSILON > F::from_f64(1e-10) { atan_octant(y, x) } else { atan_octant_f64(y, x) })
+    if F::EPSILON > F::from_f64(1e-10) {
+        return F::from_f64(atan_sqrt(y2.to_f64(), x2.to_f64()));
+    }
+    F::from_f64(atan_octant_f64(y2.to_f64().sqrt(), x2.to_f64().sqrt()))
 }
 
-/// The polynomial of [`half_angle`] for finite `y ≥ 0`, `x > 0`.
+/// `atan2(√y2, √x2)` as `√r·P(r)`, `r = y2/x2`, for finite `0 ≤ y2 ≤ x2` with `x2 > 0` (from
+/// `f32` squares, so that `r` is exact to an `f64` rounding).
 #[inline]
-pub(crate) fn atan_octant(y: f64, x: f64) -> f64 {
-    // The reduction selected by arithmetic with k ∈ {0, 1}, not a branch: which side of π/8
-    // an angle falls is as good as random, and a mispredicted branch this deep in slerp's
-    // chain throws away much work. y − 0·x and x + 0·y are y and x exactly.
-    let k = f64::from(u8::from(y > TAN_PI_8 * x));
-    let u = (y - k * x) / (x + k * y);
-    k * core::f64::consts::FRAC_PI_4 + u * estrin(&P, u * u)
+pub(crate) fn atan_sqrt(y2: f64, x2: f64) -> f64 {
+    let r = y2 / x2;
+    r.sqrt() * estrin(&ATAN_SQRT, r)
 }
 
 /// `(atan(√s)/√s − 1)/s ≈ Q(s)` on `[0, 1/4]`, lowest degree first: the degree-11
@@ -235,7 +245,9 @@ pub(crate) const PI_4_LO: f64 = 3.061_616_997_868_383e-17;
 /// two parts so that the constant adds no rounding of its own.
 #[inline]
 pub(crate) fn atan_octant_f64(y: f64, x: f64) -> f64 {
-    // As in `atan_octant`, the reduction by arithmetic with k ∈ {0, 1}, not a branch.
+    // The reduction selected by arithmetic with k ∈ {0, 1}, not a branch: which side of the
+    // split an angle falls is as good as random, and a mispredicted branch this deep in
+    // slerp's chain throws away much work. y − 0·x and x + 0·y are y and x exactly.
     let k = f64::from(u8::from(y > 0.5 * x));
     let u = (y - k * x) / (x + k * y);
     let s = u * u;
@@ -306,14 +318,16 @@ fn estrin<F: Float, const N: usize>(c: &[f64; N], x: F) -> F {
 mod tests {
     use super::*;
 
-    /// The polynomial against `atan2` in `f64` over the whole octant and a little past it.
+    /// The f32 half angle's polynomial against `atan2` in `f64` over the whole octant, at three
+    /// scales of the squares.
     #[test]
     fn the_octant_arctangent_is_within_1e_11() {
         let mut worst = 0.0f64;
         for i in 0..=200_000 {
-            let z = 1.05 * f64::from(i) / 200_000.0;
-            for x in [1.0, 3.7e-3, 2.9e4] {
-                worst = worst.max((atan_octant(z * x, x) - (z * x).atan2(x)).abs());
+            let r = f64::from(i) / 200_000.0;
+            for x2 in [1.0, 3.7e-9, 2.9e8] {
+                let exact = (r * x2).sqrt().atan2(x2.sqrt());
+                worst = worst.max((atan_sqrt(r * x2, x2) - exact).abs());
             }
         }
         assert!(worst < 1e-11, "{worst}");
