@@ -644,11 +644,10 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
                 let t = _mm_shuffle_ps::<{ lanes!(0, 0, 2, 2) }>(_mm_set_ss(one + m22 - m00 - m11), d);
                 _mm_shuffle_ps::<{ lanes!(1, 0, 0, 2) }>(s, t)
             };
-            // |q|² = ((w² + x²) + y²) + z², as `Quaternion::dot`; w ≥ 0 by the sign of w.
+            // |q|² = (x² + z²) + (y² + w²), as the scalar code sums it; w ≥ 0 by the sign of w.
             let q2 = _mm_mul_ps(q, q);
-            let n = _mm_add_ss(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q2, q2), q2);
-            let n = _mm_add_ss(n, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(q2, q2));
-            let n2 = _mm_cvtss_f32(_mm_add_ss(n, _mm_movehl_ps(q2, q2)));
+            let h = _mm_add_ps(q2, _mm_movehl_ps(q2, q2));
+            let n2 = _mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps::<{ lanes!(1, 1, 1, 1) }>(h, h)));
             if crate::Float::is_positive_normal(n2) {
                 let w = _mm_cvtss_f32(_mm_shuffle_ps::<{ lanes!(3, 3, 3, 3) }>(q, q));
                 let r = _mm_mul_ps(q, _mm_set1_ps(one.copysign(w) / n2.sqrt()));

@@ -480,9 +480,9 @@ pub(crate) unsafe fn quat_from_mat3_f64(m: [[f64; 3]; 3]) -> Result<[f64; 4], cr
             } else {
                 (_mm_shuffle_pd::<0b01>(s, s), pair(one + m22 - m00 - m11, d10))
             };
-            // |q|² = ((w² + x²) + y²) + z², as `Quaternion::dot`; w ≥ 0 by the sign of w.
-            let (a, b) = (_mm_mul_pd(xy, xy), _mm_mul_pd(zw, zw));
-            let n2 = ((hi(b) + lo(a)) + hi(a)) + lo(b);
+            // |q|² = (x² + z²) + (y² + w²), as the scalar code sums it; w ≥ 0 by the sign of w.
+            let h = _mm_add_pd(_mm_mul_pd(xy, xy), _mm_mul_pd(zw, zw));
+            let n2 = lo(h) + hi(h);
             if crate::Float::is_positive_normal(n2) {
                 let r = _mm_set1_pd(one.copysign(hi(zw)) / n2.sqrt());
                 return Ok(core::mem::transmute::<[__m128d; 2], [f64; 4]>([

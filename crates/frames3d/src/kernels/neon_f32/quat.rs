@@ -12,12 +12,15 @@ use super::inverse::{adjugate_zxy, columns3};
 use super::to_array;
 use crate::kernels::{cold, scalar};
 
-/// `((w² + x²) + y²) + z²` of `q`, as `Quaternion::dot` sums it.
+/// `(x² + z²) + (y² + w²)` of `q`, as the scalar code's slerp and `quat_from_mat3` sum it: the
+/// halves added, then the two lanes.
 #[inline(always)]
-unsafe fn length_squared(q: float32x4_t) -> f32 {
+unsafe fn length_squared_pairs(q: float32x4_t) -> f32 {
     // SAFETY: NEON is part of aarch64.
-    let s = unsafe { to_array(vmulq_f32(q, q)) };
-    ((s[3] + s[0]) + s[1]) + s[2]
+    unsafe {
+        let (lo, hi) = (vget_low_f32(q), vget_high_f32(q));
+        vpadds_f32(vadd_f32(vmul_f32(lo, lo), vmul_f32(hi, hi)))
+    }
 }
 
 /// `scalar::quat_from_mat3`: the determinant `c₀·(c₁ × c₂)` as `Vector::cross` and `dot` form
@@ -55,7 +58,7 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
                 [s[1], s[0], one + m22 - m00 - m11, d[2]]
             };
             let q = vld1q_f32(q.as_ptr());
-            let n2 = length_squared(q);
+            let n2 = length_squared_pairs(q);
             if crate::Float::is_positive_normal(n2) {
                 // w ≥ 0 by the sign of w, and the normalisation, in one factor.
                 let w = vgetq_lane_f32::<3>(q);
@@ -106,9 +109,7 @@ pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
                 let sign = vld1_f32([1.0, 1.0f32.copysign(lp - lm)].as_ptr());
                 let w = vmul_f32(vmul_f32(vld1_f32([k0, k1].as_ptr()), sinc), sign);
                 let q = vaddq_f32(vmulq_lane_f32::<0>(va, w), vmulq_lane_f32::<1>(vb, w));
-                // (x² + z²) + (y² + w²): the halves added, then the two lanes.
-                let h = vmul_f32(vget_low_f32(q), vget_low_f32(q));
-                let n = vpadds_f32(vadd_f32(h, vmul_f32(vget_high_f32(q), vget_high_f32(q))));
+                let n = length_squared_pairs(q);
                 // A zero, subnormal or infinite |q|² (inputs far from unit length, or zero):
                 // the scalar code's rescaled path.
                 if !crate::Float::is_positive_normal(n) {

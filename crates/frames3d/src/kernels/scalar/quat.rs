@@ -26,8 +26,8 @@ impl<F: Float> Q<F> {
     fn length_squared(self) -> F {
         self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
     }
-    /// `(x² + z²) + (y² + w²)`: slerp's order, two sums deep where `length_squared` is three
-    /// (the halves of a register added, then its two lanes).
+    /// `(x² + z²) + (y² + w²)`: slerp's and `quat_from_mat3`'s order, two sums deep where
+    /// `length_squared` is three (the halves of a register added, then its two lanes).
     #[inline(always)]
     fn length_squared_pairs(self) -> F {
         (self.x * self.x + self.z * self.z) + (self.y * self.y + self.w * self.w)
@@ -96,7 +96,7 @@ pub(crate) fn quat_from_mat3<F: Float>(m: [[F; 3]; 3]) -> Result<[F; 4], Error> 
     // w ≥ 0 (+0 too) and the normalisation in one factor: (−qᵢ)·r is exactly qᵢ·(−r). The sign
     // by bits, not a branch: which candidate won is as good as random.
     let sign = one.copysign(q.w);
-    let n2 = q.length_squared();
+    let n2 = q.length_squared_pairs();
     if n2.is_positive_normal() {
         return Ok(q.scale(sign / n2.sqrt()).to_xyzw());
     }
