@@ -137,7 +137,7 @@ pub fn align_vectors<'py>(
         let ws: Vec<f64> = w.iter().map(|&x| times_pow2(x, -kw)).collect();
         let (q, _, s) = solve(&scaled(&a, ka), &scaled(&b, kb), &ws)?;
         // The primary pair's own residual is not counted where it is aligned exactly.
-        let skip = infinite.first().copied().filter(|&p| n > 1 || w[p] == f64::INFINITY);
+        let skip = infinite.first().and_then(|&p| primary_skip(n, &w, p));
         let s = s.map(|s| s.map(|row| row.map(|x| times_pow2(x, -ka - kb))));
         (q, residual(&a, &b, &w, q, skip), s)
     };
@@ -315,11 +315,11 @@ fn primary(a: &[V], b: &[V], w: &[f64], p: usize) -> PyResult<(Q, f64)> {
         let phi = sin_sum.atan2(cos_sum);
         qmath::compose(qmath::from_rotvec(ap.map(|x| x * phi)), q_pri)
     };
-    let mut ssd = 0.0;
-    for i in 0..a.len() {
-        let wi = if i == p && (a.len() > 1 || w[p] == f64::INFINITY) { 0.0 } else { w[i] };
-        let e = rotate(q, b[i]);
-        ssd += wi * ((a[i][0] - e[0]).powi(2) + (a[i][1] - e[1]).powi(2) + (a[i][2] - e[2]).powi(2));
-    }
-    Ok((q, ssd.sqrt()))
+    Ok((q, residual(a, b, w, q, primary_skip(a.len(), w, p))))
+}
+
+/// The pair whose residual is not counted when `p` is aligned exactly: `p` itself, but where
+/// it is the only pair and its weight is finite (scipy's rule).
+fn primary_skip(n: usize, w: &[f64], p: usize) -> Option<usize> {
+    (n > 1 || w[p] == f64::INFINITY).then_some(p)
 }

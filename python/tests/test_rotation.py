@@ -211,6 +211,22 @@ def test_mean_and_align_vectors_agree_with_scipy():
     np.testing.assert_allclose(r.apply([-1.0, 0, 0]), [1.0, 0, 0], atol=1e-15)
 
 
+def test_the_primary_pairs_residual_agrees_with_scipy():
+    # One pair aligned exactly (an infinite weight, or a single pair) and the rest fitted about
+    # it: the residual leaves the primary pair out but where it is alone with a finite weight.
+    g = np.random.default_rng(31)
+    for n in (1, 2, 5, 30):
+        for k in range(25):
+            a, b = g.standard_normal((n, 3)), g.standard_normal((n, 3))
+            w = g.uniform(0.1, 2.0, n)
+            if k % 2:
+                w[k % n] = np.inf
+            r, rssd = R.align_vectors(a, b, w)
+            s, srssd = S.align_vectors(a, b, w)
+            assert same_rotation(r.as_quat(), s.as_quat(), 1e-10), (n, k)
+            assert abs(rssd - srssd) <= 1e-12 * max(1.0, srssd), (n, k, rssd, srssd)
+
+
 def test_slerp_pairs_take_the_shorter_arc():
     a, b = R.random(200, seed=3), R.random(200, seed=4)
     t = np.linspace(0, 1, 200)
