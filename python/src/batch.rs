@@ -294,15 +294,17 @@ unsafe fn lanes_avx<A: Inputs<I> + ?Sized, K: Lanes<I, O>, E, const I: usize, co
     let mut i = range.start;
     while i + 4 <= range.end {
         let (y, s) = k.lanes(a.four(i));
-        let mut y = F4::scatter(y);
         if s.any() {
+            let mut y = F4::scatter(y);
             for l in 0..4 {
                 if s.lane(l) {
                     special(i + l, a.one(i + l), &mut y[l])?;
                 }
             }
+            out.push_group(y);
+        } else {
+            out.push_four(y);
         }
-        out.push_group(y);
         i += 4;
     }
     Ok(())

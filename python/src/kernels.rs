@@ -425,9 +425,16 @@ mod tests {
     #[test]
     fn four_lanes_compose_as_one_lane_does() {
         four_lanes_run();
+        // 100,003 results are written through the caches; 600,001 (19 MB) past them.
+        for n in [100_003, 600_001] {
+            compose_lanes(n);
+        }
+    }
+
+    fn compose_lanes(n: usize) {
         let mut x = Numbers(0x1234_5678_9abc_def0);
         let mut normals = qmath::Normals::new(9);
-        let (a, b): (Vec<[f64; 4]>, Vec<[f64; 4]>) = (0..100_003)
+        let (a, b): (Vec<[f64; 4]>, Vec<[f64; 4]>) = (0..n)
             .map(|i| {
                 if i % 5 == 0 {
                     ([x.any(), x.any(), x.any(), x.any()], normals.rotation())

@@ -230,6 +230,41 @@ mod avx {
             v
         }
 
+        /// [`scatter`](F4::scatter) into the four records at `p`, without a copy of them on
+        /// the stack: each pair of columns by two in-lane unpacks, each record's numbers
+        /// stored sixteen bytes at a time from the registers' halves, past the caches when
+        /// `stream` (then `N` must be even and `p` 16-byte aligned).
+        ///
+        /// # Safety
+        /// `p` must be valid for writes of `4·N` numbers.
+        #[inline(always)]
+        pub unsafe fn scatter_to<const N: usize>(v: [F4; N], p: *mut f64, stream: bool) {
+            // SAFETY: see the module's comment; record l's numbers c … c + 1 lie at
+            // p + l·N + c, inside the 4·N the caller gave, 16-byte aligned when streaming.
+            unsafe {
+                let store = |at: usize, h: __m128d| {
+                    if stream { _mm_stream_pd(p.add(at), h) } else { _mm_storeu_pd(p.add(at), h) }
+                };
+                let mut c = 0;
+                while c + 2 <= N {
+                    let (a, b) = (v[c].0, v[c + 1].0);
+                    let (lo, hi) = (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b));
+                    store(c, _mm256_castpd256_pd128(lo));
+                    store(N + c, _mm256_castpd256_pd128(hi));
+                    store(2 * N + c, _mm256_extractf128_pd::<1>(lo));
+                    store(3 * N + c, _mm256_extractf128_pd::<1>(hi));
+                    c += 2;
+                }
+                if c < N {
+                    let mut lanes = [0.0; 4];
+                    _mm256_storeu_pd(lanes.as_mut_ptr(), v[c].0);
+                    for (l, x) in lanes.into_iter().enumerate() {
+                        p.add(l * N + c).write(x);
+                    }
+                }
+            }
+        }
+
         /// [`gather`](F4::gather) undone.
         #[inline(always)]
         pub fn scatter<const N: usize>(v: [F4; N]) -> [[f64; N]; 4] {

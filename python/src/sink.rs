@@ -99,7 +99,30 @@ impl<O: Copy> Sink<'_, O> {
             slot.write(o);
         }
     }
+}
 
+#[cfg(target_arch = "x86_64")]
+impl<const N: usize> Sink<'_, [f64; N]> {
+    /// Appends four results given as `N` vectors of lanes (lane `l` result `l`), unpacked
+    /// straight into their slots: copied out through a group on the stack, as
+    /// [`push_group`](Self::push_group) takes them, they cost a third of composing
+    /// quaternions' instructions again.
+    #[inline(always)]
+    pub fn push_four(&mut self, v: [crate::lanes::F4; N]) {
+        if self.stream && N % 2 == 1 {
+            return self.push_group(crate::lanes::F4::scatter(v));
+        }
+        let Some(slots) = self.dst.get_mut(self.len..self.len + 4) else {
+            return crate::lanes::F4::scatter(v).into_iter().for_each(|o| self.push(o));
+        };
+        self.len += 4;
+        // SAFETY: four slots of N numbers; when streaming, N is even and the slots are
+        // 16-byte aligned (`streams` checked the start and the size).
+        unsafe { crate::lanes::F4::scatter_to(v, slots.as_mut_ptr() as *mut f64, self.stream) };
+    }
+}
+
+impl<O: Copy> Sink<'_, O> {
     /// How many were written, the streamed stores made visible first.
     fn finish(self) -> usize {
         #[cfg(target_arch = "x86_64")]
