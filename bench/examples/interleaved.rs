@@ -420,6 +420,28 @@ fn main() {
                 black_box(inv);
             },
         );
+        // N = 4: det² > 2·(16ε)²/256 · f⁴ + 2²⁶·MIN_POSITIVE. glam's inverse does not return
+        // the determinant it forms, so its user computes it again for the test.
+        let regular4 = |det: f32, f: f32| {
+            det * det
+                > 2.0 * (16.0 * f32::EPSILON).powi(2) / 256.0 * (f * f) * (f * f)
+                    + f32::MIN_POSITIVE * 67_108_864.0
+        };
+        ab(
+            "checked: mat4 inverse",
+            &general,
+            |m| {
+                black_box(frames3d::Mat4::from_cols_array(m).try_inverse().ok());
+            },
+            |m| {
+                let m = glam::Mat4::from_cols_array(m);
+                let f = m.x_axis.length_squared()
+                    + m.y_axis.length_squared()
+                    + m.z_axis.length_squared()
+                    + m.w_axis.length_squared();
+                black_box(regular4(m.determinant(), f).then(|| m.inverse()));
+            },
+        );
         let m3: Vec<[f32; 9]> =
             general.iter().map(|m| [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]).collect();
         ab(
