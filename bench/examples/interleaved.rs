@@ -388,11 +388,7 @@ fn main() {
     // tests, with an `Option` result. The distance from 1 here is how frames' code compares,
     // once the checks are counted on both sides.
     if on("checked") {
-        // `frobenius_regular` for N = 3: det² > 2·(8ε)²/27 · f³ + 2²⁶·MIN_POSITIVE.
-        let regular = |det: f32, f: f32| {
-            det * det
-                > 2.0 * (8.0 * f32::EPSILON).powi(2) / 27.0 * (f * f * f) + f32::MIN_POSITIVE * 67_108_864.0
-        };
+        let regular = first_test::<3>;
         let inverse3 = |x: glam::Vec3A, y: glam::Vec3A, z: glam::Vec3A| {
             let (t0, t1, t2) = (y.cross(z), z.cross(x), x.cross(y));
             let det = z.dot(t2);
@@ -420,13 +416,8 @@ fn main() {
                 black_box(inv);
             },
         );
-        // N = 4: det² > 2·(16ε)²/256 · f⁴ + 2²⁶·MIN_POSITIVE. glam's inverse does not return
-        // the determinant it forms, so its user computes it again for the test.
-        let regular4 = |det: f32, f: f32| {
-            det * det
-                > 2.0 * (16.0 * f32::EPSILON).powi(2) / 256.0 * (f * f) * (f * f)
-                    + f32::MIN_POSITIVE * 67_108_864.0
-        };
+        // glam's inverse does not return the determinant it forms, so its user computes it
+        // again for the test.
         ab(
             "checked: mat4 inverse",
             &general,
@@ -439,7 +430,7 @@ fn main() {
                     + m.y_axis.length_squared()
                     + m.z_axis.length_squared()
                     + m.w_axis.length_squared();
-                black_box(regular4(m.determinant(), f).then(|| m.inverse()));
+                black_box(first_test::<4>(m.determinant(), f).then(|| m.inverse()));
             },
         );
         let m3: Vec<[f32; 9]> =
@@ -959,6 +950,14 @@ fn main() {
         );
         versus("f64 quat multiply", "cgmath", &q64, |(a, b)| sink(*a * *b), |(a, b)| sink(cq(a) * cq(b)));
     }
+}
+
+/// The first part of frames3d's test of an `N`×`N` inverse (`scalar::adjugate_accurate`) for
+/// glam: det² > 2·(2ᴺε)²/Nᴺ · fᴺ + 2²⁶·MIN_POSITIVE, `f` the sum of the squares of the
+/// elements.
+fn first_test<const N: i32>(det: f32, f: f32) -> bool {
+    let r = f32::EPSILON * (1u32 << N) as f32;
+    det * det > 2.0 * r * r / (N.pow(N as u32) as f32) * f.powi(N) + f32::MIN_POSITIVE * 67_108_864.0
 }
 
 /// mathbench-rs's way of measuring, in this harness: each crate's own values held in memory
