@@ -685,11 +685,11 @@ pub(crate) unsafe fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 }
 
 /// `scalar::quat_slerp` for `f32` with SSE2, operation for operation, so the same bits:
-/// `|a ∓ b|²` side by side in two lanes (each summed `(x² + z²) + (y² + w²)`), the arctangent by the same scalar `f64` code, both `sinc`
-/// polynomials in the lanes of one vector, and the weighted sum and its normalisation as
-/// vectors. Inputs the scalar code sends elsewhere (non-finite or tiny lengths, `sinc`
-/// arguments beyond π/2, which need `sin`) and lengths whose sum overflows go to the scalar
-/// code.
+/// `|a ∓ b|²` side by side in two lanes (each summed `(x² + z²) + (y² + w²)`), the arctangent
+/// by the same scalar `f64` code, both `sinc` polynomials in the lanes of one vector, and the
+/// weighted sum and its normalisation as vectors. Inputs the scalar code sends elsewhere
+/// (non-finite or tiny lengths, `sinc` arguments beyond π/2, which need `sin`) and lengths
+/// whose sum overflows go to the scalar code.
 #[inline(always)]
 pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     use core::arch::x86_64::*;

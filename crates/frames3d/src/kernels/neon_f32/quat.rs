@@ -70,11 +70,11 @@ pub(crate) unsafe fn quat_from_mat3(m: [[f32; 3]; 3]) -> Result<[f32; 4], crate:
 }
 
 /// `scalar::quat_slerp`: `|a ∓ b|²` side by side in two lanes (each summed
-/// `(x² + z²) + (y² + w²)`), the arctangent by the same scalar `f64`
-/// code, both `sinc` polynomials in the two lanes of one register, and the weighted sum and its
-/// normalisation as vectors. Inputs the scalar code sends elsewhere (non-finite or tiny
-/// lengths, `sinc` arguments beyond π/2, which need `sin`) and lengths whose sum overflows go
-/// to the scalar code.
+/// `(x² + z²) + (y² + w²)`), the arctangent by the same scalar `f64` code, both `sinc`
+/// polynomials in the two lanes of one register, and the weighted sum and its normalisation as
+/// vectors. Inputs the scalar code sends elsewhere (non-finite or tiny lengths, `sinc`
+/// arguments beyond π/2, which need `sin`) and lengths whose sum overflows go to the scalar
+/// code.
 #[inline(always)]
 pub(crate) unsafe fn quat_slerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     // SAFETY: NEON is part of aarch64; loads of [f32; 4].
