@@ -120,7 +120,13 @@ fn joint_from(j: &urdf_rs::Joint) -> Result<Joint, GraphError> {
     if !(origin.is_finite() && axis.is_finite()) {
         return Err(GraphError::Urdf(format!("joint {:?}: the origin and the axis must be finite", j.name)));
     }
-    let axis = axis.normalize_or_zero();
+    // Each coordinate divided by the length, as pytransform3d's `axis / norm(axis)`: the same
+    // bits (the library's `normalize` multiplies by `1/length`, an ulp off at times: 0 3 4 would
+    // read 0.6000000000000001). A length beyond the range, or zero, is `normalize_or_zero`'s.
+    let axis = match axis.length() {
+        l if l > 0.0 && l.is_finite() => axis / l,
+        _ => axis.normalize_or_zero(),
+    };
     Ok(Joint {
         name: j.name.clone(),
         kind,
