@@ -99,6 +99,16 @@ impl<O: Copy> Sink<'_, O> {
             slot.write(o);
         }
     }
+
+    /// How many were written, the streamed stores made visible first.
+    fn finish(self) -> usize {
+        #[cfg(target_arch = "x86_64")]
+        if self.stream {
+            // SAFETY: SSE2 is part of x86-64.
+            unsafe { std::arch::x86_64::_mm_sfence() };
+        }
+        self.len
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -109,28 +119,17 @@ impl<const N: usize> Sink<'_, [f64; N]> {
     /// quaternions' instructions again.
     #[inline(always)]
     pub fn push_four(&mut self, v: [crate::lanes::F4; N]) {
-        if self.stream && N % 2 == 1 {
+        // Streamed stores need whole 16-byte pairs (`streams` allows no odd N; checked here as
+        // `scatter_to` relies on it); without room for four, `push_group` pushes one by one.
+        let room = self.dst.len() >= self.len + 4;
+        if !room || (self.stream && N % 2 == 1) {
             return self.push_group(crate::lanes::F4::scatter(v));
         }
-        let Some(slots) = self.dst.get_mut(self.len..self.len + 4) else {
-            return crate::lanes::F4::scatter(v).into_iter().for_each(|o| self.push(o));
-        };
+        let slots = &mut self.dst[self.len..self.len + 4];
         self.len += 4;
         // SAFETY: four slots of N numbers; when streaming, N is even and the slots are
         // 16-byte aligned (`streams` checked the start and the size).
         unsafe { crate::lanes::F4::scatter_to(v, slots.as_mut_ptr() as *mut f64, self.stream) };
-    }
-}
-
-impl<O: Copy> Sink<'_, O> {
-    /// How many were written, the streamed stores made visible first.
-    fn finish(self) -> usize {
-        #[cfg(target_arch = "x86_64")]
-        if self.stream {
-            // SAFETY: SSE2 is part of x86-64.
-            unsafe { std::arch::x86_64::_mm_sfence() };
-        }
-        self.len
     }
 }
 

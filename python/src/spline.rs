@@ -321,8 +321,12 @@ impl<'a> System<'a> {
         let dot = |a: &[DVec3], b: &[DVec3]| a.iter().zip(b).map(|(u, v)| u.dot(*v)).sum::<f64>() / w2;
         // The tangent `(b, 1)/|(b, 1)|` with `J b = −g`, turned to continue `previous`.
         let tangent = |x: &[DVec3], s: f64, previous: Option<(&[DVec3], f64)>| {
-            let minus_g: Vec<DVec3> = self.quadratic(x).iter().map(|&v| -v).collect();
-            let b = solve_block_tridiagonal(&self.lower, &self.pivots(x, s), &self.upper, &minus_g);
+            let b = solve_block_tridiagonal(
+                &self.lower,
+                &self.pivots(x, s),
+                &self.upper,
+                &negated(&self.quadratic(x)),
+            );
             let norm = (dot(&b, &b) + 1.0).sqrt();
             if !b.iter().all(finite) || !norm.is_finite() {
                 return None;
@@ -387,11 +391,10 @@ impl<'a> System<'a> {
         let (mut y, mut sigma) = (xp.to_vec(), sp);
         for round in 1..=12 {
             let pivots = self.pivots(&y, sigma);
-            let minus = |v: &[DVec3]| v.iter().map(|&u| -u).collect::<Vec<_>>();
             let g = self.quadratic(&y);
             let f = self.residual_with(&y, sigma, |k| g[k]);
-            let a = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(&f));
-            let b = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &minus(&g));
+            let a = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &negated(&f));
+            let b = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &negated(&g));
             let offset: Vec<DVec3> = y.iter().zip(xp).map(|(&u, &v)| u - v).collect();
             let normal = dot(tx, &offset) + ts * (sigma - sp);
             let ds = (-normal - dot(tx, &a)) / (dot(tx, &b) + ts);
@@ -399,11 +402,7 @@ impl<'a> System<'a> {
                 return None;
             }
             let step: Vec<DVec3> = a.iter().zip(&b).map(|(&u, &v)| u + v * ds).collect();
-            let small = ds.abs() < TOL
-                && step.iter().zip(&y).all(|(d, u)| {
-                    let (d, u) = (d.to_array(), u.to_array());
-                    (0..3).all(|i| d[i].abs() < TOL * (1.0 + u[i].abs()))
-                });
+            let small = ds.abs() < TOL && within_tolerance(&step, &y);
             y.iter_mut().zip(&step).for_each(|(u, &d)| *u += d);
             sigma += ds;
             if small {
@@ -469,15 +468,11 @@ impl<'a> System<'a> {
         let mut f = self.residual(&x, s);
         for _ in 0..MAX_ITER {
             let pivots = self.pivots(&x, s);
-            let rhs: Vec<DVec3> = f.iter().map(|&v| -v).collect();
-            let step = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &rhs);
+            let step = solve_block_tridiagonal(&self.lower, &pivots, &self.upper, &negated(&f));
             if !step.iter().all(finite) {
                 return None;
             }
-            let small = step.iter().zip(&x).all(|(d, a)| {
-                let (d, a) = (d.to_array(), a.to_array());
-                (0..3).all(|i| d[i].abs() < TOL * (1.0 + a[i].abs()))
-            });
+            let small = within_tolerance(&step, &x);
             let f0 = size(&f);
             let mut lambda = 1.0;
             loop {
@@ -502,6 +497,19 @@ impl<'a> System<'a> {
         }
         None
     }
+}
+
+/// Whether `step` moves every rate of `x` by less than scipy's tolerance, `TOL·(1 + |x|)`.
+fn within_tolerance(step: &[DVec3], x: &[DVec3]) -> bool {
+    step.iter().zip(x).all(|(d, a)| {
+        let (d, a) = (d.to_array(), a.to_array());
+        (0..3).all(|i| d[i].abs() < TOL * (1.0 + a[i].abs()))
+    })
+}
+
+/// `−v`, each vector negated (the right-hand sides of Newton's steps).
+fn negated(v: &[DVec3]) -> Vec<DVec3> {
+    v.iter().map(|&u| -u).collect()
 }
 
 /// The solution of the block-tridiagonal system `L_k x_{k-1} + d_k x_k + U_k x_{k+1} = b_k`
